@@ -1,0 +1,25 @@
+# libtonemap: the double-precision reference (reference/) and image I/O (io/).
+add_library(tonemap
+  reference/params.cpp
+  reference/luminance.cpp
+  reference/log_average.cpp
+  reference/global_operator.cpp
+  reference/gaussian.cpp
+  reference/local_operator.cpp
+  reference/color_recovery.cpp
+  reference/adaptation.cpp
+  reference/encode.cpp
+  reference/metrics.cpp
+  reference/statistics.cpp
+  reference/pipeline.cpp
+  io/error.cpp
+  io/atomic_file.cpp
+  io/exr.cpp
+  io/radiance_hdr.cpp
+  io/pfm.cpp
+  io/png.cpp
+  io/stb_codec.cpp
+  io/image_file.cpp
+)
+target_include_directories(tonemap PUBLIC include PRIVATE .)
+target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB)

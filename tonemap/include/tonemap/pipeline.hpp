@@ -1,0 +1,29 @@
+// One frame through the whole reference: luminance, log-average, (adapted) key, operator,
+// colour recovery.
+#pragma once
+
+#include <functional>
+
+#include "tonemap/params.hpp"
+#include "tonemap/reference.hpp"
+
+namespace tonemap {
+
+struct FrameResult {
+  ImageD image;               // linear display RGB(A); 8-bit encoding is encode.hpp's job
+  double log_average = 0;     // this frame's Eq. 1
+  double key_luminance = 0;   // the L̄w used in Eq. 2 (the adapted one in a sequence)
+  double white = 0;           // resolved white point (+inf: none)
+  SanitizeCounts sanitized;   // input samples the sanitiser replaced
+  std::vector<size_t> zone_counts;  // local operator only
+};
+
+// Maps the frame's own log-average to the L̄w used in Eq. 2: in a sequence, the adaptation
+// state fed with it. Its result must be finite and positive.
+using KeyLuminance = std::function<double(double frame_log_average)>;
+
+// Tone-maps one frame; without `key_luminance` the frame is mapped on its own.
+FrameResult tone_map(const Image& image, const ToneMapParams& params,
+                     const KeyLuminance& key_luminance = {});
+
+}  // namespace tonemap

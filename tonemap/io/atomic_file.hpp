@@ -1,0 +1,22 @@
+// Outputs are written beside their destination and renamed into place, so a failed or
+// interrupted write never leaves a half-written file over an existing one.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tonemap::io {
+
+// Calls write(temporary_path), then renames the temporary file to `path`. Any exception from
+// `write` removes the temporary file and propagates; rename failures throw IoError.
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string& temporary_path)>& write);
+
+// Writes `bytes` to `path` atomically.
+void write_bytes_atomically(const std::string& path, const std::vector<unsigned char>& bytes);
+
+// Reads a whole file; throws IoError when it cannot be opened or read.
+std::vector<unsigned char> read_bytes(const std::string& path);
+
+}  // namespace tonemap::io

@@ -1,0 +1,44 @@
+#include "tonemap/adaptation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace tonemap {
+
+void AdaptationParams::validate() const {
+  // tau = 0 means "adapt at once"; dt_max = +inf disables the cap.
+  if (!(std::isfinite(tau_up) && tau_up >= 0)) {
+    throw std::invalid_argument("tau_up: must be a finite number >= 0");
+  }
+  if (!(std::isfinite(tau_down) && tau_down >= 0)) {
+    throw std::invalid_argument("tau_down: must be a finite number >= 0");
+  }
+  if (!(dt_max > 0)) throw std::invalid_argument("dt_max: must be positive (or inf)");
+}
+
+Adaptation::Adaptation(AdaptationParams params) : params_(params) { params_.validate(); }
+
+double Adaptation::luminance() const { return std::exp(log_state_); }
+
+double Adaptation::update(double target_luminance, double dt) {
+  if (!std::isfinite(target_luminance) || !(target_luminance > 0)) return luminance();
+  const double target = std::log(target_luminance);
+  if (!initialised_) {
+    initialised_ = true;
+    log_state_ = target;
+    return luminance();
+  }
+  if (!std::isfinite(dt) || !(dt > 0)) return luminance();
+  const double step = std::min(dt, params_.dt_max);
+  const double tau = target > log_state_ ? params_.tau_up : params_.tau_down;
+  // state <- target + (state - target) e^(-dt/tau), written with expm1 so that tiny dt/tau
+  // keeps full precision; the factor -expm1(-x) is in [0, 1], so there is no overshoot.
+  // tau = 0 gives x = inf and adopts the target.
+  const double x = tau > 0 ? step / tau : std::numeric_limits<double>::infinity();
+  log_state_ += (target - log_state_) * -std::expm1(-x);
+  return luminance();
+}
+
+}  // namespace tonemap

@@ -1,0 +1,64 @@
+#include "tonemap/encode.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace tonemap {
+
+double srgb_encode(double linear) {
+  const double v = std::clamp(std::isnan(linear) ? 0.0 : linear, 0.0, 1.0);
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+double srgb_decode(double encoded) {
+  const double v = std::clamp(std::isnan(encoded) ? 0.0 : encoded, 0.0, 1.0);
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+namespace {
+
+// A 32-bit integer hash (Wellons' lowbias32) for reproducible dither noise.
+std::uint32_t hash32(std::uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352dU;
+  x ^= x >> 15;
+  x *= 0x846ca68bU;
+  x ^= x >> 16;
+  return x;
+}
+
+double uniform01(std::uint32_t h) { return (h >> 8) * (1.0 / 16777216.0); }
+
+}  // namespace
+
+Image8 encode_srgb8(const ImageD& linear, bool dither, unsigned seed) {
+  Image8 out(linear.width, linear.height, linear.channels);
+  for (int y = 0; y < linear.height; ++y) {
+    for (int x = 0; x < linear.width; ++x) {
+      for (int c = 0; c < linear.channels; ++c) {
+        const double v = linear.at(x, y, c);
+        double encoded = c < 3 ? srgb_encode(v) : std::clamp(std::isnan(v) ? 0.0 : v, 0.0, 1.0);
+        encoded *= 255.0;
+        if (dither) {
+          const std::uint32_t h = hash32(seed ^ hash32(x ^ hash32(y ^ hash32(c))));
+          // Triangular PDF on (-1, 1): the sum of two uniforms minus 1.
+          encoded += uniform01(h) + uniform01(hash32(h)) - 1.0;
+        }
+        out.at(x, y, c) = static_cast<std::uint8_t>(std::clamp(std::lround(encoded), 0L, 255L));
+      }
+    }
+  }
+  return out;
+}
+
+ImageD decode_srgb8(const Image8& encoded) {
+  ImageD out(encoded.width, encoded.height, encoded.channels);
+  for (size_t i = 0; i < encoded.data.size(); ++i) {
+    const double v = encoded.data[i] / 255.0;
+    out.data[i] = (i % encoded.channels) < 3 ? srgb_decode(v) : v;
+  }
+  return out;
+}
+
+}  // namespace tonemap

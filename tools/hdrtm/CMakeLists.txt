@@ -1,0 +1,10 @@
+add_executable(hdrtm
+  main.cpp
+  map_command.cpp
+  compare_command.cpp
+  stats_command.cpp
+  convert_command.cpp
+  output.cpp
+  frame_pattern.cpp
+)
+target_link_libraries(hdrtm PRIVATE tonemap CLI11::CLI11 nlohmann_json::nlohmann_json)
