@@ -1,1 +1,45 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Paths the tests need: the real images and the tools under test.
+set(HDRSHIM_TEST_DEFINITIONS
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  HDRTM_PATH="$<TARGET_FILE:hdrtm>")
+
+function(hdrshim_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE tonemap test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${HDRSHIM_TEST_DEFINITIONS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+add_library(test_support STATIC support/test_support.cpp)
+target_include_directories(test_support PUBLIC support)
+target_link_libraries(test_support PUBLIC tonemap GTest::gtest nlohmann_json::nlohmann_json)
+target_compile_definitions(test_support PRIVATE ${HDRSHIM_TEST_DEFINITIONS})
+
+hdrshim_test(reference_tests
+  reference/log_average_test.cpp
+  reference/global_operator_test.cpp
+  reference/gaussian_test.cpp
+  reference/local_operator_test.cpp
+  reference/color_recovery_test.cpp
+  reference/adaptation_test.cpp
+  reference/encode_test.cpp
+  reference/metrics_test.cpp
+  reference/statistics_test.cpp
+  reference/params_test.cpp)
+
+hdrshim_test(io_tests
+  io/exr_test.cpp
+  io/radiance_hdr_test.cpp
+  io/pfm_test.cpp
+  io/png_test.cpp
+  io/atomic_write_test.cpp)
+target_link_libraries(io_tests PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+
+hdrshim_test(hdrtm_tests tools/hdrtm_test.cpp)
+add_dependencies(hdrtm_tests hdrtm)
+
+hdrshim_test(peer_tests peers/pfstmo_test.cpp peers/luminance_hdr_test.cpp)
+add_dependencies(peer_tests hdrtm)

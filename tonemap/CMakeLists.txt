@@ -18,8 +18,9 @@ add_library(tonemap
   io/radiance_hdr.cpp
   io/pfm.cpp
   io/png.cpp
+  io/tiff.cpp
   io/stb_codec.cpp
   io/image_file.cpp
 )
 target_include_directories(tonemap PUBLIC include PRIVATE .)
-target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB TIFF::TIFF)

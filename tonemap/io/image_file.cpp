@@ -19,8 +19,9 @@ FileFormat detect_format(const std::string& path) {
   if (n >= 2 && head[0] == '#' && head[1] == '?') return FileFormat::RadianceHdr;
   if (n >= 3 && head[0] == 'P' && (head[1] == 'F' || head[1] == 'f') && std::isspace(head[2])) return FileFormat::Pfm;
   if (n >= 8 && std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0) return FileFormat::Png;
+  if (n >= 4 && (std::memcmp(head, "II*\0", 4) == 0 || std::memcmp(head, "MM\0*", 4) == 0)) return FileFormat::Tiff;
   if (n == 0) throw IoError(path, "the file is empty");
-  throw IoError(path, "unrecognised image format (expected OpenEXR, Radiance .hdr, PFM or PNG)");
+  throw IoError(path, "unrecognised image format (expected OpenEXR, Radiance .hdr, PFM, TIFF or PNG)");
 }
 
 FileFormat format_from_extension(const std::string& path) {
@@ -32,6 +33,7 @@ FileFormat format_from_extension(const std::string& path) {
   if (ext == "hdr" || ext == "pic") return FileFormat::RadianceHdr;
   if (ext == "pfm") return FileFormat::Pfm;
   if (ext == "png") return FileFormat::Png;
+  if (ext == "tif" || ext == "tiff") return FileFormat::Tiff;
   throw IoError(path, "unknown output format '." + ext + "' (use .exr, .hdr, .pfm or .png)");
 }
 
@@ -45,6 +47,8 @@ Image read_image(const std::string& path) {
       return read_pfm(path);
     case FileFormat::Png:
       return read_png(path);
+    case FileFormat::Tiff:
+      return read_tiff(path);
   }
   throw IoError(path, "unrecognised image format");
 }

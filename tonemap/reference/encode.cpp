@@ -8,6 +8,7 @@ namespace tonemap {
 
 double srgb_encode(double linear) {
   const double v = std::clamp(std::isnan(linear) ? 0.0 : linear, 0.0, 1.0);
+  if (v == 1.0) return 1.0;  // the formula gives 1 - 2^-53
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 

@@ -11,6 +11,9 @@ namespace tonemap {
 
 namespace {
 
+// NaN passes through so that it is counted as skipped.
+double clip_sample(double v, bool clip) { return clip && !std::isnan(v) ? std::clamp(v, 0.0, 1.0) : v; }
+
 double sample_luminance(const double* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
 
 }  // namespace
@@ -38,6 +41,7 @@ ErrorMetrics compare(const ImageD& reference, const ImageD& test, const CompareO
       ++m.skipped;
       return;
     }
+
     const double rel = (t - r) / std::max(std::abs(r), options.floor);
     sum_sq_rel += rel * rel;
     sum_abs_rel += std::abs(rel);
@@ -49,8 +53,11 @@ ErrorMetrics compare(const ImageD& reference, const ImageD& test, const CompareO
   };
   for (int y = b; y < reference.height - b; ++y) {
     for (int x = b; x < reference.width - b; ++x) {
-      const double* r = &reference.at(x, y);
-      const double* t = &test.at(x, y);
+      double r[3], t[3];
+      for (int c = 0; c < 3; ++c) {
+        r[c] = clip_sample(reference.at(x, y, c), options.clip);
+        t[c] = clip_sample(test.at(x, y, c), options.clip);
+      }
       if (options.luminance) {
         add(sample_luminance(r), sample_luminance(t));
       } else {

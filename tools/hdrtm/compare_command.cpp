@@ -35,7 +35,8 @@ int run_compare(const CompareArgs& args) {
                            {"skipped_nonfinite", m.skipped},
                            {"floor", args.options.floor},
                            {"border", args.options.border},
-                           {"luminance", args.options.luminance}});
+                           {"luminance", args.options.luminance},
+                           {"clip", args.options.clip}});
   }
   return 0;
 }
@@ -49,6 +50,7 @@ Action add_compare_command(CLI::App& app) {
   cmd->add_option("test", args->test, "Test image of the same size")->required();
   cmd->add_option("--json", args->json, "Write the metrics as JSON to this file");
   cmd->add_flag("--luminance", args->options.luminance, "Compare Rec. 709 luminance instead of R, G and B");
+  cmd->add_flag("--clip", args->options.clip, "Clamp both images to [0, 1] first (compare display values)");
   cmd->add_option("--border", args->options.border, "Leave out pixels this close to an edge")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--floor", args->options.floor, "Smallest |reference| a relative error divides by")->check(CLI::PositiveNumber)->capture_default_str();
   return [args] { return run_compare(*args); };

@@ -23,7 +23,10 @@ void write_result(const std::string& path, const tonemap::ImageD& image, bool di
     case FileFormat::RadianceHdr:
       tonemap::write_radiance_hdr(path, tonemap::convert_raster<float>(image));
       return;
+    case FileFormat::Tiff:
+      break;
   }
+  throw tonemap::IoError(path, "TIFF output is not supported (use .exr, .pfm, .hdr or .png)");
 }
 
 void write_json(const std::string& path, const nlohmann::json& report) {

@@ -25,20 +25,23 @@ class IoError : public std::runtime_error {
   std::string problem_;
 };
 
-enum class FileFormat { OpenExr, RadianceHdr, Pfm, Png };
+enum class FileFormat { OpenExr, RadianceHdr, Pfm, Png, Tiff };
 
 // Detects the format from the file's first bytes (never from its name).
 FileFormat detect_format(const std::string& path);
-// The output format for a file name: .exr, .hdr, .pfm or .png (case-insensitive).
+// The output format for a file name: .exr, .hdr, .pfm or .png (case-insensitive); TIFF is
+// read only.
 FileFormat format_from_extension(const std::string& path);
 
 // Reads any supported file: OpenEXR (RGB, RGBA, Y, YA; half or float; scanline or tiled; any
-// compression), Radiance .hdr, PFM (colour or grey), 8-bit PNG (decoded from sRGB to linear).
+// compression), Radiance .hdr, PFM (colour or grey), 32-bit float TIFF (what Luminance HDR
+// writes), 8-bit PNG (decoded from sRGB to linear).
 Image read_image(const std::string& path);
 Image read_exr(const std::string& path);
 Image read_radiance_hdr(const std::string& path);
 Image read_pfm(const std::string& path);
 Image read_png(const std::string& path);
+Image read_tiff(const std::string& path);
 
 // Linear float outputs.
 void write_exr(const std::string& path, const Image& image);

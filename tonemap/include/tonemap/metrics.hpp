@@ -15,6 +15,8 @@ struct CompareOptions {
   int border = 0;
   // Compare Rec. 709 luminance instead of every RGB channel.
   bool luminance = false;
+  // Clamp both images to [0, 1] first: compare what a display shows (peers that clip).
+  bool clip = false;
 };
 
 struct ErrorMetrics {

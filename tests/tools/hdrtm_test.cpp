@@ -1,0 +1,152 @@
+// hdrtm as a user runs it: exit codes, messages, outputs and JSON reports.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+#include "tonemap/io.hpp"
+#include "tonemap/pipeline.hpp"
+
+namespace {
+
+std::string hdrtm(const std::string& args) { return test::quote(test::hdrtm_path()) + " " + args; }
+std::string image(const char* name) { return test::quote(test::data_path(std::string("hdr/") + name + ".exr")); }
+nlohmann::json json_file(const std::string& path) { return nlohmann::json::parse(test::read_text(path)); }
+
+TEST(HdrtmMap, WritesPngAndJsonWithTheDocumentedKeys) {
+  test::TempDir dir;
+  const auto r = test::run(hdrtm("map " + image("studio") + " -o " + dir.file("s.png") + " --zones 2 --json " + dir.file("s.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const tonemap::Image png = tonemap::read_image(dir.file("s.png"));
+  EXPECT_EQ(png.width, 1024);
+  const nlohmann::json j = json_file(dir.file("s.json"));
+  for (const char* key : {"width", "height", "log_average", "zones", "backend", "time_ms"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["backend"], "cpu");
+  EXPECT_EQ(j["zones"], 2);
+  EXPECT_EQ(j["width"], 1024);
+  EXPECT_EQ(j["frames"].size(), 1u);
+}
+
+TEST(HdrtmMap, LinearExrOutputIsTheReference) {
+  test::TempDir dir;
+  const auto r = test::run(hdrtm("map " + image("forest") + " -o " + dir.file("f.exr") + " --zones 3 --saturation 0.8 --key 0.3"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  tonemap::ToneMapParams params;
+  params.zones = 3;
+  params.saturation = 0.8;
+  params.key = 0.3;
+  const tonemap::FrameResult expected = tonemap::tone_map(tonemap::read_image(test::data_path("hdr/forest.exr")), params);
+  const tonemap::Image got = tonemap::read_image(dir.file("f.exr"));
+  ASSERT_EQ(got.data.size(), expected.image.data.size());
+  for (size_t i = 0; i < got.data.size(); ++i) ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
+}
+
+TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
+  test::TempDir dir;
+  // A dark frame, then four bright ones: the adapted luminance climbs towards the bright one.
+  tonemap::write_exr(dir.file("dark.exr"), tonemap::Image(16, 8, 3, 0.01f));
+  tonemap::write_exr(dir.file("bright.exr"), tonemap::Image(16, 8, 3, 10.0f));
+  std::string inputs = dir.file("dark.exr");
+  for (int i = 0; i < 4; ++i) inputs += " " + dir.file("bright.exr");
+  const auto r = test::run(hdrtm("map " + inputs + " -o " + dir.file("out_%03d.exr") +
+                                 " --dt 0.05 --tau-up 0.1 --dt-max 1 --json " + dir.file("seq.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = json_file(dir.file("seq.json"));
+  ASSERT_EQ(j["frames"].size(), 5u);
+  const double dark = std::log(static_cast<double>(0.01f) + 1e-5), bright = std::log(10.0 + 1e-5);
+  for (int k = 0; k < 5; ++k) {
+    const double expected = k == 0 ? dark : bright + (dark - bright) * std::exp(-0.05 * k / 0.1);
+    EXPECT_NEAR(std::log(j["frames"][k]["key_luminance"].get<double>()), expected, 1e-12) << k;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out_00" + std::to_string(k) + ".exr")));
+  }
+  EXPECT_EQ(j["adaptation"]["tau_up"], 0.1);
+}
+
+TEST(HdrtmMap, BadArgumentsAreUsageErrors) {
+  test::TempDir dir;
+  const std::string in = image("studio");
+  struct Case {
+    std::string args, message;
+  } cases[] = {
+      {"map " + in + " -o " + dir.file("o.png") + " --zones 9", "--zones: Value 9 not in range 0 to 8"},
+      {"map " + in + " -o " + dir.file("o.png") + " --key -1", "--key"},
+      {"map " + in + " " + in + " -o " + dir.file("o.png"), "several inputs need an output pattern with a frame number"},
+      {"map " + in + " -o " + dir.file("o_%d_%d.png"), "use exactly one %d"},
+      {"map " + in + " -o " + dir.file("o.jpg"), "unknown output format '.jpg'"},
+      {"map " + in + " -o " + dir.file("o.png") + " --white bright", "white: expected 'inf', 'max' or a positive number"},
+      {"frobnicate", "A subcommand is required"},
+  };
+  for (const Case& c : cases) {
+    const auto r = test::run(hdrtm(c.args));
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("o.png")));
+  }
+}
+
+TEST(HdrtmMap, BadInputFilesNameTheFileAndExitNonZero) {
+  test::TempDir dir;
+  test::write_text(dir.file("trunc.exr"), test::read_text(test::data_path("hdr/studio.exr")).substr(0, 5000));
+  test::write_text(dir.file("out.png"), "keep me");
+  for (const std::string& in : {dir.file("missing.exr"), dir.file("trunc.exr")}) {
+    const auto r = test::run(hdrtm("map " + test::quote(in) + " -o " + dir.file("out.png")));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_EQ(r.output.rfind("hdrtm: error: " + in + ": ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_EQ(test::read_text(dir.file("out.png")), "keep me");
+  }
+}
+
+TEST(HdrtmCompare, ReportsTheMetricsAsJson) {
+  test::TempDir dir;
+  ASSERT_EQ(test::run(hdrtm("map " + image("city") + " -o " + dir.file("a.exr"))).exit_code, 0);
+  ASSERT_EQ(test::run(hdrtm("map " + image("city") + " -o " + dir.file("b.exr") + " --key 0.185")).exit_code, 0);
+  const auto same = test::run(hdrtm("compare " + dir.file("a.exr") + " " + dir.file("a.exr") + " --json " + dir.file("same.json")));
+  ASSERT_EQ(same.exit_code, 0) << same.output;
+  const nlohmann::json s = json_file(dir.file("same.json"));
+  EXPECT_EQ(s["rms_percent"], 0.0);
+  EXPECT_TRUE(s["psnr_db"].is_null());  // identical: +inf
+  const auto diff = test::run(hdrtm("compare " + dir.file("a.exr") + " " + dir.file("b.exr") + " --json " + dir.file("d.json")));
+  ASSERT_EQ(diff.exit_code, 0) << diff.output;
+  const nlohmann::json d = json_file(dir.file("d.json"));
+  for (const char* key : {"rms_percent", "mean_percent", "max_abs", "psnr_db"}) EXPECT_TRUE(d[key].is_number()) << key;
+  EXPECT_GT(d["rms_percent"].get<double>(), 0.1);
+  EXPECT_LT(d["rms_percent"].get<double>(), 3.0);  // a 2.8 % brighter key moves mid-tones by < 2.8 %
+  const auto mismatch = test::run(hdrtm("compare " + dir.file("a.exr") + " " + image("studio") + " --border 600"));
+  EXPECT_EQ(mismatch.exit_code, 1);
+}
+
+TEST(HdrtmStats, CountsAndRanges) {
+  test::TempDir dir;
+  tonemap::Image img(4, 1, 3, 1.0f);
+  img.at(0, 0, 0) = NAN;
+  img.at(1, 0, 1) = -2.0f;
+  img.at(2, 0, 2) = INFINITY;
+  tonemap::write_exr(dir.file("bad.exr"), img);
+  const auto r = test::run(hdrtm("stats " + dir.file("bad.exr") + " --json " + dir.file("s.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = json_file(dir.file("s.json"));
+  EXPECT_EQ(j["nan_pixels"], 1);
+  EXPECT_EQ(j["negative_pixels"], 1);
+  EXPECT_EQ(j["infinite_pixels"], 1);
+  EXPECT_EQ(j["width"], 4);
+}
+
+TEST(HdrtmConvert, ClampsNegativesForPeers) {
+  test::TempDir dir;
+  const auto r = test::run(hdrtm("convert " + image("interior") + " -o " + dir.file("i.pfm") + " --clamp-negative"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const tonemap::Image out = tonemap::read_image(dir.file("i.pfm"));
+  const tonemap::Image in = tonemap::read_image(test::data_path("hdr/interior.exr"));
+  size_t clamped = 0;
+  for (size_t i = 0; i < in.data.size(); ++i) {
+    EXPECT_EQ(out.data[i], std::max(in.data[i], 0.0f));
+    clamped += in.data[i] < 0;
+  }
+  EXPECT_GT(clamped, 0u);
+  EXPECT_NE(r.output.find(std::to_string(clamped) + " negative samples set to 0"), std::string::npos) << r.output;
+}
+
+}  // namespace
