@@ -41,5 +41,18 @@ target_link_libraries(io_tests PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 hdrshim_test(hdrtm_tests tools/hdrtm_test.cpp)
 add_dependencies(hdrtm_tests hdrtm)
 
-hdrshim_test(peer_tests peers/pfstmo_test.cpp peers/luminance_hdr_test.cpp)
-add_dependencies(peer_tests hdrtm)
+# The peers run once (a CTest fixture); the tests read what it measured.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(PEERS_OUT "${CMAKE_CURRENT_BINARY_DIR}/peers")
+set(PEER_IMAGES city forest interior studio sunrise)
+list(TRANSFORM PEER_IMAGES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/data/hdr/")
+list(TRANSFORM PEER_IMAGES APPEND ".exr")
+add_test(NAME peers_run
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/peers/compare_peers.py ${PEER_IMAGES}
+          --repeats 1 --hdrtm $<TARGET_FILE:hdrtm> --out ${PEERS_OUT})
+set_tests_properties(peers_run PROPERTIES FIXTURES_SETUP peers TIMEOUT 900)
+
+add_executable(peer_tests peers/peers_test.cpp)
+target_link_libraries(peer_tests PRIVATE test_support GTest::gtest_main)
+target_compile_definitions(peer_tests PRIVATE PEERS_RESULTS="${PEERS_OUT}/results.json")
+gtest_discover_tests(peer_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED peers)

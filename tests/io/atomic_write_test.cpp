@@ -12,13 +12,17 @@ namespace {
 TEST(ImageFile, MissingEmptyAndUnknownFiles) {
   test::TempDir dir;
   const std::string missing = dir.file("missing.exr");
-  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(missing); }), missing + ": cannot open the file: No such file or directory");
+  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(missing); }),
+            missing + ": cannot open the file: No such file or directory");
   test::write_text(dir.file("empty.exr"), "");
-  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("empty.exr")); }), dir.file("empty.exr") + ": the file is empty");
+  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("empty.exr")); }),
+            dir.file("empty.exr") + ": the file is empty");
   test::write_text(dir.file("text.exr"), "hello world");
   EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("text.exr")); }),
-            dir.file("text.exr") + ": unrecognised image format (expected OpenEXR, Radiance .hdr, PFM, TIFF or PNG)");
-  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.path()); }).rfind(dir.path() + ": ", 0), 0u);
+            dir.file("text.exr") +
+                ": unrecognised image format (expected OpenEXR, Radiance .hdr, PFM, TIFF or PNG)");
+  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.path()); }).rfind(dir.path() + ": ", 0),
+            0u);
 }
 
 TEST(ImageFile, FormatFromExtension) {
@@ -38,7 +42,8 @@ TEST(AtomicWrite, AFailedWriteLeavesTheOldFileAndNoTemporary) {
   EXPECT_NE(test::io_error_of([&] { tonemap::write_exr(out, bad); }), "(no error)");
   EXPECT_EQ(test::read_text(out), "precious");
   size_t files = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++files;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    ++files;
   EXPECT_EQ(files, 1u);
 }
 
@@ -50,7 +55,8 @@ TEST(AtomicWrite, ReplacesTheOldFileWholeAndCannotWriteIntoAMissingFolder) {
   EXPECT_EQ(tonemap::read_image(out).data, std::vector<float>(12, 1.0f));
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  EXPECT_EQ(static_cast<mode_t>(std::filesystem::status(out).permissions()), 0666 & ~mask);  // not mkstemp's 0600
+  EXPECT_EQ(static_cast<mode_t>(std::filesystem::status(out).permissions()),
+            0666 & ~mask);  // not mkstemp's 0600
   const std::string nowhere = dir.file("no/such/dir/x.png");
   EXPECT_EQ(test::io_error_of([&] { tonemap::write_png(nowhere, tonemap::Image8(1, 1, 3)); }),
             nowhere + ": cannot create the output file: No such file or directory");

@@ -22,7 +22,9 @@
 namespace {
 
 // A smooth HDR test pattern spanning six orders of magnitude, distinct per channel.
-float pattern(int x, int y, int c) { return static_cast<float>(std::pow(10.0, (x + 2 * y) / 40.0 - 3.0) * (1 + c)); }
+float pattern(int x, int y, int c) {
+  return static_cast<float>(std::pow(10.0, (x + 2 * y) / 40.0 - 3.0) * (1 + c));
+}
 
 tonemap::Image pattern_image(int w, int h, int channels = 3) {
   tonemap::Image image(w, h, channels);
@@ -35,8 +37,9 @@ tonemap::Image pattern_image(int w, int h, int channels = 3) {
 }
 
 // Writes R, G, B (and optional A) with the given pixel type, compression and layout.
-void write_with_openexr(const std::string& path, int w, int h, Imf::PixelType type, Imf::Compression compression,
-                        bool tiled, const std::vector<std::string>& names = {"R", "G", "B"}) {
+void write_with_openexr(const std::string& path, int w, int h, Imf::PixelType type,
+                        Imf::Compression compression, bool tiled,
+                        const std::vector<std::string>& names = {"R", "G", "B"}) {
   Imf::Header header(w, h);
   header.compression() = compression;
   std::vector<float> floats(static_cast<size_t>(w) * h * names.size());
@@ -52,10 +55,12 @@ void write_with_openexr(const std::string& path, int w, int h, Imf::PixelType ty
   }
   Imf::FrameBuffer frame;
   const size_t elem = type == Imf::FLOAT ? sizeof(float) : sizeof(half);
-  char* base = type == Imf::FLOAT ? reinterpret_cast<char*>(floats.data()) : reinterpret_cast<char*>(halves.data());
+  char* base = type == Imf::FLOAT ? reinterpret_cast<char*>(floats.data())
+                                  : reinterpret_cast<char*>(halves.data());
   for (size_t c = 0; c < names.size(); ++c) {
     header.channels().insert(names[c], Imf::Channel(type));
-    frame.insert(names[c], Imf::Slice(type, base + c * elem, elem * names.size(), elem * names.size() * w));
+    frame.insert(names[c],
+                 Imf::Slice(type, base + c * elem, elem * names.size(), elem * names.size() * w));
   }
   if (tiled) {
     header.setTileDescription(Imf::TileDescription(16, 8, Imf::ONE_LEVEL));
@@ -86,7 +91,8 @@ struct CompressionCase {
   double tolerance;  // relative; 0 = lossless
 };
 
-class ExrCompression : public ::testing::TestWithParam<std::tuple<CompressionCase, Imf::PixelType, bool>> {};
+class ExrCompression
+    : public ::testing::TestWithParam<std::tuple<CompressionCase, Imf::PixelType, bool>> {};
 
 TEST_P(ExrCompression, EveryCompressionTypeAndLayoutReads) {
   const auto [c, type, tiled] = GetParam();
@@ -110,11 +116,16 @@ TEST_P(ExrCompression, EveryCompressionTypeAndLayoutReads) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllCodecs, ExrCompression,
-    ::testing::Combine(::testing::Values(CompressionCase{Imf::NO_COMPRESSION, 0}, CompressionCase{Imf::RLE_COMPRESSION, 0},
-                                         CompressionCase{Imf::ZIPS_COMPRESSION, 0}, CompressionCase{Imf::ZIP_COMPRESSION, 0},
-                                         CompressionCase{Imf::PIZ_COMPRESSION, 0}, CompressionCase{Imf::PXR24_COMPRESSION, 1.0 / 32768},
-                                         CompressionCase{Imf::B44_COMPRESSION, 0.02}, CompressionCase{Imf::B44A_COMPRESSION, 0.02},
-                                         CompressionCase{Imf::DWAA_COMPRESSION, 0.05}, CompressionCase{Imf::DWAB_COMPRESSION, 0.05}),
+    ::testing::Combine(::testing::Values(CompressionCase{Imf::NO_COMPRESSION, 0},
+                                         CompressionCase{Imf::RLE_COMPRESSION, 0},
+                                         CompressionCase{Imf::ZIPS_COMPRESSION, 0},
+                                         CompressionCase{Imf::ZIP_COMPRESSION, 0},
+                                         CompressionCase{Imf::PIZ_COMPRESSION, 0},
+                                         CompressionCase{Imf::PXR24_COMPRESSION, 1.0 / 32768},
+                                         CompressionCase{Imf::B44_COMPRESSION, 0.02},
+                                         CompressionCase{Imf::B44A_COMPRESSION, 0.02},
+                                         CompressionCase{Imf::DWAA_COMPRESSION, 0.05},
+                                         CompressionCase{Imf::DWAB_COMPRESSION, 0.05}),
                        ::testing::Values(Imf::HALF, Imf::FLOAT), ::testing::Bool()));
 
 TEST(Exr, LuminanceOnlyIsGrey) {
@@ -152,7 +163,8 @@ TEST(Exr, DataWindowOffsetIsHonoured) {
   for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<float>(i);
   Imf::FrameBuffer frame;
   char* base = reinterpret_cast<char*>(rgb.data()) - (10 + 20 * 4) * 12;
-  for (int c = 0; c < 3; ++c) frame.insert(std::string(1, "RGB"[c]), Imf::Slice(Imf::FLOAT, base + 4 * c, 12, 48));
+  for (int c = 0; c < 3; ++c)
+    frame.insert(std::string(1, "RGB"[c]), Imf::Slice(Imf::FLOAT, base + 4 * c, 12, 48));
   {
     Imf::OutputFile file(path.c_str(), header);
     file.setFrameBuffer(frame);
@@ -201,13 +213,15 @@ TEST(Exr, DeepFilesAreRefused) {
     std::vector<float> z(4, 1.0f);
     std::vector<float*> pointers = {&z[0], &z[1], &z[2], &z[3]};
     Imf::DeepFrameBuffer frame;
-    frame.insertSampleCountSlice(Imf::Slice(Imf::UINT, reinterpret_cast<char*>(counts.data()), 4, 8));
-    frame.insert("Z", Imf::DeepSlice(Imf::FLOAT, reinterpret_cast<char*>(pointers.data()), sizeof(float*),
-                                     2 * sizeof(float*), sizeof(float)));
+    frame.insertSampleCountSlice(
+        Imf::Slice(Imf::UINT, reinterpret_cast<char*>(counts.data()), 4, 8));
+    frame.insert("Z", Imf::DeepSlice(Imf::FLOAT, reinterpret_cast<char*>(pointers.data()),
+                                     sizeof(float*), 2 * sizeof(float*), sizeof(float)));
     file.setFrameBuffer(frame);
     file.writePixels(2);
   }
-  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(path); }), path + ": deep OpenEXR images are not supported");
+  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(path); }),
+            path + ": deep OpenEXR images are not supported");
 }
 
 TEST(Exr, UnsupportedChannelLayoutIsNamed) {
@@ -215,7 +229,9 @@ TEST(Exr, UnsupportedChannelLayoutIsNamed) {
   const std::string path = dir.file("z.exr");
   write_with_openexr(path, 4, 4, Imf::FLOAT, Imf::ZIP_COMPRESSION, false, {"R", "G", "Z"});
   EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(path); }),
-            path + ": unsupported channel layout (channels: G, R, Z); expected R, G, B or Y, with optional A");
+            path +
+                ": unsupported channel layout (channels: G, R, Z); expected R, G, B or Y, with "
+                "optional A");
 }
 
 TEST(Exr, AbsurdDimensionsAreRefusedBeforeAllocating) {
@@ -239,14 +255,16 @@ TEST(Exr, TruncatedAndCorruptFilesGetOneError) {
     EXPECT_NE(message, "(no error)") << "kept " << keep;
   }
   std::string corrupt = bytes;
-  for (size_t i = 400; i < corrupt.size(); i += 7) corrupt[i] = static_cast<char>(corrupt[i] ^ 0x5a);
+  for (size_t i = 400; i < corrupt.size(); i += 7)
+    corrupt[i] = static_cast<char>(corrupt[i] ^ 0x5a);
   test::write_text(dir.file("corrupt.exr"), corrupt);
   EXPECT_NE(test::io_error_of([&] { tonemap::read_image(dir.file("corrupt.exr")); }), "(no error)");
 }
 
 TEST(Exr, RealImagesRead) {
   for (const char* name : {"city", "forest", "interior", "studio", "sunrise"}) {
-    const tonemap::Image image = tonemap::read_image(test::data_path(std::string("hdr/") + name + ".exr"));
+    const tonemap::Image image =
+        tonemap::read_image(test::data_path(std::string("hdr/") + name + ".exr"));
     EXPECT_EQ(image.width, 1024);
     EXPECT_EQ(image.height, 512);
     EXPECT_EQ(image.channels, 3);

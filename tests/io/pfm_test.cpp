@@ -10,7 +10,8 @@ namespace {
 TEST(Pfm, RoundTripIsExactAndRowsAreBottomUp) {
   test::TempDir dir;
   tonemap::Image image(3, 2, 3);
-  for (size_t i = 0; i < image.data.size(); ++i) image.data[i] = static_cast<float>(i) * 1.5f - 2.0f;
+  for (size_t i = 0; i < image.data.size(); ++i)
+    image.data[i] = static_cast<float>(i) * 1.5f - 2.0f;
   tonemap::write_pfm(dir.file("a.pfm"), image);
   EXPECT_EQ(tonemap::read_image(dir.file("a.pfm")).data, image.data);
   // The first stored row is the bottom one.
@@ -39,10 +40,14 @@ TEST(Pfm, BadFilesGetPreciseMessages) {
   };
   EXPECT_EQ(message_for("PF\n0 4\n-1.0\n"), p + ": invalid image size 0x4");
   EXPECT_EQ(message_for("PF\n-3 4\n-1.0\n"), p + ": invalid image size -3x4");
-  EXPECT_EQ(message_for("PF\n99999 4\n-1.0\n"), p + ": image size 99999x4 exceeds the limit of 32768 pixels a side");
-  EXPECT_EQ(message_for("PF\n2 x\n-1.0\n"), p + ": corrupt PFM header: height 'x' is not an integer");
-  EXPECT_EQ(message_for("PF\n2 2\n0\n"), p + ": corrupt PFM header: scale '0' is not a non-zero number");
-  EXPECT_EQ(message_for("PF\n2 2\n-1.0\n" + std::string(20, 'a')), p + ": truncated PFM file: 20 bytes of pixel data, 48 expected");
+  EXPECT_EQ(message_for("PF\n99999 4\n-1.0\n"),
+            p + ": image size 99999x4 exceeds the limit of 32768 pixels a side");
+  EXPECT_EQ(message_for("PF\n2 x\n-1.0\n"),
+            p + ": corrupt PFM header: height 'x' is not an integer");
+  EXPECT_EQ(message_for("PF\n2 2\n0\n"),
+            p + ": corrupt PFM header: scale '0' is not a non-zero number");
+  EXPECT_EQ(message_for("PF\n2 2\n-1.0\n" + std::string(20, 'a')),
+            p + ": truncated PFM file: 20 bytes of pixel data, 48 expected");
   EXPECT_EQ(message_for("PF\n2 2"), p + ": truncated PFM header (no scale)");
 }
 

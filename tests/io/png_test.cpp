@@ -10,7 +10,8 @@ TEST(Png, RoundTripOfEncodedBytes) {
   test::TempDir dir;
   for (int channels : {3, 4}) {
     tonemap::Image8 image(17, 5, channels);
-    for (size_t i = 0; i < image.data.size(); ++i) image.data[i] = static_cast<unsigned char>(i * 37);
+    for (size_t i = 0; i < image.data.size(); ++i)
+      image.data[i] = static_cast<unsigned char>(i * 37);
     tonemap::write_png(dir.file("a.png"), image);
     const tonemap::Image back = tonemap::read_image(dir.file("a.png"));
     EXPECT_EQ(back.channels, channels);
@@ -21,7 +22,8 @@ TEST(Png, RoundTripOfEncodedBytes) {
 TEST(Png, TruncatedFileIsReported) {
   test::TempDir dir;
   tonemap::Image8 image(64, 64, 3);
-  for (size_t i = 0; i < image.data.size(); ++i) image.data[i] = static_cast<unsigned char>(i * 7919 >> 3);
+  for (size_t i = 0; i < image.data.size(); ++i)
+    image.data[i] = static_cast<unsigned char>(i * 7919 >> 3);
   tonemap::write_png(dir.file("a.png"), image);
   const std::string bytes = test::read_text(dir.file("a.png"));
   test::write_text(dir.file("cut.png"), bytes.substr(0, bytes.size() / 2));

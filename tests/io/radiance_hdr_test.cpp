@@ -10,7 +10,8 @@ namespace {
 tonemap::Image ramp(int w, int h) {
   tonemap::Image image(w, h, 3);
   for (size_t i = 0; i < image.pixels(); ++i) {
-    for (int c = 0; c < 3; ++c) image.pixel(i)[c] = static_cast<float>(std::pow(2.0, (i % 97) / 4.0 - 12.0) * (c + 1));
+    for (int c = 0; c < 3; ++c)
+      image.pixel(i)[c] = static_cast<float>(std::pow(2.0, (i % 97) / 4.0 - 12.0) * (c + 1));
   }
   return image;
 }
@@ -39,7 +40,8 @@ TEST(RadianceHdr, TruncatedAndCorruptFiles) {
   EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("cut.hdr")); }),
             dir.file("cut.hdr") + ": truncated Radiance .hdr file");
   test::write_text(dir.file("header.hdr"), "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 0 +X 10\n");
-  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("header.hdr")); }), dir.file("header.hdr") + ": invalid image size 10x0");
+  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("header.hdr")); }),
+            dir.file("header.hdr") + ": invalid image size 10x0");
   // A zero run length would make stb_image loop forever.
   std::string zero_run = bytes;
   zero_run[zero_run.find("+X 64\n") + 6 + 4] = 0;
@@ -47,8 +49,9 @@ TEST(RadianceHdr, TruncatedAndCorruptFiles) {
   EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("zero.hdr")); }),
             dir.file("zero.hdr") + ": corrupt Radiance .hdr data (zero run length in row 0)");
   test::write_text(dir.file("huge.hdr"), "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 40000 +X 10\n");
-  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(dir.file("huge.hdr")); }),
-            dir.file("huge.hdr") + ": image size 10x40000 exceeds the limit of 32768 pixels a side");
+  EXPECT_EQ(
+      test::io_error_of([&] { tonemap::read_image(dir.file("huge.hdr")); }),
+      dir.file("huge.hdr") + ": image size 10x40000 exceeds the limit of 32768 pixels a side");
 }
 
 }  // namespace

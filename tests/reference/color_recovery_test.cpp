@@ -34,7 +34,8 @@ TEST(ColorRecovery, Equation6) {
   const double alpha = 0.6;
   const tonemap::ImageD out = tonemap::color_recovery(f.image, f.lw, f.ld, alpha);
   for (int c = 0; c < 3; ++c) {
-    EXPECT_NEAR(out.at(0, 0, c), std::pow(f.image.at(0, 0, c) / f.lw.data[0], alpha) * f.ld.data[0], 1e-15);
+    EXPECT_NEAR(out.at(0, 0, c), std::pow(f.image.at(0, 0, c) / f.lw.data[0], alpha) * f.ld.data[0],
+                1e-15);
   }
 }
 

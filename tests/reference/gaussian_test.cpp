@@ -71,7 +71,8 @@ TEST(GaussianBlur, ImpulseResponseIsTheOuterProductOfTheKernel) {
 TEST(GaussianBlur, ConstantStaysConstantUpToTheClampedBorders) {
   tonemap::Plane p(13, 5, 1, 2.5);
   for (int i = 0; i < 9; ++i) {
-    for (double v : tonemap::gaussian_blur(p, tonemap::zone_scale(i)).data) EXPECT_NEAR(v, 2.5, 1e-14);
+    for (double v : tonemap::gaussian_blur(p, tonemap::zone_scale(i)).data)
+      EXPECT_NEAR(v, 2.5, 1e-14);
   }
 }
 

@@ -55,7 +55,8 @@ TEST(ToneMap, ConstantImageHasTheClosedFormResult) {
 TEST(ToneMap, KeyLuminanceOverridesTheFrameAverage) {
   const tonemap::Image image(4, 4, 3, 2.0f);
   tonemap::ToneMapParams params;
-  const tonemap::FrameResult r = tonemap::tone_map(image, params, [](double) { return 0.18 * 2.0; });
+  const tonemap::FrameResult r =
+      tonemap::tone_map(image, params, [](double) { return 0.18 * 2.0; });
   EXPECT_DOUBLE_EQ(r.key_luminance, 0.36);
   EXPECT_NEAR(r.image.data[0], 1.0 / 2.0, 1e-15);  // L = 0.18 / 0.36 * 2 = 1
 }

@@ -46,7 +46,8 @@ TEST(LocalOperator, MatchesTheDefinitionComputedByBruteForce) {
       int m = zones - 1;
       for (int i = 0; i + 1 < zones; ++i) {
         const double s = tonemap::zone_scale(i);
-        const double activity = (v[i].data[p] - v[i + 1].data[p]) / (std::exp2(phi) * key / (s * s) + v[i].data[p]);
+        const double activity =
+            (v[i].data[p] - v[i + 1].data[p]) / (std::exp2(phi) * key / (s * s) + v[i].data[p]);
         if (std::abs(activity) > epsilon) {
           m = i;
           break;
@@ -87,7 +88,8 @@ TEST(LocalOperator, ZoneCountsAddUpAndEdgesPickSmallScales) {
 TEST(ToneMap, ZoneZeroIsTheGlobalOperatorAndZonesChangeTheResult) {
   tonemap::Image image(32, 16, 3);
   for (size_t i = 0; i < image.pixels(); ++i) {
-    for (int c = 0; c < 3; ++c) image.pixel(i)[c] = static_cast<float>(std::pow(10.0, (i % 32) / 8.0 - 2.0));
+    for (int c = 0; c < 3; ++c)
+      image.pixel(i)[c] = static_cast<float>(std::pow(10.0, (i % 32) / 8.0 - 2.0));
   }
   tonemap::ToneMapParams global;
   tonemap::ToneMapParams local;
@@ -97,7 +99,8 @@ TEST(ToneMap, ZoneZeroIsTheGlobalOperatorAndZonesChangeTheResult) {
   EXPECT_TRUE(g.zone_counts.empty());
   EXPECT_EQ(l.zone_counts.size(), 8u);
   double max_diff = 0.0;
-  for (size_t i = 0; i < g.image.data.size(); ++i) max_diff = std::max(max_diff, std::abs(g.image.data[i] - l.image.data[i]));
+  for (size_t i = 0; i < g.image.data.size(); ++i)
+    max_diff = std::max(max_diff, std::abs(g.image.data[i] - l.image.data[i]));
   EXPECT_GT(max_diff, 1e-3);
 }
 

@@ -48,7 +48,8 @@ TEST(Metrics, NonFiniteSamplesAreSkippedAndCountedAndBordersLeftOut) {
 }
 
 TEST(Metrics, SizeMismatchIsRejected) {
-  EXPECT_THROW(tonemap::compare(tonemap::ImageD(2, 2, 3), tonemap::ImageD(2, 3, 3), {}), std::invalid_argument);
+  EXPECT_THROW(tonemap::compare(tonemap::ImageD(2, 2, 3), tonemap::ImageD(2, 3, 3), {}),
+               std::invalid_argument);
 }
 
 }  // namespace

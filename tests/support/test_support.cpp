@@ -12,8 +12,12 @@
 
 namespace test {
 
-std::string data_path(const std::string& relative) { return std::string(TEST_DATA_DIR) + "/" + relative; }
-std::string hdrtm_path() { return HDRTM_PATH; }
+std::string data_path(const std::string& relative) {
+  return std::string(TEST_DATA_DIR) + "/" + relative;
+}
+std::string hdrtm_path() {
+  return HDRTM_PATH;
+}
 
 TempDir::TempDir() {
   std::string pattern = (std::filesystem::temp_directory_path() / "hdrshim-test-XXXXXX").string();
@@ -44,7 +48,9 @@ std::string quote(const std::string& argument) {
   return q + "'";
 }
 
-bool have_program(const std::string& name) { return run("command -v " + quote(name)).exit_code == 0; }
+bool have_program(const std::string& name) {
+  return run("command -v " + quote(name)).exit_code == 0;
+}
 
 tonemap::Image grey_image(int width, int height, const std::function<float(int, int)>& value) {
   tonemap::Image image(width, height, 3);

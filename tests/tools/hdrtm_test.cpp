@@ -11,18 +11,26 @@
 
 namespace {
 
-std::string hdrtm(const std::string& args) { return test::quote(test::hdrtm_path()) + " " + args; }
-std::string image(const char* name) { return test::quote(test::data_path(std::string("hdr/") + name + ".exr")); }
-nlohmann::json json_file(const std::string& path) { return nlohmann::json::parse(test::read_text(path)); }
+std::string hdrtm(const std::string& args) {
+  return test::quote(test::hdrtm_path()) + " " + args;
+}
+std::string image(const char* name) {
+  return test::quote(test::data_path(std::string("hdr/") + name + ".exr"));
+}
+nlohmann::json json_file(const std::string& path) {
+  return nlohmann::json::parse(test::read_text(path));
+}
 
 TEST(HdrtmMap, WritesPngAndJsonWithTheDocumentedKeys) {
   test::TempDir dir;
-  const auto r = test::run(hdrtm("map " + image("studio") + " -o " + dir.file("s.png") + " --zones 2 --json " + dir.file("s.json")));
+  const auto r = test::run(hdrtm("map " + image("studio") + " -o " + dir.file("s.png") +
+                                 " --zones 2 --json " + dir.file("s.json")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const tonemap::Image png = tonemap::read_image(dir.file("s.png"));
   EXPECT_EQ(png.width, 1024);
   const nlohmann::json j = json_file(dir.file("s.json"));
-  for (const char* key : {"width", "height", "log_average", "zones", "backend", "time_ms"}) EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"width", "height", "log_average", "zones", "backend", "time_ms"})
+    EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["backend"], "cpu");
   EXPECT_EQ(j["zones"], 2);
   EXPECT_EQ(j["width"], 1024);
@@ -31,16 +39,19 @@ TEST(HdrtmMap, WritesPngAndJsonWithTheDocumentedKeys) {
 
 TEST(HdrtmMap, LinearExrOutputIsTheReference) {
   test::TempDir dir;
-  const auto r = test::run(hdrtm("map " + image("forest") + " -o " + dir.file("f.exr") + " --zones 3 --saturation 0.8 --key 0.3"));
+  const auto r = test::run(hdrtm("map " + image("forest") + " -o " + dir.file("f.exr") +
+                                 " --zones 3 --saturation 0.8 --key 0.3"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   tonemap::ToneMapParams params;
   params.zones = 3;
   params.saturation = 0.8;
   params.key = 0.3;
-  const tonemap::FrameResult expected = tonemap::tone_map(tonemap::read_image(test::data_path("hdr/forest.exr")), params);
+  const tonemap::FrameResult expected =
+      tonemap::tone_map(tonemap::read_image(test::data_path("hdr/forest.exr")), params);
   const tonemap::Image got = tonemap::read_image(dir.file("f.exr"));
   ASSERT_EQ(got.data.size(), expected.image.data.size());
-  for (size_t i = 0; i < got.data.size(); ++i) ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
+  for (size_t i = 0; i < got.data.size(); ++i)
+    ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
 }
 
 TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
@@ -50,8 +61,9 @@ TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
   tonemap::write_exr(dir.file("bright.exr"), tonemap::Image(16, 8, 3, 10.0f));
   std::string inputs = dir.file("dark.exr");
   for (int i = 0; i < 4; ++i) inputs += " " + dir.file("bright.exr");
-  const auto r = test::run(hdrtm("map " + inputs + " -o " + dir.file("out_%03d.exr") +
-                                 " --dt 0.05 --tau-up 0.1 --dt-max 1 --json " + dir.file("seq.json")));
+  const auto r =
+      test::run(hdrtm("map " + inputs + " -o " + dir.file("out_%03d.exr") +
+                      " --dt 0.05 --tau-up 0.1 --dt-max 1 --json " + dir.file("seq.json")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = json_file(dir.file("seq.json"));
   ASSERT_EQ(j["frames"].size(), 5u);
@@ -70,12 +82,15 @@ TEST(HdrtmMap, BadArgumentsAreUsageErrors) {
   struct Case {
     std::string args, message;
   } cases[] = {
-      {"map " + in + " -o " + dir.file("o.png") + " --zones 9", "--zones: Value 9 not in range 0 to 8"},
+      {"map " + in + " -o " + dir.file("o.png") + " --zones 9",
+       "--zones: Value 9 not in range 0 to 8"},
       {"map " + in + " -o " + dir.file("o.png") + " --key -1", "--key"},
-      {"map " + in + " " + in + " -o " + dir.file("o.png"), "several inputs need an output pattern with a frame number"},
+      {"map " + in + " " + in + " -o " + dir.file("o.png"),
+       "several inputs need an output pattern with a frame number"},
       {"map " + in + " -o " + dir.file("o_%d_%d.png"), "use exactly one %d"},
       {"map " + in + " -o " + dir.file("o.jpg"), "unknown output format '.jpg'"},
-      {"map " + in + " -o " + dir.file("o.png") + " --white bright", "white: expected 'inf', 'max' or a positive number"},
+      {"map " + in + " -o " + dir.file("o.png") + " --white bright",
+       "white: expected 'inf', 'max' or a positive number"},
       {"frobnicate", "A subcommand is required"},
   };
   for (const Case& c : cases) {
@@ -88,7 +103,8 @@ TEST(HdrtmMap, BadArgumentsAreUsageErrors) {
 
 TEST(HdrtmMap, BadInputFilesNameTheFileAndExitNonZero) {
   test::TempDir dir;
-  test::write_text(dir.file("trunc.exr"), test::read_text(test::data_path("hdr/studio.exr")).substr(0, 5000));
+  test::write_text(dir.file("trunc.exr"),
+                   test::read_text(test::data_path("hdr/studio.exr")).substr(0, 5000));
   test::write_text(dir.file("out.png"), "keep me");
   for (const std::string& in : {dir.file("missing.exr"), dir.file("trunc.exr")}) {
     const auto r = test::run(hdrtm("map " + test::quote(in) + " -o " + dir.file("out.png")));
@@ -102,19 +118,26 @@ TEST(HdrtmMap, BadInputFilesNameTheFileAndExitNonZero) {
 TEST(HdrtmCompare, ReportsTheMetricsAsJson) {
   test::TempDir dir;
   ASSERT_EQ(test::run(hdrtm("map " + image("city") + " -o " + dir.file("a.exr"))).exit_code, 0);
-  ASSERT_EQ(test::run(hdrtm("map " + image("city") + " -o " + dir.file("b.exr") + " --key 0.185")).exit_code, 0);
-  const auto same = test::run(hdrtm("compare " + dir.file("a.exr") + " " + dir.file("a.exr") + " --json " + dir.file("same.json")));
+  ASSERT_EQ(test::run(hdrtm("map " + image("city") + " -o " + dir.file("b.exr") + " --key 0.185"))
+                .exit_code,
+            0);
+  const auto same = test::run(hdrtm("compare " + dir.file("a.exr") + " " + dir.file("a.exr") +
+                                    " --json " + dir.file("same.json")));
   ASSERT_EQ(same.exit_code, 0) << same.output;
   const nlohmann::json s = json_file(dir.file("same.json"));
   EXPECT_EQ(s["rms_percent"], 0.0);
   EXPECT_TRUE(s["psnr_db"].is_null());  // identical: +inf
-  const auto diff = test::run(hdrtm("compare " + dir.file("a.exr") + " " + dir.file("b.exr") + " --json " + dir.file("d.json")));
+  const auto diff = test::run(hdrtm("compare " + dir.file("a.exr") + " " + dir.file("b.exr") +
+                                    " --json " + dir.file("d.json")));
   ASSERT_EQ(diff.exit_code, 0) << diff.output;
   const nlohmann::json d = json_file(dir.file("d.json"));
-  for (const char* key : {"rms_percent", "mean_percent", "max_abs", "psnr_db"}) EXPECT_TRUE(d[key].is_number()) << key;
+  for (const char* key : {"rms_percent", "mean_percent", "max_abs", "psnr_db"})
+    EXPECT_TRUE(d[key].is_number()) << key;
   EXPECT_GT(d["rms_percent"].get<double>(), 0.1);
-  EXPECT_LT(d["rms_percent"].get<double>(), 3.0);  // a 2.8 % brighter key moves mid-tones by < 2.8 %
-  const auto mismatch = test::run(hdrtm("compare " + dir.file("a.exr") + " " + image("studio") + " --border 600"));
+  EXPECT_LT(d["rms_percent"].get<double>(),
+            3.0);  // a 2.8 % brighter key moves mid-tones by < 2.8 %
+  const auto mismatch =
+      test::run(hdrtm("compare " + dir.file("a.exr") + " " + image("studio") + " --border 600"));
   EXPECT_EQ(mismatch.exit_code, 1);
 }
 
@@ -136,7 +159,8 @@ TEST(HdrtmStats, CountsAndRanges) {
 
 TEST(HdrtmConvert, ClampsNegativesForPeers) {
   test::TempDir dir;
-  const auto r = test::run(hdrtm("convert " + image("interior") + " -o " + dir.file("i.pfm") + " --clamp-negative"));
+  const auto r = test::run(
+      hdrtm("convert " + image("interior") + " -o " + dir.file("i.pfm") + " --clamp-negative"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const tonemap::Image out = tonemap::read_image(dir.file("i.pfm"));
   const tonemap::Image in = tonemap::read_image(test::data_path("hdr/interior.exr"));
@@ -146,7 +170,9 @@ TEST(HdrtmConvert, ClampsNegativesForPeers) {
     clamped += in.data[i] < 0;
   }
   EXPECT_GT(clamped, 0u);
-  EXPECT_NE(r.output.find(std::to_string(clamped) + " negative samples set to 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(clamped) + " negative samples set to 0"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

@@ -15,7 +15,9 @@ namespace tonemap::io {
 
 namespace {
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 // Removes the temporary file unless released.
 struct TemporaryFile {
@@ -65,7 +67,8 @@ std::vector<unsigned char> read_bytes(const std::string& path) {
   std::vector<unsigned char> bytes;
   unsigned char buffer[1 << 16];
   size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) bytes.insert(bytes.end(), buffer, buffer + n);
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0)
+    bytes.insert(bytes.end(), buffer, buffer + n);
   const bool failed = std::ferror(f);
   std::fclose(f);
   if (failed) throw IoError(path, "cannot read the file: " + errno_text());

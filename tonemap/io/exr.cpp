@@ -104,8 +104,8 @@ Image read_flat_part(const std::string& path, Imf::MultiPartInputFile& file) {
                static_cast<ptrdiff_t>(win.min_y) * y_stride;
   Imf::FrameBuffer frame;
   auto slice = [&](const char* name, int offset) {
-    frame.insert(name, Imf::Slice(Imf::FLOAT, base + offset * sizeof(float), x_stride, y_stride,
-                                  1, 1, 0.0));
+    frame.insert(
+        name, Imf::Slice(Imf::FLOAT, base + offset * sizeof(float), x_stride, y_stride, 1, 1, 0.0));
   };
   if (rgb) {
     slice("R", 0);
@@ -120,7 +120,8 @@ Image read_flat_part(const std::string& path, Imf::MultiPartInputFile& file) {
   part.setFrameBuffer(frame);
   part.readPixels(win.min_y, win.min_y + win.height - 1);
   if (!rgb) {
-    for (size_t i = 0; i < image.pixels(); ++i) image.pixel(i)[1] = image.pixel(i)[2] = image.pixel(i)[0];
+    for (size_t i = 0; i < image.pixels(); ++i)
+      image.pixel(i)[1] = image.pixel(i)[2] = image.pixel(i)[0];
   }
   return image;
 }
@@ -162,10 +163,11 @@ void write_exr(const std::string& path, const Image& image) {
       const size_t x_stride = sizeof(float) * image.channels;
       for (int c = 0; c < image.channels; ++c) {
         header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-        frame.insert(names[c],
-                     Imf::Slice(Imf::FLOAT,
-                                const_cast<char*>(reinterpret_cast<const char*>(image.data.data() + c)),
-                                x_stride, x_stride * image.width));
+        frame.insert(
+            names[c],
+            Imf::Slice(Imf::FLOAT,
+                       const_cast<char*>(reinterpret_cast<const char*>(image.data.data() + c)),
+                       x_stride, x_stride * image.width));
       }
       Imf::OutputFile file(temporary.c_str(), header);
       file.setFrameBuffer(frame);

@@ -24,7 +24,8 @@ class HeaderParser {
   std::string token(const char* what) {
     while (pos_ < bytes_.size() && std::isspace(bytes_[pos_])) ++pos_;
     std::string t;
-    while (pos_ < bytes_.size() && !std::isspace(bytes_[pos_]) && t.size() < 64) t += static_cast<char>(bytes_[pos_++]);
+    while (pos_ < bytes_.size() && !std::isspace(bytes_[pos_]) && t.size() < 64)
+      t += static_cast<char>(bytes_[pos_++]);
     if (t.empty()) throw IoError(path_, std::string("truncated PFM header (no ") + what + ")");
     return t;
   }
@@ -35,7 +36,8 @@ class HeaderParser {
     errno = 0;
     const long long v = std::strtoll(t.c_str(), &end, 10);
     if (end != t.c_str() + t.size() || errno != 0) {
-      throw IoError(path_, std::string("corrupt PFM header: ") + what + " '" + t + "' is not an integer");
+      throw IoError(path_,
+                    std::string("corrupt PFM header: ") + what + " '" + t + "' is not an integer");
     }
     return v;
   }
@@ -83,7 +85,8 @@ Image read_pfm(const std::string& path) {
   const size_t offset = header.data_offset();
   const size_t needed = static_cast<size_t>(width) * height * file_channels * 4;
   if (bytes.size() < offset + needed) {
-    throw IoError(path, "truncated PFM file: " + std::to_string(bytes.size() - std::min(bytes.size(), offset)) +
+    throw IoError(path, "truncated PFM file: " +
+                            std::to_string(bytes.size() - std::min(bytes.size(), offset)) +
                             " bytes of pixel data, " + std::to_string(needed) + " expected");
   }
 
@@ -91,10 +94,13 @@ Image read_pfm(const std::string& path) {
   const bool little_endian = scale < 0;
   for (int y = 0; y < image.height; ++y) {
     const unsigned char* row =
-        bytes.data() + offset + static_cast<size_t>(image.height - 1 - y) * image.width * file_channels * 4;
+        bytes.data() + offset +
+        static_cast<size_t>(image.height - 1 - y) * image.width * file_channels * 4;
     for (int x = 0; x < image.width; ++x) {
       for (int c = 0; c < 3; ++c) {
-        image.at(x, y, c) = read_float(row + (static_cast<size_t>(x) * file_channels + (file_channels == 3 ? c : 0)) * 4, little_endian);
+        image.at(x, y, c) = read_float(
+            row + (static_cast<size_t>(x) * file_channels + (file_channels == 3 ? c : 0)) * 4,
+            little_endian);
       }
     }
   }
@@ -103,8 +109,9 @@ Image read_pfm(const std::string& path) {
 
 void write_pfm(const std::string& path, const Image& image) {
   check_dimensions(path, image.width, image.height);
-  const std::string header = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) +
-                             "\n" + (std::endian::native == std::endian::little ? "-1.0" : "1.0") + "\n";
+  const std::string header = "PF\n" + std::to_string(image.width) + " " +
+                             std::to_string(image.height) + "\n" +
+                             (std::endian::native == std::endian::little ? "-1.0" : "1.0") + "\n";
   std::vector<unsigned char> bytes(header.begin(), header.end());
   bytes.reserve(header.size() + image.pixels() * 12);
   for (int y = image.height - 1; y >= 0; --y) {

@@ -30,8 +30,8 @@ Image read_png(const std::string& path) {
 void write_png(const std::string& path, const Image8& image) {
   check_dimensions(path, image.width, image.height);
   std::vector<unsigned char> bytes;
-  if (!stbi_write_png_to_func(io::append_to_bytes, &bytes, image.width, image.height, image.channels,
-                              image.data.data(), image.width * image.channels)) {
+  if (!stbi_write_png_to_func(io::append_to_bytes, &bytes, image.width, image.height,
+                              image.channels, image.data.data(), image.width * image.channels)) {
     throw IoError(path, "cannot encode PNG data");
   }
   io::write_bytes_atomically(path, bytes);

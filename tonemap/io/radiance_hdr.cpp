@@ -16,7 +16,8 @@ namespace {
 // stb_image (as Debian ships it) loops forever on a run-length count of 0, which a corrupt
 // or truncated file produces (stb reads zeros past the end). Walk the scanline structure
 // the way stb will decode it and refuse such files first.
-void check_scanlines(const std::string& path, const std::vector<unsigned char>& bytes, int width, int height) {
+void check_scanlines(const std::string& path, const std::vector<unsigned char>& bytes, int width,
+                     int height) {
   if (width < 8 || width >= 32768) return;  // flat pixels: stb reads a fixed amount
   // The header ends with an empty line; the resolution line follows.
   size_t pos = 0;
@@ -34,13 +35,16 @@ void check_scanlines(const std::string& path, const std::vector<unsigned char>& 
     return bytes[at];
   };
   for (int y = 0; y < height; ++y) {
-    if (byte(pos) != 2 || byte(pos + 1) != 2 || (byte(pos + 2) & 0x80)) return;  // flat from here on
-    if (((byte(pos + 2) << 8) | byte(pos + 3)) != width) return;                // stb reports it
+    if (byte(pos) != 2 || byte(pos + 1) != 2 || (byte(pos + 2) & 0x80))
+      return;                                                     // flat from here on
+    if (((byte(pos + 2) << 8) | byte(pos + 3)) != width) return;  // stb reports it
     pos += 4;
     for (int channel = 0; channel < 4; ++channel) {
       for (int x = 0; x < width;) {
         const int count = byte(pos);
-        if (count == 0) throw IoError(path, "corrupt Radiance .hdr data (zero run length in row " + std::to_string(y) + ")");
+        if (count == 0)
+          throw IoError(path, "corrupt Radiance .hdr data (zero run length in row " +
+                                  std::to_string(y) + ")");
         const int run = count > 128 ? count - 128 : count;
         if (run > width - x) return;  // stb reports it
         pos += count > 128 ? 2 : 1 + static_cast<size_t>(count);
@@ -60,8 +64,10 @@ Image read_radiance_hdr(const std::string& path) {
     throw IoError(path, "not a Radiance .hdr file (no #?RADIANCE or #?RGBE signature)");
   }
   int width = 0, height = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels)) {
-    throw IoError(path, std::string("corrupt Radiance .hdr header (") + stbi_failure_reason() + ")");
+  if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height,
+                             &channels)) {
+    throw IoError(path,
+                  std::string("corrupt Radiance .hdr header (") + stbi_failure_reason() + ")");
   }
   check_dimensions(path, width, height);
   check_scanlines(path, bytes, width, height);
@@ -74,9 +80,11 @@ Image read_radiance_hdr(const std::string& path) {
 void write_radiance_hdr(const std::string& path, const Image& image) {
   check_dimensions(path, image.width, image.height);
   std::vector<float> rgb(image.pixels() * 3);
-  for (size_t i = 0; i < image.pixels(); ++i) std::memcpy(&rgb[3 * i], image.pixel(i), 3 * sizeof(float));
+  for (size_t i = 0; i < image.pixels(); ++i)
+    std::memcpy(&rgb[3 * i], image.pixel(i), 3 * sizeof(float));
   std::vector<unsigned char> bytes;
-  if (!stbi_write_hdr_to_func(io::append_to_bytes, &bytes, image.width, image.height, 3, rgb.data())) {
+  if (!stbi_write_hdr_to_func(io::append_to_bytes, &bytes, image.width, image.height, 3,
+                              rgb.data())) {
     throw IoError(path, "cannot encode Radiance .hdr data");
   }
   io::write_bytes_atomically(path, bytes);

@@ -53,8 +53,9 @@ Image read_tiff(const std::string& path) {
                             (format == SAMPLEFORMAT_IEEEFP ? "float" : "integer") + " samples)");
   }
   if (samples < 1 || samples > 4 || planar != PLANARCONFIG_CONTIG || TIFFIsTiled(tif.get())) {
-    throw IoError(path, "unsupported TIFF layout (" + std::to_string(samples) +
-                            " samples per pixel; only interleaved strips of 1 to 4 samples are read)");
+    throw IoError(path,
+                  "unsupported TIFF layout (" + std::to_string(samples) +
+                      " samples per pixel; only interleaved strips of 1 to 4 samples are read)");
   }
   const bool grey = samples <= 2;
   const bool alpha = samples == 2 || samples == 4;
@@ -65,7 +66,8 @@ Image read_tiff(const std::string& path) {
   }
   for (uint32_t y = 0; y < height; ++y) {
     if (TIFFReadScanline(tif.get(), row.data(), y) < 0) {
-      throw IoError(path, tiff_problem("corrupt or truncated TIFF data at row " + std::to_string(y)));
+      throw IoError(path,
+                    tiff_problem("corrupt or truncated TIFF data at row " + std::to_string(y)));
     }
     for (uint32_t x = 0; x < width; ++x) {
       const float* src = &row[static_cast<size_t>(x) * samples];

@@ -18,9 +18,13 @@ void AdaptationParams::validate() const {
   if (!(dt_max > 0)) throw std::invalid_argument("dt_max: must be positive (or inf)");
 }
 
-Adaptation::Adaptation(AdaptationParams params) : params_(params) { params_.validate(); }
+Adaptation::Adaptation(AdaptationParams params) : params_(params) {
+  params_.validate();
+}
 
-double Adaptation::luminance() const { return std::exp(log_state_); }
+double Adaptation::luminance() const {
+  return std::exp(log_state_);
+}
 
 double Adaptation::update(double target_luminance, double dt) {
   if (!std::isfinite(target_luminance) || !(target_luminance > 0)) return luminance();

@@ -29,7 +29,9 @@ std::uint32_t hash32(std::uint32_t x) {
   return x;
 }
 
-double uniform01(std::uint32_t h) { return (h >> 8) * (1.0 / 16777216.0); }
+double uniform01(std::uint32_t h) {
+  return (h >> 8) * (1.0 / 16777216.0);
+}
 
 }  // namespace
 

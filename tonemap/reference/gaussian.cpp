@@ -8,7 +8,8 @@ namespace tonemap {
 
 namespace {
 
-// alpha1 of Reinhard et al. 2002: R(x, y, s) = exp(-(x^2 + y^2) / (alpha1 s)^2) / (pi (alpha1 s)^2).
+// alpha1 of Reinhard et al. 2002: R(x, y, s) = exp(-(x^2 + y^2) / (alpha1 s)^2) / (pi (alpha1
+// s)^2).
 constexpr double kAlpha1 = 0.35355339059327376220;  // 1 / (2 sqrt 2)
 
 // Integral of the 1-D factor exp(-x^2 / w^2) / (sqrt(pi) w) over [k - 1/2, k + 1/2], with
@@ -21,7 +22,9 @@ double pixel_weight(int k, double w) {
 
 }  // namespace
 
-double zone_scale(int zone) { return std::pow(1.6, zone); }
+double zone_scale(int zone) {
+  return std::pow(1.6, zone);
+}
 
 int gaussian_radius(double scale) {
   // sigma = alpha1 s / sqrt 2 = s / 4, so 4 sigma = s.

@@ -14,8 +14,8 @@ LocalOperatorResult local_operator(const Plane& scaled_luminance, double key, do
   constexpr std::uint8_t kUnassigned = 0xff;
   LocalOperatorResult result;
   result.local_luminance = Plane(scaled_luminance.width, scaled_luminance.height, 1);
-  result.zone = Raster<std::uint8_t>(scaled_luminance.width, scaled_luminance.height, 1,
-                                     kUnassigned);
+  result.zone =
+      Raster<std::uint8_t>(scaled_luminance.width, scaled_luminance.height, 1, kUnassigned);
   result.zone_counts.assign(zones, 0);
 
   size_t unassigned = n;

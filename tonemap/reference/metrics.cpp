@@ -12,9 +12,13 @@ namespace tonemap {
 namespace {
 
 // NaN passes through so that it is counted as skipped.
-double clip_sample(double v, bool clip) { return clip && !std::isnan(v) ? std::clamp(v, 0.0, 1.0) : v; }
+double clip_sample(double v, bool clip) {
+  return clip && !std::isnan(v) ? std::clamp(v, 0.0, 1.0) : v;
+}
 
-double sample_luminance(const double* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
+double sample_luminance(const double* p) {
+  return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+}
 
 }  // namespace
 
@@ -69,8 +73,8 @@ ErrorMetrics compare(const ImageD& reference, const ImageD& test, const CompareO
   m.rms_percent = 100.0 * std::sqrt(sum_sq_rel / m.samples);
   m.mean_percent = 100.0 * sum_abs_rel / m.samples;
   const double mse = sum_sq_8bit / m.samples;
-  m.psnr_db = mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse)
-                      : std::numeric_limits<double>::infinity();
+  m.psnr_db =
+      mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
   return m;
 }
 

@@ -17,7 +17,8 @@ struct CompareArgs {
 };
 
 int run_compare(const CompareArgs& args) {
-  const tonemap::ImageD reference = tonemap::convert_raster<double>(tonemap::read_image(args.reference));
+  const tonemap::ImageD reference =
+      tonemap::convert_raster<double>(tonemap::read_image(args.reference));
   const tonemap::ImageD test = tonemap::convert_raster<double>(tonemap::read_image(args.test));
   const tonemap::ErrorMetrics m = tonemap::compare(reference, test, args.options);
   std::cout << "RMS " << m.rms_percent << " %, mean " << m.mean_percent << " %, max abs "
@@ -45,14 +46,22 @@ int run_compare(const CompareArgs& args) {
 
 Action add_compare_command(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
-  CLI::App* cmd = app.add_subcommand("compare", "Error of TEST against REF: RMS %, mean %, max abs, PSNR");
+  CLI::App* cmd =
+      app.add_subcommand("compare", "Error of TEST against REF: RMS %, mean %, max abs, PSNR");
   cmd->add_option("reference", args->reference, "Reference image")->required();
   cmd->add_option("test", args->test, "Test image of the same size")->required();
   cmd->add_option("--json", args->json, "Write the metrics as JSON to this file");
-  cmd->add_flag("--luminance", args->options.luminance, "Compare Rec. 709 luminance instead of R, G and B");
-  cmd->add_flag("--clip", args->options.clip, "Clamp both images to [0, 1] first (compare display values)");
-  cmd->add_option("--border", args->options.border, "Leave out pixels this close to an edge")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--floor", args->options.floor, "Smallest |reference| a relative error divides by")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--luminance", args->options.luminance,
+                "Compare Rec. 709 luminance instead of R, G and B");
+  cmd->add_flag("--clip", args->options.clip,
+                "Clamp both images to [0, 1] first (compare display values)");
+  cmd->add_option("--border", args->options.border, "Leave out pixels this close to an edge")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--floor", args->options.floor,
+                  "Smallest |reference| a relative error divides by")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return [args] { return run_compare(*args); };
 }
 

@@ -37,9 +37,11 @@ int run_convert(const ConvertArgs& args) {
 
 Action add_convert_command(CLI::App& app) {
   auto args = std::make_shared<ConvertArgs>();
-  CLI::App* cmd = app.add_subcommand("convert", "Convert between OpenEXR, Radiance .hdr, PFM and PNG");
+  CLI::App* cmd =
+      app.add_subcommand("convert", "Convert between OpenEXR, Radiance .hdr, PFM and PNG");
   cmd->add_option("input", args->input, "Input image")->required();
-  cmd->add_option("-o,--output", args->output, "Output file, format from its extension")->required();
+  cmd->add_option("-o,--output", args->output, "Output file, format from its extension")
+      ->required();
   cmd->add_flag("--clamp-negative", args->clamp_negative, "Set negative samples to 0");
   return [args] { return run_convert(*args); };
 }

@@ -23,7 +23,8 @@ FramePattern::FramePattern(std::string pattern) {
       zero_pad_ = true;
       ++j;
     }
-    if (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) width_ = pattern[j++] - '0';
+    if (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j])))
+      width_ = pattern[j++] - '0';
     if (j >= pattern.size() || pattern[j] != 'd' || numbered_) {
       throw std::invalid_argument("output pattern '" + pattern +
                                   "': use exactly one %d, %Nd or %0Nd for the frame number");

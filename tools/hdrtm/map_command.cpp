@@ -30,7 +30,8 @@ struct MapOptions {
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
 }
 
 int run_map(const MapOptions& options) {
@@ -40,7 +41,8 @@ int run_map(const MapOptions& options) {
   const bool sequence = options.inputs.size() > 1;
   const FramePattern pattern(options.output);
   if (sequence && !pattern.numbered()) {
-    throw std::invalid_argument("several inputs need an output pattern with a frame number, e.g. out_%04d.png");
+    throw std::invalid_argument(
+        "several inputs need an output pattern with a frame number, e.g. out_%04d.png");
   }
   if (sequence && !(options.dt > 0 && std::isfinite(options.dt))) {
     throw std::invalid_argument("--dt: must be a positive number of seconds");
@@ -58,14 +60,15 @@ int run_map(const MapOptions& options) {
       width = image.width;
       height = image.height;
     } else if (image.width != width || image.height != height) {
-      throw tonemap::IoError(input, "is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                        ", but the sequence is " + std::to_string(width) + "x" +
-                                        std::to_string(height));
+      throw tonemap::IoError(input, "is " + std::to_string(image.width) + "x" +
+                                        std::to_string(image.height) + ", but the sequence is " +
+                                        std::to_string(width) + "x" + std::to_string(height));
     }
     const auto start = std::chrono::steady_clock::now();
     // A single image is mapped on its own; a sequence maps each frame with the adapted key.
     tonemap::KeyLuminance key;
-    if (sequence) key = [&](double log_average) { return adaptation.update(log_average, options.dt); };
+    if (sequence)
+      key = [&](double log_average) { return adaptation.update(log_average, options.dt); };
     const tonemap::FrameResult result = tonemap::tone_map(image, params, key);
     const double ms = elapsed_ms(start);
     total_ms += ms;
@@ -76,7 +79,8 @@ int run_map(const MapOptions& options) {
               << ", log-average " << result.log_average;
     if (sequence) std::cout << ", adapted " << result.key_luminance;
     std::cout << ", zones " << params.zones << ", " << ms << " ms";
-    if (result.sanitized.total() > 0) std::cout << ", " << result.sanitized.total() << " samples sanitised";
+    if (result.sanitized.total() > 0)
+      std::cout << ", " << result.sanitized.total() << " samples sanitised";
     std::cout << '\n';
 
     nlohmann::json frame = {
@@ -86,10 +90,11 @@ int run_map(const MapOptions& options) {
         {"key_luminance", result.key_luminance},
         {"white", finite_or_null(result.white)},
         {"time_ms", ms},
-        {"sanitized", {{"nan", result.sanitized.nan},
-                       {"positive_infinity", result.sanitized.positive_infinity},
-                       {"negative_infinity", result.sanitized.negative_infinity},
-                       {"negative", result.sanitized.negative}}},
+        {"sanitized",
+         {{"nan", result.sanitized.nan},
+          {"positive_infinity", result.sanitized.positive_infinity},
+          {"negative_infinity", result.sanitized.negative_infinity},
+          {"negative", result.sanitized.negative}}},
     };
     if (!result.zone_counts.empty()) frame["zone_counts"] = result.zone_counts;
     frames.push_back(std::move(frame));
@@ -129,27 +134,52 @@ int run_map(const MapOptions& options) {
 Action add_map_command(CLI::App& app) {
   auto options = std::make_shared<MapOptions>();
   CLI::App* cmd = app.add_subcommand("map", "Tone-map an HDR image, or a sequence of frames");
-  cmd->add_option("inputs", options->inputs, "Input images (OpenEXR, Radiance .hdr, PFM); several form a sequence")
+  cmd->add_option("inputs", options->inputs,
+                  "Input images (OpenEXR, Radiance .hdr, PFM); several form a sequence")
       ->required();
   cmd->add_option("-o,--output", options->output,
                   "Output file (.png: 8-bit sRGB; .exr/.pfm/.hdr: linear float); for a sequence a "
                   "pattern such as out_%04d.png")
       ->required();
   tonemap::ToneMapParams& p = options->params;
-  cmd->add_option("--zones", p.zones, "Local-operator scales, 0 = global operator")->check(CLI::Range(0, 8))->capture_default_str();
-  cmd->add_option("--key", p.key, "Key value a (Eq. 2)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--phi", p.phi, "Sharpening phi of the local operator (Eq. 4)")->check(CLI::Range(0.0, 64.0))->capture_default_str();
-  cmd->add_option("--epsilon", p.epsilon, "Activity threshold of the local operator (Eq. 5)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--saturation", p.saturation, "Colour saturation alpha (Eq. 6)")->check(CLI::Range(0.0, 4.0))->capture_default_str();
-  cmd->add_option("--white", options->white, "Burn-out white point of the global operator: inf, max or a scaled luminance")->capture_default_str();
-  cmd->add_option("--delta", p.delta, "Guard against log(0) in the log-average (Eq. 1)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--zones", p.zones, "Local-operator scales, 0 = global operator")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  cmd->add_option("--key", p.key, "Key value a (Eq. 2)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--phi", p.phi, "Sharpening phi of the local operator (Eq. 4)")
+      ->check(CLI::Range(0.0, 64.0))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", p.epsilon, "Activity threshold of the local operator (Eq. 5)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--saturation", p.saturation, "Colour saturation alpha (Eq. 6)")
+      ->check(CLI::Range(0.0, 4.0))
+      ->capture_default_str();
+  cmd->add_option("--white", options->white,
+                  "Burn-out white point of the global operator: inf, max or a scaled luminance")
+      ->capture_default_str();
+  cmd->add_option("--delta", p.delta, "Guard against log(0) in the log-average (Eq. 1)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_flag("--dither", options->dither, "Dither the 8-bit output (+-1 LSB triangular noise)");
   cmd->add_option("--json", options->json, "Write a JSON report to this file");
   cmd->add_option("--dt", options->dt, "Sequence: seconds between frames")->capture_default_str();
-  cmd->add_option("--tau-up", options->adaptation.tau_up, "Sequence: adaptation time constant towards brighter scenes, seconds")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--tau-down", options->adaptation.tau_down, "Sequence: adaptation time constant towards darker scenes, seconds")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--dt-max", options->adaptation.dt_max, "Sequence: largest time step the adaptation takes, seconds (inf: no cap)")->capture_default_str();
-  cmd->add_option("--first-frame", options->first_frame, "Sequence: number of the first output frame")->capture_default_str();
+  cmd->add_option("--tau-up", options->adaptation.tau_up,
+                  "Sequence: adaptation time constant towards brighter scenes, seconds")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--tau-down", options->adaptation.tau_down,
+                  "Sequence: adaptation time constant towards darker scenes, seconds")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--dt-max", options->adaptation.dt_max,
+                  "Sequence: largest time step the adaptation takes, seconds (inf: no cap)")
+      ->capture_default_str();
+  cmd->add_option("--first-frame", options->first_frame,
+                  "Sequence: number of the first output frame")
+      ->capture_default_str();
   return [options] { return run_map(*options); };
 }
 

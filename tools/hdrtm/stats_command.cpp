@@ -17,14 +17,18 @@ struct StatsArgs {
 };
 
 int run_stats(const StatsArgs& args) {
-  const tonemap::ImageStatistics s = tonemap::image_statistics(tonemap::read_image(args.input), args.delta);
-  std::cout << args.input << ": " << s.width << "x" << s.height << ", " << s.channels << " channels\n"
+  const tonemap::ImageStatistics s =
+      tonemap::image_statistics(tonemap::read_image(args.input), args.delta);
+  std::cout << args.input << ": " << s.width << "x" << s.height << ", " << s.channels
+            << " channels\n"
             << "  luminance min " << s.min_luminance << ", max " << s.max_luminance
-            << ", min positive " << s.min_positive_luminance << ", log-average " << s.log_average << '\n'
+            << ", min positive " << s.min_positive_luminance << ", log-average " << s.log_average
+            << '\n'
             << "  dynamic range " << s.dynamic_range_log10 << " orders of magnitude ("
             << s.robust_dynamic_range_log10 << " between the 1st and 99th percentiles)\n"
-            << "  pixels with NaN " << s.nan_pixels << ", Inf " << s.infinite_pixels << ", negative "
-            << s.negative_pixels << ", zero luminance " << s.zero_luminance_pixels << '\n';
+            << "  pixels with NaN " << s.nan_pixels << ", Inf " << s.infinite_pixels
+            << ", negative " << s.negative_pixels << ", zero luminance " << s.zero_luminance_pixels
+            << '\n';
   if (!args.json.empty()) {
     write_json(args.json, {{"input", args.input},
                            {"width", s.width},
@@ -51,10 +55,13 @@ int run_stats(const StatsArgs& args) {
 
 Action add_stats_command(CLI::App& app) {
   auto args = std::make_shared<StatsArgs>();
-  CLI::App* cmd = app.add_subcommand("stats", "Size, luminance range, log-average and bad pixels of an image");
+  CLI::App* cmd =
+      app.add_subcommand("stats", "Size, luminance range, log-average and bad pixels of an image");
   cmd->add_option("input", args->input, "Input image")->required();
   cmd->add_option("--json", args->json, "Write the statistics as JSON to this file");
-  cmd->add_option("--delta", args->delta, "Guard against log(0) in the log-average")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--delta", args->delta, "Guard against log(0) in the log-average")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return [args] { return run_stats(*args); };
 }
 

@@ -23,9 +23,9 @@ struct ErrorMetrics {
   double rms_percent = 0;   // Eq. 7
   double mean_percent = 0;  // Eq. 8
   double max_abs = 0;
-  double psnr_db = 0;       // of the 8-bit sRGB encodings; +inf when identical
-  size_t samples = 0;       // samples compared
-  size_t skipped = 0;       // samples left out because either value is not finite
+  double psnr_db = 0;  // of the 8-bit sRGB encodings; +inf when identical
+  size_t samples = 0;  // samples compared
+  size_t skipped = 0;  // samples left out because either value is not finite
 };
 
 // Throws std::invalid_argument when the sizes differ or nothing is left to compare.

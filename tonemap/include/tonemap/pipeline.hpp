@@ -10,11 +10,11 @@
 namespace tonemap {
 
 struct FrameResult {
-  ImageD image;               // linear display RGB(A); 8-bit encoding is encode.hpp's job
-  double log_average = 0;     // this frame's Eq. 1
-  double key_luminance = 0;   // the L̄w used in Eq. 2 (the adapted one in a sequence)
-  double white = 0;           // resolved white point (+inf: none)
-  SanitizeCounts sanitized;   // input samples the sanitiser replaced
+  ImageD image;                     // linear display RGB(A); 8-bit encoding is encode.hpp's job
+  double log_average = 0;           // this frame's Eq. 1
+  double key_luminance = 0;         // the L̄w used in Eq. 2 (the adapted one in a sequence)
+  double white = 0;                 // resolved white point (+inf: none)
+  SanitizeCounts sanitized;         // input samples the sanitiser replaced
   std::vector<size_t> zone_counts;  // local operator only
 };
 
