@@ -15,7 +15,7 @@ endfunction()
 
 add_library(test_support STATIC support/test_support.cpp)
 target_include_directories(test_support PUBLIC support)
-target_link_libraries(test_support PUBLIC tonemap GTest::gtest nlohmann_json::nlohmann_json)
+target_link_libraries(test_support PUBLIC tonemap GTest::gtest nlohmann_json::nlohmann_json PRIVATE OpenEXR::OpenEXR)
 target_compile_definitions(test_support PRIVATE ${HDRSHIM_TEST_DEFINITIONS})
 
 hdrshim_test(reference_tests

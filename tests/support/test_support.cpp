@@ -3,6 +3,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -60,6 +65,20 @@ tonemap::Image grey_image(int width, int height, const std::function<float(int, 
     }
   }
   return image;
+}
+
+void write_exr_channels(const std::string& path, int width, int height, const std::vector<std::string>& names) {
+  Imf::Header header(width, height);
+  std::vector<float> ones(static_cast<size_t>(width) * height, 1.0f);
+  Imf::FrameBuffer frame;
+  for (const std::string& name : names) {
+    header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    frame.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(ones.data()), sizeof(float),
+                                  sizeof(float) * width));
+  }
+  Imf::OutputFile file(path.c_str(), header);
+  file.setFrameBuffer(frame);
+  file.writePixels(height);
 }
 
 std::string read_text(const std::string& path) {

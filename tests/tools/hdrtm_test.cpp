@@ -101,15 +101,36 @@ TEST(HdrtmMap, BadArgumentsAreUsageErrors) {
   }
 }
 
-TEST(HdrtmMap, BadInputFilesNameTheFileAndExitNonZero) {
+TEST(HdrtmMap, EveryBadInputClassNamesTheFileAndExitsWithOne) {
   test::TempDir dir;
-  test::write_text(dir.file("trunc.exr"),
-                   test::read_text(test::data_path("hdr/studio.exr")).substr(0, 5000));
+  const std::string studio = test::read_text(test::data_path("hdr/studio.exr"));
+  test::write_text(dir.file("trunc.exr"), studio.substr(0, 5000));
+  test::write_text(dir.file("corrupt.exr"), studio.substr(0, 400) + std::string(studio.size() - 400, 'x'));
+  test::write_text(dir.file("empty.exr"), "");
+  test::write_text(dir.file("text.hdr"), "hello");
+  test::write_text(dir.file("zero.pfm"), "PF\n0 4\n-1.0\n");
+  test::write_text(dir.file("huge.pfm"), "PF\n40000 4\n-1.0\n");
+  test::write_exr_channels(dir.file("channels.exr"), 4, 4, {"R", "G", "Z"});
+  ASSERT_EQ(test::run(hdrtm("convert " + image("studio") + " -o " + dir.file("full.hdr"))).exit_code, 0);
+  const std::string hdr = test::read_text(dir.file("full.hdr"));
+  test::write_text(dir.file("cut.hdr"), hdr.substr(0, hdr.size() / 2));
   test::write_text(dir.file("out.png"), "keep me");
-  for (const std::string& in : {dir.file("missing.exr"), dir.file("trunc.exr")}) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"missing.exr", "cannot open the file: No such file or directory"},
+      {"trunc.exr", "cannot read OpenEXR file"},
+      {"corrupt.exr", "cannot read OpenEXR file"},
+      {"empty.exr", "the file is empty"},
+      {"text.hdr", "unrecognised image format"},
+      {"zero.pfm", "invalid image size 0x4"},
+      {"huge.pfm", "image size 40000x4 exceeds the limit of 32768 pixels a side"},
+      {"channels.exr", "unsupported channel layout (channels: G, R, Z)"},
+      {"cut.hdr", "truncated Radiance .hdr file"},
+  };
+  for (const auto& [name, problem] : cases) {
+    const std::string in = dir.file(name);
     const auto r = test::run(hdrtm("map " + test::quote(in) + " -o " + dir.file("out.png")));
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_EQ(r.output.rfind("hdrtm: error: " + in + ": ", 0), 0u) << r.output;
+    EXPECT_EQ(r.output.rfind("hdrtm: error: " + in + ": " + problem, 0), 0u) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_EQ(test::read_text(dir.file("out.png")), "keep me");
   }

@@ -8,3 +8,4 @@ add_executable(hdrtm
   frame_pattern.cpp
 )
 target_link_libraries(hdrtm PRIVATE tonemap CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(hdrtm PRIVATE HDRSHIM_VERSION="${PROJECT_VERSION}")

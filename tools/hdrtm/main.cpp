@@ -9,6 +9,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"hdrtm: Reinhard photographic tone mapping of HDR images and sequences"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", HDRSHIM_VERSION);
   std::map<const CLI::App*, hdrtm::Action> actions;
   auto add = [&](hdrtm::Action (*adder)(CLI::App&)) {
     hdrtm::Action action = adder(app);

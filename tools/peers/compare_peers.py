@@ -16,6 +16,7 @@ import argparse
 import json
 import os
 import shutil
+import struct
 import subprocess
 import sys
 import time
@@ -127,18 +128,60 @@ def peer_image(hdrtm, path, out, repeats, border):
     return result
 
 
+def constant_probe(hdrtm, out):
+    """A constant 1024x512 image of 1: every correct local operator gives L / (1 + L) with
+    L = 0.18 / (1 + delta), delta = 1e-5 (Eq. 1, 2)."""
+    d = os.path.join(out, "constant")
+    os.makedirs(d, exist_ok=True)
+    f = lambda n: os.path.join(d, n)
+    w, h = 1024, 512
+    with open(f("constant.pfm"), "wb") as pfm:
+        pfm.write(b"PF\n%d %d\n-1.0\n" % (w, h) + struct.pack("<f", 1.0) * (w * h * 3))
+    run([hdrtm, "convert", f("constant.pfm"), "-o", f("constant.exr")])
+    run([hdrtm, "map", f("constant.pfm"), "-o", f("hdrtm.pfm"), "--zones", "8", "--saturation", "1"])
+    run(sh("pfsin", f("constant.pfm")) + " | " + sh("pfstmo_reinhard02", *PFSTMO_LOCAL) + " | " + sh("pfsout", f("pfstmo.pfm")), shell=True)
+    scaled = 0.18 / (1 + 1e-5)
+    probe = {"expected": scaled / (1 + scaled)}
+    outputs = {"hdrtm": f("hdrtm.pfm"), "pfstmo": f("pfstmo.pfm")}
+    if shutil.which("luminance-hdr-cli"):
+        env = dict(os.environ, QT_QPA_PLATFORM="offscreen", OMP_NUM_THREADS="1")
+        run(["luminance-hdr-cli", "-l", f("constant.exr"), *LHDR_COMMON, *LHDR_LOCAL, "-o", f("lhdr.tif")], env=env)
+        outputs["lhdr"] = f("lhdr.tif")
+    for name, path in outputs.items():
+        s = stats(hdrtm, path, f(name + ".json"))
+        probe[name] = {"min": s["min_luminance"], "max": s["max_luminance"], "log_average": s["log_average"]}
+    return probe
+
+
 def table(results):
-    rows = ["| image | vs pfstmo global: RMS % (mean %) | pfstmo NaN px (zero-luminance px) | pfstmo NaN on raw input | vs pfstmo local (pfstmo local vs our global) | local vs global (ours) | vs Luminance HDR global | vs Luminance HDR local (LHDR local vs our global) | Luminance HDR vs pfstmo local | Luminance HDR local, run vs rerun | hdrtm global / local ms | pfstmo global / local ms (pfs I/O) |",
-            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    fmt = lambda c: f"{c['rms_percent']:.4f} ({c['mean_percent']:.4f})" if c else "n/a"
+    pct = lambda c: f"{c['rms_percent']:.4f} ({c['mean_percent']:.4f})"
+    db = lambda v: "inf" if v is None else f"{v:.1f}"
+    loc = lambda c: f"{c['mean_percent']:.2f} / {db(c['psnr_db'])}" if c else "n/a"
+    out = ["Agreement with pfstmo_reinhard02 (display luminance; local: 128 px borders left out):", "",
+           "| image | global: RMS % (mean %) | pfstmo NaN pixels (zero-luminance pixels) | pfstmo on the raw image: NaN pixels | "
+           "local 8 zones vs pfstmo local: mean % / PSNR dB | our global vs pfstmo local: mean % / PSNR dB |",
+           "| --- | --- | --- | --- | --- | --- |"]
     for r in results:
-        rows.append("| {} | {} | {} ({}) | {:.0f} % | {} | {} | {} | {} | {} | {} | {:.0f} / {:.0f} | {:.0f} / {:.0f} ({:.0f}) |".format(
-            r["image"], fmt(r["pfstmo_global"]), r["pfstmo_global_nan_pixels"], r["clamped_stats"]["zero_luminance_pixels"],
-            100 * r["pfstmo_raw_nan_fraction"], fmt(r["pfstmo_local"]) + " (" + fmt(r["pfstmo_local_vs_global"]) + ")",
-            fmt(r["local_vs_global"]), fmt(r.get("lhdr_global")),
-            fmt(r.get("lhdr_local")) + " (" + fmt(r.get("lhdr_local_vs_global")) + ")", fmt(r.get("lhdr_vs_pfstmo_local")), fmt(r.get("lhdr_local_repeat")),
-            r["hdrtm_global_ms"], r["hdrtm_local_ms"], r["pfstmo_global_ms"], r["pfstmo_local_ms"], r["pfs_io_ms"]))
-    return "\n".join(rows)
+        out.append(f"| {r['image']} | {pct(r['pfstmo_global'])} | {r['pfstmo_global_nan_pixels']} ({r['clamped_stats']['zero_luminance_pixels']}) "
+                   f"| {100 * r['pfstmo_raw_nan_fraction']:.0f} % | {loc(r['pfstmo_local'])} | {loc(r['pfstmo_local_vs_global'])} |")
+    if all("lhdr_global" in r for r in results):
+        out += ["", "Agreement with luminance-hdr-cli (both clipped to [0, 1]; local: 128 px borders left out):", "",
+                "| image | global: RMS % (mean %) | local 8 zones vs LHDR local: mean % / PSNR dB | our global vs LHDR local | "
+                "pfstmo local vs LHDR local | LHDR local, run vs rerun |",
+                "| --- | --- | --- | --- | --- | --- |"]
+        for r in results:
+            out.append(f"| {r['image']} | {pct(r['lhdr_global'])} | {loc(r['lhdr_local'])} | {loc(r['lhdr_local_vs_global'])} "
+                       f"| {loc(r['lhdr_vs_pfstmo_local'])} | {loc(r['lhdr_local_repeat'])} |")
+    out += ["", "Run time, ms (best of the repeats; operator = hdrtm's own time_ms without file I/O, "
+            "command = the whole process with reading and writing):", "",
+            "| image | hdrtm global: operator / command | pfstmo global: command (pfs I/O alone) | "
+            "hdrtm 8 zones: operator / command | pfstmo local: command | Luminance HDR global / local: command |",
+            "| --- | --- | --- | --- | --- | --- |"]
+    for r in results:
+        lhdr = f"{r['lhdr_global_ms']:.0f} / {r['lhdr_local_ms']:.0f}" if "lhdr_global_ms" in r else "n/a"
+        out.append(f"| {r['image']} | {r['hdrtm_global_ms']:.0f} / {r['hdrtm_global_wall_ms']:.0f} | {r['pfstmo_global_ms']:.0f} ({r['pfs_io_ms']:.0f}) "
+                   f"| {r['hdrtm_local_ms']:.0f} / {r['hdrtm_local_wall_ms']:.0f} | {r['pfstmo_local_ms']:.0f} | {lhdr} |")
+    return "\n".join(out)
 
 
 def main():
@@ -155,9 +198,18 @@ def main():
             sys.exit(f"compare_peers: {tool} not found (Debian packages pfstools, pfstmo)")
     os.makedirs(a.out, exist_ok=True)
     results = [peer_image(a.hdrtm, img, a.out, a.repeats, a.border) for img in a.images]
+    probe = constant_probe(a.hdrtm, a.out)
     with open(os.path.join(a.out, "results.json"), "w") as f:
         json.dump(results, f, indent=2)
+    with open(os.path.join(a.out, "constant.json"), "w") as f:
+        json.dump(probe, f, indent=2)
     print(table(results))
+    print("\nA constant 1024x512 image through the local operator (8 scales, phi 8); every correct "
+          f"implementation gives {probe['expected']:.4f} everywhere:\n")
+    print("| implementation | min | max |\n| --- | --- | --- |")
+    for name in ("hdrtm", "pfstmo", "lhdr"):
+        if name in probe:
+            print(f"| {name} | {probe[name]['min']:.4f} | {probe[name]['max']:.4f} |")
 
 
 if __name__ == "__main__":
