@@ -67,7 +67,8 @@ tonemap::Image grey_image(int width, int height, const std::function<float(int, 
   return image;
 }
 
-void write_exr_channels(const std::string& path, int width, int height, const std::vector<std::string>& names) {
+void write_exr_channels(const std::string& path, int width, int height,
+                        const std::vector<std::string>& names) {
   Imf::Header header(width, height);
   std::vector<float> ones(static_cast<size_t>(width) * height, 1.0f);
   Imf::FrameBuffer frame;

@@ -45,7 +45,8 @@ bool have_program(const std::string& name);
 tonemap::Image grey_image(int width, int height, const std::function<float(int, int)>& value);
 
 // An OpenEXR file with these float channels (any names, e.g. {"R", "G", "Z"}), all 1.0.
-void write_exr_channels(const std::string& path, int width, int height, const std::vector<std::string>& names);
+void write_exr_channels(const std::string& path, int width, int height,
+                        const std::vector<std::string>& names);
 
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& contents);

@@ -105,13 +105,15 @@ TEST(HdrtmMap, EveryBadInputClassNamesTheFileAndExitsWithOne) {
   test::TempDir dir;
   const std::string studio = test::read_text(test::data_path("hdr/studio.exr"));
   test::write_text(dir.file("trunc.exr"), studio.substr(0, 5000));
-  test::write_text(dir.file("corrupt.exr"), studio.substr(0, 400) + std::string(studio.size() - 400, 'x'));
+  test::write_text(dir.file("corrupt.exr"),
+                   studio.substr(0, 400) + std::string(studio.size() - 400, 'x'));
   test::write_text(dir.file("empty.exr"), "");
   test::write_text(dir.file("text.hdr"), "hello");
   test::write_text(dir.file("zero.pfm"), "PF\n0 4\n-1.0\n");
   test::write_text(dir.file("huge.pfm"), "PF\n40000 4\n-1.0\n");
   test::write_exr_channels(dir.file("channels.exr"), 4, 4, {"R", "G", "Z"});
-  ASSERT_EQ(test::run(hdrtm("convert " + image("studio") + " -o " + dir.file("full.hdr"))).exit_code, 0);
+  ASSERT_EQ(
+      test::run(hdrtm("convert " + image("studio") + " -o " + dir.file("full.hdr"))).exit_code, 0);
   const std::string hdr = test::read_text(dir.file("full.hdr"));
   test::write_text(dir.file("cut.hdr"), hdr.substr(0, hdr.size() / 2));
   test::write_text(dir.file("out.png"), "keep me");
