@@ -1,9 +1,9 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -32,19 +32,23 @@ struct TemporaryFile {
 
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write) {
-  TemporaryFile temporary{path + ".tmp-XXXXXX"};
-  const int fd = ::mkstemp(temporary.path.data());
-  if (fd < 0) {
-    const std::string reason = errno_text();
-    temporary.path.clear();
-    throw IoError(path, "cannot create the output file: " + reason);
+  // O_EXCL with mode 0666 lets the kernel apply the process umask, as a plain create would;
+  // mkstemp's 0600 would need a umask() round trip, which races with other threads.
+  static std::atomic<unsigned> counter{0};
+  TemporaryFile temporary;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const std::string candidate =
+        path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+    const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      temporary.path = candidate;
+      break;
+    }
+    if (errno != EEXIST) throw IoError(path, "cannot create the output file: " + errno_text());
   }
-  ::close(fd);
+  if (temporary.path.empty()) throw IoError(path, "cannot create a temporary output file");
   write(temporary.path);
-  // mkstemp creates mode 0600; give the output the mode a plain create would have.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::chmod(temporary.path.c_str(), 0666 & ~mask);
   if (std::rename(temporary.path.c_str(), path.c_str()) != 0) {
     throw IoError(path, "cannot replace the output file: " + errno_text());
   }

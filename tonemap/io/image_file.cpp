@@ -1,6 +1,7 @@
 // Format detection and dispatch.
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 
@@ -14,7 +15,10 @@ FileFormat detect_format(const std::string& path) {
   if (!f) throw IoError(path, std::string("cannot open the file: ") + std::strerror(errno));
   unsigned char head[8] = {};
   const size_t n = std::fread(head, 1, sizeof head, f);
+  const int read_error = std::ferror(f) ? errno : 0;
   std::fclose(f);
+  if (read_error)
+    throw IoError(path, std::string("cannot read the file: ") + std::strerror(read_error));
   if (n >= 4 && head[0] == 0x76 && head[1] == 0x2f && head[2] == 0x31 && head[3] == 0x01)
     return FileFormat::OpenExr;
   if (n >= 2 && head[0] == '#' && head[1] == '?') return FileFormat::RadianceHdr;

@@ -48,6 +48,9 @@ int run_map(const MapOptions& options) {
     throw std::invalid_argument("--dt: must be a positive number of seconds");
   }
   tonemap::format_from_extension(pattern.name(options.first_frame));  // fail before any work
+  if (params.zones > 0 && params.white.mode != tonemap::White::Mode::Infinite) {
+    std::cerr << "hdrtm: note: --white applies to the global operator only (--zones 0); ignored\n";
+  }
   tonemap::Adaptation adaptation(options.adaptation);
 
   nlohmann::json frames = nlohmann::json::array();
