@@ -22,6 +22,11 @@ find_package(TIFF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(Glad)
+include(EmbedShaders)
+
 add_subdirectory(tonemap)
 add_subdirectory(tools)
 

@@ -21,6 +21,13 @@ add_library(tonemap
   io/tiff.cpp
   io/stb_codec.cpp
   io/image_file.cpp
+  gpu/headless_context.cpp
+  gpu/program.cpp
+  gpu/pipeline.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
 )
+file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" "${PROJECT_SOURCE_DIR}/shaders/*.frag"
+     "${PROJECT_SOURCE_DIR}/shaders/*.glsl")
+embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp" ${SHADER_FILES})
 target_include_directories(tonemap PUBLIC include PRIVATE .)
-target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB TIFF::TIFF)
+target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB TIFF::TIFF glad_mx OpenGL::EGL)

@@ -54,6 +54,28 @@ TEST(HdrtmMap, LinearExrOutputIsTheReference) {
     ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
 }
 
+TEST(HdrtmMap, GpuBackendMatchesTheReferenceAndSaysWhatItCannotDo) {
+  test::TempDir dir;
+  const std::string in = image("city");
+  for (const char* api : {"", " --gles"}) {
+    const auto r =
+        test::run(hdrtm("map " + in + " -o " + dir.file("g.exr") + " --backend gpu --white max" +
+                        api + " --json " + dir.file("g.json")));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(json_file(dir.file("g.json"))["backend"], "gpu");
+    ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("c.exr") + " --white max")).exit_code,
+              0);
+    const auto c = test::run(hdrtm("compare " + dir.file("c.exr") + " " + dir.file("g.exr") +
+                                   " --json " + dir.file("e.json")));
+    ASSERT_EQ(c.exit_code, 0) << c.output;
+    EXPECT_LE(json_file(dir.file("e.json"))["rms_percent"].get<double>(), 0.0105) << api;
+  }
+  const auto local =
+      test::run(hdrtm("map " + in + " -o " + dir.file("l.png") + " --backend gpu --zones 8"));
+  EXPECT_EQ(local.exit_code, 1);
+  EXPECT_NE(local.output.find("not on the GPU yet"), std::string::npos) << local.output;
+}
+
 TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
   test::TempDir dir;
   // A dark frame, then four bright ones: the adapted luminance climbs towards the bright one.

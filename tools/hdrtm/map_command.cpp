@@ -3,6 +3,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "frame_pattern.hpp"
 #include "output.hpp"
 #include "tonemap/adaptation.hpp"
+#include "tonemap/gpu.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
 
@@ -25,8 +27,16 @@ struct MapOptions {
   bool dither = false;
   double dt = 1.0 / 30.0;
   long long first_frame = 0;
+  std::string backend = "cpu";
+  bool gles = false;
   tonemap::ToneMapParams params;
   tonemap::AdaptationParams adaptation;
+};
+
+// The GPU back-end: a headless EGL context and the pipeline in it.
+struct GpuBackend {
+  std::unique_ptr<tonemap::gpu::HeadlessContext> context;
+  std::unique_ptr<tonemap::gpu::Pipeline> pipeline;
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
@@ -52,6 +62,18 @@ int run_map(const MapOptions& options) {
     std::cerr << "hdrtm: note: --white applies to the global operator only (--zones 0); ignored\n";
   }
   tonemap::Adaptation adaptation(options.adaptation);
+  GpuBackend gpu;
+  if (options.backend == "gpu") {
+    if (params.zones > 0) {
+      throw std::invalid_argument(
+          "--backend gpu: the local operator (--zones > 0) is not on the GPU yet; use --backend "
+          "cpu");
+    }
+    gpu.context = tonemap::gpu::HeadlessContext::create(options.gles ? tonemap::gpu::GlApi::OpenGLES
+                                                                     : tonemap::gpu::GlApi::OpenGL);
+    gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
+    gpu.pipeline->set_parameters(params, options.adaptation);
+  }
 
   nlohmann::json frames = nlohmann::json::array();
   double total_ms = 0.0;
@@ -67,16 +89,40 @@ int run_map(const MapOptions& options) {
                                         std::to_string(image.height) + ", but the sequence is " +
                                         std::to_string(width) + "x" + std::to_string(height));
     }
+    const std::string output = pattern.name(options.first_frame + static_cast<long long>(i));
     const auto start = std::chrono::steady_clock::now();
-    // A single image is mapped on its own; a sequence maps each frame with the adapted key.
-    tonemap::KeyLuminance key;
-    if (sequence)
-      key = [&](double log_average) { return adaptation.update(log_average, options.dt); };
-    const tonemap::FrameResult result = tonemap::tone_map(image, params, key);
+    tonemap::FrameResult result;
+    std::optional<tonemap::Image8> encoded;  // the GPU encodes 8-bit output itself
+    if (gpu.pipeline) {
+      // The GPU keeps its own adaptation state; a single image starts adapted every time.
+      const bool reset = !sequence || i == 0;
+      if (tonemap::format_from_extension(output) == tonemap::FileFormat::Png) {
+        encoded = gpu.pipeline->process_srgb8(image, options.dt, reset, options.dither,
+                                              static_cast<unsigned>(i));
+      } else {
+        result.image = gpu.pipeline->process_linear(image, options.dt, reset);
+      }
+      const tonemap::gpu::FrameStatistics stats = gpu.pipeline->last_statistics();
+      result.log_average = stats.log_average;
+      result.key_luminance = stats.key_luminance;
+      result.white = params.white.mode == tonemap::White::Mode::Value ? params.white.value
+                     : params.white.mode == tonemap::White::Mode::Max
+                         ? params.key / stats.key_luminance * stats.max_luminance
+                         : std::numeric_limits<double>::infinity();
+    } else {
+      // A single image is mapped on its own; a sequence maps each frame with the adapted key.
+      tonemap::KeyLuminance key;
+      if (sequence)
+        key = [&](double log_average) { return adaptation.update(log_average, options.dt); };
+      result = tonemap::tone_map(image, params, key);
+    }
     const double ms = elapsed_ms(start);
     total_ms += ms;
-    const std::string output = pattern.name(options.first_frame + static_cast<long long>(i));
-    write_result(output, result.image, options.dither, static_cast<unsigned>(i));
+    if (encoded) {
+      tonemap::write_png(output, *encoded);
+    } else {
+      write_result(output, result.image, options.dither, static_cast<unsigned>(i));
+    }
 
     std::cout << input << " -> " << output << ": " << image.width << "x" << image.height
               << ", log-average " << result.log_average;
@@ -109,7 +155,7 @@ int run_map(const MapOptions& options) {
         {"height", height},
         {"log_average", frames[0]["log_average"]},
         {"zones", params.zones},
-        {"backend", "cpu"},
+        {"backend", options.backend},
         {"time_ms", total_ms},
         {"parameters",
          {{"key", params.key},
@@ -121,6 +167,7 @@ int run_map(const MapOptions& options) {
           {"dither", options.dither}}},
         {"frames", frames},
     };
+    if (gpu.pipeline) report["gl_api"] = options.gles ? "gles" : "gl";
     if (sequence) {
       report["adaptation"] = {{"dt", options.dt},
                               {"tau_up", options.adaptation.tau_up},
@@ -168,6 +215,12 @@ Action add_map_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--dither", options->dither, "Dither the 8-bit output (+-1 LSB triangular noise)");
   cmd->add_option("--json", options->json, "Write a JSON report to this file");
+  cmd->add_option("--backend", options->backend,
+                  "cpu: the double-precision reference; gpu: the GL pipeline (headless EGL)")
+      ->check(CLI::IsMember({"cpu", "gpu"}))
+      ->capture_default_str();
+  cmd->add_flag("--gles", options->gles,
+                "With --backend gpu: an OpenGL ES 3 context instead of OpenGL 3.3 core");
   cmd->add_option("--dt", options->dt, "Sequence: seconds between frames")->capture_default_str();
   cmd->add_option("--tau-up", options->adaptation.tau_up,
                   "Sequence: adaptation time constant towards brighter scenes, seconds")

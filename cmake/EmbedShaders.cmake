@@ -1,0 +1,27 @@
+# Embeds the GLSL files of shaders/ into a C++ source: shader_source("name.frag") returns the
+# text. Configure-time, with the files as configure dependencies, so an edit re-embeds them.
+function(embed_shaders output)
+  set(entries "")
+  foreach(path IN LISTS ARGN)
+    get_filename_component(name "${path}" NAME)
+    file(READ "${path}" text)
+    string(APPEND entries "    {\"${name}\", R\"glsl(${text})glsl\"},\n")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${path}")
+  endforeach()
+  file(CONFIGURE OUTPUT "${output}" CONTENT [==[// Generated from shaders/ by cmake/EmbedShaders.cmake: do not edit.
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace tonemap::gpu {
+
+std::string_view shader_source(std::string_view name) {
+  static const std::map<std::string_view, std::string_view> sources = {
+@entries@  };
+  const auto it = sources.find(name);
+  return it == sources.end() ? std::string_view() : it->second;
+}
+
+}  // namespace tonemap::gpu
+]==] @ONLY)
+endfunction()

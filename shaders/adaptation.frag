@@ -1,0 +1,35 @@
+// The adaptation state, kept on the GPU in a 1x1 texture (docs/operator.md §8): log of the
+// adapted luminance, advanced by the exact solution of dl/dt = (l* - l) / tau.
+// Output: (state l, exp(l), this frame's max Lw, this frame's log-average target l*).
+uniform sampler2D u_stats;      // 1x1 (sum of log(delta + Lw), min, max, count)
+uniform sampler2D u_previous;   // 1x1 previous output of this pass
+uniform float u_inverse_count;  // 1 / pixel count, computed in double on the CPU
+uniform float u_dt;
+uniform float u_dt_max;         // < 0: no cap
+uniform float u_tau_up;
+uniform float u_tau_down;
+uniform bool u_reset;           // first frame or cut: adopt the target
+layout(location = 0) out vec4 o_state;
+
+bool finite(float v) { return (floatBitsToUint(v) & 0x7fffffffu) < 0x7f800000u; }
+
+void main() {
+  vec4 stats = texelFetch(u_stats, ivec2(0), 0);
+  vec4 previous = texelFetch(u_previous, ivec2(0), 0);
+  float target = stats.x * u_inverse_count;
+  float state = previous.x;
+  if (finite(target)) {
+    if (u_reset || !finite(state)) {
+      state = target;
+    } else if (finite(u_dt) && u_dt > 0.0) {
+      float dt = u_dt_max < 0.0 ? u_dt : min(u_dt, u_dt_max);
+      float tau = target > state ? u_tau_up : u_tau_down;
+      // -expm1(-x) without losing tiny x: exp(-x) is exact enough below, and for x < 1e-4
+      // the series x - x^2/2 is accurate to 1e-12 relative.
+      float x = tau > 0.0 ? dt / tau : 1e30;
+      float factor = x < 1e-4 ? x - 0.5 * x * x : 1.0 - exp(-x);
+      state += (target - state) * factor;
+    }
+  }
+  o_state = vec4(state, exp(state), stats.z, target);
+}

@@ -1,0 +1,51 @@
+// Scaled luminance (Eq. 2), the global operator with burn-out (Eq. 3, 4) and colour recovery
+// (Eq. 6), then the output encoding.
+uniform sampler2D u_input;
+uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
+uniform float u_key;
+uniform int u_white_mode;   // 0: inf, 1: max scaled luminance, 2: u_white
+uniform float u_white;
+uniform float u_saturation;
+uniform float u_largest_finite;
+uniform int u_encoding;     // 0: linear, 1: sRGB, 2: sRGB with dither
+uniform uint u_seed;
+layout(location = 0) out vec4 o_color;
+
+float srgb_encode(float v) {
+  v = clamp(v, 0.0, 1.0);
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+}
+
+uint hash32(uint x) {
+  x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
+  return x;
+}
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 texel = texelFetch(u_input, p, 0);
+  vec3 c = sanitize_rgb(texel.rgb, u_largest_finite);
+  vec4 state = texelFetch(u_state, ivec2(0), 0);
+  float scale = u_key / state.y;
+  float lw = luminance(c);
+  float l = scale * lw;
+  float white = u_white_mode == 1 ? scale * state.z : u_white;
+  float inv_white2 = (u_white_mode == 0 || white <= 0.0) ? 0.0 : 1.0 / (white * white);
+  float ld = (l / (1.0 + l)) * (1.0 + l * inv_white2);
+  // GLSL leaves pow(0, 0) undefined; Eq. 6 with saturation 0 is grey Ld.
+  vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(c / lw, vec3(u_saturation));
+  vec3 rgb = lw > 0.0 ? chroma * ld : vec3(0.0);
+  float alpha = sanitize_sample(texel.a, u_largest_finite);
+  if (u_encoding == 0) {
+    o_color = vec4(rgb, alpha);
+    return;
+  }
+  vec3 e = vec3(srgb_encode(rgb.r), srgb_encode(rgb.g), srgb_encode(rgb.b)) * 255.0;
+  if (u_encoding == 2) {
+    for (int k = 0; k < 3; ++k) {
+      uint h = hash32(u_seed ^ hash32(uint(p.x) ^ hash32(uint(p.y) ^ hash32(uint(k)))));
+      e[k] += float(h >> 8u) / 16777216.0 + float(hash32(h) >> 8u) / 16777216.0 - 1.0;
+    }
+  }
+  o_color = vec4(clamp(floor(e + 0.5), 0.0, 255.0) / 255.0, clamp(alpha, 0.0, 1.0));
+}

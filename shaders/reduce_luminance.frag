@@ -1,0 +1,26 @@
+// First reduction pass, straight from the input image: each output texel holds, over its
+// block of input pixels, (sum of log(delta + Lw), min Lw, max Lw, pixel count). Sums, not
+// means, so blocks cut by the image edge carry no weight they do not have (no NPOT bias).
+uniform sampler2D u_input;
+uniform ivec2 u_size;   // input size
+uniform int u_block;    // block side
+uniform float u_delta;
+uniform float u_largest_finite;
+layout(location = 0) out vec4 o_stats;
+
+void main() {
+  ivec2 origin = ivec2(gl_FragCoord.xy) * u_block;
+  ivec2 end = min(origin + u_block, u_size);
+  float sum = 0.0;
+  float lo = 3.402823466e38;
+  float hi = 0.0;
+  for (int y = origin.y; y < end.y; ++y) {
+    for (int x = origin.x; x < end.x; ++x) {
+      float lw = luminance(sanitize_rgb(texelFetch(u_input, ivec2(x, y), 0).rgb, u_largest_finite));
+      sum += log(u_delta + lw);
+      lo = min(lo, lw);
+      hi = max(hi, lw);
+    }
+  }
+  o_stats = vec4(sum, lo, hi, float((end.x - origin.x) * (end.y - origin.y)));
+}

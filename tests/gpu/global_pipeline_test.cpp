@@ -1,0 +1,120 @@
+// The GPU pipeline against the double-precision reference (llvmpipe here; any GL 3.3 /
+// GLES 3.0 driver elsewhere).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "test_support.hpp"
+#include "tonemap/encode.hpp"
+#include "tonemap/gpu.hpp"
+#include "tonemap/io.hpp"
+#include "tonemap/metrics.hpp"
+#include "tonemap/pipeline.hpp"
+
+namespace {
+
+using tonemap::gpu::GlApi;
+
+// The final image is compared as linear floats, every channel (Eq. 7, 8), floor 1e-3.
+tonemap::ErrorMetrics final_error(const tonemap::Image& image, const tonemap::ToneMapParams& params,
+                                  tonemap::gpu::Pipeline& pipeline) {
+  pipeline.set_parameters(params);
+  const tonemap::ImageD gpu = pipeline.process_linear(image, 0.0, true);
+  return tonemap::compare(tonemap::tone_map(image, params).image, gpu, {});
+}
+
+class GpuGlobal : public ::testing::TestWithParam<GlApi> {
+ protected:
+  void SetUp() override {
+    context_ = tonemap::gpu::HeadlessContext::create(GetParam());
+    pipeline_ = tonemap::gpu::Pipeline::create(context_->loader());
+  }
+  std::unique_ptr<tonemap::gpu::HeadlessContext> context_;
+  std::unique_ptr<tonemap::gpu::Pipeline> pipeline_;
+};
+
+TEST_P(GpuGlobal, FinalImageWithinATenthOfGoodnightsErrorOnTheRealImages) {
+  for (const char* name : {"city", "forest", "interior", "studio", "sunrise"}) {
+    const tonemap::Image image =
+        tonemap::read_image(test::data_path(std::string("hdr/") + name + ".exr"));
+    for (const char* white : {"inf", "max", "4"}) {
+      tonemap::ToneMapParams params;
+      params.white = tonemap::White::parse(white);
+      const tonemap::ErrorMetrics m = final_error(image, params, *pipeline_);
+      EXPECT_LE(m.rms_percent, 0.1051) << name << " white " << white;
+      EXPECT_LE(m.mean_percent, 0.0177) << name << " white " << white;
+      EXPECT_EQ(m.skipped, 0u);
+    }
+    const double reference_log_average = tonemap::tone_map(image, {}).log_average;
+    EXPECT_NEAR(pipeline_->last_statistics().log_average, reference_log_average,
+                1e-5 * reference_log_average)
+        << name;
+  }
+}
+
+TEST_P(GpuGlobal, TenOrdersOfMagnitudeAndNonFiniteInputs) {
+  tonemap::Image ramp(1000, 7, 3);  // 1e-5 .. 1e5, coloured, with NaN / Inf / negative pixels
+  for (int x = 0; x < 1000; ++x) {
+    for (int y = 0; y < 7; ++y) {
+      const float v = static_cast<float>(std::pow(10.0, x / 100.0 - 5.0));
+      ramp.at(x, y, 0) = v;
+      ramp.at(x, y, 1) = 0.5f * v;
+      ramp.at(x, y, 2) = 0.25f * v * (1 + y);
+    }
+  }
+  ramp.at(3, 3, 0) = NAN;
+  ramp.at(4, 3, 1) = INFINITY;
+  ramp.at(5, 3, 2) = -INFINITY;
+  ramp.at(6, 3, 0) = -7.0f;
+  for (double saturation : {0.0, 0.6, 1.0}) {
+    tonemap::ToneMapParams params;
+    params.saturation = saturation;
+    const tonemap::ErrorMetrics m = final_error(ramp, params, *pipeline_);
+    EXPECT_LE(m.rms_percent, 0.1051) << saturation;
+    EXPECT_LE(m.mean_percent, 0.0177) << saturation;
+    EXPECT_EQ(m.skipped, 0u);
+  }
+}
+
+TEST_P(GpuGlobal, EightBitOutputMatchesTheReferenceEncoding) {
+  const tonemap::Image image = tonemap::read_image(test::data_path("hdr/studio.exr"));
+  tonemap::ToneMapParams params;
+  pipeline_->set_parameters(params);
+  const tonemap::Image8 gpu = pipeline_->process_srgb8(image, 0.0, true);
+  const tonemap::Image8 cpu = tonemap::encode_srgb8(tonemap::tone_map(image, params).image);
+  size_t off = 0;
+  for (size_t i = 0; i < gpu.data.size(); ++i) {
+    ASSERT_LE(std::abs(gpu.data[i] - cpu.data[i]), 1) << i;
+    off += gpu.data[i] != cpu.data[i];
+  }
+  EXPECT_LT(off, gpu.data.size() / 1000);  // rounding ties only
+  const tonemap::Image8 dithered = pipeline_->process_srgb8(image, 0.0, true, true, 5);
+  EXPECT_EQ(dithered.data, pipeline_->process_srgb8(image, 0.0, true, true, 5).data);
+  EXPECT_NE(dithered.data, gpu.data);
+}
+
+TEST_P(GpuGlobal, AdaptationStateFollowsTheReferenceOver1000Frames) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> log_level(-4.0, 4.0), dt_range(0.0, 0.2);
+  tonemap::AdaptationParams adaptation{0.1, 0.4, 0.1};
+  tonemap::Adaptation reference(adaptation);
+  pipeline_->set_parameters({}, adaptation);
+  double worst = 0.0;
+  for (int frame = 0; frame < 1000; ++frame) {
+    const float level = static_cast<float>(std::pow(10.0, log_level(rng)));
+    const double dt = frame % 97 == 0 ? 0.0 : dt_range(rng);  // zero steps included
+    const tonemap::Image image(8, 4, 3, level);
+    pipeline_->process_linear(image, dt, frame == 0);
+    const double expected = reference.update(static_cast<double>(level) + 1e-5, dt);
+    worst = std::max(worst, std::abs(pipeline_->last_statistics().key_luminance / expected - 1.0));
+  }
+  EXPECT_LE(worst, 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Apis, GpuGlobal, ::testing::Values(GlApi::OpenGL, GlApi::OpenGLES),
+                         [](const auto& info) {
+                           return info.param == GlApi::OpenGL ? "GL" : "GLES";
+                         });
+
+}  // namespace

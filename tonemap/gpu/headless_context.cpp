@@ -1,0 +1,82 @@
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <string>
+
+#include "tonemap/gpu.hpp"
+
+namespace tonemap::gpu {
+
+namespace {
+
+std::string egl_error(const char* what) {
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
+  return std::string("EGL: ") + what + " failed (error " + code + ")";
+}
+
+ProcAddress egl_proc(const char* name) {
+  return reinterpret_cast<ProcAddress>(eglGetProcAddress(name));
+}
+
+}  // namespace
+
+std::unique_ptr<HeadlessContext> HeadlessContext::create(GlApi api) {
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (!get_platform_display) throw GpuError("EGL: eglGetPlatformDisplayEXT is not available");
+  EGLDisplay display =
+      get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (display == EGL_NO_DISPLAY) throw GpuError(egl_error("surfaceless display"));
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(display, &major, &minor)) throw GpuError(egl_error("eglInitialize"));
+
+  std::unique_ptr<HeadlessContext> self(new HeadlessContext);
+  self->display_ = display;
+  self->api_ = api;
+  const bool gles = api == GlApi::OpenGLES;
+  if (!eglBindAPI(gles ? EGL_OPENGL_ES_API : EGL_OPENGL_API))
+    throw GpuError(egl_error("eglBindAPI"));
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                   gles ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint count = 0;
+  if (!eglChooseConfig(display, config_attribs, &config, 1, &count) || count == 0) {
+    throw GpuError(egl_error("eglChooseConfig"));
+  }
+  const EGLint gl_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                               3,
+                               EGL_CONTEXT_MINOR_VERSION,
+                               3,
+                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                               EGL_NONE};
+  const EGLint gles_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
+                                 EGL_NONE};
+  EGLContext context =
+      eglCreateContext(display, config, EGL_NO_CONTEXT, gles ? gles_attribs : gl_attribs);
+  if (context == EGL_NO_CONTEXT) throw GpuError(egl_error("eglCreateContext"));
+  self->context_ = context;
+  self->make_current();
+  return self;
+}
+
+HeadlessContext::~HeadlessContext() {
+  if (!display_) return;
+  eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  if (context_) eglDestroyContext(display_, context_);
+  // The display is shared process-wide by EGL; terminating it would pull it from under any
+  // other user, so it is left initialised.
+}
+
+void HeadlessContext::make_current() {
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+    throw GpuError(egl_error("eglMakeCurrent"));
+  }
+}
+
+ProcLoader HeadlessContext::loader() const {
+  return egl_proc;
+}
+
+}  // namespace tonemap::gpu

@@ -1,0 +1,70 @@
+#include "gpu/program.hpp"
+
+#include <vector>
+
+#include "tonemap/gpu.hpp"
+
+namespace tonemap::gpu {
+
+std::string version_header(bool gles) {
+  return gles ? "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp "
+                "sampler2D;\n"
+              : "#version 330 core\n";
+}
+
+namespace {
+
+GLuint compile(const GladGLContext& gl, GLenum type, const std::string& source,
+               std::string_view name) {
+  const GLuint shader = gl.CreateShader(type);
+  const char* text = source.c_str();
+  gl.ShaderSource(shader, 1, &text, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = GL_FALSE;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok) return shader;
+  GLint length = 0;
+  gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<size_t>(length) + 1);
+  gl.GetShaderInfoLog(shader, length, nullptr, log.data());
+  gl.DeleteShader(shader);
+  throw GpuError("shader " + std::string(name) + " does not compile: " + log.data());
+}
+
+}  // namespace
+
+GLuint build_program(const GladGLContext& gl, const std::string& header,
+                     std::string_view fragment) {
+  const std::string_view vertex_text = shader_source("fullscreen.vert");
+  const std::string_view fragment_text = shader_source(fragment);
+  if (vertex_text.empty() || fragment_text.empty())
+    throw GpuError("shader " + std::string(fragment) + " is missing");
+  const GLuint vs =
+      compile(gl, GL_VERTEX_SHADER, header + std::string(vertex_text), "fullscreen.vert");
+  GLuint fs = 0;
+  try {
+    fs = compile(gl, GL_FRAGMENT_SHADER,
+                 header + std::string(shader_source("common.glsl")) + std::string(fragment_text),
+                 fragment);
+  } catch (...) {
+    gl.DeleteShader(vs);
+    throw;
+  }
+  const GLuint program = gl.CreateProgram();
+  gl.AttachShader(program, vs);
+  gl.AttachShader(program, fs);
+  gl.LinkProgram(program);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint ok = GL_FALSE;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok) return program;
+  GLint length = 0;
+  gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<size_t>(length) + 1);
+  gl.GetProgramInfoLog(program, length, nullptr, log.data());
+  gl.DeleteProgram(program);
+  throw GpuError("shader " + std::string(fragment) + " does not link: " + log.data());
+}
+
+}  // namespace tonemap::gpu

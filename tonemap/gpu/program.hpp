@@ -1,0 +1,21 @@
+// GLSL programs from the embedded shaders/, with the version header chosen at run time.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <string>
+#include <string_view>
+
+namespace tonemap::gpu {
+
+// The text of shaders/<name>, embedded at build time; empty if there is no such file.
+std::string_view shader_source(std::string_view name);
+
+// "#version 330 core" for OpenGL, "#version 300 es" with high precision for OpenGL ES.
+std::string version_header(bool gles);
+
+// Compiles fullscreen.vert with `fragment` (common.glsl prepended) and links them; throws
+// GpuError with the driver's log.
+GLuint build_program(const GladGLContext& gl, const std::string& header, std::string_view fragment);
+
+}  // namespace tonemap::gpu

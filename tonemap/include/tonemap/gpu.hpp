@@ -1,0 +1,83 @@
+// The GPU pipeline: the reference's stages as GLSL passes, in any current GL >= 3.3 or
+// GLES >= 3.0 context, with entry points from its own loader instance (never globals), so the
+// same code can later run inside the interposer on the real, un-interposed functions.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "tonemap/adaptation.hpp"
+#include "tonemap/params.hpp"
+#include "tonemap/raster.hpp"
+
+namespace tonemap::gpu {
+
+class GpuError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What eglGetProcAddress, glXGetProcAddress and OSMesaGetProcAddress have in common.
+using ProcAddress = void (*)();
+using ProcLoader = ProcAddress (*)(const char* name);
+
+enum class GlApi { OpenGL, OpenGLES };
+
+// A context without a window, for tools and tests: EGL surfaceless (Mesa).
+class HeadlessContext {
+ public:
+  // Creates and makes current a GL 3.3 core or GLES 3.0 (or newer) context; throws GpuError.
+  static std::unique_ptr<HeadlessContext> create(GlApi api = GlApi::OpenGL);
+  ~HeadlessContext();
+  HeadlessContext(const HeadlessContext&) = delete;
+  HeadlessContext& operator=(const HeadlessContext&) = delete;
+
+  void make_current();
+  ProcLoader loader() const;
+  GlApi api() const { return api_; }
+
+ private:
+  HeadlessContext() = default;
+  GlApi api_ = GlApi::OpenGL;
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+};
+
+// What the last frame measured, read back from the GPU.
+struct FrameStatistics {
+  double log_average = 0;    // this frame's Eq. 1
+  double key_luminance = 0;  // the adapted L̄w used in Eq. 2
+  double max_luminance = 0;  // this frame's largest Lw
+  double min_luminance = 0;
+};
+
+class Pipeline {
+ public:
+  // Builds the passes in the current context; throws GpuError when the context lacks what
+  // they need (version, float render targets) or a shader fails.
+  static std::unique_ptr<Pipeline> create(ProcLoader loader);
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  // Validates (std::invalid_argument) and keeps the parameters for the next frames.
+  void set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation = {});
+
+  // One frame: uploads `image`, advances the adaptation by dt (the first frame, or `reset`,
+  // adopts the frame's log-average), tone-maps and reads the result back, as linear floats
+  // or as 8-bit sRGB (optionally dithered, as the reference's encode_srgb8).
+  ImageD process_linear(const Image& image, double dt, bool reset);
+  Image8 process_srgb8(const Image& image, double dt, bool reset, bool dither = false,
+                       unsigned seed = 0);
+
+  FrameStatistics last_statistics() const;
+
+  struct Impl;
+
+ private:
+  explicit Pipeline(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tonemap::gpu
