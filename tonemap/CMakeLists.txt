@@ -24,6 +24,7 @@ add_library(tonemap
   gpu/headless_context.cpp
   gpu/program.cpp
   gpu/pipeline.cpp
+  gpu/accuracy.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
 )
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" "${PROJECT_SOURCE_DIR}/shaders/*.frag"

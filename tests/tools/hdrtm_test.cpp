@@ -54,7 +54,7 @@ TEST(HdrtmMap, LinearExrOutputIsTheReference) {
     ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
 }
 
-TEST(HdrtmMap, GpuBackendMatchesTheReferenceAndSaysWhatItCannotDo) {
+TEST(HdrtmMap, GpuBackendMatchesTheReference) {
   test::TempDir dir;
   const std::string in = image("city");
   for (const char* api : {"", " --gles"}) {
@@ -70,10 +70,17 @@ TEST(HdrtmMap, GpuBackendMatchesTheReferenceAndSaysWhatItCannotDo) {
     ASSERT_EQ(c.exit_code, 0) << c.output;
     EXPECT_LE(json_file(dir.file("e.json"))["rms_percent"].get<double>(), 0.0105) << api;
   }
-  const auto local =
-      test::run(hdrtm("map " + in + " -o " + dir.file("l.png") + " --backend gpu --zones 8"));
-  EXPECT_EQ(local.exit_code, 1);
-  EXPECT_NE(local.output.find("not on the GPU yet"), std::string::npos) << local.output;
+  // The local operator in fp16 (the default) stays within Goodnight et al.'s final-image error.
+  ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("gl.exr") + " --backend gpu --zones 8"))
+                .exit_code,
+            0);
+  ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("cl.exr") + " --zones 8")).exit_code,
+            0);
+  ASSERT_EQ(test::run(hdrtm("compare " + dir.file("cl.exr") + " " + dir.file("gl.exr") +
+                            " --json " + dir.file("l.json")))
+                .exit_code,
+            0);
+  EXPECT_LE(json_file(dir.file("l.json"))["rms_percent"].get<double>(), 1.051);
 }
 
 TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {

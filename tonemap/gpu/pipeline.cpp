@@ -8,6 +8,7 @@
 
 #include "gpu/program.hpp"
 #include "tonemap/gpu.hpp"
+#include "tonemap/reference.hpp"
 
 namespace tonemap::gpu {
 
@@ -31,7 +32,8 @@ struct Pipeline::Impl {
   GladGLContext gl{};
   bool gles = false;
   GLuint vao = 0;
-  GLuint reduce_luminance = 0, reduce = 0, adaptation = 0, global_operator = 0;
+  GLuint reduce_luminance = 0, reduce = 0, adaptation = 0, tone_map = 0;
+  GLuint scaled_luminance = 0, gaussian = 0, local_zone = 0;
   GLuint input = 0;
   int input_width = 0, input_height = 0;
   std::vector<Target> reduction;  // block sums, down to 1x1
@@ -40,19 +42,35 @@ struct Pipeline::Impl {
   bool has_state = false;
   Target output;
   GLenum output_format = 0;
+  // The local operator's buffers: L, the horizontal blur, V_i and V_{i+1}, and the
+  // selection (V_m, assigned) ping-pong. Empty while zones == 0.
+  Target scaled, blur_tmp, blurred[2], selection[2];
+  int current_blur = 0, current_selection = 0;
+  Precision precision = Precision::Fp16;
+  GLenum local_format = 0;
   ToneMapParams params;
   AdaptationParams adaptation_params;
   FrameStatistics statistics;
 
   ~Impl() {
     if (!gl.DeleteProgram) return;
-    for (GLuint p : {reduce_luminance, reduce, adaptation, global_operator}) gl.DeleteProgram(p);
+    for (GLuint p :
+         {reduce_luminance, reduce, adaptation, tone_map, scaled_luminance, gaussian, local_zone}) {
+      gl.DeleteProgram(p);
+    }
     release(output);
+    release_local();
     for (Target& t : reduction) release(t);
     release(state[0]);
     release(state[1]);
     gl.DeleteTextures(1, &input);
     gl.DeleteVertexArrays(1, &vao);
+  }
+
+  void release_local() {
+    for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1], &selection[0], &selection[1]})
+      release(*t);
+    local_format = 0;
   }
 
   void release(Target& t) {
@@ -81,6 +99,11 @@ struct Pipeline::Impl {
     return t;
   }
 
+  // Every program has u_round_to_half (common.glsl); only the local buffers in fp16 want it.
+  void set_rounding(GLuint program) {
+    gl.Uniform1i(at(program, "u_round_to_half"), params.zones > 0 && precision == Precision::Fp16);
+  }
+
   Target make_float_target(int width, int height) {
     return make_target(width, height, GL_RGBA32F, GL_RGBA, GL_FLOAT);
   }
@@ -106,6 +129,19 @@ struct Pipeline::Impl {
       input_width = width;
       input_height = height;
       release(output);
+      release_local();
+    }
+    const GLenum wanted = params.zones == 0 ? 0 : precision == Precision::Fp16 ? GL_R16F : GL_R32F;
+    if (wanted != local_format) {
+      release_local();
+      if (wanted) {
+        const GLenum pair = precision == Precision::Fp16 ? GL_RG16F : GL_RG32F;
+        for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1]})
+          *t = make_target(width, height, wanted, GL_RED, GL_FLOAT);
+        for (Target* t : {&selection[0], &selection[1]})
+          *t = make_target(width, height, pair, GL_RG, GL_FLOAT);
+      }
+      local_format = wanted;
     }
     if (!output.texture || output_format != format) {
       release(output);
@@ -186,11 +222,16 @@ struct Pipeline::Impl {
     current_state = next;
     has_state = true;
 
+    if (params.zones > 0) run_local();
+
     // The operator and the output encoding.
-    gl.UseProgram(global_operator);
+    gl.UseProgram(tone_map);
     bind_texture(0, input);
     bind_texture(1, state[current_state].texture);
-    const GLuint p = global_operator;
+    const GLuint p = tone_map;
+    bind_texture(2, params.zones > 0 ? selection[current_selection].texture : 0);
+    gl.Uniform1i(at(p, "u_selection"), 2);
+    gl.Uniform1i(at(p, "u_local"), params.zones > 0);
     gl.Uniform1i(at(p, "u_input"), 0);
     gl.Uniform1i(at(p, "u_state"), 1);
     gl.Uniform1f(at(p, "u_key"), static_cast<float>(params.key));
@@ -209,6 +250,75 @@ struct Pipeline::Impl {
     gl.BindFramebuffer(GL_FRAMEBUFFER, reduction.back().framebuffer);
     gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, r);
     statistics = {std::exp(static_cast<double>(s[3])), s[1], r[2], r[1]};
+  }
+
+  void blur(int zone, Target& into) {
+    const std::vector<double> kernel = tonemap::gaussian_kernel(tonemap::zone_scale(zone));
+    std::vector<float> weights(kernel.begin(), kernel.end());
+    gl.UseProgram(gaussian);
+    set_rounding(gaussian);
+    gl.Uniform1i(at(gaussian, "u_source"), 0);
+    gl.Uniform1i(at(gaussian, "u_radius"), static_cast<int>(kernel.size() / 2));
+    gl.Uniform1fv(at(gaussian, "u_weights"), static_cast<GLsizei>(weights.size()), weights.data());
+    bind_texture(0, scaled.texture);
+    gl.Uniform2i(at(gaussian, "u_direction"), 1, 0);
+    draw_into(blur_tmp);
+    bind_texture(0, blur_tmp.texture);
+    gl.Uniform2i(at(gaussian, "u_direction"), 0, 1);
+    draw_into(into);
+  }
+
+  void select(int zone, bool last) {
+    const int next = 1 - current_selection;
+    gl.UseProgram(local_zone);
+    bind_texture(0, selection[current_selection].texture);
+    bind_texture(1, blurred[current_blur].texture);
+    bind_texture(2, blurred[1 - current_blur].texture);
+    gl.Uniform1i(at(local_zone, "u_previous"), 0);
+    gl.Uniform1i(at(local_zone, "u_current"), 1);
+    gl.Uniform1i(at(local_zone, "u_next"), 2);
+    const double s = tonemap::zone_scale(zone);
+    gl.Uniform1f(at(local_zone, "u_sharpening"),
+                 static_cast<float>(std::exp2(params.phi) * params.key / (s * s)));
+    gl.Uniform1f(at(local_zone, "u_epsilon"), static_cast<float>(params.epsilon));
+    gl.Uniform1i(at(local_zone, "u_first"), zone == 0);
+    gl.Uniform1i(at(local_zone, "u_last"), last);
+    draw_into(selection[next]);
+    current_selection = next;
+  }
+
+  // Eq. 4 and 5: the blurs at s_i = 1.6^i with the reference's kernels, then the cumulative
+  // selection of V_m, two V buffers at a time.
+  void run_local() {
+    gl.UseProgram(scaled_luminance);
+    set_rounding(scaled_luminance);
+    bind_texture(0, input);
+    bind_texture(1, state[current_state].texture);
+    gl.Uniform1i(at(scaled_luminance, "u_input"), 0);
+    gl.Uniform1i(at(scaled_luminance, "u_state"), 1);
+    gl.Uniform1f(at(scaled_luminance, "u_key"), static_cast<float>(params.key));
+    gl.Uniform1f(at(scaled_luminance, "u_largest_finite"), FLT_MAX);
+    gl.Uniform1f(at(scaled_luminance, "u_storage_max"),
+                 precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
+    draw_into(scaled);
+    current_blur = 0;
+    blur(0, blurred[current_blur]);
+    for (int i = 0; i + 1 < params.zones; ++i) {
+      blur(i + 1, blurred[1 - current_blur]);
+      select(i, false);
+      current_blur = 1 - current_blur;
+    }
+    select(params.zones - 1, true);
+  }
+
+  Plane read_plane(const Target& t) {
+    std::vector<float> rgba(static_cast<size_t>(t.width) * t.height * 4);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.ReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_FLOAT, rgba.data());
+    Plane out(t.width, t.height, 1);
+    for (size_t i = 0; i < out.pixels(); ++i) out.data[i] = rgba[4 * i];
+    return out;
   }
 
   void check_error(const char* where) {
@@ -244,7 +354,10 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   impl->reduce_luminance = build_program(gl, header, "reduce_luminance.frag");
   impl->reduce = build_program(gl, header, "reduce.frag");
   impl->adaptation = build_program(gl, header, "adaptation.frag");
-  impl->global_operator = build_program(gl, header, "global_operator.frag");
+  impl->tone_map = build_program(gl, header, "tone_map.frag");
+  impl->scaled_luminance = build_program(gl, header, "scaled_luminance.frag");
+  impl->gaussian = build_program(gl, header, "gaussian.frag");
+  impl->local_zone = build_program(gl, header, "local_zone.frag");
   gl.GenVertexArrays(1, &impl->vao);
   for (Target& t : impl->state) t = impl->make_float_target(1, 1);
   impl->check_error("while building the pipeline");
@@ -254,13 +367,26 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
 Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Pipeline::~Pipeline() = default;
 
-void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation) {
+void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation,
+                              Precision precision) {
   params.validate();
   adaptation.validate();
-  if (params.zones != 0)
-    throw std::invalid_argument("zones: the GPU pipeline has the global operator only so far");
   impl_->params = params;
   impl_->adaptation_params = adaptation;
+  impl_->precision = precision;
+}
+
+Plane Pipeline::read_stage(Stage stage) {
+  if (impl_->local_format == 0) throw GpuError("read_stage: no local-operator frame has run");
+  switch (stage) {
+    case Stage::ScaledLuminance:
+      return impl_->read_plane(impl_->scaled);
+    case Stage::LargestConvolution:
+      return impl_->read_plane(impl_->blurred[impl_->current_blur]);
+    case Stage::LocalLuminance:
+      break;
+  }
+  return impl_->read_plane(impl_->selection[impl_->current_selection]);
 }
 
 ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {

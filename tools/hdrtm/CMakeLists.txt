@@ -4,6 +4,7 @@ add_executable(hdrtm
   compare_command.cpp
   stats_command.cpp
   convert_command.cpp
+  accuracy_command.cpp
   output.cpp
   frame_pattern.cpp
 )

@@ -13,5 +13,6 @@ Action add_map_command(CLI::App& app);
 Action add_compare_command(CLI::App& app);
 Action add_stats_command(CLI::App& app);
 Action add_convert_command(CLI::App& app);
+Action add_accuracy_command(CLI::App& app);
 
 }  // namespace hdrtm

@@ -29,6 +29,7 @@ struct MapOptions {
   long long first_frame = 0;
   std::string backend = "cpu";
   bool gles = false;
+  std::string precision = "fp16";
   tonemap::ToneMapParams params;
   tonemap::AdaptationParams adaptation;
 };
@@ -64,15 +65,12 @@ int run_map(const MapOptions& options) {
   tonemap::Adaptation adaptation(options.adaptation);
   GpuBackend gpu;
   if (options.backend == "gpu") {
-    if (params.zones > 0) {
-      throw std::invalid_argument(
-          "--backend gpu: the local operator (--zones > 0) is not on the GPU yet; use --backend "
-          "cpu");
-    }
     gpu.context = tonemap::gpu::HeadlessContext::create(options.gles ? tonemap::gpu::GlApi::OpenGLES
                                                                      : tonemap::gpu::GlApi::OpenGL);
     gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
-    gpu.pipeline->set_parameters(params, options.adaptation);
+    gpu.pipeline->set_parameters(params, options.adaptation,
+                                 options.precision == "fp32" ? tonemap::gpu::Precision::Fp32
+                                                             : tonemap::gpu::Precision::Fp16);
   }
 
   nlohmann::json frames = nlohmann::json::array();
@@ -167,7 +165,10 @@ int run_map(const MapOptions& options) {
           {"dither", options.dither}}},
         {"frames", frames},
     };
-    if (gpu.pipeline) report["gl_api"] = options.gles ? "gles" : "gl";
+    if (gpu.pipeline) {
+      report["gl_api"] = options.gles ? "gles" : "gl";
+      report["precision"] = options.precision;
+    }
     if (sequence) {
       report["adaptation"] = {{"dt", options.dt},
                               {"tau_up", options.adaptation.tau_up},
@@ -218,6 +219,10 @@ Action add_map_command(CLI::App& app) {
   cmd->add_option("--backend", options->backend,
                   "cpu: the double-precision reference; gpu: the GL pipeline (headless EGL)")
       ->check(CLI::IsMember({"cpu", "gpu"}))
+      ->capture_default_str();
+  cmd->add_option("--precision", options->precision,
+                  "With --backend gpu: storage of the local operator's buffers")
+      ->check(CLI::IsMember({"fp16", "fp32"}))
       ->capture_default_str();
   cmd->add_flag("--gles", options->gles,
                 "With --backend gpu: an OpenGL ES 3 context instead of OpenGL 3.3 core");

@@ -52,6 +52,14 @@ struct FrameStatistics {
   double min_luminance = 0;
 };
 
+// Storage of the local operator's intermediate buffers (scaled luminance, blurs, V_m). The
+// reduction chain and the adaptation state are always fp32: they hold sums over millions of
+// pixels and a state integrated over thousands of frames.
+enum class Precision { Fp16, Fp32 };
+
+// Intermediate results that tests compare stage by stage with the reference.
+enum class Stage { ScaledLuminance, LargestConvolution, LocalLuminance };
+
 class Pipeline {
  public:
   // Builds the passes in the current context; throws GpuError when the context lacks what
@@ -61,8 +69,13 @@ class Pipeline {
   Pipeline(const Pipeline&) = delete;
   Pipeline& operator=(const Pipeline&) = delete;
 
-  // Validates (std::invalid_argument) and keeps the parameters for the next frames.
-  void set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation = {});
+  // Validates (std::invalid_argument) and keeps the parameters for the next frames. The local
+  // operator's buffers exist only while zones > 0.
+  void set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation = {},
+                      Precision precision = Precision::Fp16);
+
+  // After a frame with zones > 0: L, V_{Z-1} or V_m of that frame, read back.
+  Plane read_stage(Stage stage);
 
   // One frame: uploads `image`, advances the adaptation by dt (the first frame, or `reset`,
   // adopts the frame's log-average), tone-maps and reads the result back, as linear floats

@@ -1,6 +1,8 @@
-// Scaled luminance (Eq. 2), the global operator with burn-out (Eq. 3, 4) and colour recovery
-// (Eq. 6), then the output encoding.
+// The last pass: scaled luminance (Eq. 2), the global operator with burn-out (Eq. 3, 4) or
+// the local one from V_m (Eq. 5), colour recovery (Eq. 6), then the output encoding.
 uniform sampler2D u_input;
+uniform bool u_local;
+uniform sampler2D u_selection;  // local operator: (V_m, assigned)
 uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
 uniform float u_key;
 uniform int u_white_mode;   // 0: inf, 1: max scaled luminance, 2: u_white
@@ -31,7 +33,7 @@ void main() {
   float l = scale * lw;
   float white = u_white_mode == 1 ? scale * state.z : u_white;
   float inv_white2 = (u_white_mode == 0 || white <= 0.0) ? 0.0 : 1.0 / (white * white);
-  float ld = (l / (1.0 + l)) * (1.0 + l * inv_white2);
+  float ld = u_local ? l / (1.0 + texelFetch(u_selection, p, 0).x) : (l / (1.0 + l)) * (1.0 + l * inv_white2);
   // GLSL leaves pow(0, 0) undefined; Eq. 6 with saturation 0 is grey Ld.
   vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(c / lw, vec3(u_saturation));
   vec3 rgb = lw > 0.0 ? chroma * ld : vec3(0.0);

@@ -1,0 +1,14 @@
+// Eq. 2 for the local operator's blurs: L = key / L̄w * Lw, in the storage precision.
+// In fp16 storage L is clamped to the largest half (65504) instead of becoming +Inf.
+uniform sampler2D u_input;
+uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
+uniform float u_key;
+uniform float u_largest_finite;
+uniform float u_storage_max;
+layout(location = 0) out vec4 o_scaled;
+
+void main() {
+  vec3 c = sanitize_rgb(texelFetch(u_input, ivec2(gl_FragCoord.xy), 0).rgb, u_largest_finite);
+  float l = u_key / texelFetch(u_state, ivec2(0), 0).y * luminance(c);
+  o_scaled = vec4(storage_round(min(l, u_storage_max)), 0.0, 0.0, 0.0);
+}
