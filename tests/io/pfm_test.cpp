@@ -49,6 +49,9 @@ TEST(Pfm, BadFilesGetPreciseMessages) {
   EXPECT_EQ(message_for("PF\n2 2\n-1.0\n" + std::string(20, 'a')),
             p + ": truncated PFM file: 20 bytes of pixel data, 48 expected");
   EXPECT_EQ(message_for("PF\n2 2"), p + ": truncated PFM header (no scale)");
+  // Bytes from the file are escaped: the error stays one plain line.
+  EXPECT_EQ(message_for("PF\n\x1b[2J\x07 2\n-1.0\n"),
+            p + ": corrupt PFM header: width '\\x1b[2J\\x07' is not an integer");
 }
 
 }  // namespace

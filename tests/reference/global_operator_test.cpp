@@ -85,3 +85,22 @@ TEST(ToneMap, NonFiniteAndNegativeInputsGiveFiniteOutput) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ToneMap, AbsurdParametersStillGiveFiniteOutput) {
+  tonemap::Image image(6, 2, 3, 0.5f);
+  image.at(1, 0, 1) = INFINITY;
+  for (int zones : {0, 8}) {
+    tonemap::ToneMapParams params;
+    params.zones = zones;
+    params.key = 1e308;  // key / L̄w overflows to +inf
+    for (double v : tonemap::tone_map(image, params).image.data)
+      EXPECT_TRUE(std::isfinite(v)) << zones;
+  }
+  tonemap::ToneMapParams params;
+  params.white = tonemap::White::parse("1e-300");  // 1 / white^2 overflows
+  for (double v : tonemap::tone_map(image, params).image.data) EXPECT_TRUE(std::isfinite(v));
+}
+
+}  // namespace

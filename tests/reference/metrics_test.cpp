@@ -53,3 +53,22 @@ TEST(Metrics, SizeMismatchIsRejected) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Metrics, InvalidFloorAndHugeBorderAreRejectedCleanly) {
+  tonemap::ImageD a(4, 4, 3, 0.5);
+  tonemap::CompareOptions options;
+  options.floor = NAN;
+  EXPECT_THROW(tonemap::compare(a, a, options), std::invalid_argument);
+  options = {};
+  options.border = 2000000000;
+  try {
+    tonemap::compare(a, a, options);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the border leaves no pixel to compare");
+  }
+}
+
+}  // namespace

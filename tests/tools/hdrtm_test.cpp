@@ -121,6 +121,11 @@ TEST(HdrtmMap, BadArgumentsAreUsageErrors) {
       {"map " + in + " -o " + dir.file("o.png") + " --white bright",
        "white: expected 'inf', 'max' or a positive number"},
       {"frobnicate", "A subcommand is required"},
+      {"map " + in + " -o " + dir.file("o.png") + " --key nan",
+       "--key: must be a positive number, got 'nan'"},
+      {"map " + in + " " + in + " -o " + dir.file("o_%d.png") +
+           " --first-frame 9223372036854775807",
+       "--first-frame: must be between 0 and"},
   };
   for (const Case& c : cases) {
     const auto r = test::run(hdrtm(c.args));

@@ -33,7 +33,8 @@ std::string scale_name(int zone) {
 }  // namespace
 
 std::vector<StageError> stage_errors(Pipeline& pipeline, const Image& image,
-                                     const ToneMapParams& params, Precision precision) {
+                                     const ToneMapParams& params, Precision precision,
+                                     BlurMethod blur) {
   if (params.zones < 1)
     throw std::invalid_argument("stage_errors: needs the local operator (zones > 0)");
   const Plane lw = luminance(image);
@@ -46,14 +47,14 @@ std::vector<StageError> stage_errors(Pipeline& pipeline, const Image& image,
   // The smallest convolution: a one-zone frame leaves V_0 in the pipeline.
   ToneMapParams one_zone = params;
   one_zone.zones = 1;
-  pipeline.set_parameters(one_zone, {}, precision);
+  pipeline.set_parameters(one_zone, {}, precision, blur);
   pipeline.process_linear(image, 0.0, true);
   errors.push_back(
       {"scaled luminance", plane_error(scaled, pipeline.read_stage(Stage::ScaledLuminance))});
   errors.push_back({scale_name(0), plane_error(gaussian_blur(scaled, zone_scale(0)),
                                                pipeline.read_stage(Stage::LargestConvolution))});
 
-  pipeline.set_parameters(params, {}, precision);
+  pipeline.set_parameters(params, {}, precision, blur);
   const ImageD final_image = pipeline.process_linear(image, 0.0, true);
   const int last = params.zones - 1;
   if (last > 0) {

@@ -16,6 +16,25 @@ namespace {
 
 constexpr int kReductionBlock = 8;  // each reduction texel sums an 8x8 block
 
+// The pyramid blur takes the level 2^k with k = floor(log2(sigma / kPyramidSigma)), so that at
+// least kPyramidSigma low-resolution pixels of blur remain to be done there.
+constexpr double kPyramidSigma = 1.5;
+
+int pyramid_level(int zone) {
+  const double sigma = tonemap::zone_scale(zone) / 4.0;
+  return std::max(0, static_cast<int>(std::floor(std::log2(sigma / kPyramidSigma))));
+}
+
+// The Gaussian scale to apply at level k so that downsampling (a box of 2^k: variance
+// (4^k - 1) / 12), this blur (the reference's kernel: sigma^2 + 1/12) and bilinear
+// upsampling (a tent: 4^k / 6) add up to the variance of the full-resolution kernel.
+double pyramid_scale(int zone, int level) {
+  const double sigma = tonemap::zone_scale(zone) / 4.0;
+  const double f = std::ldexp(1.0, 2 * level);  // 4^k
+  const double low = (sigma * sigma + 1.0 / 12.0 - (f - 1.0) / 12.0 - f / 6.0) / f - 1.0 / 12.0;
+  return 4.0 * std::sqrt(std::max(low, 0.0625));
+}
+
 // A colour texture with its framebuffer.
 struct Target {
   GLuint texture = 0;
@@ -33,7 +52,7 @@ struct Pipeline::Impl {
   bool gles = false;
   GLuint vao = 0;
   GLuint reduce_luminance = 0, reduce = 0, adaptation = 0, tone_map = 0;
-  GLuint scaled_luminance = 0, gaussian = 0, local_zone = 0;
+  GLuint scaled_luminance = 0, gaussian = 0, local_zone = 0, downsample = 0, upsample = 0;
   GLuint input = 0;
   int input_width = 0, input_height = 0;
   std::vector<Target> reduction;  // block sums, down to 1x1
@@ -47,7 +66,13 @@ struct Pipeline::Impl {
   Target scaled, blur_tmp, blurred[2], selection[2];
   int current_blur = 0, current_selection = 0;
   Precision precision = Precision::Fp16;
+  BlurMethod blur_method = BlurMethod::Exact;
   GLenum local_format = 0;
+  // Pyramid blur: per level k >= 1, the downsampled L, a horizontal pass and the blurred level.
+  struct Level {
+    Target scaled, tmp, blurred;
+  };
+  std::vector<Level> levels;  // levels[k - 1]
   ToneMapParams params;
   AdaptationParams adaptation_params;
   FrameStatistics statistics;
@@ -70,7 +95,15 @@ struct Pipeline::Impl {
   void release_local() {
     for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1], &selection[0], &selection[1]})
       release(*t);
+    release_levels();
     local_format = 0;
+  }
+
+  void release_levels() {
+    for (Level& l : levels) {
+      for (Target* t : {&l.scaled, &l.tmp, &l.blurred}) release(*t);
+    }
+    levels.clear();
   }
 
   void release(Target& t) {
@@ -142,6 +175,20 @@ struct Pipeline::Impl {
           *t = make_target(width, height, pair, GL_RG, GL_FLOAT);
       }
       local_format = wanted;
+    }
+    const int needed =
+        wanted && blur_method == BlurMethod::Pyramid ? pyramid_level(params.zones - 1) : 0;
+    if (static_cast<int>(levels.size()) != needed) {
+      release_levels();
+      int w = width, h = height;
+      for (int k = 1; k <= needed; ++k) {
+        w = (w + 1) / 2;
+        h = (h + 1) / 2;
+        Level l;
+        for (Target* t : {&l.scaled, &l.tmp, &l.blurred})
+          *t = make_target(w, h, wanted, GL_RED, GL_FLOAT);
+        levels.push_back(l);
+      }
     }
     if (!output.texture || output_format != format) {
       release(output);
@@ -252,20 +299,48 @@ struct Pipeline::Impl {
     statistics = {std::exp(static_cast<double>(s[3])), s[1], r[2], r[1]};
   }
 
-  void blur(int zone, Target& into) {
-    const std::vector<double> kernel = tonemap::gaussian_kernel(tonemap::zone_scale(zone));
+  // Two passes of the separable Gaussian of scale `s`: source -> tmp -> into.
+  void separable_blur(double s, const Target& source, const Target& tmp, const Target& into) {
+    const std::vector<double> kernel = tonemap::gaussian_kernel(s);
     std::vector<float> weights(kernel.begin(), kernel.end());
     gl.UseProgram(gaussian);
     set_rounding(gaussian);
     gl.Uniform1i(at(gaussian, "u_source"), 0);
     gl.Uniform1i(at(gaussian, "u_radius"), static_cast<int>(kernel.size() / 2));
     gl.Uniform1fv(at(gaussian, "u_weights"), static_cast<GLsizei>(weights.size()), weights.data());
-    bind_texture(0, scaled.texture);
+    bind_texture(0, source.texture);
     gl.Uniform2i(at(gaussian, "u_direction"), 1, 0);
-    draw_into(blur_tmp);
-    bind_texture(0, blur_tmp.texture);
+    draw_into(tmp);
+    bind_texture(0, tmp.texture);
     gl.Uniform2i(at(gaussian, "u_direction"), 0, 1);
     draw_into(into);
+  }
+
+  void blur(int zone, Target& into) {
+    const int k = blur_method == BlurMethod::Pyramid ? pyramid_level(zone) : 0;
+    if (k == 0) {
+      separable_blur(tonemap::zone_scale(zone), scaled, blur_tmp, into);
+      return;
+    }
+    Level& level = levels[k - 1];
+    separable_blur(pyramid_scale(zone, k), level.scaled, level.tmp, level.blurred);
+    gl.UseProgram(upsample);
+    set_rounding(upsample);
+    bind_texture(0, level.blurred.texture);
+    gl.Uniform1i(at(upsample, "u_source"), 0);
+    gl.Uniform1f(at(upsample, "u_factor"), static_cast<float>(1 << k));
+    draw_into(into);
+  }
+
+  // The pyramid of L, once per frame, as deep as the largest zone needs.
+  void build_levels() {
+    gl.UseProgram(downsample);
+    set_rounding(downsample);
+    gl.Uniform1i(at(downsample, "u_source"), 0);
+    for (size_t k = 0; k < levels.size(); ++k) {
+      bind_texture(0, k == 0 ? scaled.texture : levels[k - 1].scaled.texture);
+      draw_into(levels[k].scaled);
+    }
   }
 
   void select(int zone, bool last) {
@@ -301,6 +376,7 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(scaled_luminance, "u_storage_max"),
                  precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
     draw_into(scaled);
+    build_levels();
     current_blur = 0;
     blur(0, blurred[current_blur]);
     for (int i = 0; i + 1 < params.zones; ++i) {
@@ -358,6 +434,8 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   impl->scaled_luminance = build_program(gl, header, "scaled_luminance.frag");
   impl->gaussian = build_program(gl, header, "gaussian.frag");
   impl->local_zone = build_program(gl, header, "local_zone.frag");
+  impl->downsample = build_program(gl, header, "downsample.frag");
+  impl->upsample = build_program(gl, header, "upsample.frag");
   gl.GenVertexArrays(1, &impl->vao);
   for (Target& t : impl->state) t = impl->make_float_target(1, 1);
   impl->check_error("while building the pipeline");
@@ -368,12 +446,13 @@ Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Pipeline::~Pipeline() = default;
 
 void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation,
-                              Precision precision) {
+                              Precision precision, BlurMethod blur) {
   params.validate();
   adaptation.validate();
   impl_->params = params;
   impl_->adaptation_params = adaptation;
   impl_->precision = precision;
+  impl_->blur_method = blur;
 }
 
 Plane Pipeline::read_stage(Stage stage) {

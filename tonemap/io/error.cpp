@@ -1,11 +1,34 @@
+#include <cstdio>
 #include <string>
 
 #include "tonemap/io.hpp"
 
 namespace tonemap {
 
+namespace {
+
+// Text from a file (channel names, header tokens, decoder messages) can hold newlines and
+// terminal escapes: every error stays one plain line.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c >= 0x20 && c != 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+      out += escaped;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 IoError::IoError(const std::string& path, const std::string& problem)
-    : std::runtime_error(path + ": " + problem), path_(path), problem_(problem) {}
+    : std::runtime_error(printable(path) + ": " + printable(problem)),
+      path_(path),
+      problem_(problem) {}
 
 void check_dimensions(const std::string& path, long long width, long long height) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);

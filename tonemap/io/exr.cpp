@@ -96,29 +96,36 @@ Image read_flat_part(const std::string& path, Imf::MultiPartInputFile& file) {
 
   const Window win = data_window(path, header);
   const int out_channels = alpha ? 4 : 3;
-  Image image(win.width, win.height, out_channels);
+  Image image(win.width, 0, out_channels);
   const size_t x_stride = sizeof(float) * out_channels;
   const size_t y_stride = x_stride * win.width;
-  char* base = reinterpret_cast<char*>(image.data.data()) -
-               static_cast<ptrdiff_t>(win.min_x) * x_stride -
-               static_cast<ptrdiff_t>(win.min_y) * y_stride;
-  Imf::FrameBuffer frame;
-  auto slice = [&](const char* name, int offset) {
-    frame.insert(
-        name, Imf::Slice(Imf::FLOAT, base + offset * sizeof(float), x_stride, y_stride, 1, 1, 0.0));
-  };
-  if (rgb) {
-    slice("R", 0);
-    slice("G", 1);
-    slice("B", 2);
-  } else {
-    slice("Y", 0);
-  }
-  if (alpha) slice("A", 3);
-
   Imf::InputPart part(file, 0);
-  part.setFrameBuffer(frame);
-  part.readPixels(win.min_y, win.min_y + win.height - 1);
+  // Bands of rows into a buffer that grows as they arrive: a short file that claims a huge
+  // size fails on its first missing rows, not after allocating the whole image.
+  constexpr int kBand = 256;
+  for (int y0 = 0; y0 < win.height; y0 += kBand) {
+    const int rows = std::min(kBand, win.height - y0);
+    image.data.resize(image.data.size() + static_cast<size_t>(rows) * win.width * out_channels);
+    image.height = y0 + rows;
+    char* base = reinterpret_cast<char*>(image.data.data()) -
+                 static_cast<ptrdiff_t>(win.min_x) * x_stride -
+                 static_cast<ptrdiff_t>(win.min_y) * y_stride;
+    Imf::FrameBuffer frame;
+    auto slice = [&](const char* name, int offset) {
+      frame.insert(name, Imf::Slice(Imf::FLOAT, base + offset * sizeof(float), x_stride, y_stride,
+                                    1, 1, 0.0));
+    };
+    if (rgb) {
+      slice("R", 0);
+      slice("G", 1);
+      slice("B", 2);
+    } else {
+      slice("Y", 0);
+    }
+    if (alpha) slice("A", 3);
+    part.setFrameBuffer(frame);
+    part.readPixels(win.min_y + y0, win.min_y + y0 + rows - 1);
+  }
   if (!rgb) {
     for (size_t i = 0; i < image.pixels(); ++i)
       image.pixel(i)[1] = image.pixel(i)[2] = image.pixel(i)[0];

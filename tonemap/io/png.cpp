@@ -17,14 +17,17 @@ Image read_png(const std::string& path) {
   const io::StbDecoded decoded = io::stb_decode(path, bytes, false, "PNG");
   const bool grey = decoded.channels <= 2;
   const bool alpha = decoded.channels == 2 || decoded.channels == 4;
-  Image8 encoded(decoded.width, decoded.height, alpha ? 4 : 3);
-  for (size_t i = 0; i < encoded.pixels(); ++i) {
+  // Straight to float through a table: one lookup a sample, no double-precision copy.
+  float srgb_to_linear[256];
+  for (int v = 0; v < 256; ++v) srgb_to_linear[v] = static_cast<float>(srgb_decode(v / 255.0));
+  Image image(decoded.width, decoded.height, alpha ? 4 : 3);
+  for (size_t i = 0; i < image.pixels(); ++i) {
     const unsigned char* src = &decoded.bytes[i * decoded.channels];
-    unsigned char* dst = encoded.pixel(i);
-    for (int c = 0; c < 3; ++c) dst[c] = grey ? src[0] : src[c];
-    if (alpha) dst[3] = src[decoded.channels - 1];
+    float* dst = image.pixel(i);
+    for (int c = 0; c < 3; ++c) dst[c] = srgb_to_linear[grey ? src[0] : src[c]];
+    if (alpha) dst[3] = src[decoded.channels - 1] / 255.0f;
   }
-  return convert_raster<float>(decode_srgb8(encoded));
+  return image;
 }
 
 void write_png(const std::string& path, const Image8& image) {

@@ -3,6 +3,7 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #include "io/atomic_file.hpp"
@@ -59,6 +60,8 @@ void check_scanlines(const std::string& path, const std::vector<unsigned char>& 
 
 Image read_radiance_hdr(const std::string& path) {
   const std::vector<unsigned char> bytes = io::read_bytes(path);
+  if (bytes.size() > static_cast<size_t>(INT32_MAX))
+    throw IoError(path, "file too large (over 2 GiB)");
   if (bytes.size() < 2 || bytes[0] != '#' || bytes[1] != '?' ||
       !stbi_is_hdr_from_memory(bytes.data(), static_cast<int>(bytes.size()))) {
     throw IoError(path, "not a Radiance .hdr file (no #?RADIANCE or #?RGBE signature)");
@@ -70,6 +73,12 @@ Image read_radiance_hdr(const std::string& path) {
                   std::string("corrupt Radiance .hdr header (") + stbi_failure_reason() + ")");
   }
   check_dimensions(path, width, height);
+  // stb_image decodes into one allocation of at most 2^31 bytes of float RGB.
+  if (static_cast<unsigned long long>(width) * height * 3 * sizeof(float) >
+      static_cast<unsigned long long>(INT32_MAX)) {
+    throw IoError(path, "image too large for the Radiance reader (" + std::to_string(width) + "x" +
+                            std::to_string(height) + "; at most 178956970 pixels)");
+  }
   check_scanlines(path, bytes, width, height);
   io::StbDecoded decoded = io::stb_decode(path, bytes, true, "Radiance .hdr");
   Image image(decoded.width, decoded.height, 3);

@@ -59,7 +59,9 @@ Image read_tiff(const std::string& path) {
   }
   const bool grey = samples <= 2;
   const bool alpha = samples == 2 || samples == 4;
-  Image image(static_cast<int>(width), static_cast<int>(height), alpha ? 4 : 3);
+  // Rows are appended as they are read: a short file that claims a huge size fails on its
+  // first missing row, not after allocating the whole image.
+  Image image(static_cast<int>(width), 0, alpha ? 4 : 3);
   std::vector<float> row(static_cast<size_t>(width) * samples);
   if (TIFFScanlineSize(tif.get()) != static_cast<tmsize_t>(row.size() * sizeof(float))) {
     throw IoError(path, "unexpected TIFF scanline size");
@@ -69,6 +71,8 @@ Image read_tiff(const std::string& path) {
       throw IoError(path,
                     tiff_problem("corrupt or truncated TIFF data at row " + std::to_string(y)));
     }
+    image.data.resize(image.data.size() + static_cast<size_t>(width) * image.channels);
+    image.height = static_cast<int>(y) + 1;
     for (uint32_t x = 0; x < width; ++x) {
       const float* src = &row[static_cast<size_t>(x) * samples];
       float* dst = &image.at(static_cast<int>(x), static_cast<int>(y));

@@ -23,11 +23,17 @@ double resolve_white(const White& white, const Plane& scaled_luminance) {
 
 Plane global_operator(const Plane& scaled_luminance, double white) {
   Plane out = scaled_luminance;
-  const double inv_white2 = std::isinf(white) ? 0.0 : 1.0 / (white * white);
+  const bool burn_out = !std::isinf(white);
   for (double& l : out.data) {
-    // Written as (l / (1 + l)) * (1 + l / w^2) so that l up to 1e308 neither overflows nor
-    // loses the limit 1 of Eq. 3.
-    l = (l / (1.0 + l)) * (1.0 + l * inv_white2);
+    // Written as (l / (1 + l)) * (1 + (l / w) / w) so that l up to 1e308 and w down to 1e-300
+    // neither overflow nor lose the limit 1 of Eq. 3; an infinite l (an absurd key) takes
+    // that limit.
+    const double ratio = std::isinf(l) ? 1.0 : l / (1.0 + l);
+    // A white point far below L burns out beyond any representable display value: cap it at
+    // the largest float so that every output format stays finite.
+    l = burn_out ? std::min(ratio * (1.0 + (l / white) / white),
+                            double{std::numeric_limits<float>::max()})
+                 : ratio;
   }
   return out;
 }

@@ -48,7 +48,11 @@ LocalOperatorResult local_operator(const Plane& scaled_luminance, double key, do
 
   result.display = scaled_luminance;
   for (size_t p = 0; p < n; ++p) {
-    result.display.data[p] /= 1.0 + result.local_luminance.data[p];
+    double& ld = result.display.data[p];
+    const double v = result.local_luminance.data[p];
+    // inf / (1 + inf) is the limit 1 (an absurd key); V is a weighted mean of L, so V = inf
+    // with a finite L means L is tiny beside it: 0.
+    ld = std::isinf(ld) ? 1.0 : std::isinf(v) ? 0.0 : ld / (1.0 + v);
   }
   return result;
 }

@@ -1,10 +1,14 @@
 #include <cmath>
+#include <stdexcept>
 
 #include "tonemap/reference.hpp"
 
 namespace tonemap {
 
 double log_average(const Plane& world_luminance, double delta) {
+  if (!(std::isfinite(delta) && delta >= 0)) {
+    throw std::invalid_argument("delta: must be a finite number >= 0");
+  }
   if (world_luminance.data.empty()) return 1.0;
   // Neumaier's compensated sum: the error stays at a few ulps for any image size, where a
   // naive running sum of 10^8 terms would lose about 8 digits.

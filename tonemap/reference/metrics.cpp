@@ -31,8 +31,11 @@ ErrorMetrics compare(const ImageD& reference, const ImageD& test, const CompareO
   if (reference.channels < 3 || test.channels < 3) {
     throw std::invalid_argument("both images need RGB channels");
   }
+  if (!(std::isfinite(options.floor) && options.floor > 0)) {
+    throw std::invalid_argument("floor: must be a positive finite number");
+  }
   const int b = std::max(0, options.border);
-  if (2 * b >= reference.width || 2 * b >= reference.height) {
+  if (b >= (reference.width + 1) / 2 || b >= (reference.height + 1) / 2) {
     throw std::invalid_argument("the border leaves no pixel to compare");
   }
 

@@ -18,6 +18,7 @@ struct AccuracyArgs {
   std::vector<std::string> precisions{"fp32", "fp16"};
   std::string json;
   bool gles = false;
+  std::string blur = "exact";
   tonemap::ToneMapParams params;
 };
 
@@ -35,7 +36,9 @@ int run_accuracy(AccuracyArgs args) {
     for (const std::string& precision : args.precisions) {
       const auto errors = tonemap::gpu::stage_errors(
           *pipeline, image, args.params,
-          precision == "fp32" ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16);
+          precision == "fp32" ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16,
+          args.blur == "pyramid" ? tonemap::gpu::BlurMethod::Pyramid
+                                 : tonemap::gpu::BlurMethod::Exact);
       for (const auto& e : errors) {
         char row[256];
         std::snprintf(row, sizeof row, "| %s | %s | %s | %.4g | %.4g | %.3g |\n", input.c_str(),
@@ -66,6 +69,8 @@ Action add_accuracy_command(CLI::App& app) {
       ->check(CLI::Range(0, 8));
   cmd->add_option("--precision", args->precisions, "fp16 and/or fp32")
       ->check(CLI::IsMember({"fp16", "fp32"}));
+  cmd->add_option("--blur", args->blur, "exact or pyramid")
+      ->check(CLI::IsMember({"exact", "pyramid"}));
   cmd->add_flag("--gles", args->gles, "An OpenGL ES 3.0 context instead of OpenGL 3.3 core");
   cmd->add_option("--json", args->json, "Write the rows as JSON to this file");
   return [args] { return run_accuracy(*args); };

@@ -6,6 +6,7 @@
 #include "output.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/metrics.hpp"
+#include "validators.hpp"
 
 namespace hdrtm {
 
@@ -56,11 +57,11 @@ Action add_compare_command(CLI::App& app) {
   cmd->add_flag("--clip", args->options.clip,
                 "Clamp both images to [0, 1] first (compare display values)");
   cmd->add_option("--border", args->options.border, "Leave out pixels this close to an edge")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   cmd->add_option("--floor", args->options.floor,
                   "Smallest |reference| a relative error divides by")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   return [args] { return run_compare(*args); };
 }

@@ -14,6 +14,7 @@
 #include "tonemap/gpu.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
+#include "validators.hpp"
 
 namespace hdrtm {
 
@@ -30,6 +31,7 @@ struct MapOptions {
   std::string backend = "cpu";
   bool gles = false;
   std::string precision = "fp16";
+  std::string blur = "exact";
   tonemap::ToneMapParams params;
   tonemap::AdaptationParams adaptation;
 };
@@ -54,6 +56,13 @@ int run_map(const MapOptions& options) {
   if (sequence && !pattern.numbered()) {
     throw std::invalid_argument(
         "several inputs need an output pattern with a frame number, e.g. out_%04d.png");
+  }
+  if (options.first_frame < 0 ||
+      options.first_frame >
+          std::numeric_limits<long long>::max() - static_cast<long long>(options.inputs.size())) {
+    throw std::invalid_argument("--first-frame: must be between 0 and " +
+                                std::to_string(std::numeric_limits<long long>::max() -
+                                               static_cast<long long>(options.inputs.size())));
   }
   if (sequence && !(options.dt > 0 && std::isfinite(options.dt))) {
     throw std::invalid_argument("--dt: must be a positive number of seconds");
@@ -168,6 +177,7 @@ int run_map(const MapOptions& options) {
     if (gpu.pipeline) {
       report["gl_api"] = options.gles ? "gles" : "gl";
       report["precision"] = options.precision;
+      report["blur"] = options.blur;
     }
     if (sequence) {
       report["adaptation"] = {{"dt", options.dt},
@@ -185,8 +195,9 @@ int run_map(const MapOptions& options) {
 Action add_map_command(CLI::App& app) {
   auto options = std::make_shared<MapOptions>();
   CLI::App* cmd = app.add_subcommand("map", "Tone-map an HDR image, or a sequence of frames");
-  cmd->add_option("inputs", options->inputs,
-                  "Input images (OpenEXR, Radiance .hdr, PFM); several form a sequence")
+  cmd->add_option(
+         "inputs", options->inputs,
+         "Input images (OpenEXR, Radiance .hdr, PFM, float TIFF, PNG); several form a sequence")
       ->required();
   cmd->add_option("-o,--output", options->output,
                   "Output file (.png: 8-bit sRGB; .exr/.pfm/.hdr: linear float); for a sequence a "
@@ -197,22 +208,23 @@ Action add_map_command(CLI::App& app) {
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
   cmd->add_option("--key", p.key, "Key value a (Eq. 2)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   cmd->add_option("--phi", p.phi, "Sharpening phi of the local operator (Eq. 4)")
-      ->check(CLI::Range(0.0, 64.0))
+      ->check(number_in(0.0, 64.0, "in [0, 64]"))
       ->capture_default_str();
   cmd->add_option("--epsilon", p.epsilon, "Activity threshold of the local operator (Eq. 5)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   cmd->add_option("--saturation", p.saturation, "Colour saturation alpha (Eq. 6)")
-      ->check(CLI::Range(0.0, 4.0))
+      ->check(number_in(0.0, 4.0, "in [0, 4]"))
       ->capture_default_str();
   cmd->add_option("--white", options->white,
                   "Burn-out white point of the global operator: inf, max or a scaled luminance")
+      ->check(white_point())
       ->capture_default_str();
   cmd->add_option("--delta", p.delta, "Guard against log(0) in the log-average (Eq. 1)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   cmd->add_flag("--dither", options->dither, "Dither the 8-bit output (+-1 LSB triangular noise)");
   cmd->add_option("--json", options->json, "Write a JSON report to this file");
@@ -224,16 +236,23 @@ Action add_map_command(CLI::App& app) {
                   "With --backend gpu: storage of the local operator's buffers")
       ->check(CLI::IsMember({"fp16", "fp32"}))
       ->capture_default_str();
+  cmd->add_option(
+         "--blur", options->blur,
+         "With --backend gpu: the local operator's Gaussians, exact or at reduced resolution")
+      ->check(CLI::IsMember({"exact", "pyramid"}))
+      ->capture_default_str();
   cmd->add_flag("--gles", options->gles,
                 "With --backend gpu: an OpenGL ES 3 context instead of OpenGL 3.3 core");
-  cmd->add_option("--dt", options->dt, "Sequence: seconds between frames")->capture_default_str();
+  cmd->add_option("--dt", options->dt, "Sequence: seconds between frames")
+      ->check(positive_number())
+      ->capture_default_str();
   cmd->add_option("--tau-up", options->adaptation.tau_up,
                   "Sequence: adaptation time constant towards brighter scenes, seconds")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   cmd->add_option("--tau-down", options->adaptation.tau_down,
                   "Sequence: adaptation time constant towards darker scenes, seconds")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   cmd->add_option("--dt-max", options->adaptation.dt_max,
                   "Sequence: largest time step the adaptation takes, seconds (inf: no cap)")

@@ -6,6 +6,7 @@
 #include "output.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/statistics.hpp"
+#include "validators.hpp"
 
 namespace hdrtm {
 
@@ -60,7 +61,7 @@ Action add_stats_command(CLI::App& app) {
   cmd->add_option("input", args->input, "Input image")->required();
   cmd->add_option("--json", args->json, "Write the statistics as JSON to this file");
   cmd->add_option("--delta", args->delta, "Guard against log(0) in the log-average")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   return [args] { return run_stats(*args); };
 }

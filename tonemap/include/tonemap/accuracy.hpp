@@ -18,6 +18,7 @@ struct StageError {
 // with `params` (zones > 0) and `precision`, and compares scaled luminance, the smallest and
 // the largest convolution, V_m and the final linear image.
 std::vector<StageError> stage_errors(Pipeline& pipeline, const Image& image,
-                                     const ToneMapParams& params, Precision precision);
+                                     const ToneMapParams& params, Precision precision,
+                                     BlurMethod blur = BlurMethod::Exact);
 
 }  // namespace tonemap::gpu

@@ -57,6 +57,11 @@ struct FrameStatistics {
 // pixels and a state integrated over thousands of frames.
 enum class Precision { Fp16, Fp32 };
 
+// How the local operator's large Gaussians are computed: `Exact` with the reference's weights
+// at full resolution; `Pyramid` at 2^k times lower resolution for scales whose sigma is at
+// least 3 px (box-downsampled, blurred with the remaining variance, bilinearly upsampled).
+enum class BlurMethod { Exact, Pyramid };
+
 // Intermediate results that tests compare stage by stage with the reference.
 enum class Stage { ScaledLuminance, LargestConvolution, LocalLuminance };
 
@@ -72,7 +77,7 @@ class Pipeline {
   // Validates (std::invalid_argument) and keeps the parameters for the next frames. The local
   // operator's buffers exist only while zones > 0.
   void set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation = {},
-                      Precision precision = Precision::Fp16);
+                      Precision precision = Precision::Fp16, BlurMethod blur = BlurMethod::Exact);
 
   // After a frame with zones > 0: L, V_{Z-1} or V_m of that frame, read back.
   Plane read_stage(Stage stage);

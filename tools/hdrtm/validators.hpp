@@ -1,0 +1,52 @@
+// Option checks with short messages; CLI11's own number checks accept NaN and print the
+// largest double in full.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "tonemap/params.hpp"
+
+namespace hdrtm {
+
+// A number in [lo, hi] (finite unless hi is infinite).
+inline CLI::Validator number_in(double lo, double hi, const std::string& description) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || std::isnan(v) || v < lo ||
+            v > hi || (std::isinf(v) && !std::isinf(hi))) {
+          return "must be " + description + ", got '" + text + "'";
+        }
+        return {};
+      },
+      description);
+}
+
+inline CLI::Validator positive_number() {
+  return number_in(std::nextafter(0.0, 1.0), HUGE_VAL, "a positive number").name("POSITIVE");
+}
+
+inline CLI::Validator non_negative_number() {
+  return number_in(0.0, std::numeric_limits<double>::max(), "a number >= 0").name("NON-NEGATIVE");
+}
+
+inline CLI::Validator white_point() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          tonemap::White::parse(text);
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+        return {};
+      },
+      "inf|max|V");
+}
+
+}  // namespace hdrtm
