@@ -112,3 +112,24 @@ TEST(GpuLocalGles, FinalImageInAnEsContext) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(GpuPyramid, FinalImageWithinOnePercentOfTheExactReference) {
+  auto context = tonemap::gpu::HeadlessContext::create();
+  auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
+  tonemap::ToneMapParams params;
+  params.zones = 8;
+  for (const char* name : {"city", "forest", "interior", "studio", "sunrise"}) {
+    const tonemap::Image image =
+        tonemap::read_image(test::data_path(std::string("hdr/") + name + ".exr"));
+    for (Precision precision : {Precision::Fp32, Precision::Fp16}) {
+      const auto errors = tonemap::gpu::stage_errors(*pipeline, image, params, precision,
+                                                     tonemap::gpu::BlurMethod::Pyramid);
+      EXPECT_LE(errors.back().error.rms_percent, 1.0) << name;
+      EXPECT_EQ(errors.back().error.skipped, 0u);
+    }
+  }
+}
+
+}  // namespace
