@@ -83,6 +83,26 @@ TEST(HdrtmMap, GpuBackendMatchesTheReference) {
   EXPECT_LE(json_file(dir.file("l.json"))["rms_percent"].get<double>(), 1.051);
 }
 
+TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {
+  test::TempDir dir;
+  const auto r = test::run(
+      hdrtm("bench --size 64x32 --zones 0 --zones 2 --frames 1 --json " + dir.file("b.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json rows = json_file(dir.file("b.json"));
+  ASSERT_EQ(rows.size(), 1u + 2 * 2);  // zones 0 once; zones 2 for both blurs and precisions
+  for (const auto& row : rows) {
+    for (const char* key : {"width", "height", "zones", "blur", "precision", "stage_ms", "total_ms",
+                            "copy_ms", "copies"}) {
+      EXPECT_TRUE(row.contains(key)) << key;
+    }
+    EXPECT_GT(row["total_ms"].get<double>(), 0.0);
+    EXPECT_NEAR(row["copies"].get<double>(),
+                row["total_ms"].get<double>() / row["copy_ms"].get<double>(), 1e-9);
+  }
+  EXPECT_TRUE(rows[1]["stage_ms"].contains("blur"));
+  EXPECT_FALSE(rows[0]["stage_ms"].contains("blur"));  // the global operator runs no blur pass
+}
+
 TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
   test::TempDir dir;
   // A dark frame, then four bright ones: the adapted luminance climbs towards the bright one.

@@ -76,11 +76,54 @@ struct Pipeline::Impl {
   ToneMapParams params;
   AdaptationParams adaptation_params;
   FrameStatistics statistics;
+  // Timer queries: one per pass while timing is on, summed per stage after the frame.
+  bool timing = false;
+  std::vector<GLuint> query_pool;
+  std::vector<std::pair<std::string, GLuint>> queries;
+  std::map<std::string, double> stage_ms;
+  bool query_open = false;
+  GLuint copy = 0;
+
+  void begin(const char* stage) {
+    if (!timing) return;
+    end();
+    if (queries.size() == query_pool.size()) {
+      GLuint q = 0;
+      gl.GenQueries(1, &q);
+      query_pool.push_back(q);
+    }
+    const GLuint q = query_pool[queries.size()];
+    queries.emplace_back(stage, q);
+    gl.BeginQuery(GL_TIME_ELAPSED, q);
+    query_open = true;
+  }
+
+  void end() {
+    if (!query_open) return;
+    // A deferred renderer (llvmpipe) runs the pass only when flushed: finish inside the query
+    // so that it measures the work, not its submission.
+    gl.Finish();
+    gl.EndQuery(GL_TIME_ELAPSED);
+    query_open = false;
+  }
+
+  void collect() {
+    end();
+    stage_ms.clear();
+    for (const auto& [stage, q] : queries) {
+      GLuint64 ns = 0;
+      gl.GetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+      stage_ms[stage] += static_cast<double>(ns) * 1e-6;
+    }
+    queries.clear();
+  }
 
   ~Impl() {
     if (!gl.DeleteProgram) return;
-    for (GLuint p :
-         {reduce_luminance, reduce, adaptation, tone_map, scaled_luminance, gaussian, local_zone}) {
+    if (!query_pool.empty())
+      gl.DeleteQueries(static_cast<GLsizei>(query_pool.size()), query_pool.data());
+    for (GLuint p : {reduce_luminance, reduce, adaptation, tone_map, scaled_luminance, gaussian,
+                     local_zone, downsample, upsample, copy}) {
       gl.DeleteProgram(p);
     }
     release(output);
@@ -232,6 +275,7 @@ struct Pipeline::Impl {
     gl.Disable(GL_CULL_FACE);
 
     // Log-average and range: block sums straight from the input, then down to 1x1.
+    begin("reduction");
     gl.UseProgram(reduce_luminance);
     bind_texture(0, input);
     gl.Uniform1i(at(reduce_luminance, "u_input"), 0);
@@ -251,6 +295,7 @@ struct Pipeline::Impl {
 
     // Adaptation, on the GPU: reads the previous state, writes the other one.
     const int next = 1 - current_state;
+    begin("adaptation");
     gl.UseProgram(adaptation);
     bind_texture(0, reduction.back().texture);
     bind_texture(1, state[current_state].texture);
@@ -272,6 +317,7 @@ struct Pipeline::Impl {
     if (params.zones > 0) run_local();
 
     // The operator and the output encoding.
+    begin("tone_map");
     gl.UseProgram(tone_map);
     bind_texture(0, input);
     bind_texture(1, state[current_state].texture);
@@ -289,6 +335,7 @@ struct Pipeline::Impl {
     gl.Uniform1i(at(p, "u_encoding"), static_cast<int>(encoding));
     gl.Uniform1ui(at(p, "u_seed"), seed);
     draw_into(output);
+    if (timing) collect();
 
     float s[4];
     gl.BindFramebuffer(GL_FRAMEBUFFER, state[current_state].framebuffer);
@@ -303,6 +350,7 @@ struct Pipeline::Impl {
   void separable_blur(double s, const Target& source, const Target& tmp, const Target& into) {
     const std::vector<double> kernel = tonemap::gaussian_kernel(s);
     std::vector<float> weights(kernel.begin(), kernel.end());
+    begin("blur");
     gl.UseProgram(gaussian);
     set_rounding(gaussian);
     gl.Uniform1i(at(gaussian, "u_source"), 0);
@@ -324,6 +372,7 @@ struct Pipeline::Impl {
     }
     Level& level = levels[k - 1];
     separable_blur(pyramid_scale(zone, k), level.scaled, level.tmp, level.blurred);
+    begin("upsample");
     gl.UseProgram(upsample);
     set_rounding(upsample);
     bind_texture(0, level.blurred.texture);
@@ -334,6 +383,8 @@ struct Pipeline::Impl {
 
   // The pyramid of L, once per frame, as deep as the largest zone needs.
   void build_levels() {
+    if (levels.empty()) return;
+    begin("downsample");
     gl.UseProgram(downsample);
     set_rounding(downsample);
     gl.Uniform1i(at(downsample, "u_source"), 0);
@@ -345,6 +396,7 @@ struct Pipeline::Impl {
 
   void select(int zone, bool last) {
     const int next = 1 - current_selection;
+    begin("selection");
     gl.UseProgram(local_zone);
     bind_texture(0, selection[current_selection].texture);
     bind_texture(1, blurred[current_blur].texture);
@@ -365,6 +417,7 @@ struct Pipeline::Impl {
   // Eq. 4 and 5: the blurs at s_i = 1.6^i with the reference's kernels, then the cumulative
   // selection of V_m, two V buffers at a time.
   void run_local() {
+    begin("scaled_luminance");
     gl.UseProgram(scaled_luminance);
     set_rounding(scaled_luminance);
     bind_texture(0, input);
@@ -503,6 +556,44 @@ Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool d
 
 FrameStatistics Pipeline::last_statistics() const {
   return impl_->statistics;
+}
+
+bool Pipeline::set_timing(bool enabled) {
+  impl_->timing = enabled && !impl_->gles;  // ES needs EXT_disjoint_timer_query: not wired
+  return impl_->timing;
+}
+
+std::map<std::string, double> Pipeline::last_stage_ms() const {
+  return impl_->stage_ms;
+}
+
+double Pipeline::copy_ms(int width, int height, int repeats) {
+  Impl& p = *impl_;
+  GladGLContext& gl = p.gl;
+  if (!p.copy) p.copy = build_program(gl, version_header(p.gles), "copy.frag");
+  Target source = p.make_target(width, height, GL_RGBA16F, GL_RGBA, GL_FLOAT);
+  Target target = p.make_target(width, height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+  gl.BindVertexArray(p.vao);
+  gl.UseProgram(p.copy);
+  gl.Uniform1i(p.at(p.copy, "u_source"), 0);
+  p.bind_texture(0, source.texture);
+  GLuint query = 0;
+  gl.GenQueries(1, &query);
+  std::vector<double> ms;
+  for (int i = 0; i < std::max(1, repeats) + 1; ++i) {  // the first run warms up
+    gl.BeginQuery(GL_TIME_ELAPSED, query);
+    p.draw_into(target);
+    gl.Finish();
+    gl.EndQuery(GL_TIME_ELAPSED);
+    GLuint64 ns = 0;
+    gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+    if (i > 0) ms.push_back(static_cast<double>(ns) * 1e-6);
+  }
+  gl.DeleteQueries(1, &query);
+  p.release(source);
+  p.release(target);
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
 }
 
 }  // namespace tonemap::gpu

@@ -5,6 +5,7 @@ add_executable(hdrtm
   stats_command.cpp
   convert_command.cpp
   accuracy_command.cpp
+  bench_command.cpp
   output.cpp
   frame_pattern.cpp
 )

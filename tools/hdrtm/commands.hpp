@@ -14,5 +14,6 @@ Action add_compare_command(CLI::App& app);
 Action add_stats_command(CLI::App& app);
 Action add_convert_command(CLI::App& app);
 Action add_accuracy_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
 
 }  // namespace hdrtm

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add(hdrtm::add_stats_command);
   add(hdrtm::add_convert_command);
   add(hdrtm::add_accuracy_command);
+  add(hdrtm::add_bench_command);
 
   try {
     app.parse(argc, argv);

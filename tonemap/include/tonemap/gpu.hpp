@@ -3,6 +3,7 @@
 // same code can later run inside the interposer on the real, un-interposed functions.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -90,6 +91,16 @@ class Pipeline {
                        unsigned seed = 0);
 
   FrameStatistics last_statistics() const;
+
+  // GPU time per stage with GL timer queries (OpenGL 3.3; not in ES contexts). While on,
+  // every frame waits for its queries: for benchmarks, not for interactive use.
+  bool set_timing(bool enabled);
+  // Milliseconds per stage of the last frame ("reduction", "adaptation", "scaled_luminance",
+  // "downsample", "blur", "upsample", "selection", "tone_map"), stages that ran only.
+  std::map<std::string, double> last_stage_ms() const;
+  // The median GPU time of `repeats` full-screen copies of a width x height RGBA16F texture
+  // into an RGBA8 framebuffer, the unit `hdrtm bench` reports costs in.
+  double copy_ms(int width, int height, int repeats = 5);
 
   struct Impl;
 
