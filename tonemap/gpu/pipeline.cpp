@@ -521,20 +521,30 @@ Plane Pipeline::read_stage(Stage stage) {
   return impl_->read_plane(impl_->selection[impl_->current_selection]);
 }
 
-ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
-  impl_->prepare(image.width, image.height, GL_RGBA32F);
-  impl_->upload(image);
-  impl_->run(dt, reset, OutputEncoding::Linear, 0);
-  std::vector<float> rgba(image.pixels() * 4);
-  impl_->gl.BindFramebuffer(GL_FRAMEBUFFER, impl_->output.framebuffer);
-  impl_->gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  impl_->gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, rgba.data());
-  impl_->check_error("while tone-mapping");
-  ImageD out(image.width, image.height, image.has_alpha() ? 4 : 3);
+namespace {
+
+// Reads the output target back as `image`'s size and channel count.
+template <typename T>
+Raster<T> read_output(Pipeline::Impl& p, const Image& image, GLenum type) {
+  std::vector<T> rgba(image.pixels() * 4);
+  p.gl.BindFramebuffer(GL_FRAMEBUFFER, p.output.framebuffer);
+  p.gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  p.gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, type, rgba.data());
+  p.check_error("while tone-mapping");
+  Raster<T> out(image.width, image.height, image.has_alpha() ? 4 : 3);
   for (size_t i = 0; i < image.pixels(); ++i) {
     for (int c = 0; c < out.channels; ++c) out.pixel(i)[c] = rgba[4 * i + c];
   }
   return out;
+}
+
+}  // namespace
+
+ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
+  impl_->prepare(image.width, image.height, GL_RGBA32F);
+  impl_->upload(image);
+  impl_->run(dt, reset, OutputEncoding::Linear, 0);
+  return convert_raster<double>(read_output<float>(*impl_, image, GL_FLOAT));
 }
 
 Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool dither,
@@ -542,16 +552,7 @@ Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool d
   impl_->prepare(image.width, image.height, GL_RGBA8);
   impl_->upload(image);
   impl_->run(dt, reset, dither ? OutputEncoding::SrgbDither : OutputEncoding::Srgb, seed);
-  std::vector<unsigned char> rgba(image.pixels() * 4);
-  impl_->gl.BindFramebuffer(GL_FRAMEBUFFER, impl_->output.framebuffer);
-  impl_->gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  impl_->gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  impl_->check_error("while tone-mapping");
-  Image8 out(image.width, image.height, image.has_alpha() ? 4 : 3);
-  for (size_t i = 0; i < image.pixels(); ++i) {
-    for (int c = 0; c < out.channels; ++c) out.pixel(i)[c] = rgba[4 * i + c];
-  }
-  return out;
+  return read_output<unsigned char>(*impl_, image, GL_UNSIGNED_BYTE);
 }
 
 FrameStatistics Pipeline::last_statistics() const {

@@ -1,5 +1,6 @@
 #include "gpu/program.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "tonemap/gpu.hpp"
@@ -14,6 +15,16 @@ std::string version_header(bool gles) {
 
 namespace {
 
+// The driver's log of a shader or program (GetShaderiv/GetShaderInfoLog or the Program pair).
+template <typename GetIv, typename GetLog>
+std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
+  GLint length = 0;
+  get_iv(object, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<size_t>(std::max(length, 0)) + 1);
+  get_log(object, length, nullptr, log.data());
+  return log.data();
+}
+
 GLuint compile(const GladGLContext& gl, GLenum type, const std::string& source,
                std::string_view name) {
   const GLuint shader = gl.CreateShader(type);
@@ -23,12 +34,9 @@ GLuint compile(const GladGLContext& gl, GLenum type, const std::string& source,
   GLint ok = GL_FALSE;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok) return shader;
-  GLint length = 0;
-  gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-  std::vector<char> log(static_cast<size_t>(length) + 1);
-  gl.GetShaderInfoLog(shader, length, nullptr, log.data());
+  const std::string log = info_log(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
   gl.DeleteShader(shader);
-  throw GpuError("shader " + std::string(name) + " does not compile: " + log.data());
+  throw GpuError("shader " + std::string(name) + " does not compile: " + log);
 }
 
 }  // namespace
@@ -59,12 +67,9 @@ GLuint build_program(const GladGLContext& gl, const std::string& header,
   GLint ok = GL_FALSE;
   gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
   if (ok) return program;
-  GLint length = 0;
-  gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-  std::vector<char> log(static_cast<size_t>(length) + 1);
-  gl.GetProgramInfoLog(program, length, nullptr, log.data());
+  const std::string log = info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog);
   gl.DeleteProgram(program);
-  throw GpuError("shader " + std::string(fragment) + " does not link: " + log.data());
+  throw GpuError("shader " + std::string(fragment) + " does not link: " + log);
 }
 
 }  // namespace tonemap::gpu
