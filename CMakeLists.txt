@@ -21,6 +21,7 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(TIFF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")

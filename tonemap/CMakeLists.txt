@@ -31,4 +31,4 @@ file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" 
      "${PROJECT_SOURCE_DIR}/shaders/*.glsl")
 embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp" ${SHADER_FILES})
 target_include_directories(tonemap PUBLIC include PRIVATE .)
-target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB TIFF::TIFF glad_mx OpenGL::EGL)
+target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB TIFF::TIFF glad_mx OpenGL::EGL PkgConfig::OSMESA)

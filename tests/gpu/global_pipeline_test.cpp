@@ -24,10 +24,16 @@ tonemap::ErrorMetrics final_error(const tonemap::Image& image, const tonemap::To
   return tonemap::compare(tonemap::tone_map(image, params).image, gpu, {});
 }
 
-class GpuGlobal : public ::testing::TestWithParam<GlApi> {
+struct Backend {
+  GlApi api;
+  tonemap::gpu::HeadlessBackend headless;
+  const char* name;
+};
+
+class GpuGlobal : public ::testing::TestWithParam<Backend> {
  protected:
   void SetUp() override {
-    context_ = tonemap::gpu::HeadlessContext::create(GetParam());
+    context_ = tonemap::gpu::HeadlessContext::create(GetParam().api, GetParam().headless);
     pipeline_ = tonemap::gpu::Pipeline::create(context_->loader());
   }
   std::unique_ptr<tonemap::gpu::HeadlessContext> context_;
@@ -112,9 +118,20 @@ TEST_P(GpuGlobal, AdaptationStateFollowsTheReferenceOver1000Frames) {
   EXPECT_LE(worst, 1e-5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Apis, GpuGlobal, ::testing::Values(GlApi::OpenGL, GlApi::OpenGLES),
-                         [](const auto& info) {
-                           return info.param == GlApi::OpenGL ? "GL" : "GLES";
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Contexts, GpuGlobal,
+    ::testing::Values(Backend{GlApi::OpenGL, tonemap::gpu::HeadlessBackend::Egl, "EglGL"},
+                      Backend{GlApi::OpenGLES, tonemap::gpu::HeadlessBackend::Egl, "EglGLES"},
+                      Backend{GlApi::OpenGL, tonemap::gpu::HeadlessBackend::OSMesa, "OSMesaGL"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(HeadlessContext, OSMesaHasNoEsContextsAndSaysSo) {
+  try {
+    tonemap::gpu::HeadlessContext::create(GlApi::OpenGLES, tonemap::gpu::HeadlessBackend::OSMesa);
+    FAIL();
+  } catch (const tonemap::gpu::GpuError& e) {
+    EXPECT_STREQ(e.what(), "OSMesa has no OpenGL ES contexts; use EGL");
+  }
+}
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <GL/osmesa.h>
 
 #include <string>
 
@@ -21,7 +22,30 @@ ProcAddress egl_proc(const char* name) {
 
 }  // namespace
 
-std::unique_ptr<HeadlessContext> HeadlessContext::create(GlApi api) {
+std::unique_ptr<HeadlessContext> HeadlessContext::create_osmesa() {
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!context) throw GpuError("OSMesa: cannot create an OpenGL 3.3 core context");
+  std::unique_ptr<HeadlessContext> self(new HeadlessContext);
+  self->backend_ = HeadlessBackend::OSMesa;
+  self->context_ = context;
+  self->make_current();
+  return self;
+}
+
+std::unique_ptr<HeadlessContext> HeadlessContext::create(GlApi api, HeadlessBackend backend) {
+  if (backend == HeadlessBackend::OSMesa) {
+    if (api == GlApi::OpenGLES) throw GpuError("OSMesa has no OpenGL ES contexts; use EGL");
+    return create_osmesa();
+  }
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!get_platform_display) throw GpuError("EGL: eglGetPlatformDisplayEXT is not available");
@@ -62,6 +86,10 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(GlApi api) {
 }
 
 HeadlessContext::~HeadlessContext() {
+  if (backend_ == HeadlessBackend::OSMesa) {
+    if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    return;
+  }
   if (!display_) return;
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   if (context_) eglDestroyContext(display_, context_);
@@ -70,13 +98,20 @@ HeadlessContext::~HeadlessContext() {
 }
 
 void HeadlessContext::make_current() {
+  if (backend_ == HeadlessBackend::OSMesa) {
+    if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), osmesa_buffer_, GL_UNSIGNED_BYTE,
+                           1, 1)) {
+      throw GpuError("OSMesa: OSMesaMakeCurrent failed");
+    }
+    return;
+  }
   if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
     throw GpuError(egl_error("eglMakeCurrent"));
   }
 }
 
 ProcLoader HeadlessContext::loader() const {
-  return egl_proc;
+  return backend_ == HeadlessBackend::OSMesa ? &OSMesaGetProcAddress : egl_proc;
 }
 
 }  // namespace tonemap::gpu

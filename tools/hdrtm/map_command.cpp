@@ -30,6 +30,7 @@ struct MapOptions {
   long long first_frame = 0;
   std::string backend = "cpu";
   bool gles = false;
+  std::string gl = "egl";
   std::string precision = "fp16";
   std::string blur = "exact";
   tonemap::ToneMapParams params;
@@ -74,8 +75,10 @@ int run_map(const MapOptions& options) {
   tonemap::Adaptation adaptation(options.adaptation);
   GpuBackend gpu;
   if (options.backend == "gpu") {
-    gpu.context = tonemap::gpu::HeadlessContext::create(options.gles ? tonemap::gpu::GlApi::OpenGLES
-                                                                     : tonemap::gpu::GlApi::OpenGL);
+    gpu.context = tonemap::gpu::HeadlessContext::create(
+        options.gles ? tonemap::gpu::GlApi::OpenGLES : tonemap::gpu::GlApi::OpenGL,
+        options.gl == "osmesa" ? tonemap::gpu::HeadlessBackend::OSMesa
+                               : tonemap::gpu::HeadlessBackend::Egl);
     gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
     gpu.pipeline->set_parameters(params, options.adaptation,
                                  options.precision == "fp32" ? tonemap::gpu::Precision::Fp32
@@ -176,6 +179,7 @@ int run_map(const MapOptions& options) {
     };
     if (gpu.pipeline) {
       report["gl_api"] = options.gles ? "gles" : "gl";
+      report["gl"] = options.gl;
       report["precision"] = options.precision;
       report["blur"] = options.blur;
     }
@@ -240,6 +244,10 @@ Action add_map_command(CLI::App& app) {
          "--blur", options->blur,
          "With --backend gpu: the local operator's Gaussians, exact or at reduced resolution")
       ->check(CLI::IsMember({"exact", "pyramid"}))
+      ->capture_default_str();
+  cmd->add_option("--gl", options->gl,
+                  "With --backend gpu: the headless context, EGL surfaceless or OSMesa")
+      ->check(CLI::IsMember({"egl", "osmesa"}))
       ->capture_default_str();
   cmd->add_flag("--gles", options->gles,
                 "With --backend gpu: an OpenGL ES 3 context instead of OpenGL 3.3 core");

@@ -25,11 +25,15 @@ using ProcLoader = ProcAddress (*)(const char* name);
 
 enum class GlApi { OpenGL, OpenGLES };
 
-// A context without a window, for tools and tests: EGL surfaceless (Mesa).
+// How a headless context is made: EGL surfaceless (Mesa, GL or GLES) or OSMesa (GL only).
+enum class HeadlessBackend { Egl, OSMesa };
+
+// A context without a window, for tools and tests.
 class HeadlessContext {
  public:
   // Creates and makes current a GL 3.3 core or GLES 3.0 (or newer) context; throws GpuError.
-  static std::unique_ptr<HeadlessContext> create(GlApi api = GlApi::OpenGL);
+  static std::unique_ptr<HeadlessContext> create(GlApi api = GlApi::OpenGL,
+                                                 HeadlessBackend backend = HeadlessBackend::Egl);
   ~HeadlessContext();
   HeadlessContext(const HeadlessContext&) = delete;
   HeadlessContext& operator=(const HeadlessContext&) = delete;
@@ -40,9 +44,13 @@ class HeadlessContext {
 
  private:
   HeadlessContext() = default;
+  static std::unique_ptr<HeadlessContext> create_osmesa();
+
   GlApi api_ = GlApi::OpenGL;
+  HeadlessBackend backend_ = HeadlessBackend::Egl;
   void* display_ = nullptr;
   void* context_ = nullptr;
+  unsigned char osmesa_buffer_[4] = {};  // OSMesa needs a colour buffer to make current
 };
 
 // What the last frame measured, read back from the GPU.
