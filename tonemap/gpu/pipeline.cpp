@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gpu/program.hpp"
+#include "gpu/state_guard.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/reference.hpp"
 
@@ -269,10 +270,6 @@ struct Pipeline::Impl {
 
   void run(double dt, bool reset, OutputEncoding encoding, unsigned seed) {
     gl.BindVertexArray(vao);
-    gl.Disable(GL_BLEND);
-    gl.Disable(GL_DEPTH_TEST);
-    gl.Disable(GL_SCISSOR_TEST);
-    gl.Disable(GL_CULL_FACE);
 
     // Log-average and range: block sums straight from the input, then down to 1x1.
     begin("reduction");
@@ -509,6 +506,7 @@ void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParam
 }
 
 Plane Pipeline::read_stage(Stage stage) {
+  const StateGuard guard(impl_->gl, impl_->gles);
   if (impl_->local_format == 0) throw GpuError("read_stage: no local-operator frame has run");
   switch (stage) {
     case Stage::ScaledLuminance:
@@ -541,6 +539,7 @@ Raster<T> read_output(Pipeline::Impl& p, const Image& image, GLenum type) {
 }  // namespace
 
 ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
+  const StateGuard guard(impl_->gl, impl_->gles);
   impl_->prepare(image.width, image.height, GL_RGBA32F);
   impl_->upload(image);
   impl_->run(dt, reset, OutputEncoding::Linear, 0);
@@ -549,6 +548,7 @@ ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
 
 Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool dither,
                                unsigned seed) {
+  const StateGuard guard(impl_->gl, impl_->gles);
   impl_->prepare(image.width, image.height, GL_RGBA8);
   impl_->upload(image);
   impl_->run(dt, reset, dither ? OutputEncoding::SrgbDither : OutputEncoding::Srgb, seed);
@@ -569,6 +569,7 @@ std::map<std::string, double> Pipeline::last_stage_ms() const {
 }
 
 double Pipeline::copy_ms(int width, int height, int repeats) {
+  const StateGuard guard(impl_->gl, impl_->gles);
   Impl& p = *impl_;
   GladGLContext& gl = p.gl;
   if (!p.copy) p.copy = build_program(gl, version_header(p.gles), "copy.frag");
