@@ -44,8 +44,6 @@ struct Target {
   int height = 0;
 };
 
-enum class OutputEncoding { Linear = 0, Srgb = 1, SrgbDither = 2 };
-
 }  // namespace
 
 struct Pipeline::Impl {
@@ -54,7 +52,9 @@ struct Pipeline::Impl {
   GLuint vao = 0;
   GLuint reduce_luminance = 0, reduce = 0, adaptation = 0, tone_map = 0;
   GLuint scaled_luminance = 0, gaussian = 0, local_zone = 0, downsample = 0, upsample = 0;
-  GLuint input = 0;
+  GLuint input = 0;   // ours, for images uploaded from the CPU
+  GLuint source = 0;  // what this frame's passes read: `input` or the caller's texture
+  int uploaded_width = 0, uploaded_height = 0;
   int input_width = 0, input_height = 0;
   std::vector<Target> reduction;  // block sums, down to 1x1
   Target state[2];                // adaptation state, ping-pong
@@ -189,12 +189,6 @@ struct Pipeline::Impl {
   // reallocated while the size and encoding stay the same.
   void prepare(int width, int height, GLenum format) {
     if (width != input_width || height != input_height) {
-      gl.DeleteTextures(1, &input);
-      gl.GenTextures(1, &input);
-      gl.BindTexture(GL_TEXTURE_2D, input);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
       for (Target& t : reduction) release(t);
       reduction.clear();
       int w = width, h = height;
@@ -234,7 +228,7 @@ struct Pipeline::Impl {
         levels.push_back(l);
       }
     }
-    if (!output.texture || output_format != format) {
+    if (format && (!output.texture || output_format != format)) {
       release(output);
       output = format == GL_RGBA32F
                    ? make_float_target(width, height)
@@ -249,6 +243,18 @@ struct Pipeline::Impl {
       std::memcpy(&rgba[4 * i], image.pixel(i), 3 * sizeof(float));
       rgba[4 * i + 3] = image.has_alpha() ? image.pixel(i)[3] : 1.0f;
     }
+    if (image.width != uploaded_width || image.height != uploaded_height) {
+      gl.DeleteTextures(1, &input);
+      gl.GenTextures(1, &input);
+      gl.BindTexture(GL_TEXTURE_2D, input);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT,
+                    nullptr);
+      uploaded_width = image.width;
+      uploaded_height = image.height;
+    }
+    source = input;
     gl.BindTexture(GL_TEXTURE_2D, input);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
     gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT,
@@ -268,13 +274,13 @@ struct Pipeline::Impl {
 
   GLint at(GLuint program, const char* name) { return gl.GetUniformLocation(program, name); }
 
-  void run(double dt, bool reset, OutputEncoding encoding, unsigned seed) {
+  void run(double dt, bool reset, Encoding encoding, unsigned seed, const Target& destination) {
     gl.BindVertexArray(vao);
 
     // Log-average and range: block sums straight from the input, then down to 1x1.
     begin("reduction");
     gl.UseProgram(reduce_luminance);
-    bind_texture(0, input);
+    bind_texture(0, source);
     gl.Uniform1i(at(reduce_luminance, "u_input"), 0);
     gl.Uniform2i(at(reduce_luminance, "u_size"), input_width, input_height);
     gl.Uniform1i(at(reduce_luminance, "u_block"), kReductionBlock);
@@ -316,7 +322,7 @@ struct Pipeline::Impl {
     // The operator and the output encoding.
     begin("tone_map");
     gl.UseProgram(tone_map);
-    bind_texture(0, input);
+    bind_texture(0, source);
     bind_texture(1, state[current_state].texture);
     const GLuint p = tone_map;
     bind_texture(2, params.zones > 0 ? selection[current_selection].texture : 0);
@@ -331,7 +337,7 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(p, "u_largest_finite"), FLT_MAX);
     gl.Uniform1i(at(p, "u_encoding"), static_cast<int>(encoding));
     gl.Uniform1ui(at(p, "u_seed"), seed);
-    draw_into(output);
+    draw_into(destination);
     if (timing) collect();
 
     float s[4];
@@ -417,7 +423,7 @@ struct Pipeline::Impl {
     begin("scaled_luminance");
     gl.UseProgram(scaled_luminance);
     set_rounding(scaled_luminance);
-    bind_texture(0, input);
+    bind_texture(0, source);
     bind_texture(1, state[current_state].texture);
     gl.Uniform1i(at(scaled_luminance, "u_input"), 0);
     gl.Uniform1i(at(scaled_luminance, "u_state"), 1);
@@ -542,7 +548,7 @@ ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
   const StateGuard guard(impl_->gl, impl_->gles);
   impl_->prepare(image.width, image.height, GL_RGBA32F);
   impl_->upload(image);
-  impl_->run(dt, reset, OutputEncoding::Linear, 0);
+  impl_->run(dt, reset, Encoding::Linear, 0, impl_->output);
   return convert_raster<double>(read_output<float>(*impl_, image, GL_FLOAT));
 }
 
@@ -551,7 +557,7 @@ Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool d
   const StateGuard guard(impl_->gl, impl_->gles);
   impl_->prepare(image.width, image.height, GL_RGBA8);
   impl_->upload(image);
-  impl_->run(dt, reset, dither ? OutputEncoding::SrgbDither : OutputEncoding::Srgb, seed);
+  impl_->run(dt, reset, dither ? Encoding::SrgbDither : Encoding::Srgb, seed, impl_->output);
   return read_output<unsigned char>(*impl_, image, GL_UNSIGNED_BYTE);
 }
 
@@ -596,6 +602,16 @@ double Pipeline::copy_ms(int width, int height, int repeats) {
   p.release(target);
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
+}
+
+void Pipeline::process_texture(unsigned texture, int width, int height, double dt, bool reset,
+                               unsigned framebuffer, Encoding encoding, unsigned seed) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("process_texture: empty frame");
+  const StateGuard guard(impl_->gl, impl_->gles);
+  impl_->prepare(width, height, 0);
+  impl_->source = texture;
+  impl_->run(dt, reset, encoding, seed, Target{0, framebuffer, width, height});
+  impl_->check_error("while tone-mapping a texture");
 }
 
 }  // namespace tonemap::gpu

@@ -61,6 +61,10 @@ struct FrameStatistics {
   double min_luminance = 0;
 };
 
+// What the last pass writes: linear values, or sRGB-encoded 8-bit values (optionally
+// dithered, as the reference's encode_srgb8).
+enum class Encoding { Linear, Srgb, SrgbDither };
+
 // Storage of the local operator's intermediate buffers (scaled luminance, blurs, V_m). The
 // reduction chain and the adaptation state are always fp32: they hold sums over millions of
 // pixels and a state integrated over thousands of frames.
@@ -96,6 +100,13 @@ class Pipeline {
   // or as 8-bit sRGB (optionally dithered, as the reference's encode_srgb8).
   ImageD process_linear(const Image& image, double dt, bool reset);
   Image8 process_srgb8(const Image& image, double dt, bool reset, bool dither = false,
+                       unsigned seed = 0);
+
+  // One frame entirely on the GPU: reads `texture` (a 2D RGBA float texture of width x
+  // height in the current context) and writes the tone-mapped result into `framebuffer`
+  // (0 for the default one) at (0, 0, width, height). The caller's GL state is restored.
+  void process_texture(unsigned texture, int width, int height, double dt, bool reset,
+                       unsigned framebuffer, Encoding encoding = Encoding::Linear,
                        unsigned seed = 0);
 
   FrameStatistics last_statistics() const;
