@@ -24,6 +24,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_library(GLESV2_LIBRARY GLESv2 REQUIRED)  # FindOpenGL of CMake 3.25 has no GLES3 component
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(Glad)
 include(EmbedShaders)

@@ -57,5 +57,8 @@ target_link_libraries(peer_tests PRIVATE test_support GTest::gtest_main)
 target_compile_definitions(peer_tests PRIVATE PEERS_RESULTS="${PEERS_OUT}/results.json")
 gtest_discover_tests(peer_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED peers)
 
-hdrshim_test(gpu_tests gpu/global_pipeline_test.cpp gpu/local_pipeline_test.cpp gpu/state_test.cpp)
+hdrshim_test(gpu_tests gpu/global_pipeline_test.cpp gpu/local_pipeline_test.cpp gpu/state_test.cpp gpu/tm_test.cpp)
 target_link_libraries(gpu_tests PRIVATE OpenGL::EGL OpenGL::GL)
+
+add_test(NAME tm_example COMMAND tm_example)
+set_tests_properties(tm_example PROPERTIES PASS_REGULAR_EXPRESSION "frame 55: ")

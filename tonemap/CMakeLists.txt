@@ -26,6 +26,7 @@ add_library(tonemap
   gpu/pipeline.cpp
   gpu/accuracy.cpp
   gpu/state_guard.cpp
+  gpu/tm.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
 )
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" "${PROJECT_SOURCE_DIR}/shaders/*.frag"

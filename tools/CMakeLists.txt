@@ -1,1 +1,2 @@
 add_subdirectory(hdrtm)
+add_subdirectory(tm_example)

@@ -1,0 +1,123 @@
+// The tm* C API (tonemap/tm.h) as an HDR-aware program uses it.
+#include "tonemap/tm.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "gl_state.hpp"
+#include "tonemap/encode.hpp"
+#include "tonemap/gpu.hpp"
+#include "tonemap/pipeline.hpp"
+
+namespace {
+
+class TmApi : public ::testing::Test {
+ protected:
+  void SetUp() override { context_ = tonemap::gpu::HeadlessContext::create(); }
+  void TearDown() override { tmShutdown(); }
+  TMloader loader() const { return reinterpret_cast<TMloader>(context_->loader()); }
+  std::unique_ptr<tonemap::gpu::HeadlessContext> context_;
+};
+
+TEST_F(TmApi, ErrorsAreCodesWithMessages) {
+  EXPECT_EQ(tmEnable(), TM_ERROR_NOT_INITIALISED);
+  EXPECT_STREQ(tmGetErrorMessage(), "tmInit has not succeeded on this thread");
+  EXPECT_EQ(tmInit(loader(), 0, 10), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmSetZones(9), TM_ERROR_INVALID_VALUE);
+  EXPECT_NE(std::string(tmGetErrorMessage()).find("zones"), std::string::npos);
+  EXPECT_EQ(tmGetZones(), 0);  // unchanged
+  EXPECT_EQ(tmSetKey(NAN), TM_ERROR_INVALID_VALUE);
+  ASSERT_EQ(tmInit(loader(), 64, 32), TM_OK) << tmGetErrorMessage();
+  EXPECT_EQ(tmDisable(), TM_ERROR_INVALID_STATE);
+  EXPECT_EQ(tmEnable(), TM_OK);
+  EXPECT_EQ(tmEnable(), TM_ERROR_INVALID_STATE);
+  EXPECT_EQ(tmDisable(), TM_OK);
+  EXPECT_EQ(tmBind(-1), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmGetStatistics(nullptr), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(TmApi, DisableRestoresEveryPieceOfStateAndCompressLeavesItAlone) {
+  ASSERT_EQ(tmInit(loader(), 96, 48), TM_OK) << tmGetErrorMessage();
+  ASSERT_EQ(tmSetZones(4), TM_OK);
+  gl_state::set_application_state();
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  const gl_state::Snapshot before = gl_state::snapshot();
+  ASSERT_GE(gl_state::value_count(before), 100u);
+  ASSERT_EQ(tmEnable(), TM_OK);
+  glClear(GL_COLOR_BUFFER_BIT);  // the program draws with its own state
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK) << tmGetErrorMessage();
+  ASSERT_EQ(tmDisable(), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK) << tmGetErrorMessage();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  const gl_state::Snapshot after = gl_state::snapshot();
+  for (const auto& [name, value] : before) EXPECT_EQ(after.at(name), value) << name;
+}
+
+TEST_F(TmApi, CompressTonemapsWhatWasRendered) {
+  ASSERT_EQ(tmInit(loader(), 32, 16), TM_OK) << tmGetErrorMessage();
+  ASSERT_EQ(tmSetSaturation(1.0), TM_OK);
+  ASSERT_EQ(tmEnable(), TM_OK);
+  glClearColor(4.0f, 2.0f, 1.0f, 1.0f);  // HDR radiance, unclamped in the float buffer
+  glClear(GL_COLOR_BUFFER_BIT);
+  ASSERT_EQ(tmDisable(), TM_OK);
+  ASSERT_EQ(tmCompress(0.0), TM_OK) << tmGetErrorMessage();
+  TMstatistics stats;
+  ASSERT_EQ(tmGetStatistics(&stats), TM_OK);
+  const double lw = 0.2126 * 4 + 0.7152 * 2 + 0.0722;
+  EXPECT_NEAR(stats.log_average, lw + 1e-5, 1e-5 * lw);  // the float buffer held the HDR value
+
+  // The result texture, read through a framebuffer, is the reference's 8-bit encoding.
+  ASSERT_EQ(tmBind(0), TM_OK);
+  GLint result = 0;
+  glActiveTexture(GL_TEXTURE0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &result);
+  GLuint fbo;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                         static_cast<GLuint>(result), 0);
+  unsigned char pixel[4];
+  glReadPixels(5, 5, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+  tonemap::ToneMapParams params;
+  params.saturation = 1.0;
+  const tonemap::Image image(4, 4, 3, 0.0f);
+  tonemap::Image hdr = image;
+  for (size_t i = 0; i < hdr.pixels(); ++i) {
+    hdr.pixel(i)[0] = 4;
+    hdr.pixel(i)[1] = 2;
+    hdr.pixel(i)[2] = 1;
+  }
+  const tonemap::Image8 expected = tonemap::encode_srgb8(tonemap::tone_map(hdr, params).image);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(pixel[c], expected.data[c], 1) << c;
+}
+
+// Live GL objects of every kind the library makes, by probing names (Mesa hands out ever
+// larger names, so a freed name is not reused and cannot reveal a leak by itself).
+size_t live_objects() {
+  size_t n = 0;
+  for (GLuint name = 1; name < 20000; ++name) {
+    n += glIsTexture(name) + glIsFramebuffer(name) + glIsRenderbuffer(name) + glIsProgram(name) +
+         glIsShader(name) + glIsVertexArray(name) + glIsQuery(name) + glIsBuffer(name);
+  }
+  return n;
+}
+
+TEST_F(TmApi, InitAndShutdownDoNotLeakGlObjects) {
+  ASSERT_EQ(tmInit(loader(), 16, 16), TM_OK);
+  const size_t while_initialised = live_objects();
+  tmShutdown();
+  const size_t before = live_objects();
+  EXPECT_GT(while_initialised, before);  // the probe sees the library's objects
+  for (int i = 0; i < 1000; ++i) {
+    ASSERT_EQ(tmInit(loader(), 16 + i % 7, 16), TM_OK) << tmGetErrorMessage();
+    ASSERT_EQ(tmSetZones(i % 3), TM_OK);
+    ASSERT_EQ(tmCompress(0.0), TM_OK) << tmGetErrorMessage();
+    tmShutdown();
+  }
+  EXPECT_EQ(live_objects(), before);
+}
+
+}  // namespace
