@@ -81,6 +81,20 @@ TEST(HdrtmMap, GpuBackendMatchesTheReference) {
                 .exit_code,
             0);
   EXPECT_LE(json_file(dir.file("l.json"))["rms_percent"].get<double>(), 1.051);
+  // --blur pyramid reaches the pipeline: a different result, still within 1 % of the reference.
+  ASSERT_EQ(
+      test::run(hdrtm("map " + in + " -o " + dir.file("gp.exr") +
+                      " --backend gpu --zones 8 --blur pyramid --json " + dir.file("gp.json")))
+          .exit_code,
+      0);
+  EXPECT_EQ(json_file(dir.file("gp.json"))["blur"], "pyramid");
+  ASSERT_EQ(test::run(hdrtm("compare " + dir.file("cl.exr") + " " + dir.file("gp.exr") +
+                            " --json " + dir.file("p.json")))
+                .exit_code,
+            0);
+  const double pyramid_rms = json_file(dir.file("p.json"))["rms_percent"].get<double>();
+  EXPECT_LE(pyramid_rms, 1.0);
+  EXPECT_GT(pyramid_rms, json_file(dir.file("l.json"))["rms_percent"].get<double>());
 }
 
 TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gpu/hex_code.hpp"
 #include "tonemap/gpu.hpp"
 
 namespace tonemap::gpu {
@@ -11,9 +12,8 @@ namespace tonemap::gpu {
 namespace {
 
 std::string egl_error(const char* what) {
-  char code[16];
-  std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
-  return std::string("EGL: ") + what + " failed (error " + code + ")";
+  return std::string("EGL: ") + what + " failed (error " +
+         hex_code(static_cast<unsigned>(eglGetError())) + ")";
 }
 
 ProcAddress egl_proc(const char* name) {

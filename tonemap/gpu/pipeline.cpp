@@ -6,6 +6,7 @@
 #include <cstring>
 #include <vector>
 
+#include "gpu/hex_code.hpp"
 #include "gpu/program.hpp"
 #include "gpu/state_guard.hpp"
 #include "tonemap/gpu.hpp"
@@ -55,7 +56,7 @@ struct Pipeline::Impl {
   GLuint input = 0;   // ours, for images uploaded from the CPU
   GLuint source = 0;  // what this frame's passes read: `input` or the caller's texture
   int uploaded_width = 0, uploaded_height = 0;
-  int input_width = 0, input_height = 0;
+  int frame_width = 0, frame_height = 0;
   std::vector<Target> reduction;  // block sums, down to 1x1
   Target state[2];                // adaptation state, ping-pong
   int current_state = 0;
@@ -156,14 +157,20 @@ struct Pipeline::Impl {
     t = Target{};
   }
 
-  Target make_target(int width, int height, GLenum internal_format, GLenum format, GLenum type) {
-    Target t{0, 0, width, height};
-    gl.GenTextures(1, &t.texture);
-    gl.BindTexture(GL_TEXTURE_2D, t.texture);
+  // A texture read with texelFetch only (nearest filtering), contents undefined.
+  GLuint make_texture(int width, int height, GLenum internal_format, GLenum format, GLenum type) {
+    GLuint texture = 0;
+    gl.GenTextures(1, &texture);
+    gl.BindTexture(GL_TEXTURE_2D, texture);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width, height, 0, format,
                   type, nullptr);
+    return texture;
+  }
+
+  Target make_target(int width, int height, GLenum internal_format, GLenum format, GLenum type) {
+    Target t{make_texture(width, height, internal_format, format, type), 0, width, height};
     gl.GenFramebuffers(1, &t.framebuffer);
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
     gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.texture, 0);
@@ -171,7 +178,7 @@ struct Pipeline::Impl {
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       release(t);
       throw GpuError("a " + std::to_string(width) + "x" + std::to_string(height) +
-                     " render target is incomplete (status 0x" + std::to_string(status) + ")");
+                     " render target is incomplete (status " + hex_code(status) + ")");
     }
     return t;
   }
@@ -185,10 +192,11 @@ struct Pipeline::Impl {
     return make_target(width, height, GL_RGBA32F, GL_RGBA, GL_FLOAT);
   }
 
-  // Sizes the input texture, the reduction chain and the output for a frame; nothing is
-  // reallocated while the size and encoding stay the same.
+  // Sizes the reduction chain, the local operator's buffers and (format != 0) our own output
+  // target for a frame; nothing is reallocated while size, zones, precision, blur and
+  // encoding stay the same.
   void prepare(int width, int height, GLenum format) {
-    if (width != input_width || height != input_height) {
+    if (width != frame_width || height != frame_height) {
       for (Target& t : reduction) release(t);
       reduction.clear();
       int w = width, h = height;
@@ -197,8 +205,8 @@ struct Pipeline::Impl {
         h = (h + kReductionBlock - 1) / kReductionBlock;
         reduction.push_back(make_float_target(w, h));
       } while (w > 1 || h > 1);
-      input_width = width;
-      input_height = height;
+      frame_width = width;
+      frame_height = height;
       release(output);
       release_local();
     }
@@ -245,12 +253,7 @@ struct Pipeline::Impl {
     }
     if (image.width != uploaded_width || image.height != uploaded_height) {
       gl.DeleteTextures(1, &input);
-      gl.GenTextures(1, &input);
-      gl.BindTexture(GL_TEXTURE_2D, input);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT,
-                    nullptr);
+      input = make_texture(image.width, image.height, GL_RGBA32F, GL_RGBA, GL_FLOAT);
       uploaded_width = image.width;
       uploaded_height = image.height;
     }
@@ -282,7 +285,7 @@ struct Pipeline::Impl {
     gl.UseProgram(reduce_luminance);
     bind_texture(0, source);
     gl.Uniform1i(at(reduce_luminance, "u_input"), 0);
-    gl.Uniform2i(at(reduce_luminance, "u_size"), input_width, input_height);
+    gl.Uniform2i(at(reduce_luminance, "u_size"), frame_width, frame_height);
     gl.Uniform1i(at(reduce_luminance, "u_block"), kReductionBlock);
     gl.Uniform1f(at(reduce_luminance, "u_delta"), static_cast<float>(params.delta));
     gl.Uniform1f(at(reduce_luminance, "u_largest_finite"), FLT_MAX);
@@ -305,7 +308,7 @@ struct Pipeline::Impl {
     gl.Uniform1i(at(adaptation, "u_stats"), 0);
     gl.Uniform1i(at(adaptation, "u_previous"), 1);
     gl.Uniform1f(at(adaptation, "u_inverse_count"),
-                 static_cast<float>(1.0 / (static_cast<double>(input_width) * input_height)));
+                 static_cast<float>(1.0 / (static_cast<double>(frame_width) * frame_height)));
     gl.Uniform1f(at(adaptation, "u_dt"), static_cast<float>(dt));
     gl.Uniform1f(at(adaptation, "u_dt_max"), std::isinf(adaptation_params.dt_max)
                                                  ? -1.0f
@@ -455,8 +458,7 @@ struct Pipeline::Impl {
 
   void check_error(const char* where) {
     const GLenum e = gl.GetError();
-    if (e != GL_NO_ERROR)
-      throw GpuError(std::string("GL error 0x") + std::to_string(e) + " " + where);
+    if (e != GL_NO_ERROR) throw GpuError("GL error " + hex_code(e) + " " + where);
   }
 };
 

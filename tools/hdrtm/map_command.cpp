@@ -80,9 +80,11 @@ int run_map(const MapOptions& options) {
         options.gl == "osmesa" ? tonemap::gpu::HeadlessBackend::OSMesa
                                : tonemap::gpu::HeadlessBackend::Egl);
     gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
-    gpu.pipeline->set_parameters(params, options.adaptation,
-                                 options.precision == "fp32" ? tonemap::gpu::Precision::Fp32
-                                                             : tonemap::gpu::Precision::Fp16);
+    gpu.pipeline->set_parameters(
+        params, options.adaptation,
+        options.precision == "fp32" ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16,
+        options.blur == "pyramid" ? tonemap::gpu::BlurMethod::Pyramid
+                                  : tonemap::gpu::BlurMethod::Exact);
   }
 
   nlohmann::json frames = nlohmann::json::array();
