@@ -23,6 +23,7 @@ add_library(tonemap
   io/image_file.cpp
   gpu/headless_context.cpp
   gpu/program.cpp
+  gpu/gl_loader.cpp
   gpu/pipeline.cpp
   gpu/accuracy.cpp
   gpu/state_guard.cpp

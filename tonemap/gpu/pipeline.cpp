@@ -6,6 +6,7 @@
 #include <cstring>
 #include <vector>
 
+#include "gpu/gl_loader.hpp"
 #include "gpu/hex_code.hpp"
 #include "gpu/program.hpp"
 #include "gpu/state_guard.hpp"
@@ -464,24 +465,7 @@ struct Pipeline::Impl {
 
 std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   auto impl = std::make_unique<Impl>();
-  auto get_string = reinterpret_cast<const GLubyte* (*)(GLenum)>(loader("glGetString"));
-  const char* version =
-      get_string ? reinterpret_cast<const char*>(get_string(GL_VERSION)) : nullptr;
-  if (!version) throw GpuError("no current GL context (glGetString(GL_VERSION) gave nothing)");
-  impl->gles = std::strncmp(version, "OpenGL ES", 9) == 0;
-  const int loaded =
-      impl->gles ? gladLoadGLES2Context(&impl->gl, loader) : gladLoadGLContext(&impl->gl, loader);
-  const int major = GLAD_VERSION_MAJOR(loaded), minor = GLAD_VERSION_MINOR(loaded);
-  const bool new_enough = impl->gles ? major >= 3 : (major > 3 || (major == 3 && minor >= 3));
-  if (!loaded || !new_enough) {
-    impl->gl = GladGLContext{};
-    throw GpuError(std::string("the context is ") + version +
-                   "; the pipeline needs OpenGL 3.3 or OpenGL ES 3.0");
-  }
-  if (impl->gles && !impl->gl.EXT_color_buffer_float) {
-    impl->gl = GladGLContext{};
-    throw GpuError("OpenGL ES context without GL_EXT_color_buffer_float: no float render targets");
-  }
+  impl->gles = load_gl(impl->gl, loader);
   GladGLContext& gl = impl->gl;
   gl.GetError();  // what the caller left behind is not ours
   const std::string header = version_header(impl->gles);

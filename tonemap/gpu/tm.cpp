@@ -9,11 +9,13 @@
 #include <new>
 #include <string>
 
+#include "gpu/gl_loader.hpp"
 #include "tonemap/gpu.hpp"
 
 namespace {
 
 using tonemap::gpu::GpuError;
+using tonemap::gpu::load_gl;
 
 struct Instance {
   GladGLContext gl{};
@@ -114,14 +116,8 @@ TMstatus tmInit(TMloader loader, int width, int height) {
     } catch (const GpuError& e) {
       return fail(TM_ERROR_UNSUPPORTED, e.what());
     }
-    const auto get_string = reinterpret_cast<const GLubyte* (*)(GLenum)>(loader("glGetString"));
-    const bool gles =
-        std::string(reinterpret_cast<const char*>(get_string(GL_VERSION))).rfind("OpenGL ES", 0) ==
-        0;
     GladGLContext& gl = next->gl;
-    if (!(gles ? gladLoadGLES2Context(&gl, loader) : gladLoadGLContext(&gl, loader))) {
-      return fail(TM_ERROR_UNSUPPORTED, "tmInit: cannot load the GL entry points");
-    }
+    load_gl(gl, reinterpret_cast<tonemap::gpu::ProcLoader>(loader));  // the pipeline checked it
     GLint texture = 0, renderbuffer = 0, draw = 0, read = 0;
     gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &texture);
     gl.GetIntegerv(GL_RENDERBUFFER_BINDING, &renderbuffer);
