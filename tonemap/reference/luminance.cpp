@@ -32,8 +32,8 @@ Plane luminance(const Image& image, SanitizeCounts* counts) {
     if (counts) {
       for (int c = 0; c < 3; ++c) count_sample(p[c], *counts);
     }
-    out.data[i] = 0.2126 * sanitize_sample(p[0]) + 0.7152 * sanitize_sample(p[1]) +
-                  0.0722 * sanitize_sample(p[2]);
+    out.data[i] =
+        rec709_luminance(sanitize_sample(p[0]), sanitize_sample(p[1]), sanitize_sample(p[2]));
   }
   return out;
 }

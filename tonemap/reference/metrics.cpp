@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "tonemap/encode.hpp"
+#include "tonemap/reference.hpp"
 
 namespace tonemap {
 
@@ -17,7 +18,7 @@ double clip_sample(double v, bool clip) {
 }
 
 double sample_luminance(const double* p) {
-  return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+  return rec709_luminance(p[0], p[1], p[2]);
 }
 
 }  // namespace

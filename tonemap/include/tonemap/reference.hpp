@@ -24,6 +24,11 @@ struct SanitizeCounts {
 // +Inf becomes the largest finite float.
 double sanitize_sample(float value);
 
+// Rec. 709 / sRGB luminance of one linear RGB triple.
+inline double rec709_luminance(double r, double g, double b) {
+  return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+}
+
 // Rec. 709 / sRGB luminance of the sanitised RGB channels.
 Plane luminance(const Image& image, SanitizeCounts* counts = nullptr);
 
