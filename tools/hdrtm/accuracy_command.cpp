@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "gpu_choices.hpp"
 #include "output.hpp"
 #include "tonemap/accuracy.hpp"
 #include "tonemap/io.hpp"
@@ -35,10 +36,7 @@ int run_accuracy(AccuracyArgs args) {
     const tonemap::Image image = tonemap::read_image(input);
     for (const std::string& precision : args.precisions) {
       const auto errors = tonemap::gpu::stage_errors(
-          *pipeline, image, args.params,
-          precision == "fp32" ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16,
-          args.blur == "pyramid" ? tonemap::gpu::BlurMethod::Pyramid
-                                 : tonemap::gpu::BlurMethod::Exact);
+          *pipeline, image, args.params, precision_named(precision), blur_named(args.blur));
       for (const auto& e : errors) {
         char row[256];
         std::snprintf(row, sizeof row, "| %s | %s | %s | %.4g | %.4g | %.3g |\n", input.c_str(),

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "gpu_choices.hpp"
 #include "output.hpp"
 #include "tonemap/gpu.hpp"
 
@@ -69,11 +70,7 @@ int run_bench(const BenchArgs& args) {
             continue;
           tonemap::ToneMapParams params;
           params.zones = zones;
-          pipeline->set_parameters(
-              params, {},
-              precision == "fp32" ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16,
-              blur == "pyramid" ? tonemap::gpu::BlurMethod::Pyramid
-                                : tonemap::gpu::BlurMethod::Exact);
+          pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
           std::vector<std::map<std::string, double>> runs;
           for (int f = 0; f < args.frames + 1; ++f) {  // the first frame warms up
             pipeline->process_linear(image, 1.0 / 60, f == 0);

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "frame_pattern.hpp"
+#include "gpu_choices.hpp"
 #include "output.hpp"
 #include "tonemap/adaptation.hpp"
 #include "tonemap/gpu.hpp"
@@ -80,11 +81,8 @@ int run_map(const MapOptions& options) {
         options.gl == "osmesa" ? tonemap::gpu::HeadlessBackend::OSMesa
                                : tonemap::gpu::HeadlessBackend::Egl);
     gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
-    gpu.pipeline->set_parameters(
-        params, options.adaptation,
-        options.precision == "fp32" ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16,
-        options.blur == "pyramid" ? tonemap::gpu::BlurMethod::Pyramid
-                                  : tonemap::gpu::BlurMethod::Exact);
+    gpu.pipeline->set_parameters(params, options.adaptation, precision_named(options.precision),
+                                 blur_named(options.blur));
   }
 
   nlohmann::json frames = nlohmann::json::array();
