@@ -22,6 +22,7 @@ find_package(TIFF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(X11 REQUIRED)  # headers for the GLX hooks; libX11 itself is the program's
 
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_library(GLESV2_LIBRARY GLESv2 REQUIRED)  # FindOpenGL of CMake 3.25 has no GLES3 component
@@ -30,6 +31,7 @@ include(Glad)
 include(EmbedShaders)
 
 add_subdirectory(tonemap)
+add_subdirectory(interpose)
 add_subdirectory(tools)
 
 include(CTest)

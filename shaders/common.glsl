@@ -27,3 +27,15 @@ float storage_round(float v) {
   bits = (bits + 0x00000fffu + ((bits >> 13u) & 1u)) & ~0x00001fffu;
   return uintBitsToFloat(bits);
 }
+
+// What the frame's pixels hold: linear radiance, or display values in sRGB encoding (programs
+// that never enabled GL_FRAMEBUFFER_SRGB), decoded here along the curve's extension past 1.
+uniform bool u_input_srgb;
+
+vec3 linear_input(vec3 c, float largest_finite) {
+  c = sanitize_rgb(c, largest_finite);
+  if (!u_input_srgb) return c;
+  vec3 lo = c / 12.92;
+  vec3 hi = pow((c + 0.055) / 1.055, vec3(2.4));
+  return min(mix(hi, lo, vec3(lessThanEqual(c, vec3(0.04045)))), vec3(largest_finite));
+}

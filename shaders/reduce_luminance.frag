@@ -16,7 +16,7 @@ void main() {
   float hi = 0.0;
   for (int y = origin.y; y < end.y; ++y) {
     for (int x = origin.x; x < end.x; ++x) {
-      float lw = luminance(sanitize_rgb(texelFetch(u_input, ivec2(x, y), 0).rgb, u_largest_finite));
+      float lw = luminance(linear_input(texelFetch(u_input, ivec2(x, y), 0).rgb, u_largest_finite));
       sum += log(u_delta + lw);
       lo = min(lo, lw);
       hi = max(hi, lw);

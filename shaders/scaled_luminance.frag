@@ -8,7 +8,7 @@ uniform float u_storage_max;
 layout(location = 0) out vec4 o_scaled;
 
 void main() {
-  vec3 c = sanitize_rgb(texelFetch(u_input, ivec2(gl_FragCoord.xy), 0).rgb, u_largest_finite);
+  vec3 c = linear_input(texelFetch(u_input, ivec2(gl_FragCoord.xy), 0).rgb, u_largest_finite);
   float l = u_key / texelFetch(u_state, ivec2(0), 0).y * luminance(c);
   o_scaled = vec4(storage_round(min(l, u_storage_max)), 0.0, 0.0, 0.0);
 }

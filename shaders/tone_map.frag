@@ -26,7 +26,7 @@ uint hash32(uint x) {
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 texel = texelFetch(u_input, p, 0);
-  vec3 c = sanitize_rgb(texel.rgb, u_largest_finite);
+  vec3 c = linear_input(texel.rgb, u_largest_finite);
   vec4 state = texelFetch(u_state, ivec2(0), 0);
   float scale = u_key / state.y;
   float lw = luminance(c);

@@ -1,2 +1,3 @@
 add_subdirectory(hdrtm)
 add_subdirectory(tm_example)
+add_subdirectory(hdrshim)

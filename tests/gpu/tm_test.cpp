@@ -64,6 +64,7 @@ TEST_F(TmApi, CompressTonemapsWhatWasRendered) {
   glClear(GL_COLOR_BUFFER_BIT);
   ASSERT_EQ(tmDisable(), TM_OK);
   ASSERT_EQ(tmCompress(0.0), TM_OK) << tmGetErrorMessage();
+  ASSERT_EQ(tmCompress(0.0), TM_OK) << tmGetErrorMessage();  // statistics arrive a frame late
   TMstatistics stats;
   ASSERT_EQ(tmGetStatistics(&stats), TM_OK);
   const double lw = 0.2126 * 4 + 0.7152 * 2 + 0.0722;

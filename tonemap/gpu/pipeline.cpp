@@ -79,6 +79,16 @@ struct Pipeline::Impl {
   ToneMapParams params;
   AdaptationParams adaptation_params;
   FrameStatistics statistics;
+  bool input_srgb = false;
+  // Statistics travel back through pixel-pack buffers: each frame packs its 1x1 state and
+  // range texels into one slot and fences it; a later frame maps the slot once the fence has
+  // passed, so no frame waits for the GPU.
+  struct StatisticsSlot {
+    GLuint buffer = 0;
+    GLsync fence = nullptr;
+  };
+  StatisticsSlot statistics_slots[2];
+  int next_slot = 0;
   // Timer queries: one per pass while timing is on, summed per stage after the frame.
   bool timing = false;
   std::vector<GLuint> query_pool;
@@ -134,6 +144,10 @@ struct Pipeline::Impl {
     for (Target& t : reduction) release(t);
     release(state[0]);
     release(state[1]);
+    for (StatisticsSlot& slot : statistics_slots) {
+      if (slot.fence) gl.DeleteSync(slot.fence);
+      gl.DeleteBuffers(1, &slot.buffer);
+    }
     gl.DeleteTextures(1, &input);
     gl.DeleteVertexArrays(1, &vao);
   }
@@ -290,6 +304,7 @@ struct Pipeline::Impl {
     gl.Uniform1i(at(reduce_luminance, "u_block"), kReductionBlock);
     gl.Uniform1f(at(reduce_luminance, "u_delta"), static_cast<float>(params.delta));
     gl.Uniform1f(at(reduce_luminance, "u_largest_finite"), FLT_MAX);
+    gl.Uniform1i(at(reduce_luminance, "u_input_srgb"), input_srgb);
     draw_into(reduction[0]);
     gl.UseProgram(reduce);
     gl.Uniform1i(at(reduce, "u_stats"), 0);
@@ -339,19 +354,63 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(p, "u_white"), static_cast<float>(params.white.value));
     gl.Uniform1f(at(p, "u_saturation"), static_cast<float>(params.saturation));
     gl.Uniform1f(at(p, "u_largest_finite"), FLT_MAX);
+    gl.Uniform1i(at(p, "u_input_srgb"), input_srgb);
     gl.Uniform1i(at(p, "u_encoding"), static_cast<int>(encoding));
     gl.Uniform1ui(at(p, "u_seed"), seed);
     draw_into(destination);
     if (timing) collect();
 
-    float s[4];
-    gl.BindFramebuffer(GL_FRAMEBUFFER, state[current_state].framebuffer);
-    gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, s);
-    float r[4];
-    gl.BindFramebuffer(GL_FRAMEBUFFER, reduction.back().framebuffer);
-    gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, r);
-    statistics = {std::exp(static_cast<double>(s[3])), s[1], r[2], r[1]};
+    queue_statistics();
   }
+
+  // Packs this frame's state and range texels into the next slot; a slot still in flight
+  // (two frames behind) is collected first.
+  void queue_statistics() {
+    StatisticsSlot& slot = statistics_slots[next_slot];
+    next_slot = 1 - next_slot;
+    if (slot.fence) collect_statistics(slot, true);
+    if (!slot.buffer) {
+      gl.GenBuffers(1, &slot.buffer);
+      gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
+      gl.BufferData(GL_PIXEL_PACK_BUFFER, 8 * sizeof(float), nullptr, GL_STREAM_READ);
+    }
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, state[current_state].framebuffer);
+    gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, nullptr);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, reduction.back().framebuffer);
+    gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, reinterpret_cast<void*>(4 * sizeof(float)));
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    slot.fence = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  }
+
+  // Reads a slot whose fence has passed (or, with `wait`, once it passes) into `statistics`.
+  bool collect_statistics(StatisticsSlot& slot, bool wait) {
+    if (!slot.fence) return false;
+    const GLenum status = gl.ClientWaitSync(slot.fence, wait ? GL_SYNC_FLUSH_COMMANDS_BIT : 0,
+                                            wait ? GL_TIMEOUT_IGNORED : 0);
+    if (status != GL_ALREADY_SIGNALED && status != GL_CONDITION_SATISFIED) return false;
+    gl.DeleteSync(slot.fence);
+    slot.fence = nullptr;
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
+    const void* mapped =
+        gl.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, 8 * sizeof(float), GL_MAP_READ_BIT);
+    if (mapped) {
+      float v[8];
+      std::memcpy(v, mapped, sizeof(v));
+      gl.UnmapBuffer(GL_PIXEL_PACK_BUFFER);
+      statistics = {std::exp(static_cast<double>(v[3])), v[1], v[6], v[5]};
+    }
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    return mapped != nullptr;
+  }
+
+  // The newest statistics that have arrived without waiting (the older slot first).
+  void poll_statistics() {
+    for (int i = 0; i < 2; ++i) collect_statistics(statistics_slots[(next_slot + i) % 2], false);
+  }
+
+  // Waits for the frame just queued: for callers that read the image back anyway.
+  void wait_statistics() { collect_statistics(statistics_slots[1 - next_slot], true); }
 
   // Two passes of the separable Gaussian of scale `s`: source -> tmp -> into.
   void separable_blur(double s, const Target& source, const Target& tmp, const Target& into) {
@@ -433,6 +492,7 @@ struct Pipeline::Impl {
     gl.Uniform1i(at(scaled_luminance, "u_state"), 1);
     gl.Uniform1f(at(scaled_luminance, "u_key"), static_cast<float>(params.key));
     gl.Uniform1f(at(scaled_luminance, "u_largest_finite"), FLT_MAX);
+    gl.Uniform1i(at(scaled_luminance, "u_input_srgb"), input_srgb);
     gl.Uniform1f(at(scaled_luminance, "u_storage_max"),
                  precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
     draw_into(scaled);
@@ -535,6 +595,7 @@ ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
   impl_->prepare(image.width, image.height, GL_RGBA32F);
   impl_->upload(image);
   impl_->run(dt, reset, Encoding::Linear, 0, impl_->output);
+  impl_->wait_statistics();
   return convert_raster<double>(read_output<float>(*impl_, image, GL_FLOAT));
 }
 
@@ -544,6 +605,7 @@ Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool d
   impl_->prepare(image.width, image.height, GL_RGBA8);
   impl_->upload(image);
   impl_->run(dt, reset, dither ? Encoding::SrgbDither : Encoding::Srgb, seed, impl_->output);
+  impl_->wait_statistics();
   return read_output<unsigned char>(*impl_, image, GL_UNSIGNED_BYTE);
 }
 
@@ -552,8 +614,23 @@ FrameStatistics Pipeline::last_statistics() const {
 }
 
 bool Pipeline::set_timing(bool enabled) {
-  impl_->timing = enabled && !impl_->gles;  // ES needs EXT_disjoint_timer_query: not wired
-  return impl_->timing;
+  Impl& p = *impl_;
+  const bool was = p.timing;
+  p.timing = enabled && !p.gles;  // ES needs EXT_disjoint_timer_query: not wired
+  if (p.timing && !was) {
+    // llvmpipe times the first draw of a context from time 0 (hours): spend it on a 1x1
+    // draw of our own, outside any frame.
+    const StateGuard guard(p.gl, p.gles);
+    Target scratch = p.make_float_target(1, 1);
+    p.gl.BindVertexArray(p.vao);
+    p.gl.UseProgram(p.reduce);
+    p.begin("warm-up");
+    p.draw_into(scratch);
+    p.collect();
+    p.stage_ms.clear();
+    p.release(scratch);
+  }
+  return p.timing;
 }
 
 std::map<std::string, double> Pipeline::last_stage_ms() const {
@@ -595,9 +672,17 @@ void Pipeline::process_texture(unsigned texture, int width, int height, double d
   if (width <= 0 || height <= 0) throw std::invalid_argument("process_texture: empty frame");
   const StateGuard guard(impl_->gl, impl_->gles);
   impl_->prepare(width, height, 0);
+  impl_->poll_statistics();
   impl_->source = texture;
   impl_->run(dt, reset, encoding, seed, Target{0, framebuffer, width, height});
-  impl_->check_error("while tone-mapping a texture");
+}
+
+void Pipeline::abandon() {
+  impl_->gl = GladGLContext{};
+}
+
+void Pipeline::set_input_encoding(bool srgb) {
+  impl_->input_srgb = srgb;
 }
 
 }  // namespace tonemap::gpu

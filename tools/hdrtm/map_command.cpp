@@ -83,6 +83,8 @@ int run_map(const MapOptions& options) {
     gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
     gpu.pipeline->set_parameters(params, options.adaptation, precision_named(options.precision),
                                  blur_named(options.blur));
+    // Per-stage GPU times for the JSON report (each timed pass waits for the GPU).
+    if (!options.json.empty()) gpu.pipeline->set_timing(true);
   }
 
   nlohmann::json frames = nlohmann::json::array();
@@ -156,6 +158,11 @@ int run_map(const MapOptions& options) {
           {"negative", result.sanitized.negative}}},
     };
     if (!result.zone_counts.empty()) frame["zone_counts"] = result.zone_counts;
+    if (gpu.pipeline && !options.json.empty()) {
+      nlohmann::json stage_ms = nlohmann::json::object();
+      for (const auto& [stage, value] : gpu.pipeline->last_stage_ms()) stage_ms[stage] = value;
+      frame["gpu_ms"] = stage_ms;
+    }
     frames.push_back(std::move(frame));
   }
 

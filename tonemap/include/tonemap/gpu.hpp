@@ -105,11 +105,23 @@ class Pipeline {
   // One frame entirely on the GPU: reads `texture` (a 2D RGBA float texture of width x
   // height in the current context) and writes the tone-mapped result into `framebuffer`
   // (0 for the default one) at (0, 0, width, height). The caller's GL state is restored.
+  // Never calls glGetError, so errors the caller has pending stay theirs.
   void process_texture(unsigned texture, int width, int height, double dt, bool reset,
                        unsigned framebuffer, Encoding encoding = Encoding::Linear,
                        unsigned seed = 0);
 
+  // The pixels `process_texture` reads hold sRGB-encoded display values rather than linear
+  // radiance: they are decoded first (the sRGB curve, extended past 1).
+  void set_input_encoding(bool srgb);
+
+  // After process_linear / process_srgb8: this frame's statistics. After process_texture: the
+  // newest that have reached the CPU without a stall (pixel-pack buffers and fences), usually
+  // those of the frame before.
   FrameStatistics last_statistics() const;
+
+  // Forgets the GL objects without deleting them, for when the context that holds them is
+  // gone or about to go (its destruction frees them): the destructor then makes no GL call.
+  void abandon();
 
   // GPU time per stage with GL timer queries (OpenGL 3.3; not in ES contexts). While on,
   // every frame waits for its queries: for benchmarks, not for interactive use.

@@ -22,8 +22,10 @@ typedef enum TMstatus {
 typedef void (*TMproc)(void);
 typedef TMproc (*TMloader)(const char* name); /* eglGetProcAddress, glXGetProcAddress, ... */
 
+/* Statistics reach the CPU without stalling the GPU (pixel-pack buffers and fences): they are
+ * the newest frame's that have arrived, usually the frame before the last tmCompress. */
 typedef struct TMstatistics {
-  double log_average;   /* the last frame's Eq. 1 */
+  double log_average;   /* Eq. 1 */
   double key_luminance; /* the adapted value used in Eq. 2 */
   double max_luminance;
   double min_luminance;

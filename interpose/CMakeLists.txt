@@ -1,0 +1,32 @@
+# libhdrshim.so (front/, libc only, what LD_PRELOAD names) and libhdrshim_impl.so (impl/, the
+# interposer proper, loaded privately by the front). Both land in ${PROJECT_BINARY_DIR}/lib,
+# next to each other, where the front looks for the implementation.
+set(HDRSHIM_LIBRARY_DIR "${PROJECT_BINARY_DIR}/lib")
+
+add_library(hdrshim SHARED front/front.c)
+target_include_directories(hdrshim PRIVATE .)
+set_target_properties(hdrshim PROPERTIES C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY
+                                                                 "${HDRSHIM_LIBRARY_DIR}")
+target_compile_options(hdrshim PRIVATE -O2)  # the dlsym jump and forwarders stay tiny
+target_link_options(hdrshim PRIVATE -Wl,--no-undefined -Wl,-z,now)
+
+add_library(hdrshim_impl SHARED
+  impl/entry.cpp
+  impl/real.cpp
+  impl/log.cpp
+  impl/settings.cpp
+  impl/context.cpp
+  impl/redirect.cpp
+  impl/frame_output.cpp
+  impl/glx.cpp
+  impl/egl.cpp
+  impl/osmesa.cpp
+  impl/gl_hooks.cpp
+)
+target_include_directories(hdrshim_impl PRIVATE . impl)
+target_link_libraries(hdrshim_impl PRIVATE tonemap glad_mx nlohmann_json::nlohmann_json)
+set_target_properties(hdrshim_impl PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                              VISIBILITY_INLINES_HIDDEN ON
+                                              LIBRARY_OUTPUT_DIRECTORY "${HDRSHIM_LIBRARY_DIR}")
+# Our own symbols bind to ourselves, whatever else the process defines.
+target_link_options(hdrshim_impl PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,-z,now)

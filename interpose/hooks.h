@@ -1,0 +1,109 @@
+/* Every name libhdrshim.so interposes, with its C signature: one list that the front library
+ * (its exports and its dlsym check) and the implementation (its hook table) both expand, so
+ * the two can never disagree. HDRSHIM_HOOK(return type, name, parameters, arguments);
+ * HDRSHIM_HOOK_VOID for functions without a result. */
+#ifndef HDRSHIM_HOOKS_H
+#define HDRSHIM_HOOKS_H
+
+/* In the implementation glad's header comes first and stands in for GL/gl.h and GL/glext.h
+ * (their include guards then skip them); it does not define GLAPIENTRY, which osmesa.h uses. */
+#include <EGL/egl.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+#ifndef GLAPIENTRY
+#define GLAPIENTRY
+#endif
+#include <GL/glx.h>
+#include <GL/osmesa.h>
+#include <stdint.h>
+
+#define HDRSHIM_GLX_HOOKS(HOOK, HOOK_VOID)                                                         \
+  HOOK(GLXContext, glXCreateContext, (Display * d, XVisualInfo * v, GLXContext s, Bool r),         \
+       (d, v, s, r))                                                                               \
+  HOOK(GLXContext, glXCreateNewContext, (Display * d, GLXFBConfig c, int t, GLXContext s, Bool r), \
+       (d, c, t, s, r))                                                                            \
+  HOOK(GLXContext, glXCreateContextAttribsARB,                                                     \
+       (Display * d, GLXFBConfig c, GLXContext s, Bool r, const int* a), (d, c, s, r, a))          \
+  HOOK_VOID(glXDestroyContext, (Display * d, GLXContext c), (d, c))                                \
+  HOOK(Bool, glXMakeCurrent, (Display * d, GLXDrawable w, GLXContext c), (d, w, c))                \
+  HOOK(Bool, glXMakeContextCurrent, (Display * d, GLXDrawable w, GLXDrawable r, GLXContext c),     \
+       (d, w, r, c))                                                                               \
+  HOOK_VOID(glXSwapBuffers, (Display * d, GLXDrawable w), (d, w))                                  \
+  HOOK(__GLXextFuncPtr, glXGetProcAddress, (const GLubyte* n), (n))                                \
+  HOOK(__GLXextFuncPtr, glXGetProcAddressARB, (const GLubyte* n), (n))
+
+#define HDRSHIM_EGL_HOOKS(HOOK, HOOK_VOID)                                                       \
+  HOOK(EGLContext, eglCreateContext, (EGLDisplay d, EGLConfig c, EGLContext s, const EGLint* a), \
+       (d, c, s, a))                                                                             \
+  HOOK(EGLBoolean, eglDestroyContext, (EGLDisplay d, EGLContext c), (d, c))                      \
+  HOOK(EGLSurface, eglCreateWindowSurface,                                                       \
+       (EGLDisplay d, EGLConfig c, EGLNativeWindowType w, const EGLint* a), (d, c, w, a))        \
+  HOOK(EGLSurface, eglCreatePlatformWindowSurface,                                               \
+       (EGLDisplay d, EGLConfig c, void* w, const EGLAttrib* a), (d, c, w, a))                   \
+  HOOK(EGLSurface, eglCreatePlatformWindowSurfaceEXT,                                            \
+       (EGLDisplay d, EGLConfig c, void* w, const EGLint* a), (d, c, w, a))                      \
+  HOOK(EGLBoolean, eglDestroySurface, (EGLDisplay d, EGLSurface s), (d, s))                      \
+  HOOK(EGLBoolean, eglMakeCurrent, (EGLDisplay d, EGLSurface w, EGLSurface r, EGLContext c),     \
+       (d, w, r, c))                                                                             \
+  HOOK(EGLBoolean, eglSwapBuffers, (EGLDisplay d, EGLSurface s), (d, s))                         \
+  HOOK(EGLBoolean, eglSwapBuffersWithDamageEXT,                                                  \
+       (EGLDisplay d, EGLSurface s, const EGLint* r, EGLint n), (d, s, r, n))                    \
+  HOOK(EGLBoolean, eglSwapBuffersWithDamageKHR,                                                  \
+       (EGLDisplay d, EGLSurface s, const EGLint* r, EGLint n), (d, s, r, n))                    \
+  HOOK(__eglMustCastToProperFunctionPointerType, eglGetProcAddress, (const char* n), (n))
+
+#define HDRSHIM_OSMESA_HOOKS(HOOK, HOOK_VOID)                                                    \
+  HOOK(OSMesaContext, OSMesaCreateContext, (GLenum f, OSMesaContext s), (f, s))                  \
+  HOOK(OSMesaContext, OSMesaCreateContextExt,                                                    \
+       (GLenum f, GLint d, GLint s, GLint a, OSMesaContext c), (f, d, s, a, c))                  \
+  HOOK(OSMesaContext, OSMesaCreateContextAttribs, (const int* a, OSMesaContext s), (a, s))       \
+  HOOK_VOID(OSMesaDestroyContext, (OSMesaContext c), (c))                                        \
+  HOOK(GLboolean, OSMesaMakeCurrent, (OSMesaContext c, void* b, GLenum t, GLsizei w, GLsizei h), \
+       (c, b, t, w, h))                                                                          \
+  HOOK(OSMESAproc, OSMesaGetProcAddress, (const char* n), (n))
+
+/* The GL calls that could reveal that the default framebuffer is ours, and the frame
+ * boundaries of programs without a swap (OSMesa, front-buffer rendering). */
+#define HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)                                                     \
+  HOOK_VOID(glBindFramebuffer, (GLenum t, GLuint f), (t, f))                                  \
+  HOOK_VOID(glBindFramebufferEXT, (GLenum t, GLuint f), (t, f))                               \
+  HOOK_VOID(glDeleteFramebuffers, (GLsizei n, const GLuint* f), (n, f))                       \
+  HOOK_VOID(glDeleteFramebuffersEXT, (GLsizei n, const GLuint* f), (n, f))                    \
+  HOOK_VOID(glDrawBuffer, (GLenum b), (b))                                                    \
+  HOOK_VOID(glDrawBuffers, (GLsizei n, const GLenum* b), (n, b))                              \
+  HOOK_VOID(glReadBuffer, (GLenum b), (b))                                                    \
+  HOOK_VOID(glGetIntegerv, (GLenum p, GLint * v), (p, v))                                     \
+  HOOK_VOID(glGetInteger64v, (GLenum p, GLint64 * v), (p, v))                                 \
+  HOOK_VOID(glGetBooleanv, (GLenum p, GLboolean * v), (p, v))                                 \
+  HOOK_VOID(glGetFloatv, (GLenum p, GLfloat * v), (p, v))                                     \
+  HOOK_VOID(glGetDoublev, (GLenum p, GLdouble * v), (p, v))                                   \
+  HOOK_VOID(glGetFramebufferAttachmentParameteriv, (GLenum t, GLenum a, GLenum p, GLint * v), \
+            (t, a, p, v))                                                                     \
+  HOOK(GLenum, glGetError, (void), ())                                                        \
+  HOOK_VOID(glFinish, (void), ())                                                             \
+  HOOK_VOID(glFlush, (void), ())
+
+#define HDRSHIM_HOOKS(HOOK, HOOK_VOID)  \
+  HDRSHIM_GLX_HOOKS(HOOK, HOOK_VOID)    \
+  HDRSHIM_EGL_HOOKS(HOOK, HOOK_VOID)    \
+  HDRSHIM_OSMESA_HOOKS(HOOK, HOOK_VOID) \
+  HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)
+
+/* What the front library hands the implementation: how to find the real functions. */
+struct hdrshim_front {
+  int version; /* HDRSHIM_FRONT_VERSION */
+  /* The real function `name` as the process would have bound it without us: a pointer taken
+   * from a library the program dlopen()ed, else the next definition after the front library;
+   * NULL when the process has none. */
+  void* (*real)(const char* name);
+  /* Whether `address` lies inside the front library (a lookup that came back to us). */
+  int (*is_front)(const void* address);
+};
+#define HDRSHIM_FRONT_VERSION 1
+
+/* The one symbol the implementation library exports: returns its hook for `name` (NULL for
+ * names it does not hook), or NULL from `name == NULL` when it cannot run at all. */
+typedef void* (*hdrshim_impl_hook_fn)(const struct hdrshim_front* front, const char* name);
+#define HDRSHIM_IMPL_ENTRY "hdrshim_impl_hook"
+
+#endif

@@ -1,0 +1,108 @@
+// What the shim knows of each of the program's contexts, and which one is current on each
+// thread. A record lives from the context's creation to its destruction.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "tonemap/gpu.hpp"
+
+namespace hdrshim {
+
+enum class Api { Glx, Egl, OSMesa };
+
+// The program's view of its default framebuffer, as the visual or config describes it.
+struct FramebufferFormat {
+  bool double_buffered = true;
+  int red = 8, green = 8, blue = 8, alpha = 0, depth = 24, stencil = 0, samples = 0;
+};
+
+class WindowSystem;
+
+struct ContextRecord {
+  Api api = Api::Glx;
+  WindowSystem* system = nullptr;
+  int number = 0;           // 0, 1, 2... in order of creation, for captures and statistics
+  void* handle = nullptr;   // the program's context
+  void* display = nullptr;  // Display* or EGLDisplay
+  void* config = nullptr;   // GLXFBConfig or EGLConfig; null for glXCreateContext (visual)
+  unsigned long visual_id = 0;
+  int screen = 0;
+  unsigned egl_api = 0;        // EGL_OPENGL_API or EGL_OPENGL_ES_API
+  unsigned osmesa_format = 0;  // OSMESA_RGBA, ...
+  FramebufferFormat format;
+
+  // What is current: GLX drawables, EGL surfaces, or the OSMesa buffer.
+  unsigned long draw = 0, read = 0;
+  void* draw_surface = nullptr;
+  void* read_surface = nullptr;
+  void* buffer = nullptr;
+  unsigned buffer_type = 0;
+  int buffer_width = 0, buffer_height = 0;
+  bool egl_srgb_surface = false;
+
+  // Our side: the private context that runs the pipeline, sharing objects with the program's.
+  void* private_context = nullptr;
+  void* private_config = nullptr;
+  GladGLContext app_gl{};  // the program's context, through the real entry points
+  bool app_gl_loaded = false;
+  PFNGLBINDFRAMEBUFFERPROC bind_framebuffer_ext = nullptr;  // EXT_framebuffer_object, if any
+  PFNGLDELETEFRAMEBUFFERSPROC delete_framebuffers_ext = nullptr;
+  bool gles = false;
+  bool compatibility = false;
+  GladGLContext private_gl{};
+  std::unique_ptr<tonemap::gpu::Pipeline> pipeline;
+  bool pass_through = false;  // after a failure, for good
+
+  // The redirected default framebuffer, in the program's context.
+  bool redirected = false;
+  GLuint framebuffer = 0, color = 0, depth_stencil = 0;
+  GLuint capture_framebuffer = 0;  // the private context's, for reading `color` back
+  int width = 0, height = 0;
+  // What the program believes is bound, and its default framebuffer's draw/read buffers.
+  GLuint logical_draw = 0, logical_read = 0;
+  GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;
+  std::vector<GLenum> pending_errors;  // the program's, drained before our calls
+
+  bool drawable_checked = false;  // GLX: whether `draw` is a window, asked once per drawable
+  bool drawable_is_window = false;
+
+  long long frames = 0;
+  std::chrono::steady_clock::time_point last_present{};
+  bool destroyed = false;  // the program destroyed it while current; removed once unbound
+  std::atomic<int> bound_threads{0};  // threads it is current on
+};
+
+// How each API makes our private context current on the program's drawable and back, swaps,
+// and sizes the drawable.
+class WindowSystem {
+ public:
+  virtual ~WindowSystem() = default;
+  virtual const char* name() const = 0;
+  virtual bool create_private(ContextRecord& c) = 0;
+  virtual bool make_private_current(ContextRecord& c) = 0;
+  virtual void make_program_current(ContextRecord& c) = 0;
+  virtual void destroy_private(ContextRecord& c) = 0;
+  // The current draw drawable's size; false if it cannot be told.
+  virtual bool drawable_size(ContextRecord& c, int& width, int& height) = 0;
+  // Shows what the private context drew into the drawable (a swap; OSMesa: finish).
+  virtual void present(ContextRecord& c) = 0;
+  virtual tonemap::gpu::ProcLoader loader() const = 0;
+};
+
+// The registry: contexts by handle, under one lock; the current one per thread.
+ContextRecord* find_context(void* handle);
+ContextRecord& add_context(Api api, void* handle);
+void remove_context(void* handle);
+ContextRecord*& current_context();  // this thread's
+// Makes `next` this thread's current record; a record the program destroyed while it was
+// current is removed once no thread has it current.
+void switch_current(ContextRecord* next);
+
+}  // namespace hdrshim

@@ -1,0 +1,376 @@
+// The GL calls through which a program could notice that its default framebuffer is ours:
+// binding framebuffer 0 binds ours, queries answer as the window would, draw and read
+// buffers map the window's names onto our attachment, and glGetError returns the program's
+// errors that our own calls drained. glFinish and glFlush end OSMesa frames.
+#include <algorithm>
+#include <functional>
+#include <vector>
+
+#include "context.hpp"
+#include "hooks_internal.hpp"
+#include "real.hpp"
+#include "redirect.hpp"
+
+namespace hdrshim {
+
+bool osmesa_frame_end(bool finish);  // osmesa.cpp
+
+namespace {
+
+// This thread's redirected record, or NULL when the call is none of our business.
+ContextRecord* redirected() {
+  ContextRecord* c = current_context();
+  return c && c->redirected && !RealCall::active() ? c : nullptr;
+}
+
+// The real entry point: the record's when a tracked context is current (OSMesa and libGL
+// can both be loaded), else the process's next definition.
+#define GL_REAL(record, member, type, name) \
+  ((record) && (record)->app_gl.member ? (record)->app_gl.member : REAL_AS(type, name))
+
+bool is_window_buffer(GLenum buffer, bool double_buffered) {
+  switch (buffer) {
+    case GL_FRONT_LEFT:
+    case GL_FRONT:
+    case GL_LEFT:
+    case GL_FRONT_AND_BACK:
+      return true;
+    case GL_BACK_LEFT:
+    case GL_BACK:
+      return double_buffered;
+    default:
+      return false;
+  }
+}
+
+// Answers for queries that would reveal the redirection; false: ask the real GL.
+bool spoofed(const ContextRecord& c, GLenum pname, GLint64& value) {
+  const bool draw_default = c.logical_draw == 0, read_default = c.logical_read == 0;
+  const FramebufferFormat& f = c.format;
+  switch (pname) {
+    case GL_DRAW_FRAMEBUFFER_BINDING:
+      value = c.logical_draw;
+      return true;
+    case GL_READ_FRAMEBUFFER_BINDING:
+      value = c.logical_read;
+      return true;
+    case GL_DRAW_BUFFER:
+    case GL_DRAW_BUFFER0:
+      value = c.draw_buffer;
+      return draw_default;
+    case GL_READ_BUFFER:
+      value = c.read_buffer;
+      return read_default;
+    case GL_DOUBLEBUFFER:
+      value = f.double_buffered;
+      return draw_default;
+    case GL_STEREO:
+      value = 0;
+      return draw_default;
+    case GL_RED_BITS:
+      value = f.red;
+      return draw_default;
+    case GL_GREEN_BITS:
+      value = f.green;
+      return draw_default;
+    case GL_BLUE_BITS:
+      value = f.blue;
+      return draw_default;
+    case GL_ALPHA_BITS:
+      value = f.alpha;
+      return draw_default;
+    case GL_DEPTH_BITS:
+      value = f.depth;
+      return draw_default;
+    case GL_STENCIL_BITS:
+      value = f.stencil;
+      return draw_default;
+    case GL_SAMPLES:
+      value = 0;  // the multisampled visual is not reproduced yet: we render single-sampled
+      return draw_default;
+    case GL_SAMPLE_BUFFERS:
+      value = 0;
+      return draw_default;
+    case GL_IMPLEMENTATION_COLOR_READ_FORMAT:
+      value = GL_RGBA;
+      return read_default;
+    case GL_IMPLEMENTATION_COLOR_READ_TYPE:
+      value = GL_UNSIGNED_BYTE;
+      return read_default;
+    default:
+      if (pname > GL_DRAW_BUFFER0 && pname <= GL_DRAW_BUFFER15) {
+        value = GL_NONE;
+        return draw_default;
+      }
+      return false;
+  }
+}
+
+// After a real bind: what the program now has bound, in its terms.
+void update_logical(ContextRecord& c) {
+  GLint draw = 0, read = 0;
+  c.app_gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  c.app_gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  c.logical_draw = static_cast<GLuint>(draw) == c.framebuffer ? 0 : static_cast<GLuint>(draw);
+  c.logical_read = static_cast<GLuint>(read) == c.framebuffer ? 0 : static_cast<GLuint>(read);
+}
+
+void bind_framebuffer(ContextRecord& c, PFNGLBINDFRAMEBUFFERPROC bind, GLenum target,
+                      GLuint framebuffer) {
+  bind(target, framebuffer == 0 ? c.framebuffer : framebuffer);
+  update_logical(c);  // an invalid name changed nothing
+}
+
+void delete_framebuffers(ContextRecord* c, PFNGLDELETEFRAMEBUFFERSPROC destroy, GLsizei n,
+                         const GLuint* names) {
+  if (!c || n <= 0 || !names) {
+    destroy(n, names);
+    return;
+  }
+  // Our framebuffer is not the program's to delete (programs that pick names themselves
+  // may hit it); deleting what is bound reverts to the default framebuffer: ours.
+  std::vector<GLuint> theirs(names, names + n);
+  theirs.erase(std::remove(theirs.begin(), theirs.end(), c->framebuffer), theirs.end());
+  destroy(static_cast<GLsizei>(theirs.size()), theirs.data());
+  GLint draw = 0, read = 0;
+  c->app_gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  c->app_gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  if (draw == 0) c->app_gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->framebuffer);
+  if (read == 0) c->app_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer);
+  update_logical(*c);
+}
+
+template <typename T>
+void get(GLenum pname, T* data, void (*convert)(GLint64, T*), const std::function<void()>& real) {
+  ContextRecord* c = redirected();
+  GLint64 value = 0;
+  if (c && data && spoofed(*c, pname, value)) {
+    convert(value, data);
+    return;
+  }
+  real();
+}
+
+}  // namespace
+
+void hook_glBindFramebuffer(GLenum target, GLuint framebuffer) {
+  ContextRecord* c = redirected();
+  auto bind = GL_REAL(c, BindFramebuffer, PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer);
+  if (!bind) return;
+  if (!c) return bind(target, framebuffer);
+  bind_framebuffer(*c, bind, target, framebuffer);
+}
+
+void hook_glBindFramebufferEXT(GLenum target, GLuint framebuffer) {
+  ContextRecord* c = redirected();
+  // EXT_framebuffer_object has the core signatures and semantics for what we do here.
+  auto bind = c && c->bind_framebuffer_ext
+                  ? c->bind_framebuffer_ext
+                  : REAL_AS(PFNGLBINDFRAMEBUFFERPROC, glBindFramebufferEXT);
+  if (!bind) return;
+  if (!c) return bind(target, framebuffer);
+  bind_framebuffer(*c, bind, target, framebuffer);
+}
+
+void hook_glDeleteFramebuffers(GLsizei n, const GLuint* names) {
+  ContextRecord* c = redirected();
+  auto destroy = GL_REAL(c, DeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffers);
+  if (destroy) delete_framebuffers(c, destroy, n, names);
+}
+
+void hook_glDeleteFramebuffersEXT(GLsizei n, const GLuint* names) {
+  ContextRecord* c = redirected();
+  auto destroy = c && c->delete_framebuffers_ext
+                     ? c->delete_framebuffers_ext
+                     : REAL_AS(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffersEXT);
+  if (destroy) delete_framebuffers(c, destroy, n, names);
+}
+
+void hook_glDrawBuffer(GLenum buffer) {
+  ContextRecord* c = redirected();
+  auto draw = GL_REAL(c, DrawBuffer, PFNGLDRAWBUFFERPROC, glDrawBuffer);
+  if (!draw) return;
+  if (!c || c->logical_draw != 0) return draw(buffer);
+  if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
+    draw(buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    c->draw_buffer = buffer;
+  } else {
+    // A buffer the window lacks (right, aux, an attachment): the same error it would raise.
+    draw(GL_FRONT_LEFT);
+  }
+}
+
+void hook_glDrawBuffers(GLsizei n, const GLenum* buffers) {
+  ContextRecord* c = redirected();
+  auto draw = GL_REAL(c, DrawBuffers, PFNGLDRAWBUFFERSPROC, glDrawBuffers);
+  if (!draw) return;
+  if (!c || c->logical_draw != 0 || n != 1 || !buffers) return draw(n, buffers);
+  const GLenum b = buffers[0];
+  const bool window = b == GL_NONE || b == GL_FRONT_LEFT ||
+                      (b == GL_BACK_LEFT && c->format.double_buffered) || (b == GL_BACK && c->gles);
+  if (!window) return draw(n, buffers);
+  const GLenum mapped = b == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0;
+  draw(1, &mapped);
+  c->draw_buffer = b;
+}
+
+void hook_glReadBuffer(GLenum buffer) {
+  ContextRecord* c = redirected();
+  auto read = GL_REAL(c, ReadBuffer, PFNGLREADBUFFERPROC, glReadBuffer);
+  if (!read) return;
+  if (!c || c->logical_read != 0) return read(buffer);
+  if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
+    read(buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    c->read_buffer = buffer;
+  } else {
+    read(GL_FRONT_LEFT);
+  }
+}
+
+void hook_glGetIntegerv(GLenum pname, GLint* data) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, GetIntegerv, PFNGLGETINTEGERVPROC, glGetIntegerv);
+  get<GLint>(
+      pname, data, [](GLint64 v, GLint* out) { *out = static_cast<GLint>(v); },
+      [&] {
+        if (real) real(pname, data);
+      });
+}
+
+void hook_glGetInteger64v(GLenum pname, GLint64* data) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, GetInteger64v, PFNGLGETINTEGER64VPROC, glGetInteger64v);
+  get<GLint64>(
+      pname, data, [](GLint64 v, GLint64* out) { *out = v; },
+      [&] {
+        if (real) real(pname, data);
+      });
+}
+
+void hook_glGetBooleanv(GLenum pname, GLboolean* data) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, GetBooleanv, PFNGLGETBOOLEANVPROC, glGetBooleanv);
+  get<GLboolean>(
+      pname, data, [](GLint64 v, GLboolean* out) { *out = v != 0 ? GL_TRUE : GL_FALSE; },
+      [&] {
+        if (real) real(pname, data);
+      });
+}
+
+void hook_glGetFloatv(GLenum pname, GLfloat* data) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, GetFloatv, PFNGLGETFLOATVPROC, glGetFloatv);
+  get<GLfloat>(
+      pname, data, [](GLint64 v, GLfloat* out) { *out = static_cast<GLfloat>(v); },
+      [&] {
+        if (real) real(pname, data);
+      });
+}
+
+void hook_glGetDoublev(GLenum pname, GLdouble* data) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, GetDoublev, PFNGLGETDOUBLEVPROC, glGetDoublev);
+  get<GLdouble>(
+      pname, data, [](GLint64 v, GLdouble* out) { *out = static_cast<GLdouble>(v); },
+      [&] {
+        if (real) real(pname, data);
+      });
+}
+
+void hook_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname,
+                                                GLint* data) {
+  ContextRecord* c = redirected();
+  auto real =
+      GL_REAL(c, GetFramebufferAttachmentParameteriv, PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC,
+              glGetFramebufferAttachmentParameteriv);
+  if (!real) return;
+  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  if (!c || logical != 0 || !data) return real(target, attachment, pname, data);
+  // The default framebuffer's attachments, as the program's visual describes them.
+  const FramebufferFormat& f = c->format;
+  const bool color = attachment == GL_FRONT_LEFT || attachment == GL_BACK_LEFT ||
+                     (c->gles && attachment == GL_BACK);
+  const bool depth = attachment == GL_DEPTH, stencil = attachment == GL_STENCIL;
+  if (!color && !depth && !stencil) return real(target, attachment, pname, data);
+  const bool exists = color   ? (attachment != GL_BACK_LEFT || f.double_buffered)
+                      : depth ? f.depth > 0
+                              : f.stencil > 0;
+  switch (pname) {
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE:
+      *data = exists ? GL_FRAMEBUFFER_DEFAULT : GL_NONE;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
+      *data = 0;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE:
+      *data = color ? f.red : 0;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE:
+      *data = color ? f.green : 0;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE:
+      *data = color ? f.blue : 0;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE:
+      *data = color ? f.alpha : 0;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE:
+      *data = depth ? f.depth : 0;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE:
+      *data = stencil ? f.stencil : 0;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+      *data = stencil ? GL_UNSIGNED_INT : GL_UNSIGNED_NORMALIZED;
+      return;
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING:
+      *data = c->egl_srgb_surface ? GL_SRGB : GL_LINEAR;
+      return;
+    default:
+      return real(target, attachment, pname, data);
+  }
+}
+
+GLenum hook_glGetError() {
+  ContextRecord* c = current_context();
+  if (c && !c->pending_errors.empty() && !RealCall::active()) {
+    const GLenum e = c->pending_errors.front();
+    c->pending_errors.erase(c->pending_errors.begin());
+    return e;
+  }
+  auto real = GL_REAL(c, GetError, PFNGLGETERRORPROC, glGetError);
+  return real ? real() : GL_NO_ERROR;
+}
+
+namespace {
+
+// glFinish and glFlush end a frame of OSMesa, and of front-buffer rendering to a window.
+void frame_boundary(bool finish) {
+  if (osmesa_frame_end(finish)) return;
+  ContextRecord* c = redirected();
+  if (!c || c->api == Api::OSMesa || c->gles || c->logical_draw != 0) return;
+  const GLenum b = c->draw_buffer;
+  if (b != GL_FRONT && b != GL_FRONT_LEFT && b != GL_FRONT_AND_BACK && b != GL_LEFT) return;
+  try {
+    present_frame(*c, true);
+  } catch (...) {
+  }
+}
+
+}  // namespace
+
+void hook_glFinish() {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, Finish, PFNGLFINISHPROC, glFinish);
+  if (real) real();
+  if (!RealCall::active()) frame_boundary(true);
+}
+
+void hook_glFlush() {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, Flush, PFNGLFLUSHPROC, glFlush);
+  if (real) real();
+  if (!RealCall::active()) frame_boundary(false);
+}
+
+}  // namespace hdrshim

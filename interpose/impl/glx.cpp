@@ -1,0 +1,337 @@
+// GLX: context creation records the visual or FBConfig, MakeCurrent redirects windows, the
+// swap tone-maps. The private context is a GL 3.3 core context on the same FBConfig, sharing
+// objects with the program's, made current on the program's window for the tone map only.
+#include <mutex>
+
+#include "context.hpp"
+#include "hooks_internal.hpp"
+#include "log.hpp"
+#include "real.hpp"
+#include "redirect.hpp"
+#include "settings.hpp"
+
+namespace hdrshim {
+
+namespace {
+
+// X errors from our own requests (a drawable that is not a window, a context the server
+// refuses) must not reach the program's handler, which by default exits.
+class XErrorTrap {
+ public:
+  explicit XErrorTrap(Display* display) : display_(display), lock_(mutex()) {
+    auto sync = REAL(XSync);
+    auto set = REAL(XSetErrorHandler);
+    if (!sync || !set) return;
+    sync(display_, False);
+    failed() = false;
+    previous_ = set(&XErrorTrap::handler);
+    installed_ = true;
+  }
+  ~XErrorTrap() {
+    if (!installed_) return;
+    REAL(XSync)(display_, False);
+    REAL(XSetErrorHandler)(previous_);
+  }
+  bool ok() const { return installed_ && !failed(); }
+
+ private:
+  static int handler(Display*, XErrorEvent*) {
+    failed() = true;
+    return 0;
+  }
+  static bool& failed() {
+    static bool f = false;
+    return f;
+  }
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  Display* display_;
+  std::lock_guard<std::mutex> lock_;
+  XErrorHandler previous_ = nullptr;
+  bool installed_ = false;
+};
+
+tonemap::gpu::ProcAddress glx_loader(const char* name) {
+  auto get = REAL(glXGetProcAddressARB);
+  return get ? get(reinterpret_cast<const GLubyte*>(name)) : nullptr;
+}
+
+Display* display_of(const ContextRecord& c) {
+  return static_cast<Display*>(c.display);
+}
+
+GLXFBConfig config_for_visual(Display* d, int screen, unsigned long visual_id) {
+  auto get_configs = REAL(glXGetFBConfigs);
+  auto get_attrib = REAL(glXGetFBConfigAttrib);
+  auto x_free = REAL(XFree);
+  if (!get_configs || !get_attrib) return nullptr;
+  int n = 0;
+  GLXFBConfig* configs = get_configs(d, screen, &n);
+  GLXFBConfig found = nullptr;
+  for (int i = 0; i < n && !found; ++i) {
+    int id = 0;
+    if (get_attrib(d, configs[i], GLX_VISUAL_ID, &id) == Success &&
+        static_cast<unsigned long>(id) == visual_id)
+      found = configs[i];
+  }
+  if (configs && x_free) x_free(configs);
+  return found;
+}
+
+FramebufferFormat format_of_config(Display* d, GLXFBConfig config) {
+  FramebufferFormat f;
+  auto get = REAL(glXGetFBConfigAttrib);
+  if (!get || !config) return f;
+  int v = 0;
+  if (get(d, config, GLX_DOUBLEBUFFER, &v) == Success) f.double_buffered = v != 0;
+  if (get(d, config, GLX_RED_SIZE, &v) == Success) f.red = v;
+  if (get(d, config, GLX_GREEN_SIZE, &v) == Success) f.green = v;
+  if (get(d, config, GLX_BLUE_SIZE, &v) == Success) f.blue = v;
+  if (get(d, config, GLX_ALPHA_SIZE, &v) == Success) f.alpha = v;
+  if (get(d, config, GLX_DEPTH_SIZE, &v) == Success) f.depth = v;
+  if (get(d, config, GLX_STENCIL_SIZE, &v) == Success) f.stencil = v;
+  if (get(d, config, GLX_SAMPLES, &v) == Success) f.samples = v;
+  return f;
+}
+
+class GlxSystem final : public WindowSystem {
+ public:
+  const char* name() const override { return "GLX"; }
+
+  bool create_private(ContextRecord& c) override {
+    Display* d = display_of(c);
+    auto create = REAL_AS(PFNGLXCREATECONTEXTATTRIBSARBPROC, glXCreateContextAttribsARB);
+    GLXFBConfig config = static_cast<GLXFBConfig>(c.config);
+    if (!config) config = config_for_visual(d, c.screen, c.visual_id);
+    if (!create || !config) return false;
+    const int attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
+                              3,
+                              GLX_CONTEXT_MINOR_VERSION_ARB,
+                              3,
+                              GLX_CONTEXT_PROFILE_MASK_ARB,
+                              GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
+                              None};
+    XErrorTrap trap(d);
+    const RealCall real;
+    GLXContext context = create(d, config, static_cast<GLXContext>(c.handle), True, attributes);
+    if (!trap.ok() || !context) return false;
+    c.private_context = context;
+    c.config = config;
+    return true;
+  }
+
+  bool make_private_current(ContextRecord& c) override {
+    const RealCall real;
+    return REAL(glXMakeContextCurrent)(display_of(c), c.draw, c.draw,
+                                       static_cast<GLXContext>(c.private_context));
+  }
+
+  void make_program_current(ContextRecord& c) override {
+    const RealCall real;
+    REAL(glXMakeContextCurrent)(display_of(c), c.draw, c.read, static_cast<GLXContext>(c.handle));
+  }
+
+  void destroy_private(ContextRecord& c) override {
+    auto destroy = REAL(glXDestroyContext);
+    const RealCall real;
+    if (destroy) destroy(display_of(c), static_cast<GLXContext>(c.private_context));
+  }
+
+  bool drawable_size(ContextRecord& c, int& width, int& height) override {
+    auto geometry = REAL(XGetGeometry);
+    if (!geometry || !c.draw) return false;
+    Window root;
+    int x, y;
+    unsigned w = 0, h = 0, border, depth;
+    if (!geometry(display_of(c), c.draw, &root, &x, &y, &w, &h, &border, &depth)) return false;
+    width = static_cast<int>(w);
+    height = static_cast<int>(h);
+    return true;
+  }
+
+  void present(ContextRecord& c) override {
+    const RealCall real;
+    REAL(glXSwapBuffers)(display_of(c), c.draw);
+  }
+
+  tonemap::gpu::ProcLoader loader() const override { return glx_loader; }
+};
+
+GlxSystem& glx_system() {
+  static auto* system = new GlxSystem();
+  return *system;
+}
+
+// Windows are redirected; pixmaps, pbuffers and GLXWindows pass through.
+bool is_window(Display* d, GLXDrawable drawable) {
+  auto attributes = REAL(XGetWindowAttributes);
+  if (!attributes || !drawable) return false;
+  XWindowAttributes a;
+  XErrorTrap trap(d);
+  const Status ok = attributes(d, drawable, &a);
+  return trap.ok() && ok;
+}
+
+void record_context(GLXContext context, Display* d, GLXFBConfig config, XVisualInfo* visual) {
+  if (!context) return;
+  ContextRecord& c = add_context(Api::Glx, context);
+  c.system = &glx_system();
+  c.display = d;
+  c.config = config;
+  if (visual) {
+    c.visual_id = visual->visualid;
+    c.screen = visual->screen;
+    auto get = REAL(glXGetConfig);
+    FramebufferFormat& f = c.format;
+    int v = 0;
+    if (get) {
+      if (get(d, visual, GLX_DOUBLEBUFFER, &v) == 0) f.double_buffered = v != 0;
+      if (get(d, visual, GLX_RED_SIZE, &v) == 0) f.red = v;
+      if (get(d, visual, GLX_GREEN_SIZE, &v) == 0) f.green = v;
+      if (get(d, visual, GLX_BLUE_SIZE, &v) == 0) f.blue = v;
+      if (get(d, visual, GLX_ALPHA_SIZE, &v) == 0) f.alpha = v;
+      if (get(d, visual, GLX_DEPTH_SIZE, &v) == 0) f.depth = v;
+      if (get(d, visual, GLX_STENCIL_SIZE, &v) == 0) f.stencil = v;
+      if (get(d, visual, GLX_SAMPLES, &v) == 0) f.samples = v;
+    }
+  } else {
+    c.format = format_of_config(d, config);
+  }
+  log(LogLevel::Debug, "GLX context " + std::to_string(c.number) + " created");
+}
+
+Bool make_current(Display* d, GLXDrawable draw, GLXDrawable read, GLXContext context,
+                  bool separate_read) {
+  Bool ok;
+  {
+    const RealCall real;
+    ok = separate_read ? REAL(glXMakeContextCurrent)(d, draw, read, context)
+                       : REAL(glXMakeCurrent)(d, draw, context);
+  }
+  if (!ok) return ok;
+  ContextRecord* c = context ? find_context(context) : nullptr;
+  switch_current(c);
+  if (!c || c->pass_through) return ok;
+  try {
+    const bool changed = c->draw != draw || !c->drawable_checked;
+    c->display = d;
+    c->draw = draw;
+    c->read = read;
+    if (changed) {
+      c->drawable_is_window = settings().enabled && is_window(d, draw);
+      c->drawable_checked = true;
+    }
+    on_made_current(*c, c->drawable_is_window);
+  } catch (...) {
+    c->pass_through = true;
+  }
+  return ok;
+}
+
+}  // namespace
+
+WindowSystem& glx_window_system() {
+  return glx_system();
+}
+
+GLXContext hook_glXCreateContext(Display* d, XVisualInfo* v, GLXContext share, Bool direct) {
+  GLXContext context;
+  {
+    const RealCall real;
+    context = REAL(glXCreateContext)(d, v, share, direct);
+  }
+  if (!RealCall::active()) record_context(context, d, nullptr, v);
+  return context;
+}
+
+GLXContext hook_glXCreateNewContext(Display* d, GLXFBConfig config, int type, GLXContext share,
+                                    Bool direct) {
+  GLXContext context;
+  {
+    const RealCall real;
+    context = REAL(glXCreateNewContext)(d, config, type, share, direct);
+  }
+  if (!RealCall::active()) record_context(context, d, config, nullptr);
+  return context;
+}
+
+GLXContext hook_glXCreateContextAttribsARB(Display* d, GLXFBConfig config, GLXContext share,
+                                           Bool direct, const int* attributes) {
+  auto create = REAL_AS(PFNGLXCREATECONTEXTATTRIBSARBPROC, glXCreateContextAttribsARB);
+  if (!create) return nullptr;
+  GLXContext context;
+  {
+    const RealCall real;
+    context = create(d, config, share, direct, attributes);
+  }
+  if (!RealCall::active()) record_context(context, d, config, nullptr);
+  return context;
+}
+
+void hook_glXDestroyContext(Display* d, GLXContext context) {
+  if (!RealCall::active()) {
+    if (ContextRecord* c = find_context(context)) {
+      release_private(*c);
+      c->destroyed = true;
+      c->redirected = false;
+      c->pass_through = true;
+      if (c->bound_threads == 0) remove_context(context);
+    }
+  }
+  const RealCall real;
+  REAL(glXDestroyContext)(d, context);
+}
+
+Bool hook_glXMakeCurrent(Display* d, GLXDrawable drawable, GLXContext context) {
+  if (RealCall::active()) return REAL(glXMakeCurrent)(d, drawable, context);
+  return make_current(d, drawable, drawable, context, false);
+}
+
+Bool hook_glXMakeContextCurrent(Display* d, GLXDrawable draw, GLXDrawable read,
+                                GLXContext context) {
+  if (RealCall::active()) return REAL(glXMakeContextCurrent)(d, draw, read, context);
+  return make_current(d, draw, read, context, true);
+}
+
+void hook_glXSwapBuffers(Display* d, GLXDrawable drawable) {
+  ContextRecord* c = current_context();
+  if (!RealCall::active() && c && c->redirected && c->draw == drawable &&
+      c->display == static_cast<void*>(d)) {
+    bool presented = false;
+    try {
+      presented = present_frame(*c);
+    } catch (...) {
+      presented = false;
+    }
+    if (presented) return;
+  }
+  const RealCall real;
+  REAL(glXSwapBuffers)(d, drawable);
+}
+
+__GLXextFuncPtr hook_glXGetProcAddress(const GLubyte* name) {
+  auto get = REAL(glXGetProcAddress);
+  if (!get) get = REAL(glXGetProcAddressARB);
+  if (!get) return nullptr;
+  __GLXextFuncPtr real;
+  {
+    const RealCall call;
+    real = get(name);
+  }
+  return wrap_proc_address(reinterpret_cast<const char*>(name), real);
+}
+
+__GLXextFuncPtr hook_glXGetProcAddressARB(const GLubyte* name) {
+  auto get = REAL(glXGetProcAddressARB);
+  if (!get) return nullptr;
+  __GLXextFuncPtr real;
+  {
+    const RealCall call;
+    real = get(name);
+  }
+  return wrap_proc_address(reinterpret_cast<const char*>(name), real);
+}
+
+}  // namespace hdrshim

@@ -1,0 +1,45 @@
+// The redirected default framebuffer and the frame: what happens in the program's context
+// when it becomes current, at each frame boundary, and when anything fails.
+#pragma once
+
+#include <string>
+
+#include "context.hpp"
+
+namespace hdrshim {
+
+// Drains the program's pending GL errors into the record before we make GL calls in its
+// context, and takes ours off afterwards, so its glGetError sees exactly its own.
+class ErrorStash {
+ public:
+  explicit ErrorStash(ContextRecord& c);
+  ~ErrorStash();
+  // Whether our calls since construction raised an error (which is then dropped).
+  bool failed();
+
+ private:
+  ContextRecord& c_;
+};
+
+// After the program's context `c` became current on a drawable: redirects a window's default
+// framebuffer into ours (creating or resizing it), or leaves a pbuffer, pixmap or no
+// drawable alone.
+void on_made_current(ContextRecord& c, bool window);
+
+// The frame boundary: tone-maps the frame into the drawable in the private context and
+// presents it there. False when the frame was not presented (the caller then does the real
+// swap itself: pass-through).
+bool present_frame(ContextRecord& c, bool front_buffer = false);
+
+// Switches `c` to pass-through for good: says why once, puts what the frame holds so far into
+// the real default framebuffer, and gives the program back the real framebuffer 0.
+void fall_back(ContextRecord& c, const std::string& why);
+
+// Frees the private side (the pipeline and the private context) without GL calls in the
+// program's context: for destruction.
+void release_private(ContextRecord& c);
+
+// Loads the real GL entry points of the program's context (current on this thread).
+bool load_program_gl(ContextRecord& c);
+
+}  // namespace hdrshim
