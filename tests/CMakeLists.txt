@@ -62,3 +62,4 @@ target_link_libraries(gpu_tests PRIVATE OpenGL::EGL OpenGL::GL)
 
 add_test(NAME tm_example COMMAND tm_example)
 set_tests_properties(tm_example PROPERTIES PASS_REGULAR_EXPRESSION "frame 55: ")
+add_subdirectory(interpose)

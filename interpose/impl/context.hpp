@@ -65,6 +65,7 @@ struct ContextRecord {
   GLuint framebuffer = 0, color = 0, depth_stencil = 0;
   GLuint capture_framebuffer = 0;  // the private context's, for reading `color` back
   int width = 0, height = 0;
+  int shown_width = 0, shown_height = 0;  // of this frame: what overlaps the drawable
   // What the program believes is bound, and its default framebuffer's draw/read buffers.
   GLuint logical_draw = 0, logical_read = 0;
   GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;

@@ -107,11 +107,14 @@ void capture_frame(ContextRecord& c, const nlohmann::json& statistics, bool fron
     GLint read_buffer = 0;
     gl.GetIntegerv(GL_READ_BUFFER, &read_buffer);
     if (front) gl.ReadBuffer(GL_FRONT);
-    std::vector<unsigned char> ldr(static_cast<size_t>(w) * h * 4);
-    gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, ldr.data());
+    // What the drawable shows: after a resize, the overlap of our frame with it.
+    const int sw = c.shown_width > 0 ? c.shown_width : w,
+              sh = c.shown_height > 0 ? c.shown_height : h;
+    std::vector<unsigned char> ldr(static_cast<size_t>(sw) * sh * 4);
+    gl.ReadPixels(0, 0, sw, sh, GL_RGBA, GL_UNSIGNED_BYTE, ldr.data());
     if (front) gl.ReadBuffer(static_cast<GLenum>(read_buffer));
-    tonemap::Image8 output(w, h, 3);
-    copy_flipped(ldr, w, h, output);
+    tonemap::Image8 output(sw, sh, 3);
+    copy_flipped(ldr, sw, sh, output);
 
     tonemap::write_exr(base.string() + "-input.exr", input);
     tonemap::write_png(base.string() + "-output.png", output);

@@ -1,5 +1,6 @@
 #include "redirect.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "frame_output.hpp"
@@ -347,6 +348,12 @@ bool present_frame(ContextRecord& c, bool front) {
   if (!c.redirected) return false;
   const Settings& s = settings();
   const bool srgb = srgb_input(c);
+  // The drawable now: after a resize the frame was drawn at the old size (ours follows from
+  // the next frame), and only what overlaps shows.
+  int width = c.width, height = c.height;
+  c.system->drawable_size(c, width, height);
+  c.shown_width = std::min(width, c.width);
+  c.shown_height = std::min(height, c.height);
   GLsync fence =
       c.app_gl.FenceSync ? c.app_gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0) : nullptr;
   c.app_gl.Flush();
@@ -375,9 +382,8 @@ bool present_frame(ContextRecord& c, bool front) {
     fall_back(c, failure);
     return false;
   }
-  int width = 0, height = 0;
-  if (c.system->drawable_size(c, width, height) && width > 0 && height > 0 &&
-      (width != c.width || height != c.height) && !ensure_framebuffer(c, width, height)) {
+  if (width > 0 && height > 0 && (width != c.width || height != c.height) &&
+      !ensure_framebuffer(c, width, height)) {
     fall_back(c, "cannot resize the float framebuffer to " + std::to_string(width) + "x" +
                      std::to_string(height));
   }

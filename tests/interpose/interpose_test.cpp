@@ -1,0 +1,452 @@
+// libhdrshim.so end to end: real programs run under the shim, checked from the outside.
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hooks.h"
+#include "test_support.hpp"
+#include "tonemap/encode.hpp"
+#include "tonemap/io.hpp"
+#include "tonemap/pipeline.hpp"
+
+namespace {
+
+using Env = std::map<std::string, std::string>;
+
+std::string program(const std::string& name) {
+  return std::string(PROGRAMS_DIR) + "/" + name;
+}
+
+std::string x_display() {
+  std::ifstream in(XVFB_DISPLAY_FILE);
+  std::string number;
+  in >> number;
+  return number.empty() ? "" : ":" + number;
+}
+
+// Runs `command` with `env` added (and DISPLAY set to the tests' Xvfb); `shim` preloads us.
+test::CommandResult run_with(const Env& env, const std::string& command, bool shim = true) {
+  std::string line = "env DISPLAY=" + test::quote(x_display());
+  if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);
+  for (const auto& [name, value] : env) line += " " + name + "=" + test::quote(value);
+  return test::run(line + " " + command);
+}
+
+struct Rgb8 {
+  int width = 0, height = 0;
+  std::vector<unsigned char> data;  // RGB, rows top-down
+};
+
+Rgb8 read_ppm(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string magic;
+  int max = 0;
+  Rgb8 out;
+  in >> magic >> out.width >> out.height >> max;
+  in.get();
+  out.data.resize(static_cast<size_t>(out.width) * out.height * 3);
+  in.read(reinterpret_cast<char*>(out.data.data()), static_cast<std::streamsize>(out.data.size()));
+  if (magic != "P6" || !in) ADD_FAILURE() << path << " is not a whole PPM";
+  return out;
+}
+
+Rgb8 read_png8(const std::string& path) {
+  Rgb8 out;
+  int channels = 0;
+  unsigned char* pixels = stbi_load(path.c_str(), &out.width, &out.height, &channels, 3);
+  if (!pixels) {
+    ADD_FAILURE() << "cannot read " << path;
+    return out;
+  }
+  out.data.assign(pixels, pixels + static_cast<size_t>(out.width) * out.height * 3);
+  stbi_image_free(pixels);
+  return out;
+}
+
+// The double-precision reference of what the shim does to a captured frame: the global
+// operator (the frame's own log-average: the adaptation has converged on a still scene) and
+// sRGB 8-bit encoding without dither.
+Rgb8 reference_of(const tonemap::Image& input, int zones = 0) {
+  tonemap::ToneMapParams params;
+  params.zones = zones;
+  const tonemap::Image8 encoded = tonemap::encode_srgb8(tonemap::tone_map(input, params).image);
+  Rgb8 out{encoded.width, encoded.height, {}};
+  for (size_t i = 0; i < encoded.pixels(); ++i) {
+    for (int c = 0; c < 3; ++c) out.data.push_back(encoded.pixel(i)[c]);
+  }
+  return out;
+}
+
+// Largest difference in 8-bit steps.
+int max_difference(const Rgb8& a, const Rgb8& b) {
+  if (a.width != b.width || a.height != b.height) return 256;
+  int worst = 0;
+  for (size_t i = 0; i < a.data.size(); ++i)
+    worst = std::max(worst, std::abs(a.data[i] - b.data[i]));
+  return worst;
+}
+
+// The capture of `frame` ("DIR/ctxN-frameF"), of whichever context drew it (programs such as
+// SDL create a context of their own first); the newest context wins.
+std::string capture_base(const std::string& dir, int frame) {
+  char suffix[64];
+  std::snprintf(suffix, sizeof suffix, "-frame%06d-input.exr", frame);
+  std::string best;
+  int best_context = -1;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("ctx", 0) != 0 || name.size() < std::strlen(suffix) ||
+        name.compare(name.size() - std::strlen(suffix), std::string::npos, suffix) != 0)
+      continue;
+    const int context = std::atoi(name.c_str() + 3);
+    if (context > best_context) {
+      best_context = context;
+      best = dir + "/" + name.substr(0, name.size() - std::strlen("-input.exr"));
+    }
+  }
+  if (best.empty()) ADD_FAILURE() << "no capture of frame " << frame << " in " << dir;
+  return best;
+}
+
+// Checks a captured frame: the output is the reference tone mapping of the input (to one
+// 8-bit step: GPU float against CPU double at rounding boundaries) and the input is finite.
+void expect_capture_matches_reference(const std::string& dir, int frame, int zones = 0) {
+  const std::string base = capture_base(dir, frame);
+  if (base.empty()) return;
+  const tonemap::Image input = tonemap::read_image(base + "-input.exr");
+  for (float v : input.data) ASSERT_TRUE(std::isfinite(v)) << base << ": non-finite input";
+  const Rgb8 output = read_png8(base + "-output.png");
+  EXPECT_LE(max_difference(reference_of(input, zones), output), 1) << base;
+}
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+const Env kExact = {{"HDRSHIM_DITHER", "0"}, {"HDRSHIM_DT", "0.016"}};
+
+Env with(Env env, const Env& more) {
+  for (const auto& [k, v] : more) env[k] = v;
+  return env;
+}
+
+// --- Exports and linkage ------------------------------------------------------------------
+
+TEST(Shim, ExportsOnlyTheInterposedNames) {
+  std::set<std::string> expected = {"dlsym"};
+#define NAME(ret, name, params, args) expected.insert(#name);
+#define NAME_VOID(name, params, args) expected.insert(#name);
+  HDRSHIM_HOOKS(NAME, NAME_VOID)
+  const auto nm = test::run("nm -D --defined-only " + test::quote(SHIM_PATH));
+  ASSERT_EQ(nm.exit_code, 0) << nm.output;
+  std::set<std::string> exported;
+  std::istringstream lines(nm.output);
+  for (std::string line; std::getline(lines, line);) {
+    const std::string name = line.substr(line.find_last_of(' ') + 1);
+    if (!name.empty()) exported.insert(name);
+  }
+  EXPECT_EQ(exported, expected);
+}
+
+TEST(Shim, DependsOnLibcAlone) {
+  const auto readelf = test::run("readelf -d " + test::quote(SHIM_PATH) + " | grep NEEDED");
+  EXPECT_NE(readelf.output.find("libc.so.6"), std::string::npos) << readelf.output;
+  std::istringstream lines(readelf.output);
+  int needed = 0;
+  for (std::string line; std::getline(lines, line);) ++needed;
+  EXPECT_EQ(needed, 1) << readelf.output;
+}
+
+// --- OSMesa ---------------------------------------------------------------------------------
+
+class Osmesa : public ::testing::Test {
+ protected:
+  test::TempDir dir;
+  std::string scene(const std::string& out, int frames = 3, const std::string& mode = "single") {
+    return program("osmesa_scene") + " " + test::quote(dir.file(out)) + " " +
+           std::to_string(frames) + " " + mode;
+  }
+};
+
+TEST_F(Osmesa, OutputIsTheReferenceOfWhatWasDrawn) {
+  const auto r =
+      run_with(with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}), scene("shim.ppm"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The captured input is what the program drew (fp16 storage: 2^-11 relative).
+  const tonemap::Image input = tonemap::read_image(dir.file("capture/ctx0-frame000002-input.exr"));
+  ASSERT_EQ(input.width, 64);
+  const int y = 40;  // bands in the lower half; image rows run top-down
+  for (int b = 0; b < 6; ++b) {
+    const double v = std::pow(10.0, b - 3);
+    EXPECT_NEAR(input.at(b * 10 + 5, y, 0), v, v * 1e-3) << "band " << b;
+    EXPECT_NEAR(input.at(b * 10 + 5, y, 2), 0.6 * v, v * 1e-3) << "band " << b;
+  }
+  EXPECT_NEAR(input.at(6, 48 - 24 - 4 - 2, 0), 1000.0, 1.0);
+  expect_capture_matches_reference(dir.file("capture"), 2);
+  // The program's own buffer holds exactly what was captured as the output.
+  EXPECT_EQ(max_difference(read_ppm(dir.file("shim.ppm")),
+                           read_png8(dir.file("capture/ctx0-frame000002-output.png"))),
+            0);
+}
+
+TEST_F(Osmesa, DisabledIsPassThroughAndEnabledDiffers) {
+  ASSERT_EQ(run_with({}, scene("plain.ppm"), false).exit_code, 0);
+  const auto off = run_with({{"HDRSHIM", "0"}}, scene("off.ppm"));
+  ASSERT_EQ(off.exit_code, 0) << off.output;
+  ASSERT_EQ(run_with(kExact, scene("on.ppm")).exit_code, 0);
+  const Rgb8 plain = read_ppm(dir.file("plain.ppm"));
+  EXPECT_EQ(max_difference(plain, read_ppm(dir.file("off.ppm"))), 0);
+  EXPECT_GT(max_difference(plain, read_ppm(dir.file("on.ppm"))), 100);
+}
+
+TEST_F(Osmesa, TwoThreadsAndRecreatedContextsGiveTheSameFrames) {
+  ASSERT_EQ(run_with(kExact, scene("single.ppm")).exit_code, 0);
+  const auto threads = run_with(kExact, scene("threads.ppm", 3, "threads"));
+  ASSERT_EQ(threads.exit_code, 0) << threads.output;
+  const auto cycles = run_with(kExact, scene("cycles.ppm", 3, "cycles"));
+  ASSERT_EQ(cycles.exit_code, 0) << cycles.output;
+  const Rgb8 single = read_ppm(dir.file("single.ppm"));
+  EXPECT_EQ(max_difference(single, read_ppm(dir.file("threads.ppm"))), 0);
+  EXPECT_EQ(max_difference(single, read_ppm(dir.file("threads.ppm.1"))), 0);
+  EXPECT_EQ(max_difference(single, read_ppm(dir.file("cycles.ppm"))), 0);
+}
+
+TEST_F(Osmesa, LocalOperatorMatchesTheReference) {
+  const auto r = run_with(with(kExact, {{"HDRSHIM_ZONES", "8"},
+                                        {"HDRSHIM_PRECISION", "fp32"},
+                                        {"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}),
+                          scene("local.ppm"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_capture_matches_reference(dir.file("capture"), 2, 8);
+}
+
+TEST_F(Osmesa, StatisticsLinesDescribeEveryFrame) {
+  const auto r =
+      run_with(with(kExact, {{"HDRSHIM_STATS", dir.file("stats.jsonl")}}), scene("s.ppm", 4));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto lines = lines_of(dir.file("stats.jsonl"));
+  ASSERT_EQ(lines.size(), 4u);
+  const auto last = nlohmann::json::parse(lines.back());
+  EXPECT_EQ(last["frame"], 3);
+  EXPECT_EQ(last["api"], "osmesa");
+  EXPECT_DOUBLE_EQ(last["dt"].get<double>(), 0.016);
+  EXPECT_GT(last["log_average"].get<double>(), 0.0);  // a frame late, but there
+  EXPECT_NEAR(last["adapted_luminance"].get<double>(), last["log_average"].get<double>(), 1e-6);
+  EXPECT_TRUE(last["gpu_ms"].contains("tone_map"));
+}
+
+// Each failure class forced: the program still renders (pass-through, its own buffer as
+// without us) and exits 0, and the shim says why once.
+TEST_F(Osmesa, EveryFailureFallsBackToPassThrough) {
+  ASSERT_EQ(run_with({}, scene("plain.ppm"), false).exit_code, 0);
+  const Rgb8 plain = read_ppm(dir.file("plain.ppm"));
+  for (const std::string fault : {"private-context", "framebuffer", "pipeline", "present"}) {
+    const auto r = run_with({{"HDRSHIM_FAULT", fault}}, scene(fault + ".ppm"));
+    EXPECT_EQ(r.exit_code, 0) << fault << ": " << r.output;
+    EXPECT_NE(r.output.find("runs without tone mapping"), std::string::npos) << r.output;
+    EXPECT_EQ(max_difference(plain, read_ppm(dir.file(fault + ".ppm"))), 0) << fault;
+  }
+  const auto missing =
+      run_with({{"HDRSHIM_IMPL", "/nonexistent/libhdrshim_impl.so"}}, scene("missing.ppm"));
+  EXPECT_EQ(missing.exit_code, 0) << missing.output;
+  EXPECT_NE(missing.output.find("cannot load"), std::string::npos) << missing.output;
+  EXPECT_EQ(max_difference(plain, read_ppm(dir.file("missing.ppm"))), 0);
+}
+
+TEST_F(Osmesa, InvalidSettingsWarnOnceAndUseTheDefaults) {
+  ASSERT_EQ(run_with(kExact, scene("default.ppm")).exit_code, 0);
+  const auto r = run_with(with(kExact, {{"HDRSHIM_KEY", "abc"},
+                                        {"HDRSHIM_ZONES", "12"},
+                                        {"HDRSHIM_PRECISION", "fp8"},
+                                        {"HDRSHIM_CAPTURE_FRAMES", "3-1"}}),
+                          scene("invalid.ppm"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* expected :
+       {"HDRSHIM_KEY='abc' is invalid", "using the default 0.18", "HDRSHIM_ZONES='12'",
+        "HDRSHIM_PRECISION='fp8'", "HDRSHIM_CAPTURE_FRAMES='3-1'"})
+    EXPECT_NE(r.output.find(expected), std::string::npos) << expected << " in " << r.output;
+  EXPECT_EQ(max_difference(read_ppm(dir.file("default.ppm")), read_ppm(dir.file("invalid.ppm"))),
+            0);
+}
+
+TEST_F(Osmesa, CaptureFramesSelectsFrames) {
+  const auto r = run_with(
+      with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("c")}, {"HDRSHIM_CAPTURE_FRAMES", "1,3-"}}),
+      scene("c.ppm", 5));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int f = 0; f < 5; ++f) {
+    char name[64];
+    std::snprintf(name, sizeof name, "c/ctx0-frame%06d-output.png", f);
+    EXPECT_EQ(std::ifstream(dir.file(name)).good(), f != 0 && f != 2) << name;
+  }
+}
+
+// --- Windows under Xvfb ---------------------------------------------------------------------
+
+class Window : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (x_display().empty()) GTEST_SKIP() << "no Xvfb (the xvfb_start fixture did not run)";
+  }
+  test::TempDir dir;
+  Env capture(const Env& more = {}) {
+    return with(with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")},
+                              {"HDRSHIM_STATS", dir.file("stats.jsonl")}}),
+                more);
+  }
+};
+
+TEST_F(Window, GlxFixedFunctionLegacyContext) {
+  const auto r =
+      run_with(capture({{"HDRSHIM_EXPECT_HDR", "1"}}), program("glx_scene") + " legacy 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_capture_matches_reference(dir.file("capture"), 3);
+  EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 4u);
+}
+
+TEST_F(Window, GlxCore33Context) {
+  const auto r = run_with(capture({{"HDRSHIM_EXPECT_HDR", "1"}}), program("glx_scene") + " core 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_capture_matches_reference(dir.file("capture"), 3);
+}
+
+TEST_F(Window, GlxResizeEveryFewFrames) {
+  // Instant adaptation: each frame's key is its own log-average, as in the reference.
+  const auto r = run_with(capture({{"HDRSHIM_TAU_UP", "0"}, {"HDRSHIM_TAU_DOWN", "0"}}),
+                          program("glx_scene") + " core 9 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::set<int> widths;
+  for (const auto& line : lines_of(dir.file("stats.jsonl")))
+    widths.insert(nlohmann::json::parse(line)["width"].get<int>());
+  EXPECT_EQ(widths, (std::set<int>{96, 128}));
+  // The frame drawn right after a resize is at the old size (ours follows from the next
+  // frame): its output is the overlap and is not compared.
+  int compared = 0;
+  for (int f = 0; f < 9; ++f) {
+    const std::string base = capture_base(dir.file("capture"), f);
+    const tonemap::Image input = tonemap::read_image(base + "-input.exr");
+    const Rgb8 output = read_png8(base + "-output.png");
+    if (input.width != output.width || input.height != output.height) continue;
+    expect_capture_matches_reference(dir.file("capture"), f);
+    ++compared;
+  }
+  EXPECT_GE(compared, 6);
+}
+
+TEST_F(Window, EglGles3OnX11) {
+  const auto r = run_with(capture({{"HDRSHIM_INPUT", "linear"}}), program("egl_scene") + " 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_capture_matches_reference(dir.file("capture"), 3);
+  const auto last = nlohmann::json::parse(lines_of(dir.file("stats.jsonl")).back());
+  EXPECT_EQ(last["api"], "egl");
+}
+
+TEST_F(Window, ProgramThatDlopensLibGL) {
+  const auto r = run_with(capture(), program("dlopen_scene") + " 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 4u);
+  expect_capture_matches_reference(dir.file("capture"), 3);
+}
+
+TEST_F(Window, Sdl2Program) {
+  const auto r = run_with(capture(), program("sdl_scene") + " 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 4u);
+  expect_capture_matches_reference(dir.file("capture"), 3);
+}
+
+// Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from
+// what the program drew.
+void expect_real_program_frames(const std::string& dir, int frame) {
+  const std::string base = capture_base(dir, frame);
+  if (base.empty()) return;
+  const tonemap::Image input = tonemap::read_image(base + "-input.exr");
+  for (float v : input.data) ASSERT_TRUE(std::isfinite(v));
+  const Rgb8 output = read_png8(base + "-output.png");
+  Rgb8 drawn{input.width, input.height, {}};  // pass-through: the program's values, clamped
+  for (float v : input.data)
+    drawn.data.push_back(
+        static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)));
+  EXPECT_GT(max_difference(drawn, output), 16);
+}
+
+TEST_F(Window, Glxgears) {
+  if (!test::have_program("glxgears") || !test::have_program("xdotool"))
+    GTEST_SKIP() << "glxgears or xdotool missing";
+  const std::string stats = dir.file("stats.jsonl");
+  std::string line = "env DISPLAY=" + test::quote(x_display()) +
+                     " LD_PRELOAD=" + test::quote(SHIM_PATH) +
+                     " HDRSHIM_STATS=" + test::quote(stats) +
+                     " HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) +
+                     " HDRSHIM_CAPTURE_FRAMES=10 glxgears";
+  // glxgears runs until Escape: send it once it has drawn 30 frames.
+  std::thread stopper([&] {
+    for (int i = 0; i < 600 && lines_of(stats).size() < 30; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    test::run("env DISPLAY=" + test::quote(x_display()) +
+              " xdotool search --sync --name glxgears key Escape");
+  });
+  const auto r = test::run("timeout 120 " + line);
+  stopper.join();
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GE(lines_of(stats).size(), 30u);
+  expect_real_program_frames(dir.file("capture"), 10);
+}
+
+TEST_F(Window, Glmark2Scenes) {
+  if (!test::have_program("glmark2")) GTEST_SKIP() << "glmark2 missing";
+  const auto r = run_with({{"HDRSHIM_STATS", dir.file("stats.jsonl")},
+                           {"HDRSHIM_CAPTURE_DIR", dir.file("capture")},
+                           {"HDRSHIM_CAPTURE_FRAMES", "20"}},
+                          "timeout 300 glmark2 -s 320x240 -b build:duration=1 "
+                          "-b shading:shading=phong:duration=1 -b texture:duration=1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("glmark2 Score"), std::string::npos) << r.output;
+  EXPECT_GE(lines_of(dir.file("stats.jsonl")).size(), 30u);
+  expect_real_program_frames(dir.file("capture"), 20);
+}
+
+// --- The launcher ---------------------------------------------------------------------------
+
+TEST(Launcher, SetsTheVariablesAndPreloadsOnce) {
+  test::TempDir dir;
+  const auto r = test::run(std::string(LAUNCHER_PATH) + " --zones 2 --dt 0.02 --stats " +
+                           test::quote(dir.file("s.jsonl")) + " -- sh -c " +
+                           test::quote("echo $LD_PRELOAD; " + program("osmesa_scene") + " " +
+                                       test::quote(dir.file("x.ppm")) + " 2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find(SHIM_PATH), r.output.rfind(SHIM_PATH)) << r.output;
+  const auto lines = lines_of(dir.file("s.jsonl"));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(lines[0])["zones"], 2);
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(lines[1])["dt"].get<double>(), 0.02);
+  // Already preloaded: not added twice.
+  const auto twice = test::run("env LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + LAUNCHER_PATH +
+                               " -- sh -c 'echo $LD_PRELOAD'");
+  EXPECT_EQ(twice.output.find(SHIM_PATH), twice.output.rfind(SHIM_PATH)) << twice.output;
+}
+
+TEST(Launcher, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --zones 9 -- true").exit_code, 2);
+  EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --precision fp8 -- true").exit_code, 2);
+  EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " -- /nonexistent/program").exit_code, 127);
+}
+
+}  // namespace
