@@ -372,6 +372,21 @@ TEST_F(Window, Sdl2Program) {
   expect_capture_matches_reference(dir.file("capture"), 3);
 }
 
+// A probe reads back well over 150 pieces of GL state before and after each swap, in a
+// compatibility and a core context, with the default framebuffer and its own bound, across
+// a resize, with an error of its own pending: everything must be as it left it.
+TEST_F(Window, StateIsUntouchedAcrossSwaps) {
+  for (const std::string profile : {"compatibility", "core"}) {
+    const auto r = run_with({{"HDRSHIM_STATS", dir.file(profile + ".jsonl")}},
+                            program("state_probe") + " " + profile + " 6");
+    ASSERT_EQ(r.exit_code, 0) << profile << ": " << r.output;
+    const size_t at = r.output.find("state_probe: ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    EXPECT_GE(std::atoi(r.output.c_str() + at + 13), 150) << r.output;
+    EXPECT_EQ(lines_of(dir.file(profile + ".jsonl")).size(), 6u) << "frames not tone-mapped";
+  }
+}
+
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from
 // what the program drew.
 void expect_real_program_frames(const std::string& dir, int frame) {
