@@ -64,23 +64,25 @@
 
 /* The GL calls that could reveal that the default framebuffer is ours, and the frame
  * boundaries of programs without a swap (OSMesa, front-buffer rendering). */
-#define HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)                                                     \
-  HOOK_VOID(glBindFramebuffer, (GLenum t, GLuint f), (t, f))                                  \
-  HOOK_VOID(glBindFramebufferEXT, (GLenum t, GLuint f), (t, f))                               \
-  HOOK_VOID(glDeleteFramebuffers, (GLsizei n, const GLuint* f), (n, f))                       \
-  HOOK_VOID(glDeleteFramebuffersEXT, (GLsizei n, const GLuint* f), (n, f))                    \
-  HOOK_VOID(glDrawBuffer, (GLenum b), (b))                                                    \
-  HOOK_VOID(glDrawBuffers, (GLsizei n, const GLenum* b), (n, b))                              \
-  HOOK_VOID(glReadBuffer, (GLenum b), (b))                                                    \
-  HOOK_VOID(glGetIntegerv, (GLenum p, GLint * v), (p, v))                                     \
-  HOOK_VOID(glGetInteger64v, (GLenum p, GLint64 * v), (p, v))                                 \
-  HOOK_VOID(glGetBooleanv, (GLenum p, GLboolean * v), (p, v))                                 \
-  HOOK_VOID(glGetFloatv, (GLenum p, GLfloat * v), (p, v))                                     \
-  HOOK_VOID(glGetDoublev, (GLenum p, GLdouble * v), (p, v))                                   \
-  HOOK_VOID(glGetFramebufferAttachmentParameteriv, (GLenum t, GLenum a, GLenum p, GLint * v), \
-            (t, a, p, v))                                                                     \
-  HOOK(GLenum, glGetError, (void), ())                                                        \
-  HOOK_VOID(glFinish, (void), ())                                                             \
+#define HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)                                                        \
+  HOOK_VOID(glBindFramebuffer, (GLenum t, GLuint f), (t, f))                                     \
+  HOOK_VOID(glBindFramebufferEXT, (GLenum t, GLuint f), (t, f))                                  \
+  HOOK_VOID(glDeleteFramebuffers, (GLsizei n, const GLuint* f), (n, f))                          \
+  HOOK_VOID(glDeleteFramebuffersEXT, (GLsizei n, const GLuint* f), (n, f))                       \
+  HOOK_VOID(glDrawBuffer, (GLenum b), (b))                                                       \
+  HOOK_VOID(glDrawBuffers, (GLsizei n, const GLenum* b), (n, b))                                 \
+  HOOK_VOID(glReadBuffer, (GLenum b), (b))                                                       \
+  HOOK_VOID(glGetIntegerv, (GLenum p, GLint * v), (p, v))                                        \
+  HOOK_VOID(glGetInteger64v, (GLenum p, GLint64 * v), (p, v))                                    \
+  HOOK_VOID(glGetBooleanv, (GLenum p, GLboolean * v), (p, v))                                    \
+  HOOK_VOID(glGetFloatv, (GLenum p, GLfloat * v), (p, v))                                        \
+  HOOK_VOID(glGetDoublev, (GLenum p, GLdouble * v), (p, v))                                      \
+  HOOK_VOID(glGetFramebufferAttachmentParameteriv, (GLenum t, GLenum a, GLenum p, GLint * v),    \
+            (t, a, p, v))                                                                        \
+  HOOK_VOID(glReadPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p), \
+            (x, y, w, h, f, t, p))                                                               \
+  HOOK(GLenum, glGetError, (void), ())                                                           \
+  HOOK_VOID(glFinish, (void), ())                                                                \
   HOOK_VOID(glFlush, (void), ())
 
 #define HDRSHIM_HOOKS(HOOK, HOOK_VOID)  \

@@ -63,6 +63,11 @@ struct ContextRecord {
   // The redirected default framebuffer, in the program's context.
   bool redirected = false;
   GLuint framebuffer = 0, color = 0, depth_stencil = 0;
+  // Multisampled visuals: the program draws into `color_multisample`; `color` is its resolve,
+  // made in the private context at each frame (and in the program's for reads of the window).
+  int samples = 0;
+  GLuint color_multisample = 0, resolve_framebuffer = 0;
+  GLuint private_read_framebuffer = 0, private_draw_framebuffer = 0;
   GLuint capture_framebuffer = 0;  // the private context's, for reading `color` back
   int width = 0, height = 0;
   int shown_width = 0, shown_height = 0;  // of this frame: what overlaps the drawable

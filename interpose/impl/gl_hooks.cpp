@@ -86,10 +86,10 @@ bool spoofed(const ContextRecord& c, GLenum pname, GLint64& value) {
       value = f.stencil;
       return draw_default;
     case GL_SAMPLES:
-      value = 0;  // the multisampled visual is not reproduced yet: we render single-sampled
+      value = c.samples > 1 ? c.samples : 0;
       return draw_default;
     case GL_SAMPLE_BUFFERS:
-      value = 0;
+      value = c.samples > 1;
       return draw_default;
     case GL_IMPLEMENTATION_COLOR_READ_FORMAT:
       value = GL_RGBA;
@@ -329,6 +329,34 @@ void hook_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment
     default:
       return real(target, attachment, pname, data);
   }
+}
+
+// Reading a multisampled window resolves it; reading our multisampled buffer would be an
+// error, so it is resolved into `color` first (the program's bindings and scissor kept).
+void hook_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                       void* pixels) {
+  ContextRecord* c = redirected();
+  auto read = GL_REAL(c, ReadPixels, PFNGLREADPIXELSPROC, glReadPixels);
+  if (!read) return;
+  if (!c || c->logical_read != 0 || c->samples <= 1 || !c->resolve_framebuffer)
+    return read(x, y, width, height, format, type, pixels);
+  GladGLContext& gl = c->app_gl;
+  {
+    ErrorStash stash(*c);
+    const GLboolean scissor = gl.IsEnabled(GL_SCISSOR_TEST);
+    GLint draw = 0;
+    gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->resolve_framebuffer);
+    gl.BlitFramebuffer(0, 0, c->width, c->height, 0, 0, c->width, c->height, GL_COLOR_BUFFER_BIT,
+                       GL_NEAREST);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->resolve_framebuffer);
+    if (scissor) gl.Enable(GL_SCISSOR_TEST);
+  }
+  read(x, y, width, height, format, type, pixels);  // the program's own errors, if any
+  ErrorStash stash(*c);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer);
 }
 
 GLenum hook_glGetError() {

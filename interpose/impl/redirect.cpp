@@ -114,22 +114,47 @@ bool ensure_framebuffer(ContextRecord& c, int width, int height) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
   gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(color_format()), width, height, 0, GL_RGBA,
                 GL_FLOAT, nullptr);
+  // A multisampled visual gets multisampled buffers with as many samples as allowed.
+  GLint max_samples = 0;
+  if (c.format.samples > 1) gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  c.samples = std::min(c.format.samples, static_cast<int>(max_samples));
+  if (c.samples > 1) {
+    if (!c.color_multisample) gl.GenRenderbuffers(1, &c.color_multisample);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, c.color_multisample);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, c.samples, color_format(), width, height);
+  }
   GLenum ds_format = 0, ds_attachment = 0;
   const bool has_depth_stencil = depth_stencil_format(c.format, ds_format, ds_attachment);
   if (has_depth_stencil) {
     if (!c.depth_stencil) gl.GenRenderbuffers(1, &c.depth_stencil);
     gl.BindRenderbuffer(GL_RENDERBUFFER, c.depth_stencil);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, ds_format, width, height);
+    if (c.samples > 1) {
+      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, c.samples, ds_format, width, height);
+    } else {
+      gl.RenderbufferStorage(GL_RENDERBUFFER, ds_format, width, height);
+    }
   }
   if (!c.framebuffer) gl.GenFramebuffers(1, &c.framebuffer);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.framebuffer);
   // Re-attached after every resize: a context sees new storage of an attachment only then.
-  gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color, 0);
+  if (c.samples > 1) {
+    gl.FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                               c.color_multisample);
+  } else {
+    gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color, 0);
+  }
   if (has_depth_stencil)
     gl.FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, ds_attachment, GL_RENDERBUFFER,
                                c.depth_stencil);
-  const GLenum status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+  GLenum status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
   if (status == GL_FRAMEBUFFER_COMPLETE) clear_new_buffers(c);
+  if (status == GL_FRAMEBUFFER_COMPLETE && c.samples > 1) {
+    // Where reads of the window resolve to, in the program's context.
+    if (!c.resolve_framebuffer) gl.GenFramebuffers(1, &c.resolve_framebuffer);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.resolve_framebuffer);
+    gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color, 0);
+    status = gl.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+  }
 
   gl.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(texture));
   gl.BindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(renderbuffer));
@@ -215,6 +240,22 @@ double seconds_between(std::chrono::steady_clock::time_point a,
   return std::chrono::duration<double>(b - a).count();
 }
 
+// The multisampled frame into `color`, where the pipeline reads it.
+void resolve_in_private(ContextRecord& c) {
+  GladGLContext& gl = c.private_gl;
+  if (!c.private_read_framebuffer) gl.GenFramebuffers(1, &c.private_read_framebuffer);
+  if (!c.private_draw_framebuffer) gl.GenFramebuffers(1, &c.private_draw_framebuffer);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.private_read_framebuffer);
+  gl.FramebufferRenderbuffer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                             c.color_multisample);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.private_draw_framebuffer);
+  gl.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color, 0);
+  gl.BlitFramebuffer(0, 0, c.width, c.height, 0, 0, c.width, c.height, GL_COLOR_BUFFER_BIT,
+                     GL_NEAREST);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+}
+
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
 // then the real swap.
 void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
@@ -237,6 +278,7 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
                             " zones");
   }
   c.pipeline->set_input_encoding(srgb);
+  if (c.samples > 1) resolve_in_private(c);
   const auto now = std::chrono::steady_clock::now();
   const bool first = c.frames == 0;
   const double dt = s.fixed_dt.value_or(first ? 0.0 : seconds_between(c.last_present, now));
@@ -416,12 +458,14 @@ void fall_back(ContextRecord& c, const std::string& why) {
     if (scissor) gl.Enable(GL_SCISSOR_TEST);
     c.redirected = false;
   }
-  if (c.app_gl_loaded && (c.framebuffer || c.color || c.depth_stencil)) {
+  if (c.app_gl_loaded && (c.framebuffer || c.color || c.depth_stencil || c.color_multisample)) {
     ErrorStash stash(c);
     c.app_gl.DeleteFramebuffers(1, &c.framebuffer);
     c.app_gl.DeleteTextures(1, &c.color);
     c.app_gl.DeleteRenderbuffers(1, &c.depth_stencil);
-    c.framebuffer = c.color = c.depth_stencil = 0;
+    c.app_gl.DeleteRenderbuffers(1, &c.color_multisample);
+    c.app_gl.DeleteFramebuffers(1, &c.resolve_framebuffer);
+    c.framebuffer = c.color = c.depth_stencil = c.color_multisample = c.resolve_framebuffer = 0;
   }
   release_private(c);
 }
@@ -434,7 +478,7 @@ void release_private(ContextRecord& c) {
   if (c.private_context) c.system->destroy_private(c);
   c.private_context = nullptr;
   c.private_gl = GladGLContext{};
-  c.capture_framebuffer = 0;
+  c.capture_framebuffer = c.private_read_framebuffer = c.private_draw_framebuffer = 0;
 }
 
 }  // namespace hdrshim

@@ -1,11 +1,12 @@
 /* A GLX program that knows nothing of the shim, in a window under Xvfb. Modes:
  *   legacy  glXCreateContext, fixed-function quads of HDR colours (over-bright vertex colours)
+ *   msaa    the same on a 4-sample visual
  *   core    glXCreateContextAttribsARB 3.3 core, a shader writing HDR radiance
  * It draws `frames` frames of bands of known radiance (1e-3 .. 1e3, linear, with
  * GL_FRAMEBUFFER_SRGB on), swaps, and asserts what a program may assume of its window:
  * framebuffer 0 is bound, GL_DRAW_BUFFER is GL_BACK, GL_DOUBLEBUFFER is true, reading the
  * window back gives what was drawn, no GL error appears. Usage:
- *   glx_scene legacy|core [frames] [resize-every] */
+ *   glx_scene legacy|msaa|core [frames] [resize-every] */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -52,28 +53,20 @@ typedef GLXContext (*CreateContextAttribs)(Display*, GLXFBConfig, GLXContext, Bo
 
 int main(int argc, char** argv) {
   const int core = argc > 1 && strcmp(argv[1], "core") == 0;
+  const int msaa = argc > 1 && strcmp(argv[1], "msaa") == 0;
   const int frames = argc > 2 ? atoi(argv[2]) : 5;
   const int resize_every = argc > 3 ? atoi(argv[3]) : 0;
   Display* d = XOpenDisplay(NULL);
   if (!d) return fail("cannot open the X display");
   int w = 96, h = 64;
-  const int visual_attributes[] = {GLX_X_RENDERABLE,
-                                   True,
-                                   GLX_DRAWABLE_TYPE,
-                                   GLX_WINDOW_BIT,
-                                   GLX_RENDER_TYPE,
-                                   GLX_RGBA_BIT,
-                                   GLX_DOUBLEBUFFER,
-                                   True,
-                                   GLX_RED_SIZE,
-                                   8,
-                                   GLX_GREEN_SIZE,
-                                   8,
-                                   GLX_BLUE_SIZE,
-                                   8,
-                                   GLX_DEPTH_SIZE,
-                                   24,
-                                   None};
+  /* clang-format off */
+  const int visual_attributes[] = {
+      GLX_X_RENDERABLE, True, GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT,
+      GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DOUBLEBUFFER, True,
+      GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 24,
+      GLX_SAMPLE_BUFFERS, msaa ? 1 : 0, GLX_SAMPLES, msaa ? 4 : 0,
+      None};
+  /* clang-format on */
   int n = 0;
   GLXFBConfig* configs = glXChooseFBConfig(d, DefaultScreen(d), visual_attributes, &n);
   if (!configs || n == 0) return fail("no FBConfig");
@@ -135,6 +128,8 @@ int main(int argc, char** argv) {
     GLboolean doublebuffer = GL_FALSE;
     glGetBooleanv(GL_DOUBLEBUFFER, &doublebuffer);
     if (!doublebuffer) return fail("GL_DOUBLEBUFFER is false");
+    glGetIntegerv(GL_SAMPLES, &value);
+    if (msaa && value != 4) return fail("GL_SAMPLES is not the visual's 4");
     glClearColor(0.001f, 0.001f, 0.001f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (int b = 0; b < 7; ++b) {
