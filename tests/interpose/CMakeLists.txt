@@ -39,3 +39,9 @@ target_compile_definitions(interpose_tests PRIVATE
   XVFB_DISPLAY_FILE="${XVFB_STATE}.display")
 gtest_discover_tests(interpose_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED xvfb)
+
+# The demo's scene program under the shim (what scripts/demo runs), headless, short.
+add_test(NAME hdr_scene_under_shim
+  COMMAND $<TARGET_FILE:hdrshim_launcher> --dt 0.0333 --stats ${CMAKE_CURRENT_BINARY_DIR}/hdr_scene.jsonl
+          -- $<TARGET_FILE:hdr_scene> ${CMAKE_CURRENT_BINARY_DIR}/hdr_scene.png 1 30 10)
+set_tests_properties(hdr_scene_under_shim PROPERTIES PASS_REGULAR_EXPRESSION "30 frames, 3 in")
