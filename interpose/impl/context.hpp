@@ -80,6 +80,9 @@ struct ContextRecord {
   bool drawable_is_window = false;
 
   long long frames = 0;
+  // CPU wall-clock costs of the frame boundary: making the private context current and the
+  // program's again, and the whole boundary (the last two from the frame before).
+  double switch_to_private_ms = 0, switch_back_ms = 0, frame_boundary_ms = 0;
   std::chrono::steady_clock::time_point last_present{};
   bool destroyed = false;  // the program destroyed it while current; removed once unbound
   std::atomic<int> bound_threads{0};  // threads it is current on

@@ -54,6 +54,9 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
   nlohmann::json ms = nlohmann::json::object();
   for (const auto& [stage, value] : c.pipeline->last_stage_ms()) ms[stage] = value;
   j["gpu_ms"] = ms;
+  j["cpu_ms"] = {{"switch_to_private", c.switch_to_private_ms},
+                 {"switch_back", c.switch_back_ms},
+                 {"frame_boundary", c.frame_boundary_ms}};
   return j;
 }
 

@@ -240,6 +240,15 @@ double seconds_between(std::chrono::steady_clock::time_point a,
   return std::chrono::duration<double>(b - a).count();
 }
 
+// Runs `f`, keeping its wall-clock milliseconds in `ms`.
+template <typename F>
+bool timed(double& ms, F f) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool ok = f();
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return ok;
+}
+
 // The multisampled frame into `color`, where the pipeline reads it.
 void resolve_in_private(ContextRecord& c) {
   GladGLContext& gl = c.private_gl;
@@ -388,6 +397,16 @@ void on_made_current(ContextRecord& c, bool window) {
 
 bool present_frame(ContextRecord& c, bool front) {
   if (!c.redirected) return false;
+  const auto start = std::chrono::steady_clock::now();
+  struct Elapsed {  // the whole frame boundary, reported with the next frame
+    ContextRecord& c;
+    std::chrono::steady_clock::time_point start;
+    ~Elapsed() {
+      c.frame_boundary_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+    }
+  } elapsed{c, start};
   const Settings& s = settings();
   const bool srgb = srgb_input(c);
   // The drawable now: after a resize the frame was drawn at the old size (ours follows from
@@ -403,7 +422,7 @@ bool present_frame(ContextRecord& c, bool front) {
   bool presented = false;
   if (s.fault == Fault::Present) {
     failure = "forced failure (HDRSHIM_FAULT=present)";
-  } else if (!c.system->make_private_current(c)) {
+  } else if (!timed(c.switch_to_private_ms, [&] { return c.system->make_private_current(c); })) {
     failure = "cannot make the private context current on the drawable";
   } else {
     try {
@@ -417,7 +436,10 @@ bool present_frame(ContextRecord& c, bool front) {
     if (!presented && c.pipeline) {
       c.pipeline.reset();  // its private context is still current here
     }
-    c.system->make_program_current(c);
+    timed(c.switch_back_ms, [&] {
+      c.system->make_program_current(c);
+      return true;
+    });
   }
   if (fence) c.app_gl.DeleteSync(fence);
   if (!presented) {
