@@ -29,6 +29,9 @@
   HOOK(Bool, glXMakeContextCurrent, (Display * d, GLXDrawable w, GLXDrawable r, GLXContext c),     \
        (d, w, r, c))                                                                               \
   HOOK_VOID(glXSwapBuffers, (Display * d, GLXDrawable w), (d, w))                                  \
+  HOOK(GLXWindow, glXCreateWindow, (Display * d, GLXFBConfig c, Window w, const int* a),           \
+       (d, c, w, a))                                                                               \
+  HOOK_VOID(glXDestroyWindow, (Display * d, GLXWindow w), (d, w))                                  \
   HOOK(__GLXextFuncPtr, glXGetProcAddress, (const GLubyte* n), (n))                                \
   HOOK(__GLXextFuncPtr, glXGetProcAddressARB, (const GLubyte* n), (n))
 
@@ -64,25 +67,50 @@
 
 /* The GL calls that could reveal that the default framebuffer is ours, and the frame
  * boundaries of programs without a swap (OSMesa, front-buffer rendering). */
-#define HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)                                                        \
-  HOOK_VOID(glBindFramebuffer, (GLenum t, GLuint f), (t, f))                                     \
-  HOOK_VOID(glBindFramebufferEXT, (GLenum t, GLuint f), (t, f))                                  \
-  HOOK_VOID(glDeleteFramebuffers, (GLsizei n, const GLuint* f), (n, f))                          \
-  HOOK_VOID(glDeleteFramebuffersEXT, (GLsizei n, const GLuint* f), (n, f))                       \
-  HOOK_VOID(glDrawBuffer, (GLenum b), (b))                                                       \
-  HOOK_VOID(glDrawBuffers, (GLsizei n, const GLenum* b), (n, b))                                 \
-  HOOK_VOID(glReadBuffer, (GLenum b), (b))                                                       \
-  HOOK_VOID(glGetIntegerv, (GLenum p, GLint * v), (p, v))                                        \
-  HOOK_VOID(glGetInteger64v, (GLenum p, GLint64 * v), (p, v))                                    \
-  HOOK_VOID(glGetBooleanv, (GLenum p, GLboolean * v), (p, v))                                    \
-  HOOK_VOID(glGetFloatv, (GLenum p, GLfloat * v), (p, v))                                        \
-  HOOK_VOID(glGetDoublev, (GLenum p, GLdouble * v), (p, v))                                      \
-  HOOK_VOID(glGetFramebufferAttachmentParameteriv, (GLenum t, GLenum a, GLenum p, GLint * v),    \
-            (t, a, p, v))                                                                        \
-  HOOK_VOID(glReadPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p), \
-            (x, y, w, h, f, t, p))                                                               \
-  HOOK(GLenum, glGetError, (void), ())                                                           \
-  HOOK_VOID(glFinish, (void), ())                                                                \
+#define HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)                                                          \
+  HOOK_VOID(glBindFramebuffer, (GLenum t, GLuint f), (t, f))                                       \
+  HOOK_VOID(glBindFramebufferEXT, (GLenum t, GLuint f), (t, f))                                    \
+  HOOK_VOID(glDeleteFramebuffers, (GLsizei n, const GLuint* f), (n, f))                            \
+  HOOK_VOID(glDeleteFramebuffersEXT, (GLsizei n, const GLuint* f), (n, f))                         \
+  HOOK_VOID(glDrawBuffer, (GLenum b), (b))                                                         \
+  HOOK_VOID(glDrawBuffers, (GLsizei n, const GLenum* b), (n, b))                                   \
+  HOOK_VOID(glReadBuffer, (GLenum b), (b))                                                         \
+  HOOK_VOID(glGetIntegerv, (GLenum p, GLint * v), (p, v))                                          \
+  HOOK_VOID(glGetInteger64v, (GLenum p, GLint64 * v), (p, v))                                      \
+  HOOK_VOID(glGetBooleanv, (GLenum p, GLboolean * v), (p, v))                                      \
+  HOOK_VOID(glGetFloatv, (GLenum p, GLfloat * v), (p, v))                                          \
+  HOOK_VOID(glGetDoublev, (GLenum p, GLdouble * v), (p, v))                                        \
+  HOOK_VOID(glGetFramebufferAttachmentParameteriv, (GLenum t, GLenum a, GLenum p, GLint * v),      \
+            (t, a, p, v))                                                                          \
+  HOOK_VOID(glReadPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p),   \
+            (x, y, w, h, f, t, p))                                                                 \
+  HOOK_VOID(glInvalidateFramebuffer, (GLenum t, GLsizei n, const GLenum* a), (t, n, a))            \
+  HOOK_VOID(glInvalidateSubFramebuffer,                                                            \
+            (GLenum t, GLsizei n, const GLenum* a, GLint x, GLint y, GLsizei w, GLsizei h),        \
+            (t, n, a, x, y, w, h))                                                                 \
+  HOOK_VOID(glBlitNamedFramebuffer,                                                                \
+            (GLuint r, GLuint d, GLint a, GLint b, GLint c, GLint e, GLint f, GLint g, GLint h,    \
+             GLint i, GLbitfield m, GLenum l),                                                     \
+            (r, d, a, b, c, e, f, g, h, i, m, l))                                                  \
+  HOOK_VOID(glNamedFramebufferDrawBuffer, (GLuint f, GLenum b), (f, b))                            \
+  HOOK_VOID(glNamedFramebufferDrawBuffers, (GLuint f, GLsizei n, const GLenum* b), (f, n, b))      \
+  HOOK_VOID(glNamedFramebufferReadBuffer, (GLuint f, GLenum b), (f, b))                            \
+  HOOK_VOID(glClearNamedFramebufferfv, (GLuint f, GLenum b, GLint i, const GLfloat* v),            \
+            (f, b, i, v))                                                                          \
+  HOOK_VOID(glClearNamedFramebufferiv, (GLuint f, GLenum b, GLint i, const GLint* v),              \
+            (f, b, i, v))                                                                          \
+  HOOK_VOID(glClearNamedFramebufferuiv, (GLuint f, GLenum b, GLint i, const GLuint* v),            \
+            (f, b, i, v))                                                                          \
+  HOOK_VOID(glClearNamedFramebufferfi, (GLuint f, GLenum b, GLint i, GLfloat d, GLint s),          \
+            (f, b, i, d, s))                                                                       \
+  HOOK(GLenum, glCheckNamedFramebufferStatus, (GLuint f, GLenum t), (f, t))                        \
+  HOOK_VOID(glInvalidateNamedFramebufferData, (GLuint f, GLsizei n, const GLenum* a), (f, n, a))   \
+  HOOK_VOID(glGetNamedFramebufferAttachmentParameteriv, (GLuint f, GLenum a, GLenum p, GLint * v), \
+            (f, a, p, v))                                                                          \
+  HOOK_VOID(glPushAttrib, (GLbitfield m), (m))                                                     \
+  HOOK_VOID(glPopAttrib, (void), ())                                                               \
+  HOOK(GLenum, glGetError, (void), ())                                                             \
+  HOOK_VOID(glFinish, (void), ())                                                                  \
   HOOK_VOID(glFlush, (void), ())
 
 #define HDRSHIM_HOOKS(HOOK, HOOK_VOID)  \

@@ -75,6 +75,11 @@ struct ContextRecord {
   GLuint logical_draw = 0, logical_read = 0;
   GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;
   std::vector<GLenum> pending_errors;  // the program's, drained before our calls
+  struct PushedBuffers {               // glPushAttrib: the program's names of its buffers
+    GLbitfield mask;
+    GLenum draw_buffer, read_buffer;
+  };
+  std::vector<PushedBuffers> attrib_stack;
 
   bool drawable_checked = false;  // GLX: whether `draw` is a window, asked once per drawable
   bool drawable_is_window = false;

@@ -277,6 +277,75 @@ void hook_glGetDoublev(GLenum pname, GLdouble* data) {
       });
 }
 
+namespace {
+
+// The default framebuffer's attachments, as the program's visual describes them; false when
+// `attachment` or `pname` is not one the emulation answers (then the real GL does).
+bool default_attachment_parameter(const ContextRecord& c, GLenum attachment, GLenum pname,
+                                  GLint* data) {
+  const FramebufferFormat& f = c.format;
+  const bool color = attachment == GL_FRONT_LEFT || attachment == GL_BACK_LEFT ||
+                     (c.gles && attachment == GL_BACK);
+  const bool depth = attachment == GL_DEPTH, stencil = attachment == GL_STENCIL;
+  if (!color && !depth && !stencil) return false;
+  const bool exists = color   ? (attachment != GL_BACK_LEFT || f.double_buffered)
+                      : depth ? f.depth > 0
+                              : f.stencil > 0;
+  switch (pname) {
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE:
+      *data = exists ? GL_FRAMEBUFFER_DEFAULT : GL_NONE;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
+      *data = 0;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE:
+      *data = color ? f.red : 0;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE:
+      *data = color ? f.green : 0;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE:
+      *data = color ? f.blue : 0;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE:
+      *data = color ? f.alpha : 0;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE:
+      *data = depth ? f.depth : 0;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE:
+      *data = stencil ? f.stencil : 0;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+      *data = stencil ? GL_UNSIGNED_INT : GL_UNSIGNED_NORMALIZED;
+      return true;
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING:
+      *data = c.egl_srgb_surface ? GL_SRGB : GL_LINEAR;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The default framebuffer's attachment names (GL_COLOR, GL_DEPTH, GL_STENCIL) as ours.
+std::vector<GLenum> our_attachments(GLsizei n, const GLenum* attachments) {
+  std::vector<GLenum> out(attachments, attachments + std::max<GLsizei>(n, 0));
+  for (GLenum& a : out) {
+    a = a == GL_COLOR     ? GL_COLOR_ATTACHMENT0
+        : a == GL_DEPTH   ? GL_DEPTH_ATTACHMENT
+        : a == GL_STENCIL ? GL_STENCIL_ATTACHMENT
+                          : a;
+  }
+  return out;
+}
+
+// The program's framebuffer name in our terms: its 0 is ours.
+GLuint ours(const ContextRecord* c, GLuint framebuffer) {
+  return c && framebuffer == 0 ? c->framebuffer : framebuffer;
+}
+
+}  // namespace
+
 void hook_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname,
                                                 GLint* data) {
   ContextRecord* c = redirected();
@@ -285,50 +354,171 @@ void hook_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment
               glGetFramebufferAttachmentParameteriv);
   if (!real) return;
   const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
-  if (!c || logical != 0 || !data) return real(target, attachment, pname, data);
-  // The default framebuffer's attachments, as the program's visual describes them.
-  const FramebufferFormat& f = c->format;
-  const bool color = attachment == GL_FRONT_LEFT || attachment == GL_BACK_LEFT ||
-                     (c->gles && attachment == GL_BACK);
-  const bool depth = attachment == GL_DEPTH, stencil = attachment == GL_STENCIL;
-  if (!color && !depth && !stencil) return real(target, attachment, pname, data);
-  const bool exists = color   ? (attachment != GL_BACK_LEFT || f.double_buffered)
-                      : depth ? f.depth > 0
-                              : f.stencil > 0;
-  switch (pname) {
-    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE:
-      *data = exists ? GL_FRAMEBUFFER_DEFAULT : GL_NONE;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
-      *data = 0;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE:
-      *data = color ? f.red : 0;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE:
-      *data = color ? f.green : 0;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE:
-      *data = color ? f.blue : 0;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE:
-      *data = color ? f.alpha : 0;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE:
-      *data = depth ? f.depth : 0;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE:
-      *data = stencil ? f.stencil : 0;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
-      *data = stencil ? GL_UNSIGNED_INT : GL_UNSIGNED_NORMALIZED;
-      return;
-    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING:
-      *data = c->egl_srgb_surface ? GL_SRGB : GL_LINEAR;
-      return;
-    default:
-      return real(target, attachment, pname, data);
+  if (c && logical == 0 && data && default_attachment_parameter(*c, attachment, pname, data))
+    return;
+  real(target, attachment, pname, data);
+}
+
+void hook_glGetNamedFramebufferAttachmentParameteriv(GLuint framebuffer, GLenum attachment,
+                                                     GLenum pname, GLint* data) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, GetNamedFramebufferAttachmentParameteriv,
+                      PFNGLGETNAMEDFRAMEBUFFERATTACHMENTPARAMETERIVPROC,
+                      glGetNamedFramebufferAttachmentParameteriv);
+  if (!real) return;
+  if (c && framebuffer == 0 && data && default_attachment_parameter(*c, attachment, pname, data))
+    return;
+  real(ours(c, framebuffer), attachment, pname, data);
+}
+
+// Invalidating the window's buffers names them GL_COLOR/GL_DEPTH/GL_STENCIL; ours are
+// attachments.
+void hook_glInvalidateFramebuffer(GLenum target, GLsizei n, const GLenum* attachments) {
+  ContextRecord* c = redirected();
+  auto real =
+      GL_REAL(c, InvalidateFramebuffer, PFNGLINVALIDATEFRAMEBUFFERPROC, glInvalidateFramebuffer);
+  if (!real) return;
+  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  if (!c || logical != 0 || !attachments) return real(target, n, attachments);
+  const std::vector<GLenum> mapped = our_attachments(n, attachments);
+  real(target, n, mapped.data());
+}
+
+void hook_glInvalidateSubFramebuffer(GLenum target, GLsizei n, const GLenum* attachments, GLint x,
+                                     GLint y, GLsizei width, GLsizei height) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, InvalidateSubFramebuffer, PFNGLINVALIDATESUBFRAMEBUFFERPROC,
+                      glInvalidateSubFramebuffer);
+  if (!real) return;
+  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  if (!c || logical != 0 || !attachments) return real(target, n, attachments, x, y, width, height);
+  const std::vector<GLenum> mapped = our_attachments(n, attachments);
+  real(target, n, mapped.data(), x, y, width, height);
+}
+
+void hook_glInvalidateNamedFramebufferData(GLuint framebuffer, GLsizei n,
+                                           const GLenum* attachments) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, InvalidateNamedFramebufferData, PFNGLINVALIDATENAMEDFRAMEBUFFERDATAPROC,
+                      glInvalidateNamedFramebufferData);
+  if (!real) return;
+  if (!c || framebuffer != 0 || !attachments) return real(framebuffer, n, attachments);
+  const std::vector<GLenum> mapped = our_attachments(n, attachments);
+  real(c->framebuffer, n, mapped.data());
+}
+
+// Direct state access with framebuffer 0 means the window: ours.
+void hook_glBlitNamedFramebuffer(GLuint read, GLuint draw, GLint sx0, GLint sy0, GLint sx1,
+                                 GLint sy1, GLint dx0, GLint dy0, GLint dx1, GLint dy1,
+                                 GLbitfield mask, GLenum filter) {
+  ContextRecord* c = redirected();
+  auto real =
+      GL_REAL(c, BlitNamedFramebuffer, PFNGLBLITNAMEDFRAMEBUFFERPROC, glBlitNamedFramebuffer);
+  if (real)
+    real(ours(c, read), ours(c, draw), sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+}
+
+void hook_glClearNamedFramebufferfv(GLuint framebuffer, GLenum buffer, GLint index,
+                                    const GLfloat* value) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, ClearNamedFramebufferfv, PFNGLCLEARNAMEDFRAMEBUFFERFVPROC,
+                      glClearNamedFramebufferfv);
+  if (real) real(ours(c, framebuffer), buffer, index, value);
+}
+
+void hook_glClearNamedFramebufferiv(GLuint framebuffer, GLenum buffer, GLint index,
+                                    const GLint* value) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, ClearNamedFramebufferiv, PFNGLCLEARNAMEDFRAMEBUFFERIVPROC,
+                      glClearNamedFramebufferiv);
+  if (real) real(ours(c, framebuffer), buffer, index, value);
+}
+
+void hook_glClearNamedFramebufferuiv(GLuint framebuffer, GLenum buffer, GLint index,
+                                     const GLuint* value) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, ClearNamedFramebufferuiv, PFNGLCLEARNAMEDFRAMEBUFFERUIVPROC,
+                      glClearNamedFramebufferuiv);
+  if (real) real(ours(c, framebuffer), buffer, index, value);
+}
+
+void hook_glClearNamedFramebufferfi(GLuint framebuffer, GLenum buffer, GLint index, GLfloat depth,
+                                    GLint stencil) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, ClearNamedFramebufferfi, PFNGLCLEARNAMEDFRAMEBUFFERFIPROC,
+                      glClearNamedFramebufferfi);
+  if (real) real(ours(c, framebuffer), buffer, index, depth, stencil);
+}
+
+GLenum hook_glCheckNamedFramebufferStatus(GLuint framebuffer, GLenum target) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, CheckNamedFramebufferStatus, PFNGLCHECKNAMEDFRAMEBUFFERSTATUSPROC,
+                      glCheckNamedFramebufferStatus);
+  return real ? real(ours(c, framebuffer), target) : 0;
+}
+
+void hook_glNamedFramebufferDrawBuffer(GLuint framebuffer, GLenum buffer) {
+  ContextRecord* c = redirected();
+  auto draw = GL_REAL(c, NamedFramebufferDrawBuffer, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC,
+                      glNamedFramebufferDrawBuffer);
+  if (!draw) return;
+  if (!c || framebuffer != 0) return draw(framebuffer, buffer);
+  if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
+    draw(c->framebuffer, buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    c->draw_buffer = buffer;
+  } else {
+    draw(c->framebuffer, GL_FRONT_LEFT);  // the error the window would raise
   }
+}
+
+void hook_glNamedFramebufferDrawBuffers(GLuint framebuffer, GLsizei n, const GLenum* buffers) {
+  ContextRecord* c = redirected();
+  auto draw = GL_REAL(c, NamedFramebufferDrawBuffers, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC,
+                      glNamedFramebufferDrawBuffers);
+  if (!draw) return;
+  if (!c || framebuffer != 0 || n != 1 || !buffers) return draw(ours(c, framebuffer), n, buffers);
+  const GLenum b = buffers[0];
+  if (b != GL_NONE && b != GL_FRONT_LEFT && !(b == GL_BACK_LEFT && c->format.double_buffered))
+    return draw(c->framebuffer, n, buffers);
+  const GLenum mapped = b == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0;
+  draw(c->framebuffer, 1, &mapped);
+  c->draw_buffer = b;
+}
+
+void hook_glNamedFramebufferReadBuffer(GLuint framebuffer, GLenum buffer) {
+  ContextRecord* c = redirected();
+  auto read = GL_REAL(c, NamedFramebufferReadBuffer, PFNGLNAMEDFRAMEBUFFERREADBUFFERPROC,
+                      glNamedFramebufferReadBuffer);
+  if (!read) return;
+  if (!c || framebuffer != 0) return read(framebuffer, buffer);
+  if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
+    read(c->framebuffer, buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    c->read_buffer = buffer;
+  } else {
+    read(c->framebuffer, GL_FRONT_LEFT);
+  }
+}
+
+// The attribute stack restores draw and read buffers: the program's names for them follow.
+void hook_glPushAttrib(GLbitfield mask) {
+  ContextRecord* c = redirected();
+  auto push = REAL_AS(void (*)(GLbitfield), glPushAttrib);
+  if (!push) return;
+  push(mask);
+  if (c) c->attrib_stack.push_back({mask, c->draw_buffer, c->read_buffer});
+}
+
+void hook_glPopAttrib() {
+  ContextRecord* c = redirected();
+  auto pop = REAL_AS(void (*)(), glPopAttrib);
+  if (!pop) return;
+  pop();
+  if (!c || c->attrib_stack.empty()) return;
+  const ContextRecord::PushedBuffers pushed = c->attrib_stack.back();
+  c->attrib_stack.pop_back();
+  if (pushed.mask & GL_COLOR_BUFFER_BIT) c->draw_buffer = pushed.draw_buffer;
+  constexpr GLbitfield kPixelModeBit = 0x20;  // GL_PIXEL_MODE_BIT, compatibility only
+  if (pushed.mask & kPixelModeBit) c->read_buffer = pushed.read_buffer;
 }
 
 // Reading a multisampled window resolves it; reading our multisampled buffer would be an

@@ -2,6 +2,7 @@
 // swap tone-maps. The private context is a GL 3.3 core context on the same FBConfig, sharing
 // objects with the program's, made current on the program's window for the tone map only.
 #include <mutex>
+#include <unordered_map>
 
 #include "context.hpp"
 #include "hooks_internal.hpp"
@@ -96,6 +97,19 @@ FramebufferFormat format_of_config(Display* d, GLXFBConfig config) {
   return f;
 }
 
+// GLXWindows (glXCreateWindow, as GLFW makes them) and the X windows they stand for.
+std::mutex glx_windows_mutex;
+std::unordered_map<GLXDrawable, Window>& glx_windows() {
+  static auto* map = new std::unordered_map<GLXDrawable, Window>();
+  return *map;
+}
+
+Window x_window_of(GLXDrawable drawable) {
+  const std::lock_guard lock(glx_windows_mutex);
+  const auto it = glx_windows().find(drawable);
+  return it == glx_windows().end() ? drawable : it->second;
+}
+
 class GlxSystem final : public WindowSystem {
  public:
   const char* name() const override { return "GLX"; }
@@ -145,7 +159,8 @@ class GlxSystem final : public WindowSystem {
     Window root;
     int x, y;
     unsigned w = 0, h = 0, border, depth;
-    if (!geometry(display_of(c), c.draw, &root, &x, &y, &w, &h, &border, &depth)) return false;
+    if (!geometry(display_of(c), x_window_of(c.draw), &root, &x, &y, &w, &h, &border, &depth))
+      return false;
     width = static_cast<int>(w);
     height = static_cast<int>(h);
     return true;
@@ -164,8 +179,12 @@ GlxSystem& glx_system() {
   return *system;
 }
 
-// Windows are redirected; pixmaps, pbuffers and GLXWindows pass through.
+// Windows and GLXWindows are redirected; pixmaps and pbuffers pass through.
 bool is_window(Display* d, GLXDrawable drawable) {
+  {
+    const std::lock_guard lock(glx_windows_mutex);
+    if (glx_windows().count(drawable)) return true;
+  }
   auto attributes = REAL(XGetWindowAttributes);
   if (!attributes || !drawable) return false;
   XWindowAttributes a;
@@ -309,6 +328,31 @@ void hook_glXSwapBuffers(Display* d, GLXDrawable drawable) {
   }
   const RealCall real;
   REAL(glXSwapBuffers)(d, drawable);
+}
+
+GLXWindow hook_glXCreateWindow(Display* d, GLXFBConfig config, Window window,
+                               const int* attributes) {
+  auto create = REAL(glXCreateWindow);
+  if (!create) return 0;
+  GLXWindow drawable;
+  {
+    const RealCall real;
+    drawable = create(d, config, window, attributes);
+  }
+  if (drawable) {
+    const std::lock_guard lock(glx_windows_mutex);
+    glx_windows()[drawable] = window;
+  }
+  return drawable;
+}
+
+void hook_glXDestroyWindow(Display* d, GLXWindow drawable) {
+  {
+    const std::lock_guard lock(glx_windows_mutex);
+    glx_windows().erase(drawable);
+  }
+  const RealCall real;
+  if (auto destroy = REAL(glXDestroyWindow)) destroy(d, drawable);
 }
 
 __GLXextFuncPtr hook_glXGetProcAddress(const GLubyte* name) {

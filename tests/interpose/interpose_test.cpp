@@ -321,6 +321,14 @@ TEST_F(Window, GlxFixedFunctionLegacyContext) {
   EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 4u);
 }
 
+TEST_F(Window, GlxWindowDrawable) {
+  const auto r =
+      run_with(capture({{"HDRSHIM_EXPECT_HDR", "1"}}), program("glx_scene") + " glxwindow 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 4u);
+  expect_capture_matches_reference(dir.file("capture"), 3);
+}
+
 TEST_F(Window, GlxCore33Context) {
   const auto r = run_with(capture({{"HDRSHIM_EXPECT_HDR", "1"}}), program("glx_scene") + " core 4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -385,6 +393,18 @@ TEST_F(Window, StateIsUntouchedAcrossSwaps) {
     EXPECT_GE(std::atoi(r.output.c_str() + at + 13), 150) << r.output;
     EXPECT_EQ(lines_of(dir.file(profile + ".jsonl")).size(), 6u) << "frames not tone-mapped";
   }
+}
+
+// The less common ways to reach the window's framebuffer (direct state access, invalidation,
+// attachment queries, the attribute stack, deleting the bound framebuffer, front-buffer
+// rendering): every check holds without the shim, and the same under it; the front-buffer
+// frame ended by glFlush is tone-mapped too.
+TEST_F(Window, DefaultFramebufferThroughEveryPath) {
+  const auto plain = run_with({}, program("fb0_probe"), false);
+  ASSERT_EQ(plain.exit_code, 0) << "the checks do not hold for a real window: " << plain.output;
+  const auto shim = run_with({{"HDRSHIM_STATS", dir.file("stats.jsonl")}}, program("fb0_probe"));
+  EXPECT_EQ(shim.exit_code, 0) << shim.output;
+  EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 2u) << "glFlush and the swap";
 }
 
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from

@@ -1,12 +1,13 @@
 /* A GLX program that knows nothing of the shim, in a window under Xvfb. Modes:
  *   legacy  glXCreateContext, fixed-function quads of HDR colours (over-bright vertex colours)
  *   msaa    the same on a 4-sample visual
+ *   glxwindow  the same through a GLXWindow (glXCreateWindow, as GLFW does)
  *   core    glXCreateContextAttribsARB 3.3 core, a shader writing HDR radiance
  * It draws `frames` frames of bands of known radiance (1e-3 .. 1e3, linear, with
  * GL_FRAMEBUFFER_SRGB on), swaps, and asserts what a program may assume of its window:
  * framebuffer 0 is bound, GL_DRAW_BUFFER is GL_BACK, GL_DOUBLEBUFFER is true, reading the
  * window back gives what was drawn, no GL error appears. Usage:
- *   glx_scene legacy|msaa|core [frames] [resize-every] */
+ *   glx_scene legacy|msaa|glxwindow|core [frames] [resize-every] */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -54,6 +55,7 @@ typedef GLXContext (*CreateContextAttribs)(Display*, GLXFBConfig, GLXContext, Bo
 int main(int argc, char** argv) {
   const int core = argc > 1 && strcmp(argv[1], "core") == 0;
   const int msaa = argc > 1 && strcmp(argv[1], "msaa") == 0;
+  const int glx_window = argc > 1 && strcmp(argv[1], "glxwindow") == 0; /* as GLFW does */
   const int frames = argc > 2 ? atoi(argv[2]) : 5;
   const int resize_every = argc > 3 ? atoi(argv[3]) : 0;
   Display* d = XOpenDisplay(NULL);
@@ -94,7 +96,9 @@ int main(int argc, char** argv) {
     ctx = glXCreateContext(d, vi, NULL, True);
   }
   if (!ctx) return fail("cannot create the context");
-  if (!glXMakeCurrent(d, win, ctx)) return fail("glXMakeCurrent failed");
+  GLXDrawable drawable = win;
+  if (glx_window) drawable = glXCreateWindow(d, configs[0], win, NULL);
+  if (!glXMakeContextCurrent(d, drawable, drawable, ctx)) return fail("MakeCurrent failed");
 
   GLuint program = 0, vao = 0, vbo = 0;
   GLint colour_at = -1;
@@ -163,10 +167,11 @@ int main(int argc, char** argv) {
       fprintf(stderr, "glx_scene: read back %g, drew 0.1\n", px[0]);
       return 1;
     }
-    glXSwapBuffers(d, win);
+    glXSwapBuffers(d, drawable);
     if (glGetError() != GL_NO_ERROR) return fail("a GL error appeared");
   }
   glXMakeCurrent(d, None, NULL);
+  if (glx_window) glXDestroyWindow(d, drawable);
   glXDestroyContext(d, ctx);
   XDestroyWindow(d, win);
   XCloseDisplay(d);
