@@ -358,6 +358,23 @@ TEST_F(Window, GlxResizeEveryFewFrames) {
   EXPECT_GE(compared, 6);
 }
 
+TEST_F(Window, GlxContextsDestroyedAndRecreated) {
+  const auto r = run_with(capture(), program("glx_scene") + " core 3 0 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::set<int> contexts;
+  for (const auto& line : lines_of(dir.file("stats.jsonl")))
+    contexts.insert(nlohmann::json::parse(line)["context"].get<int>());
+  EXPECT_EQ(contexts.size(), 4u);
+}
+
+TEST_F(Window, GlxFailuresFallBackToPassThrough) {
+  for (const std::string fault : {"private-context", "framebuffer", "pipeline", "present"}) {
+    const auto r = run_with({{"HDRSHIM_FAULT", fault}}, program("glx_scene") + " legacy 3");
+    EXPECT_EQ(r.exit_code, 0) << fault << ": " << r.output;
+    EXPECT_NE(r.output.find("runs without tone mapping"), std::string::npos) << r.output;
+  }
+}
+
 TEST_F(Window, EglGles3OnX11) {
   const auto r = run_with(capture({{"HDRSHIM_INPUT", "linear"}}), program("egl_scene") + " 4");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -7,7 +7,7 @@
  * GL_FRAMEBUFFER_SRGB on), swaps, and asserts what a program may assume of its window:
  * framebuffer 0 is bound, GL_DRAW_BUFFER is GL_BACK, GL_DOUBLEBUFFER is true, reading the
  * window back gives what was drawn, no GL error appears. Usage:
- *   glx_scene legacy|msaa|glxwindow|core [frames] [resize-every] */
+ *   glx_scene legacy|msaa|glxwindow|core [frames] [resize-every] [contexts] */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   const int glx_window = argc > 1 && strcmp(argv[1], "glxwindow") == 0; /* as GLFW does */
   const int frames = argc > 2 ? atoi(argv[2]) : 5;
   const int resize_every = argc > 3 ? atoi(argv[3]) : 0;
+  const int cycles = argc > 4 ? atoi(argv[4]) : 1;
   Display* d = XOpenDisplay(NULL);
   if (!d) return fail("cannot open the X display");
   int w = 96, h = 64;
@@ -80,99 +81,101 @@ int main(int argc, char** argv) {
                              vi->visual, CWColormap, &swa);
   XMapWindow(d, win);
   XSync(d, False);
-  GLXContext ctx;
-  if (core) {
-    CreateContextAttribs create =
-        (CreateContextAttribs)glXGetProcAddressARB((const GLubyte*)"glXCreateContextAttribsARB");
-    const int attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
-                              3,
-                              GLX_CONTEXT_MINOR_VERSION_ARB,
-                              3,
-                              GLX_CONTEXT_PROFILE_MASK_ARB,
-                              GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
-                              None};
-    ctx = create ? create(d, configs[0], NULL, True, attributes) : NULL;
-  } else {
-    ctx = glXCreateContext(d, vi, NULL, True);
-  }
-  if (!ctx) return fail("cannot create the context");
-  GLXDrawable drawable = win;
-  if (glx_window) drawable = glXCreateWindow(d, configs[0], win, NULL);
-  if (!glXMakeContextCurrent(d, drawable, drawable, ctx)) return fail("MakeCurrent failed");
+  for (int cycle = 0; cycle < cycles; ++cycle) { /* contexts destroyed and recreated */
+    GLXContext ctx;
+    if (core) {
+      CreateContextAttribs create =
+          (CreateContextAttribs)glXGetProcAddressARB((const GLubyte*)"glXCreateContextAttribsARB");
+      const int attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
+                                3,
+                                GLX_CONTEXT_MINOR_VERSION_ARB,
+                                3,
+                                GLX_CONTEXT_PROFILE_MASK_ARB,
+                                GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
+                                None};
+      ctx = create ? create(d, configs[0], NULL, True, attributes) : NULL;
+    } else {
+      ctx = glXCreateContext(d, vi, NULL, True);
+    }
+    if (!ctx) return fail("cannot create the context");
+    GLXDrawable drawable = win;
+    if (glx_window) drawable = glXCreateWindow(d, configs[0], win, NULL);
+    if (!glXMakeContextCurrent(d, drawable, drawable, ctx)) return fail("MakeCurrent failed");
 
-  GLuint program = 0, vao = 0, vbo = 0;
-  GLint colour_at = -1;
-  if (core) {
-    program = glCreateProgram();
-    glAttachShader(program, compile(GL_VERTEX_SHADER, vertex_source));
-    glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_source));
-    glLinkProgram(program);
-    colour_at = glGetUniformLocation(program, "colour");
-    glGenVertexArrays(1, &vao);
-    glBindVertexArray(vao);
-    glGenBuffers(1, &vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, 0);
-  }
-  glEnable(GL_FRAMEBUFFER_SRGB);
-  for (int f = 0; f < frames; ++f) {
-    if (resize_every > 0 && f > 0 && f % resize_every == 0) {
-      w = w == 96 ? 128 : 96;
-      h = h == 64 ? 80 : 64;
-      XResizeWindow(d, win, w, h);
-      XSync(d, False);
+    GLuint program = 0, vao = 0, vbo = 0;
+    GLint colour_at = -1;
+    if (core) {
+      program = glCreateProgram();
+      glAttachShader(program, compile(GL_VERTEX_SHADER, vertex_source));
+      glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_source));
+      glLinkProgram(program);
+      colour_at = glGetUniformLocation(program, "colour");
+      glGenVertexArrays(1, &vao);
+      glBindVertexArray(vao);
+      glGenBuffers(1, &vbo);
+      glBindBuffer(GL_ARRAY_BUFFER, vbo);
+      glEnableVertexAttribArray(0);
+      glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, 0);
     }
-    glViewport(0, 0, w, h);
-    GLint value = -1;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &value);
-    if (value != 0) return fail("GL_DRAW_FRAMEBUFFER_BINDING is not 0");
-    glGetIntegerv(GL_DRAW_BUFFER, &value);
-    if (value != GL_BACK) return fail("GL_DRAW_BUFFER is not GL_BACK");
-    GLboolean doublebuffer = GL_FALSE;
-    glGetBooleanv(GL_DOUBLEBUFFER, &doublebuffer);
-    if (!doublebuffer) return fail("GL_DOUBLEBUFFER is false");
-    glGetIntegerv(GL_SAMPLES, &value);
-    if (msaa && value != 4) return fail("GL_SAMPLES is not the visual's 4");
-    glClearColor(0.001f, 0.001f, 0.001f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (int b = 0; b < 7; ++b) {
-      float rgb[3] = {1000.0f, 500.0f, 100.0f};
-      float x0 = -1.0f + b * (2.0f / 6.0f), x1 = x0 + 2.0f / 6.0f, y0 = -1.0f, y1 = 0.0f;
-      if (b < 6) {
-        band_colour(b, rgb);
-      } else {
-        x0 = -0.8f, x1 = -0.6f, y0 = 0.3f, y1 = 0.6f;
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    for (int f = 0; f < frames; ++f) {
+      if (resize_every > 0 && f > 0 && f % resize_every == 0) {
+        w = w == 96 ? 128 : 96;
+        h = h == 64 ? 80 : 64;
+        XResizeWindow(d, win, w, h);
+        XSync(d, False);
       }
-      if (core) {
-        const float quad[12] = {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1};
-        glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STREAM_DRAW);
-        glUseProgram(program);
-        glUniform3fv(colour_at, 1, rgb);
-        glDrawArrays(GL_TRIANGLES, 0, 6);
-      } else {
-        glColor3fv(rgb); /* over-bright: survives only with vertex colour clamping off */
-        glBegin(GL_QUADS);
-        glVertex2f(x0, y0);
-        glVertex2f(x1, y0);
-        glVertex2f(x1, y1);
-        glVertex2f(x0, y1);
-        glEnd();
+      glViewport(0, 0, w, h);
+      GLint value = -1;
+      glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &value);
+      if (value != 0) return fail("GL_DRAW_FRAMEBUFFER_BINDING is not 0");
+      glGetIntegerv(GL_DRAW_BUFFER, &value);
+      if (value != GL_BACK) return fail("GL_DRAW_BUFFER is not GL_BACK");
+      GLboolean doublebuffer = GL_FALSE;
+      glGetBooleanv(GL_DOUBLEBUFFER, &doublebuffer);
+      if (!doublebuffer) return fail("GL_DOUBLEBUFFER is false");
+      glGetIntegerv(GL_SAMPLES, &value);
+      if (msaa && value != 4) return fail("GL_SAMPLES is not the visual's 4");
+      glClearColor(0.001f, 0.001f, 0.001f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      for (int b = 0; b < 7; ++b) {
+        float rgb[3] = {1000.0f, 500.0f, 100.0f};
+        float x0 = -1.0f + b * (2.0f / 6.0f), x1 = x0 + 2.0f / 6.0f, y0 = -1.0f, y1 = 0.0f;
+        if (b < 6) {
+          band_colour(b, rgb);
+        } else {
+          x0 = -0.8f, x1 = -0.6f, y0 = 0.3f, y1 = 0.6f;
+        }
+        if (core) {
+          const float quad[12] = {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1};
+          glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STREAM_DRAW);
+          glUseProgram(program);
+          glUniform3fv(colour_at, 1, rgb);
+          glDrawArrays(GL_TRIANGLES, 0, 6);
+        } else {
+          glColor3fv(rgb); /* over-bright: survives only with vertex colour clamping off */
+          glBegin(GL_QUADS);
+          glVertex2f(x0, y0);
+          glVertex2f(x1, y0);
+          glVertex2f(x1, y1);
+          glVertex2f(x0, y1);
+          glEnd();
+        }
       }
+      /* Reading "the window" gives what was drawn: the middle of band 2 is 0.1 linear. */
+      float px[4] = {0};
+      glReadPixels((int)(w * 2.5 / 6), h / 4, 1, 1, GL_RGBA, GL_FLOAT, px);
+      if (getenv("HDRSHIM_EXPECT_HDR") && fabsf(px[0] - 0.1f) > 0.001f) {
+        fprintf(stderr, "glx_scene: read back %g, drew 0.1\n", px[0]);
+        return 1;
+      }
+      glXSwapBuffers(d, drawable);
+      if (glGetError() != GL_NO_ERROR) return fail("a GL error appeared");
     }
-    /* Reading "the window" gives what was drawn: the middle of band 2 is 0.1 linear. */
-    float px[4] = {0};
-    glReadPixels((int)(w * 2.5 / 6), h / 4, 1, 1, GL_RGBA, GL_FLOAT, px);
-    if (getenv("HDRSHIM_EXPECT_HDR") && fabsf(px[0] - 0.1f) > 0.001f) {
-      fprintf(stderr, "glx_scene: read back %g, drew 0.1\n", px[0]);
-      return 1;
-    }
-    glXSwapBuffers(d, drawable);
-    if (glGetError() != GL_NO_ERROR) return fail("a GL error appeared");
+    glXMakeCurrent(d, None, NULL);
+    if (glx_window) glXDestroyWindow(d, drawable);
+    glXDestroyContext(d, ctx);
   }
-  glXMakeCurrent(d, None, NULL);
-  if (glx_window) glXDestroyWindow(d, drawable);
-  glXDestroyContext(d, ctx);
   XDestroyWindow(d, win);
   XCloseDisplay(d);
   return 0;
