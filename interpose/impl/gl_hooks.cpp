@@ -3,6 +3,7 @@
 // buffers map the window's names onto our attachment, and glGetError returns the program's
 // errors that our own calls drained. glFinish and glFlush end OSMesa frames.
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -521,17 +522,67 @@ void hook_glPopAttrib() {
   if (pushed.mask & kPixelModeBit) c->read_buffer = pushed.read_buffer;
 }
 
-// Reading a multisampled window resolves it; reading our multisampled buffer would be an
-// error, so it is resolved into `color` first (the program's bindings and scissor kept).
+namespace {
+
+// OpenGL ES reads a float buffer as GL_FLOAT only, but a program reading its 8-bit window asks
+// for GL_RGBA / GL_UNSIGNED_BYTE: read floats, convert as the window would have stored them
+// (clamped, rounded) and lay them out with the program's pack state.
+bool read_as_window_bytes(ContextRecord& c, PFNGLREADPIXELSPROC read, GLint x, GLint y,
+                          GLsizei width, GLsizei height, void* pixels) {
+  GladGLContext& gl = c.app_gl;
+  GLint pack_buffer = 0, alignment = 4, row_length = 0, skip_rows = 0, skip_pixels = 0;
+  {
+    ErrorStash stash(c);
+    gl.GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pack_buffer);
+  }
+  if (pack_buffer != 0 || width <= 0 || height <= 0 || !pixels) return false;
+  std::vector<float> rgba(static_cast<size_t>(width) * height * 4);
+  {
+    ErrorStash stash(c);
+    gl.GetIntegerv(GL_PACK_ALIGNMENT, &alignment);
+    gl.GetIntegerv(GL_PACK_ROW_LENGTH, &row_length);
+    gl.GetIntegerv(GL_PACK_SKIP_ROWS, &skip_rows);
+    gl.GetIntegerv(GL_PACK_SKIP_PIXELS, &skip_pixels);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
+    gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
+    gl.PixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    read(x, y, width, height, GL_RGBA, GL_FLOAT, rgba.data());
+    gl.PixelStorei(GL_PACK_ALIGNMENT, alignment);
+    gl.PixelStorei(GL_PACK_ROW_LENGTH, row_length);
+    gl.PixelStorei(GL_PACK_SKIP_ROWS, skip_rows);
+    gl.PixelStorei(GL_PACK_SKIP_PIXELS, skip_pixels);
+  }
+  const size_t row_pixels = row_length > 0 ? static_cast<size_t>(row_length) : width;
+  const size_t a = alignment > 0 ? static_cast<size_t>(alignment) : 4;
+  const size_t stride = (row_pixels * 4 + a - 1) / a * a;
+  auto* out = static_cast<unsigned char*>(pixels);
+  for (GLsizei r = 0; r < height; ++r) {
+    unsigned char* row = out + (static_cast<size_t>(skip_rows) + r) * stride + skip_pixels * 4;
+    for (size_t i = 0; i < static_cast<size_t>(width) * 4; ++i) {
+      const float v = rgba[static_cast<size_t>(r) * width * 4 + i];
+      row[i] = static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+// Reading the window: a multisampled one resolves first (reading our multisampled buffer
+// would be an error), in the program's context with its bindings and scissor kept; in ES,
+// bytes are converted from our floats.
 void hook_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                        void* pixels) {
   ContextRecord* c = redirected();
   auto read = GL_REAL(c, ReadPixels, PFNGLREADPIXELSPROC, glReadPixels);
   if (!read) return;
-  if (!c || c->logical_read != 0 || c->samples <= 1 || !c->resolve_framebuffer)
-    return read(x, y, width, height, format, type, pixels);
+  if (!c || c->logical_read != 0) return read(x, y, width, height, format, type, pixels);
+  const bool resolve = c->samples > 1 && c->resolve_framebuffer;
+  const bool bytes = c->gles && format == GL_RGBA && type == GL_UNSIGNED_BYTE;
+  if (!resolve && !bytes) return read(x, y, width, height, format, type, pixels);
   GladGLContext& gl = c->app_gl;
-  {
+  if (resolve) {
     ErrorStash stash(*c);
     const GLboolean scissor = gl.IsEnabled(GL_SCISSOR_TEST);
     GLint draw = 0;
@@ -544,9 +595,12 @@ void hook_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum f
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->resolve_framebuffer);
     if (scissor) gl.Enable(GL_SCISSOR_TEST);
   }
-  read(x, y, width, height, format, type, pixels);  // the program's own errors, if any
-  ErrorStash stash(*c);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer);
+  if (!bytes || !read_as_window_bytes(*c, read, x, y, width, height, pixels))
+    read(x, y, width, height, format, type, pixels);  // the program's own errors, if any
+  if (resolve) {
+    ErrorStash stash(*c);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer);
+  }
 }
 
 GLenum hook_glGetError() {

@@ -81,6 +81,14 @@ int main(int argc, char** argv) {
     glClearColor(1000.0f, 500.0f, 100.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
+    /* Reading the window as bytes, as an ES program does for a screenshot: band 2 holds 0.1
+     * (26 of 255), the 1e3 patch 255. */
+    unsigned char px[8] = {0};
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels((int)(w * 2.5 / 6), h / 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glReadPixels(6, h / 2 + 6, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px + 4);
+    if (glGetError() != GL_NO_ERROR || px[0] < 25 || px[0] > 27 || px[4] != 255)
+      return fail("the window did not read back as bytes");
     if (!eglSwapBuffers(d, surface)) return fail("eglSwapBuffers failed");
     if (glGetError() != GL_NO_ERROR) return fail("a GL error appeared");
     /* A pbuffer is not a window: it must be left alone, readable as 8-bit. */
