@@ -1,18 +1,24 @@
-// Further reduction passes: combine blocks of (sum, min, max, count) texels.
+// Further reduction passes: combine blocks of (sum, min, max, count) texels, and add up the
+// sanitising counts (integers: exact for any frame size).
 uniform sampler2D u_stats;
+uniform usampler2D u_counts;
 uniform ivec2 u_size;  // size of u_stats
 uniform int u_block;
 layout(location = 0) out vec4 o_stats;
+layout(location = 1) out uvec4 o_counts;
 
 void main() {
   ivec2 origin = ivec2(gl_FragCoord.xy) * u_block;
   ivec2 end = min(origin + u_block, u_size);
   vec4 acc = vec4(0.0, 3.402823466e38, 0.0, 0.0);
+  uvec4 counts = uvec4(0u);
   for (int y = origin.y; y < end.y; ++y) {
     for (int x = origin.x; x < end.x; ++x) {
       vec4 s = texelFetch(u_stats, ivec2(x, y), 0);
       acc = vec4(acc.x + s.x, min(acc.y, s.y), max(acc.z, s.z), acc.w + s.w);
+      counts += texelFetch(u_counts, ivec2(x, y), 0);
     }
   }
   o_stats = acc;
+  o_counts = counts;
 }

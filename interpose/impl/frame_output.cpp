@@ -50,7 +50,12 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
                       {"log_average", s.log_average},
                       {"adapted_luminance", s.key_luminance},
                       {"min_luminance", s.min_luminance},
-                      {"max_luminance", s.max_luminance}};
+                      {"max_luminance", s.max_luminance},
+                      {"sanitized",
+                       {{"nan", s.sanitized.nan},
+                        {"positive_infinity", s.sanitized.positive_infinity},
+                        {"negative_infinity", s.sanitized.negative_infinity},
+                        {"negative", s.sanitized.negative}}}};
   nlohmann::json ms = nlohmann::json::object();
   for (const auto& [stage, value] : c.pipeline->last_stage_ms()) ms[stage] = value;
   j["gpu_ms"] = ms;

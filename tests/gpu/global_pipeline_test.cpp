@@ -83,6 +83,25 @@ TEST_P(GpuGlobal, TenOrdersOfMagnitudeAndNonFiniteInputs) {
   }
 }
 
+// The GPU counts what sanitising replaced exactly as the reference does (integers, any size).
+TEST_P(GpuGlobal, SanitisingCountsEqualTheReferences) {
+  tonemap::Image image(333, 77, 3);
+  for (size_t i = 0; i < image.data.size(); ++i) {
+    const float values[] = {1.0f, NAN, INFINITY, -INFINITY, -2.0f, 0.5f, -0.0f, 3.0f};
+    image.data[i] = i % 5 == 0 ? values[(i / 5) % 8] : 0.25f;
+  }
+  tonemap::SanitizeCounts expected;
+  tonemap::luminance(image, &expected);
+  ASSERT_GT(expected.nan, 0u);
+  ASSERT_GT(expected.negative, 0u);
+  pipeline_->process_linear(image, 0.0, true);
+  const tonemap::SanitizeCounts got = pipeline_->last_statistics().sanitized;
+  EXPECT_EQ(got.nan, expected.nan);
+  EXPECT_EQ(got.positive_infinity, expected.positive_infinity);
+  EXPECT_EQ(got.negative_infinity, expected.negative_infinity);
+  EXPECT_EQ(got.negative, expected.negative);
+}
+
 TEST_P(GpuGlobal, EightBitOutputMatchesTheReferenceEncoding) {
   const tonemap::Image image = tonemap::read_image(test::data_path("hdr/studio.exr"));
   tonemap::ToneMapParams params;

@@ -97,6 +97,31 @@ TEST(HdrtmMap, GpuBackendMatchesTheReference) {
   EXPECT_GT(pyramid_rms, json_file(dir.file("l.json"))["rms_percent"].get<double>());
 }
 
+// The GPU back end counts sanitised samples itself, as the CPU one does, and reports gpu_ms.
+TEST(HdrtmMap, GpuBackendCountsSanitisedSamplesAndTimesItsStages) {
+  test::TempDir dir;
+  tonemap::Image image = test::grey_image(40, 30, [](int x, int y) { return 0.1f * (1 + x + y); });
+  image.at(1, 1, 0) = NAN;
+  image.at(2, 1, 1) = INFINITY;
+  image.at(3, 1, 2) = -INFINITY;
+  image.at(4, 1, 0) = -1.0f;
+  image.at(5, 1, 1) = NAN;
+  const std::string in = dir.file("bad.exr");
+  tonemap::write_exr(in, image);
+  for (const std::string backend : {"cpu", "gpu"}) {
+    ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file(backend + ".exr") + " --backend " +
+                              backend + " --json " + dir.file(backend + ".json")))
+                  .exit_code,
+              0);
+  }
+  const auto cpu = json_file(dir.file("cpu.json"))["frames"][0];
+  const auto gpu = json_file(dir.file("gpu.json"))["frames"][0];
+  EXPECT_EQ(gpu["sanitized"], cpu["sanitized"]);
+  EXPECT_EQ(gpu["sanitized"]["nan"], 2);
+  EXPECT_TRUE(gpu["gpu_ms"].contains("reduction"));
+  EXPECT_TRUE(gpu["gpu_ms"].contains("tone_map"));
+}
+
 TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {
   test::TempDir dir;
   const auto r = test::run(

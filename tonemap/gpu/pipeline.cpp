@@ -18,6 +18,8 @@ namespace tonemap::gpu {
 namespace {
 
 constexpr int kReductionBlock = 8;  // each reduction texel sums an 8x8 block
+// A statistics slot: the state texel, the range texel (4 floats each), the counts (4 uints).
+constexpr GLsizeiptr kStatisticsBytes = 8 * sizeof(float) + 4 * sizeof(GLuint);
 
 // The pyramid blur takes the level 2^k with k = floor(log2(sigma / kPyramidSigma)), so that at
 // least kPyramidSigma low-resolution pixels of blur remain to be done there.
@@ -38,12 +40,13 @@ double pyramid_scale(int zone, int level) {
   return 4.0 * std::sqrt(std::max(low, 0.0625));
 }
 
-// A colour texture with its framebuffer.
+// A colour texture with its framebuffer (reduction levels: a second, integer one).
 struct Target {
   GLuint texture = 0;
   GLuint framebuffer = 0;
   int width = 0;
   int height = 0;
+  GLuint counts = 0;  // RGBA32UI at GL_COLOR_ATTACHMENT1
 };
 
 }  // namespace
@@ -169,7 +172,25 @@ struct Pipeline::Impl {
   void release(Target& t) {
     gl.DeleteFramebuffers(1, &t.framebuffer);
     gl.DeleteTextures(1, &t.texture);
+    gl.DeleteTextures(1, &t.counts);
     t = Target{};
+  }
+
+  // A reduction level: block statistics and, beside them, the sanitising counts.
+  Target make_reduction_target(int width, int height) {
+    Target t = make_float_target(width, height);
+    t.counts = make_texture(width, height, GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.counts, 0);
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    gl.DrawBuffers(2, buffers);
+    const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      release(t);
+      throw GpuError("a " + std::to_string(width) + "x" + std::to_string(height) +
+                     " reduction target is incomplete (status " + hex_code(status) + ")");
+    }
+    return t;
   }
 
   // A texture read with texelFetch only (nearest filtering), contents undefined.
@@ -218,7 +239,7 @@ struct Pipeline::Impl {
       do {
         w = (w + kReductionBlock - 1) / kReductionBlock;
         h = (h + kReductionBlock - 1) / kReductionBlock;
-        reduction.push_back(make_float_target(w, h));
+        reduction.push_back(make_reduction_target(w, h));
       } while (w > 1 || h > 1);
       frame_width = width;
       frame_height = height;
@@ -308,9 +329,11 @@ struct Pipeline::Impl {
     draw_into(reduction[0]);
     gl.UseProgram(reduce);
     gl.Uniform1i(at(reduce, "u_stats"), 0);
+    gl.Uniform1i(at(reduce, "u_counts"), 1);
     gl.Uniform1i(at(reduce, "u_block"), kReductionBlock);
     for (size_t i = 1; i < reduction.size(); ++i) {
       bind_texture(0, reduction[i - 1].texture);
+      bind_texture(1, reduction[i - 1].counts);
       gl.Uniform2i(at(reduce, "u_size"), reduction[i - 1].width, reduction[i - 1].height);
       draw_into(reduction[i]);
     }
@@ -372,13 +395,18 @@ struct Pipeline::Impl {
     if (!slot.buffer) {
       gl.GenBuffers(1, &slot.buffer);
       gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
-      gl.BufferData(GL_PIXEL_PACK_BUFFER, 8 * sizeof(float), nullptr, GL_STREAM_READ);
+      gl.BufferData(GL_PIXEL_PACK_BUFFER, kStatisticsBytes, nullptr, GL_STREAM_READ);
     }
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
     gl.BindFramebuffer(GL_FRAMEBUFFER, state[current_state].framebuffer);
     gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, nullptr);
     gl.BindFramebuffer(GL_FRAMEBUFFER, reduction.back().framebuffer);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
     gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, reinterpret_cast<void*>(4 * sizeof(float)));
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    gl.ReadPixels(0, 0, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
+                  reinterpret_cast<void*>(8 * sizeof(float)));
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     slot.fence = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
   }
@@ -393,12 +421,18 @@ struct Pipeline::Impl {
     slot.fence = nullptr;
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
     const void* mapped =
-        gl.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, 8 * sizeof(float), GL_MAP_READ_BIT);
+        gl.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, kStatisticsBytes, GL_MAP_READ_BIT);
     if (mapped) {
       float v[8];
+      GLuint counts[4];
       std::memcpy(v, mapped, sizeof(v));
+      std::memcpy(counts, static_cast<const char*>(mapped) + sizeof(v), sizeof(counts));
       gl.UnmapBuffer(GL_PIXEL_PACK_BUFFER);
-      statistics = {std::exp(static_cast<double>(v[3])), v[1], v[6], v[5]};
+      statistics = {std::exp(static_cast<double>(v[3])),
+                    v[1],
+                    v[6],
+                    v[5],
+                    {counts[0], counts[1], counts[2], counts[3]}};
     }
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     return mapped != nullptr;

@@ -9,7 +9,7 @@ namespace tonemap::gpu {
 
 std::string version_header(bool gles) {
   return gles ? "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp "
-                "sampler2D;\n"
+                "sampler2D;\nprecision highp usampler2D;\n"
               : "#version 330 core\n";
 }
 

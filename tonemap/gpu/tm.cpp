@@ -269,7 +269,14 @@ TMstatus tmGetStatistics(TMstatistics* statistics) {
   if (!statistics) return fail(TM_ERROR_INVALID_VALUE, "tmGetStatistics: null pointer");
   if (require_instance() != TM_OK) return TM_ERROR_NOT_INITIALISED;
   const tonemap::gpu::FrameStatistics s = instance->pipeline->last_statistics();
-  *statistics = {s.log_average, s.key_luminance, s.max_luminance, s.min_luminance};
+  *statistics = {s.log_average,
+                 s.key_luminance,
+                 s.max_luminance,
+                 s.min_luminance,
+                 s.sanitized.nan,
+                 s.sanitized.positive_infinity,
+                 s.sanitized.negative_infinity,
+                 s.sanitized.negative};
   return TM_OK;
 }
 

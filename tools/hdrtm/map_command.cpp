@@ -115,6 +115,7 @@ int run_map(const MapOptions& options) {
         result.image = gpu.pipeline->process_linear(image, options.dt, reset);
       }
       const tonemap::gpu::FrameStatistics stats = gpu.pipeline->last_statistics();
+      result.sanitized = stats.sanitized;  // counted on the GPU
       result.log_average = stats.log_average;
       result.key_luminance = stats.key_luminance;
       result.white = params.white.mode == tonemap::White::Mode::Value ? params.white.value

@@ -11,6 +11,7 @@
 #include "tonemap/adaptation.hpp"
 #include "tonemap/params.hpp"
 #include "tonemap/raster.hpp"
+#include "tonemap/reference.hpp"
 
 namespace tonemap::gpu {
 
@@ -59,6 +60,7 @@ struct FrameStatistics {
   double key_luminance = 0;  // the adapted L̄w used in Eq. 2
   double max_luminance = 0;  // this frame's largest Lw
   double min_luminance = 0;
+  SanitizeCounts sanitized;  // R, G and B samples sanitising replaced, as the reference counts
 };
 
 // What the last pass writes: linear values, or sRGB-encoded 8-bit values (optionally

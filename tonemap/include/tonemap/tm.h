@@ -29,6 +29,11 @@ typedef struct TMstatistics {
   double key_luminance; /* the adapted value used in Eq. 2 */
   double max_luminance;
   double min_luminance;
+  /* R, G and B samples sanitising replaced (docs/operator.md section 1) */
+  unsigned long long nan_samples;
+  unsigned long long positive_infinity_samples;
+  unsigned long long negative_infinity_samples;
+  unsigned long long negative_samples;
 } TMstatistics;
 
 /* Allocates the float render buffer (width x height, RGBA16F or RGBA32F by the precision,
