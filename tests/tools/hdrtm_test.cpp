@@ -120,6 +120,14 @@ TEST(HdrtmMap, GpuBackendCountsSanitisedSamplesAndTimesItsStages) {
   EXPECT_EQ(gpu["sanitized"]["nan"], 2);
   EXPECT_TRUE(gpu["gpu_ms"].contains("reduction"));
   EXPECT_TRUE(gpu["gpu_ms"].contains("tone_map"));
+  // OpenGL ES times its stages too (EXT_disjoint_timer_query).
+  ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("es.exr") +
+                            " --backend gpu --gles --json " + dir.file("es.json")))
+                .exit_code,
+            0);
+  const auto es = json_file(dir.file("es.json"))["frames"][0];
+  EXPECT_TRUE(es["gpu_ms"].contains("reduction"));
+  EXPECT_EQ(es["sanitized"], cpu["sanitized"]);
 }
 
 TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {

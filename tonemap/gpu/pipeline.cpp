@@ -128,10 +128,20 @@ struct Pipeline::Impl {
     stage_ms.clear();
     for (const auto& [stage, q] : queries) {
       GLuint64 ns = 0;
-      gl.GetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+      if (gles) {
+        gl.GetQueryObjectui64vEXT(q, GL_QUERY_RESULT, &ns);
+      } else {
+        gl.GetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+      }
       stage_ms[stage] += static_cast<double>(ns) * 1e-6;
     }
     queries.clear();
+    // EXT_disjoint_timer_query: a disjoint event (clock change, power state) spoils the frame.
+    if (gles) {
+      GLint disjoint = 0;
+      gl.GetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
+      if (disjoint) stage_ms.clear();
+    }
   }
 
   ~Impl() {
@@ -650,7 +660,8 @@ FrameStatistics Pipeline::last_statistics() const {
 bool Pipeline::set_timing(bool enabled) {
   Impl& p = *impl_;
   const bool was = p.timing;
-  p.timing = enabled && !p.gles;  // ES needs EXT_disjoint_timer_query: not wired
+  // ES has GL timer queries through EXT_disjoint_timer_query only.
+  p.timing = enabled && (!p.gles || (p.gl.EXT_disjoint_timer_query && p.gl.GetQueryObjectui64vEXT));
   if (p.timing && !was) {
     // llvmpipe times the first draw of a context from time 0 (hours): spend it on a 1x1
     // draw of our own, outside any frame.

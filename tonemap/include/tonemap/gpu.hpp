@@ -125,7 +125,8 @@ class Pipeline {
   // gone or about to go (its destruction frees them): the destructor then makes no GL call.
   void abandon();
 
-  // GPU time per stage with GL timer queries (OpenGL 3.3; not in ES contexts). While on,
+  // GPU time per stage with GL timer queries (OpenGL 3.3; ES with EXT_disjoint_timer_query;
+  // false without). While on,
   // every frame waits for its queries: for benchmarks, not for interactive use.
   bool set_timing(bool enabled);
   // Milliseconds per stage of the last frame ("reduction", "adaptation", "scaled_luminance",
