@@ -106,6 +106,17 @@ size_t live_objects() {
   return n;
 }
 
+// An error the program left pending is still there for it after every tm* call.
+TEST_F(TmApi, ThePendingErrorOfTheProgramSurvives) {
+  glEnable(0x1234);  // GL_INVALID_ENUM, not read yet
+  ASSERT_EQ(tmInit(loader(), 16, 16), TM_OK) << tmGetErrorMessage();
+  ASSERT_EQ(tmEnable(), TM_OK);
+  ASSERT_EQ(tmDisable(), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 TEST_F(TmApi, InitAndShutdownDoNotLeakGlObjects) {
   ASSERT_EQ(tmInit(loader(), 16, 16), TM_OK);
   const size_t while_initialised = live_objects();

@@ -571,7 +571,6 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   auto impl = std::make_unique<Impl>();
   impl->gles = load_gl(impl->gl, loader);
   GladGLContext& gl = impl->gl;
-  gl.GetError();  // what the caller left behind is not ours
   const std::string header = version_header(impl->gles);
   impl->reduce_luminance = build_program(gl, header, "reduce_luminance.frag");
   impl->reduce = build_program(gl, header, "reduce.frag");
@@ -584,7 +583,8 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   impl->upsample = build_program(gl, header, "upsample.frag");
   gl.GenVertexArrays(1, &impl->vao);
   for (Target& t : impl->state) t = impl->make_float_target(1, 1);
-  impl->check_error("while building the pipeline");
+  // No glGetError here: the caller may have errors pending that are theirs to read. Programs
+  // that do not link and incomplete targets have thrown already.
   return std::unique_ptr<Pipeline>(new Pipeline(std::move(impl)));
 }
 
