@@ -475,6 +475,20 @@ TEST_F(Window, Glmark2Scenes) {
   expect_real_program_frames(dir.file("capture"), 20);
 }
 
+TEST_F(Window, Glmark2Es2OverEgl) {
+  if (!test::have_program("glmark2-es2")) GTEST_SKIP() << "glmark2-es2 missing";
+  const auto r = run_with({{"HDRSHIM_STATS", dir.file("stats.jsonl")},
+                           {"HDRSHIM_CAPTURE_DIR", dir.file("capture")},
+                           {"HDRSHIM_CAPTURE_FRAMES", "20"}},
+                          "timeout 300 glmark2-es2 -s 320x240 -b build:duration=1 "
+                          "-b texture:duration=1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto lines = lines_of(dir.file("stats.jsonl"));
+  ASSERT_GE(lines.size(), 30u);
+  EXPECT_EQ(nlohmann::json::parse(lines.back())["api"], "egl");
+  expect_real_program_frames(dir.file("capture"), 20);
+}
+
 // --- The launcher ---------------------------------------------------------------------------
 
 TEST(Launcher, SetsTheVariablesAndPreloadsOnce) {
