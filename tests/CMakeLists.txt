@@ -63,3 +63,15 @@ target_link_libraries(gpu_tests PRIVATE OpenGL::EGL OpenGL::GL)
 add_test(NAME tm_example COMMAND tm_example)
 set_tests_properties(tm_example PROPERTIES PASS_REGULAR_EXPRESSION "frame 55: ")
 add_subdirectory(interpose)
+
+# CPU memory under LeakSanitizer (gcc's runtime, liblsan): 200 tm* cycles leave nothing of ours.
+add_executable(leak_check gpu/leak_check.cpp)
+target_link_libraries(leak_check PRIVATE tonemap)
+target_compile_options(leak_check PRIVATE -fsanitize=leak)
+target_link_options(leak_check PRIVATE -fsanitize=leak)
+set(LSAN_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gpu/lsan.supp:print_suppressions=0")
+add_test(NAME leak_check COMMAND leak_check)
+add_test(NAME leak_check_sees_a_deliberate_leak COMMAND leak_check --leak)
+set_tests_properties(leak_check PROPERTIES ENVIRONMENT "${LSAN_ENVIRONMENT}" TIMEOUT 600)
+set_tests_properties(leak_check_sees_a_deliberate_leak PROPERTIES ENVIRONMENT "${LSAN_ENVIRONMENT}"
+                     PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks" TIMEOUT 600)
