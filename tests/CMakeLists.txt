@@ -75,3 +75,6 @@ add_test(NAME leak_check_sees_a_deliberate_leak COMMAND leak_check --leak)
 set_tests_properties(leak_check PROPERTIES ENVIRONMENT "${LSAN_ENVIRONMENT}" TIMEOUT 600)
 set_tests_properties(leak_check_sees_a_deliberate_leak PROPERTIES ENVIRONMENT "${LSAN_ENVIRONMENT}"
                      PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks" TIMEOUT 600)
+
+# Stiff and extreme inputs through the reference and the GPU pipeline (docs/stability.md).
+hdrshim_test(stability_tests stability/extreme_inputs_test.cpp)

@@ -2,7 +2,9 @@
 // GLES 3.0 driver elsewhere).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "test_support.hpp"
@@ -119,20 +121,27 @@ TEST_P(GpuGlobal, EightBitOutputMatchesTheReferenceEncoding) {
   EXPECT_NE(dithered.data, gpu.data);
 }
 
-TEST_P(GpuGlobal, AdaptationStateFollowsTheReferenceOver1000Frames) {
+// 10,000 frames of a random walk over 12 orders of magnitude, with stiff and degenerate time
+// steps (zero, negative, NaN, 1e-6 s, 10 s hitches): the GPU state equals the reference's.
+TEST_P(GpuGlobal, AdaptationStateFollowsTheReferenceOver10000Frames) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> log_level(-4.0, 4.0), dt_range(0.0, 0.2);
-  tonemap::AdaptationParams adaptation{0.1, 0.4, 0.1};
+  std::normal_distribution<double> walk(0.0, 0.4);
+  std::uniform_real_distribution<double> dt_range(0.0, 0.2);
+  tonemap::AdaptationParams adaptation{0.1, 0.4, std::numeric_limits<double>::infinity()};
   tonemap::Adaptation reference(adaptation);
   pipeline_->set_parameters({}, adaptation);
-  double worst = 0.0;
-  for (int frame = 0; frame < 1000; ++frame) {
-    const float level = static_cast<float>(std::pow(10.0, log_level(rng)));
-    const double dt = frame % 97 == 0 ? 0.0 : dt_range(rng);  // zero steps included
-    const tonemap::Image image(8, 4, 3, level);
+  double worst = 0.0, log_level = 0.0;
+  const double degenerate[] = {0.0, -1.0, std::nan(""), 1e-6, 10.0};
+  for (int frame = 0; frame < 10000; ++frame) {
+    log_level = std::clamp(log_level + walk(rng), -6.0, 6.0);
+    const float level = static_cast<float>(std::pow(10.0, log_level));
+    const double dt = frame % 37 == 0 ? degenerate[(frame / 37) % 5] : dt_range(rng);
+    const tonemap::Image image(4, 2, 3, level);
     pipeline_->process_linear(image, dt, frame == 0);
     const double expected = reference.update(static_cast<double>(level) + 1e-5, dt);
-    worst = std::max(worst, std::abs(pipeline_->last_statistics().key_luminance / expected - 1.0));
+    const double got = pipeline_->last_statistics().key_luminance;
+    ASSERT_TRUE(std::isfinite(got)) << frame;
+    worst = std::max(worst, std::abs(got / expected - 1.0));
   }
   EXPECT_LE(worst, 1e-5);
 }

@@ -77,12 +77,15 @@ Rgb8 read_png8(const std::string& path) {
 }
 
 // The double-precision reference of what the shim does to a captured frame: the global
-// operator (the frame's own log-average: the adaptation has converged on a still scene) and
-// sRGB 8-bit encoding without dither.
-Rgb8 reference_of(const tonemap::Image& input, int zones = 0) {
+// operator with the frame's own log-average as the key luminance (the adaptation has converged
+// on a still scene), or with `key` when given, and sRGB 8-bit encoding without dither.
+Rgb8 reference_of(const tonemap::Image& input, int zones = 0, double key = 0) {
   tonemap::ToneMapParams params;
   params.zones = zones;
-  const tonemap::Image8 encoded = tonemap::encode_srgb8(tonemap::tone_map(input, params).image);
+  tonemap::KeyLuminance key_luminance;
+  if (key > 0) key_luminance = [key](double) { return key; };
+  const tonemap::Image8 encoded =
+      tonemap::encode_srgb8(tonemap::tone_map(input, params, key_luminance).image);
   Rgb8 out{encoded.width, encoded.height, {}};
   for (size_t i = 0; i < encoded.pixels(); ++i) {
     for (int c = 0; c < 3; ++c) out.data.push_back(encoded.pixel(i)[c]);
@@ -336,7 +339,7 @@ TEST_F(Window, GlxCore33Context) {
 }
 
 TEST_F(Window, GlxResizeEveryFewFrames) {
-  // Instant adaptation: each frame's key is its own log-average, as in the reference.
+  // Instant adaptation: each frame is shown adapted to the frame before it.
   const auto r = run_with(capture({{"HDRSHIM_TAU_UP", "0"}, {"HDRSHIM_TAU_DOWN", "0"}}),
                           program("glx_scene") + " core 9 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -352,7 +355,13 @@ TEST_F(Window, GlxResizeEveryFewFrames) {
     const tonemap::Image input = tonemap::read_image(base + "-input.exr");
     const Rgb8 output = read_png8(base + "-output.png");
     if (input.width != output.width || input.height != output.height) continue;
-    expect_capture_matches_reference(dir.file("capture"), f);
+    double key = 0;  // frame 0: adopted at once
+    if (f > 0) {
+      const tonemap::Image before =
+          tonemap::read_image(capture_base(dir.file("capture"), f - 1) + "-input.exr");
+      key = tonemap::log_average(tonemap::luminance(before), 1e-5);
+    }
+    EXPECT_LE(max_difference(reference_of(input, 0, key), output), 1) << "frame " << f;
     ++compared;
   }
   EXPECT_GE(compared, 6);

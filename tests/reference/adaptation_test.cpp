@@ -23,16 +23,17 @@ TEST(Adaptation, ExactStepResponseInTheLogDomain) {
   a.update(1.0, 0.01);
   const double dt = 0.01;
   for (int k = 1; k <= 100; ++k) {
+    // The first bright frame is shown adapted to the dark one before it; from then on
     // log L(t) = log L* + (log L0 - log L*) e^(-t / tau), brighter target: tau_up.
-    const double expected = std::exp(std::log(100.0) * (1.0 - std::exp(-k * dt / p.tau_up)));
+    const double expected = std::exp(std::log(100.0) * (1.0 - std::exp(-(k - 1) * dt / p.tau_up)));
     EXPECT_NEAR(a.update(100.0, dt), expected, 1e-12 * expected) << "step " << k;
   }
   tonemap::Adaptation down(p);
   down.update(100.0, dt);
   const double expected = std::exp(std::log(100.0) * std::exp(-0.3 / p.tau_down));
   double got = 0;
-  for (int k = 0; k < 30; ++k) got = down.update(1.0, dt);
-  EXPECT_NEAR(got, expected, 1e-12 * expected);  // darker target: tau_down
+  for (int k = 0; k < 31; ++k) got = down.update(1.0, dt);  // 30 intervals on the dark frames
+  EXPECT_NEAR(got, expected, 1e-12 * expected);             // darker target: tau_down
 }
 
 TEST(Adaptation, StableMonotoneAndNoOvershootForAnyStepRatio) {
@@ -58,7 +59,10 @@ TEST(Adaptation, TimeStepIsCappedByDtMax) {
   tonemap::Adaptation exact({0.5, 0.5, kInf});
   capped.update(1.0, 0.1);
   exact.update(1.0, 0.1);
+  capped.update(10.0, 0.1);
+  exact.update(10.0, 0.1);
   EXPECT_DOUBLE_EQ(capped.update(10.0, 10.0), exact.update(10.0, 0.1));
+  EXPECT_LT(exact.luminance(), 10.0);
 }
 
 TEST(Adaptation, NonFiniteAndNonPositiveInputsLeaveTheStateUnchanged) {
@@ -74,11 +78,51 @@ TEST(Adaptation, NonFiniteAndNonPositiveInputsLeaveTheStateUnchanged) {
 TEST(Adaptation, ZeroTauAdaptsAtOnceAndResetSnaps) {
   tonemap::Adaptation a({0.0, 0.0, 0.1});
   a.update(1.0, 0.1);
-  EXPECT_DOUBLE_EQ(a.update(1e6, 1e-9), 1e6);
+  EXPECT_DOUBLE_EQ(a.update(1e6, 1e-9), 1.0);  // shown adapted to the frame before
+  EXPECT_DOUBLE_EQ(a.update(1e6, 1e-9), 1e6);  // after any time on screen: adapted at once
   tonemap::Adaptation b;
   b.update(1.0, 0.1);
   b.reset();
   EXPECT_NEAR(b.update(1e4, 0.01), 1e4, 1e-10);
+}
+
+// The same wall-clock history at 10, 30, 60 and 240 frames per second gives the same
+// adapted luminance (the dt cap off): each frame's target is held while it is on screen.
+// With the cap on, low frame rates adapt slower (Goodnight et al. section 6.2).
+TEST(Adaptation, IndependentOfTheFrameRate) {
+  auto scene = [](double t) { return t < 0.5 ? 0.01 : t < 2.0 ? 100.0 : t < 2.7 ? 3.0 : 0.01; };
+  auto run = [&](int fps, double dt_max, double at) {
+    tonemap::Adaptation a({0.1, 0.4, dt_max});
+    double l = 0;
+    for (int k = 0; k <= static_cast<int>(std::lround(at * fps)); ++k)
+      l = a.update(scene(static_cast<double>(k) / fps), k == 0 ? 0.0 : 1.0 / fps);
+    return l;
+  };
+  for (double at : {0.6, 1.0, 2.0, 2.2, 3.0}) {
+    const double reference = run(240, kInf, at);
+    for (int fps : {10, 30, 60})
+      EXPECT_NEAR(run(fps, kInf, at), reference, 0.01 * reference) << fps << " fps, t = " << at;
+  }
+  // With the default cap of 0.1 s, 5 fps adapts visibly slower than 60 fps.
+  const double slow = run(5, 0.1, 1.0), fast = run(60, 0.1, 1.0);
+  EXPECT_LT(slow, 0.9 * fast);
+}
+
+// Hitches of 10 s, zero, negative and NaN steps, and tiny ones: monotone towards the target,
+// never non-finite, never past it.
+TEST(Adaptation, HitchesAndDegenerateSteps) {
+  tonemap::Adaptation a({0.1, 0.4, kInf});
+  a.update(1e-3, 0.0);
+  a.update(1e3, 0.016);
+  double previous = a.luminance();
+  for (double dt : {10.0, 0.0, -1.0, kNaN, 1e-9, 1e-6, 0.016, 10.0}) {
+    const double v = a.update(1e3, dt);
+    ASSERT_TRUE(std::isfinite(v));
+    EXPECT_GE(v, previous);
+    EXPECT_LE(v, 1e3 * (1 + 1e-12));
+    previous = v;
+  }
+  EXPECT_NEAR(previous, 1e3, 1e-9);
 }
 
 TEST(Adaptation, InvalidParametersAreRejected) {

@@ -152,7 +152,8 @@ TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {
 
 TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
   test::TempDir dir;
-  // A dark frame, then four bright ones: the adapted luminance climbs towards the bright one.
+  // A dark frame, then four bright ones: the adapted luminance climbs towards the bright one
+  // from the second bright frame on (each frame's target is held while it is shown).
   tonemap::write_exr(dir.file("dark.exr"), tonemap::Image(16, 8, 3, 0.01f));
   tonemap::write_exr(dir.file("bright.exr"), tonemap::Image(16, 8, 3, 10.0f));
   std::string inputs = dir.file("dark.exr");
@@ -165,7 +166,8 @@ TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
   ASSERT_EQ(j["frames"].size(), 5u);
   const double dark = std::log(static_cast<double>(0.01f) + 1e-5), bright = std::log(10.0 + 1e-5);
   for (int k = 0; k < 5; ++k) {
-    const double expected = k == 0 ? dark : bright + (dark - bright) * std::exp(-0.05 * k / 0.1);
+    const double expected =
+        k == 0 ? dark : bright + (dark - bright) * std::exp(-0.05 * (k - 1) / 0.1);
     EXPECT_NEAR(std::log(j["frames"][k]["key_luminance"].get<double>()), expected, 1e-12) << k;
     EXPECT_TRUE(std::filesystem::exists(dir.file("out_00" + std::to_string(k) + ".exr")));
   }

@@ -27,21 +27,23 @@ double Adaptation::luminance() const {
 }
 
 double Adaptation::update(double target_luminance, double dt) {
-  if (!std::isfinite(target_luminance) || !(target_luminance > 0)) return luminance();
-  const double target = std::log(target_luminance);
+  const bool valid = std::isfinite(target_luminance) && target_luminance > 0;
   if (!initialised_) {
+    if (!valid) return luminance();
     initialised_ = true;
-    log_state_ = target;
+    log_state_ = log_target_ = std::log(target_luminance);
     return luminance();
   }
-  if (!std::isfinite(dt) || !(dt > 0)) return luminance();
-  const double step = std::min(dt, params_.dt_max);
-  const double tau = target > log_state_ ? params_.tau_up : params_.tau_down;
-  // state <- target + (state - target) e^(-dt/tau), written with expm1 so that tiny dt/tau
-  // keeps full precision; the factor -expm1(-x) is in [0, 1], so there is no overshoot.
-  // tau = 0 gives x = inf and adopts the target.
-  const double x = tau > 0 ? step / tau : std::numeric_limits<double>::infinity();
-  log_state_ += (target - log_state_) * -std::expm1(-x);
+  if (std::isfinite(dt) && dt > 0) {
+    const double step = std::min(dt, params_.dt_max);
+    const double tau = log_target_ > log_state_ ? params_.tau_up : params_.tau_down;
+    // state <- target + (state - target) e^(-dt/tau), written with expm1 so that tiny dt/tau
+    // keeps full precision; the factor -expm1(-x) is in [0, 1], so there is no overshoot.
+    // tau = 0 gives x = inf and adopts the target.
+    const double x = tau > 0 ? step / tau : std::numeric_limits<double>::infinity();
+    log_state_ += (log_target_ - log_state_) * -std::expm1(-x);
+  }
+  if (valid) log_target_ = std::log(target_luminance);
   return luminance();
 }
 

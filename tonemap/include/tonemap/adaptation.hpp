@@ -21,9 +21,13 @@ class Adaptation {
  public:
   explicit Adaptation(AdaptationParams params = {});
 
-  // Feeds one frame's target luminance after `dt` seconds and returns the adapted luminance.
-  // The first valid target is adopted at once. A target that is not finite and positive, or
-  // a dt that is not finite and positive, leaves the state unchanged.
+  // One frame, `dt` seconds after the previous one: the state first advances over those dt
+  // towards the previous frame's target (what the viewer was looking at meanwhile), then
+  // this frame's target luminance is kept for the next interval; returns the adapted
+  // luminance this frame is shown with. Holding each frame's target over the interval it is
+  // on screen makes the result independent of the frame rate. The first valid target is
+  // adopted at once. A target that is not finite and positive is ignored (the previous one
+  // stays); a dt that is not finite and positive does not move the state.
   double update(double target_luminance, double dt);
 
   // Forgets the state (a camera cut): the next valid target is adopted at once.
@@ -39,6 +43,7 @@ class Adaptation {
   AdaptationParams params_;
   bool initialised_ = false;
   double log_state_ = 0.0;
+  double log_target_ = 0.0;  // the previous frame's, held over the next interval
 };
 
 }  // namespace tonemap
