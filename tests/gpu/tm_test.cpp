@@ -117,6 +117,23 @@ TEST_F(TmApi, ThePendingErrorOfTheProgramSurvives) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// Leave out what a frame does not need: with zones = 0 no local-operator program or buffer
+// exists; they appear with zones > 0 and go again with zones = 0.
+TEST_F(TmApi, TheLocalOperatorExistsOnlyWhileFramesUseIt) {
+  ASSERT_EQ(tmInit(loader(), 64, 32), TM_OK) << tmGetErrorMessage();
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);  // both statistics buffers exist from here on
+  const size_t global = live_objects();
+  ASSERT_EQ(tmSetZones(8), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  const size_t local = live_objects();
+  EXPECT_GE(local, global + 3 + 12) << "three programs, six targets (texture + framebuffer)";
+  ASSERT_EQ(tmSetZones(0), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  EXPECT_EQ(live_objects(), global);
+  tmShutdown();
+}
+
 TEST_F(TmApi, InitAndShutdownDoNotLeakGlObjects) {
   ASSERT_EQ(tmInit(loader(), 16, 16), TM_OK);
   const size_t while_initialised = live_objects();

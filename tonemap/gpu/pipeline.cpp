@@ -148,12 +148,9 @@ struct Pipeline::Impl {
     if (!gl.DeleteProgram) return;
     if (!query_pool.empty())
       gl.DeleteQueries(static_cast<GLsizei>(query_pool.size()), query_pool.data());
-    for (GLuint p : {reduce_luminance, reduce, adaptation, tone_map, scaled_luminance, gaussian,
-                     local_zone, downsample, upsample, copy}) {
-      gl.DeleteProgram(p);
-    }
+    release_local();  // its programs too
+    for (GLuint p : {reduce_luminance, reduce, adaptation, tone_map, copy}) gl.DeleteProgram(p);
     release(output);
-    release_local();
     for (Target& t : reduction) release(t);
     release(state[0]);
     release(state[1]);
@@ -169,6 +166,10 @@ struct Pipeline::Impl {
     for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1], &selection[0], &selection[1]})
       release(*t);
     release_levels();
+    for (GLuint* program : {&scaled_luminance, &gaussian, &local_zone}) {
+      gl.DeleteProgram(*program);
+      *program = 0;
+    }
     local_format = 0;
   }
 
@@ -177,6 +178,10 @@ struct Pipeline::Impl {
       for (Target* t : {&l.scaled, &l.tmp, &l.blurred}) release(*t);
     }
     levels.clear();
+    for (GLuint* program : {&downsample, &upsample}) {
+      gl.DeleteProgram(*program);
+      *program = 0;
+    }
   }
 
   void release(Target& t) {
@@ -260,6 +265,10 @@ struct Pipeline::Impl {
     if (wanted != local_format) {
       release_local();
       if (wanted) {
+        const std::string header = version_header(gles);
+        scaled_luminance = build_program(gl, header, "scaled_luminance.frag");
+        gaussian = build_program(gl, header, "gaussian.frag");
+        local_zone = build_program(gl, header, "local_zone.frag");
         const GLenum pair = precision == Precision::Fp16 ? GL_RG16F : GL_RG32F;
         for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1]})
           *t = make_target(width, height, wanted, GL_RED, GL_FLOAT);
@@ -272,6 +281,11 @@ struct Pipeline::Impl {
         wanted && blur_method == BlurMethod::Pyramid ? pyramid_level(params.zones - 1) : 0;
     if (static_cast<int>(levels.size()) != needed) {
       release_levels();
+      if (needed > 0) {
+        const std::string header = version_header(gles);
+        downsample = build_program(gl, header, "downsample.frag");
+        upsample = build_program(gl, header, "upsample.frag");
+      }
       int w = width, h = height;
       for (int k = 1; k <= needed; ++k) {
         w = (w + 1) / 2;
@@ -576,11 +590,7 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   impl->reduce = build_program(gl, header, "reduce.frag");
   impl->adaptation = build_program(gl, header, "adaptation.frag");
   impl->tone_map = build_program(gl, header, "tone_map.frag");
-  impl->scaled_luminance = build_program(gl, header, "scaled_luminance.frag");
-  impl->gaussian = build_program(gl, header, "gaussian.frag");
-  impl->local_zone = build_program(gl, header, "local_zone.frag");
-  impl->downsample = build_program(gl, header, "downsample.frag");
-  impl->upsample = build_program(gl, header, "upsample.frag");
+  // The local operator's programs are built with its buffers, when a frame first needs them.
   gl.GenVertexArrays(1, &impl->vao);
   for (Target& t : impl->state) t = impl->make_float_target(1, 1);
   // No glGetError here: the caller may have errors pending that are theirs to read. Programs

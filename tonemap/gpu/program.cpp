@@ -62,6 +62,9 @@ GLuint build_program(const GladGLContext& gl, const std::string& header,
   gl.AttachShader(program, vs);
   gl.AttachShader(program, fs);
   gl.LinkProgram(program);
+  // Linked, the program needs its shaders no more: detached, they are freed now.
+  gl.DetachShader(program, vs);
+  gl.DetachShader(program, fs);
   gl.DeleteShader(vs);
   gl.DeleteShader(fs);
   GLint ok = GL_FALSE;
