@@ -188,13 +188,7 @@ EGLContext hook_eglCreateContext(EGLDisplay d, EGLConfig config, EGLContext shar
 
 EGLBoolean hook_eglDestroyContext(EGLDisplay d, EGLContext context) {
   if (!RealCall::active()) {
-    if (ContextRecord* c = find_context(context)) {
-      release_private(*c);
-      c->destroyed = true;
-      c->redirected = false;
-      c->pass_through = true;
-      if (c->bound_threads == 0) remove_context(context);
-    }
+    forget_context(context);
   }
   const RealCall real;
   return REAL(eglDestroyContext)(d, context);

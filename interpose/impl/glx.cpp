@@ -291,13 +291,7 @@ GLXContext hook_glXCreateContextAttribsARB(Display* d, GLXFBConfig config, GLXCo
 
 void hook_glXDestroyContext(Display* d, GLXContext context) {
   if (!RealCall::active()) {
-    if (ContextRecord* c = find_context(context)) {
-      release_private(*c);
-      c->destroyed = true;
-      c->redirected = false;
-      c->pass_through = true;
-      if (c->bound_threads == 0) remove_context(context);
-    }
+    forget_context(context);
   }
   const RealCall real;
   REAL(glXDestroyContext)(d, context);

@@ -150,13 +150,7 @@ OSMesaContext hook_OSMesaCreateContextAttribs(const int* attributes, OSMesaConte
 
 void hook_OSMesaDestroyContext(OSMesaContext context) {
   if (!RealCall::active()) {
-    if (ContextRecord* c = find_context(context)) {
-      release_private(*c);
-      c->destroyed = true;
-      c->redirected = false;
-      c->pass_through = true;
-      if (c->bound_threads == 0) remove_context(context);
-    }
+    forget_context(context);
   }
   const RealCall real;
   REAL(OSMesaDestroyContext)(context);

@@ -503,4 +503,14 @@ void release_private(ContextRecord& c) {
   c.capture_framebuffer = c.private_read_framebuffer = c.private_draw_framebuffer = 0;
 }
 
+void forget_context(void* handle) {
+  ContextRecord* c = find_context(handle);
+  if (!c) return;
+  release_private(*c);
+  c->destroyed = true;
+  c->redirected = false;
+  c->pass_through = true;
+  if (c->bound_threads == 0) remove_context(handle);
+}
+
 }  // namespace hdrshim

@@ -39,6 +39,10 @@ void fall_back(ContextRecord& c, const std::string& why);
 // program's context: for destruction.
 void release_private(ContextRecord& c);
 
+// The program destroys its context: our side of it goes now (no GL call in its context), the
+// record once no thread has it current.
+void forget_context(void* handle);
+
 // Loads the real GL entry points of the program's context (current on this thread).
 bool load_program_gl(ContextRecord& c);
 

@@ -130,6 +130,36 @@ TEST(HdrtmMap, GpuBackendCountsSanitisedSamplesAndTimesItsStages) {
   EXPECT_EQ(es["sanitized"], cpu["sanitized"]);
 }
 
+// The error-against-run-time report on a small size (what keeps it from rotting): a row per
+// configuration, the 8-zone fp32 configuration equal to the reference, a Pareto front, plots.
+TEST(HdrtmReport, WritesTablesAndPlotsWithAParetoFront) {
+  test::TempDir dir;
+  const auto r = test::run(hdrtm("report " + test::data_path("hdr/interior.exr") + " " +
+                                 test::data_path("hdr/sunrise.exr") + " --out " + dir.file("r") +
+                                 " --size 64x32 --zones 0 --zones 4 --zones 8 --frames 1"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json rows = json_file(dir.file("r/report.json"));
+  ASSERT_EQ(rows.size(), 2u * (2 + 4 + 4));  // global: two precisions; 4 and 8 zones: four each
+  int front = 0;
+  for (const auto& row : rows) {
+    front += row["pareto"].get<bool>();
+    EXPECT_GT(row["gpu_ms"].get<double>(), 0.0);
+    if (row["zones"] == 8 && row["precision"] == "fp32" && row["blur"] == "exact") {
+      EXPECT_LE(row["rms_percent"].get<double>(), 0.01);  // the reference to float rounding
+    }
+    if (row["zones"] == 0) {
+      EXPECT_GT(row["rms_percent"].get<double>(), 1.0);
+    }
+  }
+  EXPECT_GE(front, 4);
+  for (const char* file : {"r/report.csv", "r/report.md", "r/error_vs_time_64x32.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(file))) << file;
+  EXPECT_EQ(test::run(hdrtm("report " + test::data_path("hdr/interior.exr") + " --out " +
+                            dir.file("x") + " --size 12y4"))
+                .exit_code,
+            2);
+}
+
 TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {
   test::TempDir dir;
   const auto r = test::run(

@@ -6,6 +6,8 @@ add_executable(hdrtm
   convert_command.cpp
   accuracy_command.cpp
   bench_command.cpp
+  report_command.cpp
+  timing.cpp
   output.cpp
   frame_pattern.cpp
 )

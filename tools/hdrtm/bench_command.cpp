@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "gpu_choices.hpp"
 #include "output.hpp"
+#include "timing.hpp"
 #include "tonemap/gpu.hpp"
 
 namespace hdrtm {
@@ -17,11 +18,7 @@ namespace hdrtm {
 namespace {
 
 struct BenchArgs {
-  std::vector<std::string> sizes{"512x512", "1024x1024", "1920x1080", "3840x2160"};
-  std::vector<int> zones{0, 1, 2, 3, 4, 5, 6, 7, 8};
-  std::vector<std::string> blurs{"exact", "pyramid"};
-  std::vector<std::string> precisions{"fp16", "fp32"};
-  int frames = 3;
+  Sweep sweep{{"512x512", "1024x1024", "1920x1080", "3840x2160"}};
   std::string json;
 };
 
@@ -41,16 +38,6 @@ tonemap::Image bench_image(int width, int height) {
   return image;
 }
 
-std::pair<int, int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 || w > 16384 || h > 16384) {
-    throw std::invalid_argument("--size: expected WxH with sides up to 16384, got '" + text + "'");
-  }
-  return {w, h};
-}
-
 int run_bench(const BenchArgs& args) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
@@ -58,36 +45,25 @@ int run_bench(const BenchArgs& args) {
   nlohmann::json rows = nlohmann::json::array();
   std::cout << "| size | zones | blur | precision | total ms | copies | copy ms | stages (ms) |\n"
                "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const std::string& size : args.sizes) {
+  for (const std::string& size : args.sweep.sizes) {
     const auto [w, h] = parse_size(size);
     const tonemap::Image image = bench_image(w, h);
     const double copy = pipeline->copy_ms(w, h);
-    for (int zones : args.zones) {
-      for (const std::string& blur : args.blurs) {
-        for (const std::string& precision : args.precisions) {
+    for (int zones : args.sweep.zones) {
+      for (const std::string& blur : args.sweep.blurs) {
+        for (const std::string& precision : args.sweep.precisions) {
           // The global operator has no blur and no intermediate precision: measured once.
-          if (zones == 0 && (blur != args.blurs.front() || precision != args.precisions.front()))
+          if (zones == 0 &&
+              (blur != args.sweep.blurs.front() || precision != args.sweep.precisions.front()))
             continue;
           tonemap::ToneMapParams params;
           params.zones = zones;
           pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
-          std::vector<std::map<std::string, double>> runs;
-          for (int f = 0; f < args.frames + 1; ++f) {  // the first frame warms up
-            pipeline->process_linear(image, 1.0 / 60, f == 0);
-            if (f > 0) runs.push_back(pipeline->last_stage_ms());
-          }
-          // Per stage, the median over the frames.
-          std::map<std::string, double> stages;
-          for (const auto& [stage, unused] : runs.front()) {
-            std::vector<double> v;
-            for (const auto& r : runs) v.push_back(r.at(stage));
-            std::sort(v.begin(), v.end());
-            stages[stage] = v[v.size() / 2];
-          }
-          double total = 0;
+          const StageTimes times = time_frames(*pipeline, image, args.sweep.frames);
+          const std::map<std::string, double>& stages = times.stage_ms;
+          const double total = times.total_ms;
           std::string detail;
           for (const auto& [stage, ms] : stages) {
-            total += ms;
             char item[64];
             std::snprintf(item, sizeof item, "%s%s %.2f", detail.empty() ? "" : ", ", stage.c_str(),
                           ms);
@@ -122,17 +98,7 @@ Action add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd =
       app.add_subcommand("bench", "GPU time per stage, in ms and in full-screen copies");
-  cmd->add_option("--size", args->sizes, "Frame sizes WxH (repeatable)")->capture_default_str();
-  cmd->add_option("--zones", args->zones, "Zone counts (repeatable)")
-      ->check(CLI::Range(0, 8))
-      ->capture_default_str();
-  cmd->add_option("--blur", args->blurs, "exact and/or pyramid")
-      ->check(CLI::IsMember({"exact", "pyramid"}));
-  cmd->add_option("--precision", args->precisions, "fp16 and/or fp32")
-      ->check(CLI::IsMember({"fp16", "fp32"}));
-  cmd->add_option("--frames", args->frames, "Measured frames per configuration (median)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+  add_sweep_options(*cmd, args->sweep, "Frame sizes WxH (repeatable)");
   cmd->add_option("--json", args->json, "Write one object per configuration to this file");
   return [args] { return run_bench(*args); };
 }

@@ -15,5 +15,6 @@ Action add_stats_command(CLI::App& app);
 Action add_convert_command(CLI::App& app);
 Action add_accuracy_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
+Action add_report_command(CLI::App& app);
 
 }  // namespace hdrtm

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(hdrtm::add_convert_command);
   add(hdrtm::add_accuracy_command);
   add(hdrtm::add_bench_command);
+  add(hdrtm::add_report_command);
 
   try {
     app.parse(argc, argv);

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -26,6 +27,20 @@ inline CLI::Validator number_in(double lo, double hi, const std::string& descrip
         return {};
       },
       description);
+}
+
+// A frame size "WxH", sides 1..16384.
+inline CLI::Validator frame_size() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int w = 0, h = 0;
+        char x = 0, rest = 0;
+        if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w <= 0 ||
+            h <= 0 || w > 16384 || h > 16384)
+          return "must be WxH with sides from 1 to 16384, got '" + text + "'";
+        return {};
+      },
+      "WxH");
 }
 
 inline CLI::Validator positive_number() {

@@ -1,0 +1,253 @@
+// hdrtm report: error against run time. Every pipeline configuration (zones 0..8, exact and
+// pyramid blur, fp16 and fp32) on real images at several sizes: GPU milliseconds (timer
+// queries, median of a few frames) and the error of the final image against the
+// double-precision reference with 8 zones (the best the operator does; "own" is against the
+// reference with the same zones, the GPU's own approximation error). Writes report.csv,
+// report.json, report.md with each image's Pareto front, and gnuplot PNGs of error against time.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "gpu_choices.hpp"
+#include "output.hpp"
+#include "timing.hpp"
+#include "tonemap/io.hpp"
+#include "tonemap/metrics.hpp"
+#include "tonemap/pipeline.hpp"
+
+namespace hdrtm {
+
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> images;
+  std::string out;
+  Sweep sweep{{"512x256", "1024x512"}};
+  bool plots = true;
+};
+
+struct Row {
+  std::string image;
+  int width = 0, height = 0, zones = 0;
+  std::string blur, precision;
+  double gpu_ms = 0;
+  tonemap::ErrorMetrics error;  // against the 8-zone reference
+  double own_rms_percent = 0;   // against the reference with the same zones
+  bool pareto = false;
+  std::string label() const {
+    if (zones == 0) return "global " + precision;
+    return std::to_string(zones) + "z " + (blur == "pyramid" ? "pyr " : "") + precision;
+  }
+};
+
+// Box-filtered to width x height (each output pixel averages the input pixels it covers).
+tonemap::Image resample(const tonemap::Image& in, int width, int height) {
+  if (in.width == width && in.height == height) return in;
+  tonemap::Image out(width, height, 3);
+  for (int y = 0; y < height; ++y) {
+    const int y0 = static_cast<int>(static_cast<long long>(y) * in.height / height);
+    const int y1 =
+        std::max(y0 + 1, static_cast<int>(static_cast<long long>(y + 1) * in.height / height));
+    for (int x = 0; x < width; ++x) {
+      const int x0 = static_cast<int>(static_cast<long long>(x) * in.width / width);
+      const int x1 =
+          std::max(x0 + 1, static_cast<int>(static_cast<long long>(x + 1) * in.width / width));
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0;
+        for (int v = y0; v < y1; ++v) {
+          for (int u = x0; u < x1; ++u) sum += tonemap::sanitize_sample(in.at(u, v, c));
+        }
+        out.at(x, y, c) = static_cast<float>(sum / ((x1 - x0) * (y1 - y0)));
+      }
+    }
+  }
+  return out;
+}
+
+// Marks the rows of one image and size that no other row beats in both time and error.
+void mark_pareto(std::vector<Row>& rows, size_t first, size_t last) {
+  for (size_t i = first; i < last; ++i) {
+    bool dominated = false;
+    for (size_t j = first; j < last && !dominated; ++j) {
+      const Row& a = rows[j];
+      const Row& b = rows[i];
+      dominated = j != i && a.gpu_ms <= b.gpu_ms && a.error.rms_percent <= b.error.rms_percent &&
+                  (a.gpu_ms < b.gpu_ms || a.error.rms_percent < b.error.rms_percent);
+    }
+    rows[i].pareto = !dominated;
+  }
+}
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "inf";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+void write_plots(const std::vector<Row>& rows, const ReportArgs& args) {
+  namespace fs = std::filesystem;
+  std::ostringstream script;
+  script << "set terminal pngcairo size 960,600 font 'sans,10'\n"
+            "set logscale xy\nset format y '%g'\nset grid\nset key outside right top\n"
+            "set xlabel 'GPU time per frame (ms, llvmpipe)'\n"
+            "set ylabel 'RMS error against the 8-zone reference (%)'\n";
+  for (const std::string& size : args.sweep.sizes) {
+    // Names relative to the output folder, where gnuplot runs: the folder can move.
+    const std::string data = "error_vs_time_" + size + ".dat";
+    FILE* f = std::fopen((fs::path(args.out) / data).c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + data);
+    std::vector<std::string> images;
+    for (const Row& r : rows) {
+      if (std::to_string(r.width) + "x" + std::to_string(r.height) != size) continue;
+      if (images.empty() || images.back() != r.image) {
+        if (!images.empty()) std::fprintf(f, "\n\n");
+        images.push_back(r.image);
+      }
+      // The global operator against the 8-zone reference is not exactly 0 even at best.
+      std::fprintf(f, "%.6g %.6g \"%s\" %d\n", r.gpu_ms, std::max(r.error.rms_percent, 1e-6),
+                   r.label().c_str(), r.pareto ? 1 : 0);
+    }
+    std::fclose(f);
+    script << "set output 'error_vs_time_" << size
+           << ".png'\nset title 'hdrshim pipeline: error against run time, " << size
+           << " (lines: Pareto fronts)'\nplot ";
+    for (size_t i = 0; i < images.size(); ++i) {
+      script << (i ? ", " : "") << "'" << data << "' index " << i << " using 1:2 with points pt "
+             << 7 + i % 5 << " lc " << i + 1 << " title '" << images[i] << "', '" << data
+             << "' index " << i << " using 1:($4 > 0 ? $2 : 1/0) smooth unique with lines lc "
+             << i + 1 << " notitle";
+    }
+    script << "\n";
+  }
+  tonemap::write_text_file((fs::path(args.out) / "error_vs_time.gnuplot").string(), script.str());
+  std::string folder = "'";
+  for (char c : args.out) folder += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  if (std::system(("cd " + folder + "' && gnuplot error_vs_time.gnuplot 2>&1").c_str()) != 0)
+    throw std::runtime_error(
+        "gnuplot failed on " + args.out +
+        "/error_vs_time.gnuplot (is it installed? --no-plots skips the plots)");
+}
+
+int run_report(const ReportArgs& args) {
+  namespace fs = std::filesystem;
+  fs::create_directories(args.out);
+  auto context = tonemap::gpu::HeadlessContext::create();
+  auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
+  if (!pipeline->set_timing(true)) throw std::runtime_error("GL timer queries are not available");
+  std::vector<Row> rows;
+  for (const std::string& path : args.images) {
+    const tonemap::Image original = tonemap::read_image(path);
+    const std::string name = fs::path(path).stem().string();
+    for (const std::string& size : args.sweep.sizes) {
+      const auto [w, h] = parse_size(size);
+      const tonemap::Image image = resample(original, w, h);
+      tonemap::ToneMapParams best;
+      best.zones = 8;
+      const tonemap::ImageD truth = tonemap::tone_map(image, best).image;
+      const size_t first = rows.size();
+      for (int zones : args.sweep.zones) {
+        tonemap::ToneMapParams params;
+        params.zones = zones;
+        const tonemap::ImageD own = zones == 8 ? truth : tonemap::tone_map(image, params).image;
+        for (const std::string& blur : args.sweep.blurs) {
+          for (const std::string& precision : args.sweep.precisions) {
+            if (zones == 0 && blur != args.sweep.blurs.front())
+              continue;  // no blur in the global one
+            pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
+            const StageTimes t = time_frames(*pipeline, image, args.sweep.frames);
+            Row r;
+            r.image = name;
+            r.width = w;
+            r.height = h;
+            r.zones = zones;
+            r.blur = zones == 0 ? "-" : blur;
+            r.precision = precision;
+            r.gpu_ms = t.total_ms;
+            r.error = tonemap::compare(truth, t.last, {});
+            r.own_rms_percent = tonemap::compare(own, t.last, {}).rms_percent;
+            rows.push_back(r);
+            std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.gpu_ms, 2)
+                      << " ms, RMS " << fixed(r.error.rms_percent, 4) << " %\n";
+          }
+        }
+      }
+      mark_pareto(rows, first, rows.size());
+    }
+  }
+
+  std::ostringstream csv, md;
+  csv << "image,width,height,zones,blur,precision,gpu_ms,rms_percent,mean_percent,max_abs,"
+         "psnr_db,own_rms_percent,pareto\n";
+  nlohmann::json json = nlohmann::json::array();
+  for (const Row& r : rows) {
+    csv << r.image << ',' << r.width << ',' << r.height << ',' << r.zones << ',' << r.blur << ','
+        << r.precision << ',' << r.gpu_ms << ',' << r.error.rms_percent << ','
+        << r.error.mean_percent << ',' << r.error.max_abs << ',' << r.error.psnr_db << ','
+        << r.own_rms_percent << ',' << (r.pareto ? 1 : 0) << '\n';
+    json.push_back({{"image", r.image},
+                    {"width", r.width},
+                    {"height", r.height},
+                    {"zones", r.zones},
+                    {"blur", r.blur},
+                    {"precision", r.precision},
+                    {"gpu_ms", r.gpu_ms},
+                    {"rms_percent", r.error.rms_percent},
+                    {"mean_percent", r.error.mean_percent},
+                    {"max_abs", r.error.max_abs},
+                    {"psnr_db", finite_or_null(r.error.psnr_db)},
+                    {"own_rms_percent", r.own_rms_percent},
+                    {"pareto", r.pareto}});
+  }
+  md << "# Error against run time\n\nGenerated by `hdrtm report`. Errors are of the final "
+        "linear image against the double-precision reference with 8 zones (RMS and mean: Eq. 7 "
+        "and 8; PSNR of the 8-bit encodings); *own* is against the reference with the same "
+        "zones (the GPU's own approximation error). GPU time: timer queries, median of "
+     << args.sweep.frames
+     << " frames, of whatever GL implementation ran it (docs/report: llvmpipe, 2 CPU cores). "
+        "★: on the image's Pareto front (no configuration both faster and more accurate).\n";
+  std::string current;
+  for (const Row& r : rows) {
+    const std::string key =
+        r.image + " " + std::to_string(r.width) + "x" + std::to_string(r.height);
+    if (key != current) {
+      current = key;
+      md << "\n## " << key
+         << "\n\n| configuration | GPU ms | RMS % | mean % | max abs | PSNR dB | own RMS % | |\n"
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+    }
+    md << "| " << r.label() << " | " << fixed(r.gpu_ms, 2) << " | " << fixed(r.error.rms_percent, 4)
+       << " | " << fixed(r.error.mean_percent, 4) << " | " << fixed(r.error.max_abs, 4) << " | "
+       << fixed(r.error.psnr_db, 1) << " | " << fixed(r.own_rms_percent, 4) << " | "
+       << (r.pareto ? "★" : "") << " |\n";
+  }
+  tonemap::write_text_file((fs::path(args.out) / "report.csv").string(), csv.str());
+  tonemap::write_text_file((fs::path(args.out) / "report.md").string(), md.str());
+  write_json((fs::path(args.out) / "report.json").string(), json);
+  if (args.plots) write_plots(rows, args);
+  std::cout << "report: " << rows.size() << " configurations in " << args.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Action add_report_command(CLI::App& app) {
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Error against GPU run time for every configuration, with Pareto fronts and plots");
+  cmd->add_option("images", args->images, "HDR images (EXR, HDR, PFM, TIFF)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Folder for report.csv/.json/.md and the plots")->required();
+  add_sweep_options(*cmd, args->sweep, "Sizes WxH the images are resampled to (repeatable)");
+  cmd->add_flag("!--no-plots", args->plots, "Skip the gnuplot PNGs");
+  return [args] { return run_report(*args); };
+}
+
+}  // namespace hdrtm

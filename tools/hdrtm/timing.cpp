@@ -1,0 +1,53 @@
+#include "timing.hpp"
+
+#include "validators.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace hdrtm {
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 || w > 16384 || h > 16384 || !in.eof()) {
+    throw std::invalid_argument("--size: expected WxH with sides up to 16384, got '" + text + "'");
+  }
+  return {w, h};
+}
+
+void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_help) {
+  command.add_option("--size", sweep.sizes, size_help)->check(frame_size())->capture_default_str();
+  command.add_option("--zones", sweep.zones, "Zone counts (repeatable)")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  command.add_option("--blur", sweep.blurs, "exact and/or pyramid")
+      ->check(CLI::IsMember({"exact", "pyramid"}));
+  command.add_option("--precision", sweep.precisions, "fp16 and/or fp32")
+      ->check(CLI::IsMember({"fp16", "fp32"}));
+  command.add_option("--frames", sweep.frames, "Timed frames per configuration (median)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+}
+
+StageTimes time_frames(tonemap::gpu::Pipeline& pipeline, const tonemap::Image& image, int frames) {
+  StageTimes out;
+  std::vector<std::map<std::string, double>> runs;
+  for (int f = 0; f < frames + 1; ++f) {  // the first frame warms up
+    out.last = pipeline.process_linear(image, 1.0 / 60, f == 0);
+    if (f > 0) runs.push_back(pipeline.last_stage_ms());
+  }
+  for (const auto& [stage, unused] : runs.front()) {
+    std::vector<double> v;
+    for (const auto& r : runs) v.push_back(r.count(stage) ? r.at(stage) : 0.0);
+    std::sort(v.begin(), v.end());
+    out.stage_ms[stage] = v[v.size() / 2];
+    out.total_ms += v[v.size() / 2];
+  }
+  return out;
+}
+
+}  // namespace hdrtm
