@@ -9,6 +9,7 @@ uniform int u_white_mode;   // 0: inf, 1: max scaled luminance, 2: u_white
 uniform float u_white;
 uniform float u_saturation;
 uniform float u_largest_finite;
+uniform float u_storage_max;  // the local buffers' largest value: L as the blurs saw it
 uniform int u_encoding;     // 0: linear, 1: sRGB, 2: sRGB with dither
 uniform uint u_seed;
 layout(location = 0) out vec4 o_color;
@@ -33,7 +34,10 @@ void main() {
   float l = scale * lw;
   float white = u_white_mode == 1 ? scale * state.z : u_white;
   float inv_white2 = (u_white_mode == 0 || white <= 0.0) ? 0.0 : 1.0 / (white * white);
-  float ld = u_local ? l / (1.0 + texelFetch(u_selection, p, 0).x) : (l / (1.0 + l)) * (1.0 + l * inv_white2);
+  // Locally, L is taken as the blurs stored it (clamped to the largest fp16 value in fp16
+  // storage), so that a spike beyond it keeps the reference's ratio L / (1 + V).
+  float ld = u_local ? min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x)
+                     : (l / (1.0 + l)) * (1.0 + l * inv_white2);
   // GLSL leaves pow(0, 0) undefined; Eq. 6 with saturation 0 is grey Ld.
   vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(c / lw, vec3(u_saturation));
   vec3 rgb = lw > 0.0 ? chroma * ld : vec3(0.0);

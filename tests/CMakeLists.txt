@@ -78,3 +78,13 @@ set_tests_properties(leak_check_sees_a_deliberate_leak PROPERTIES ENVIRONMENT "$
 
 # Stiff and extreme inputs through the reference and the GPU pipeline (docs/stability.md).
 hdrshim_test(stability_tests stability/extreme_inputs_test.cpp)
+
+# The extreme inputs beside pfstmo and OpenCV (docs/stability.md's table): ours must be defined
+# on every one; the peers are reported. Debian's python3, which has python3-opencv.
+find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON)
+  add_test(NAME extreme_peers
+    COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/peers/extreme_peers.py
+            --hdrtm $<TARGET_FILE:hdrtm> --out ${CMAKE_CURRENT_BINARY_DIR}/extreme_peers)
+  set_tests_properties(extreme_peers PROPERTIES TIMEOUT 600)
+endif()

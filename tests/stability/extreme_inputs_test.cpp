@@ -79,15 +79,17 @@ std::vector<Case> cases() {
   };
 }
 
-// What every output must be: finite, non-negative, and (displayed) clamped into [0, 1].
+// What every output must be: finite, non-negative, and (displayed) clamped into [0, 1]. The
+// linear values may pass 1 (saturated colours, the local operator's bright details) but only
+// by the operator's own bounded factors, never by orders of magnitude.
 void expect_defined(const tonemap::ImageD& out, const std::string& what, bool global) {
   size_t bad = 0, bright = 0;
   for (size_t i = 0; i < out.pixels(); ++i) {
     const double* p = out.pixel(i);
-    for (int c = 0; c < 3; ++c) bad += !(std::isfinite(p[c]) && p[c] >= 0.0);
+    for (int c = 0; c < 3; ++c) bad += !(std::isfinite(p[c]) && p[c] >= 0.0 && p[c] <= 100.0);
     bright += global && tonemap::rec709_luminance(p[0], p[1], p[2]) > 1.0 + 1e-6;
   }
-  EXPECT_EQ(bad, 0u) << what << ": non-finite or negative samples";
+  EXPECT_EQ(bad, 0u) << what << ": non-finite, negative or runaway samples";
   EXPECT_EQ(bright, 0u) << what << ": global operator luminance above 1";
 }
 

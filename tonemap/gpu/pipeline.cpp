@@ -401,6 +401,7 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(p, "u_white"), static_cast<float>(params.white.value));
     gl.Uniform1f(at(p, "u_saturation"), static_cast<float>(params.saturation));
     gl.Uniform1f(at(p, "u_largest_finite"), FLT_MAX);
+    gl.Uniform1f(at(p, "u_storage_max"), precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
     gl.Uniform1i(at(p, "u_input_srgb"), input_srgb);
     gl.Uniform1i(at(p, "u_encoding"), static_cast<int>(encoding));
     gl.Uniform1ui(at(p, "u_seed"), seed);
