@@ -39,3 +39,11 @@ vec3 linear_input(vec3 c, float largest_finite) {
   vec3 hi = pow((c + 0.055) / 1.055, vec3(2.4));
   return min(mix(hi, lo, vec3(lessThanEqual(c, vec3(0.04045)))), vec3(largest_finite));
 }
+
+// Which of (NaN, +Inf, -Inf, negative) a raw sample is, as the reference counts it.
+uvec4 classify(float v) {
+  uint bits = floatBitsToUint(v) & 0x7fffffffu;
+  if (bits > 0x7f800000u) return uvec4(1u, 0u, 0u, 0u);
+  if (bits == 0x7f800000u) return v > 0.0 ? uvec4(0u, 1u, 0u, 0u) : uvec4(0u, 0u, 1u, 0u);
+  return uvec4(0u, 0u, 0u, v < 0.0 ? 1u : 0u);
+}

@@ -10,13 +10,6 @@ uniform float u_largest_finite;
 layout(location = 0) out vec4 o_stats;
 layout(location = 1) out uvec4 o_counts;
 
-// Which of (NaN, +Inf, -Inf, negative) a raw sample is, as the reference counts it.
-uvec4 classify(float v) {
-  uint bits = floatBitsToUint(v) & 0x7fffffffu;
-  if (bits > 0x7f800000u) return uvec4(1u, 0u, 0u, 0u);
-  if (bits == 0x7f800000u) return v > 0.0 ? uvec4(0u, 1u, 0u, 0u) : uvec4(0u, 0u, 1u, 0u);
-  return uvec4(0u, 0u, 0u, v < 0.0 ? 1u : 0u);
-}
 
 void main() {
   ivec2 origin = ivec2(gl_FragCoord.xy) * u_block;

@@ -31,6 +31,7 @@ add_library(tonemap
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
 )
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" "${PROJECT_SOURCE_DIR}/shaders/*.frag"
+     "${PROJECT_SOURCE_DIR}/shaders/*.comp"
      "${PROJECT_SOURCE_DIR}/shaders/*.glsl")
 embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp" ${SHADER_FILES})
 target_include_directories(tonemap PUBLIC include PRIVATE .)

@@ -85,6 +85,36 @@ TEST_P(GpuGlobal, TenOrdersOfMagnitudeAndNonFiniteInputs) {
   }
 }
 
+// Where the context has compute shaders (every context here), the first reduction pass can run
+// as one; it gives what the fragment path gives.
+TEST_P(GpuGlobal, ComputeReductionEqualsTheFragmentPath) {
+  for (const char* name : {"interior", "sunrise"}) {
+    tonemap::Image image =
+        tonemap::read_image(test::data_path(std::string("hdr/") + name + ".exr"));
+    image.at(5, 5, 0) = NAN;  // the counts too
+    image.at(6, 5, 1) = -1.0f;
+    pipeline_->set_parameters({});
+    using Path = tonemap::gpu::Pipeline::ReductionPath;
+    ASSERT_TRUE(pipeline_->set_reduction_path(Path::Compute));  // every context here has it
+    const tonemap::ImageD by_compute = pipeline_->process_linear(image, 0.0, true);
+    ASSERT_TRUE(pipeline_->compute());
+    const tonemap::gpu::FrameStatistics c = pipeline_->last_statistics();
+    pipeline_->set_reduction_path(Path::Fragment);
+    const tonemap::ImageD by_fragments = pipeline_->process_linear(image, 0.0, true);
+    ASSERT_FALSE(pipeline_->compute());
+    const tonemap::gpu::FrameStatistics f = pipeline_->last_statistics();
+    pipeline_->set_reduction_path(Path::Auto);  // timed: either may win, the result is the same
+    const tonemap::ImageD by_auto = pipeline_->process_linear(image, 0.0, true);
+    EXPECT_LE(tonemap::compare(by_fragments, by_auto, {}).rms_percent, 1e-3) << name;
+    EXPECT_NEAR(c.log_average, f.log_average, 1e-6 * f.log_average) << name;
+    EXPECT_EQ(c.min_luminance, f.min_luminance) << name;
+    EXPECT_EQ(c.max_luminance, f.max_luminance) << name;
+    EXPECT_EQ(c.sanitized.nan, 1u);
+    EXPECT_EQ(c.sanitized.negative, f.sanitized.negative);
+    EXPECT_LE(tonemap::compare(by_fragments, by_compute, {}).rms_percent, 1e-3) << name;
+  }
+}
+
 // The GPU counts what sanitising replaced exactly as the reference does (integers, any size).
 TEST_P(GpuGlobal, SanitisingCountsEqualTheReferences) {
   tonemap::Image image(333, 77, 3);

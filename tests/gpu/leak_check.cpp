@@ -10,6 +10,21 @@
 #include "tonemap/gpu.hpp"
 #include "tonemap/tm.h"
 
+namespace {
+
+// Allocations nothing points to once these return (the leak the checker must see).
+__attribute__((noinline)) void leak_one() {
+  volatile char* leaked = new char[4096];
+  leaked[0] = 1;
+}
+
+__attribute__((noinline)) void scrub_stack() {
+  volatile char zeros[65536];
+  for (size_t i = 0; i < sizeof zeros; ++i) zeros[i] = 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   auto context = tonemap::gpu::HeadlessContext::create();
   const auto loader = reinterpret_cast<TMloader>(context->loader());
@@ -30,9 +45,9 @@ int main(int argc, char** argv) {
     pipeline->process_linear(image, 0.0, true);
   }
   if (argc > 1 && std::strcmp(argv[1], "--leak") == 0) {
-    char* leaked = new char[4096];  // reachable through nothing once we return
-    std::snprintf(leaked, 4096, "leaked");
-    std::printf("leak_check: %s on purpose\n", leaked);
+    for (int i = 0; i < 16; ++i) leak_one();
+    scrub_stack();  // no stale copy of a pointer left for the checker to find
+    std::printf("leak_check: leaked on purpose\n");
   }
   std::printf("leak_check: done\n");
   return 0;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -98,8 +100,9 @@ TEST_F(TmApi, CompressTonemapsWhatWasRendered) {
 // Live GL objects of every kind the library makes, by probing names (Mesa hands out ever
 // larger names, so a freed name is not reused and cannot reveal a leak by itself).
 size_t live_objects() {
+  // Names run high when one process runs every test (ctest runs them one by one).
   size_t n = 0;
-  for (GLuint name = 1; name < 20000; ++name) {
+  for (GLuint name = 1; name < 100000; ++name) {
     n += glIsTexture(name) + glIsFramebuffer(name) + glIsRenderbuffer(name) + glIsProgram(name) +
          glIsShader(name) + glIsVertexArray(name) + glIsQuery(name) + glIsBuffer(name);
   }
@@ -135,7 +138,10 @@ TEST_F(TmApi, TheLocalOperatorExistsOnlyWhileFramesUseIt) {
 }
 
 TEST_F(TmApi, InitAndShutdownDoNotLeakGlObjects) {
+  // One full cycle first: Mesa keeps the last compute program it ran referenced (deleted, but
+  // alive) until another runs or the context goes; the count must not grow from there.
   ASSERT_EQ(tmInit(loader(), 16, 16), TM_OK);
+  ASSERT_EQ(tmCompress(0.0), TM_OK);
   const size_t while_initialised = live_objects();
   tmShutdown();
   const size_t before = live_objects();

@@ -56,6 +56,10 @@ struct Pipeline::Impl {
   bool gles = false;
   GLuint vao = 0;
   GLuint reduce_luminance = 0, reduce = 0, adaptation = 0, tone_map = 0;
+  GLuint reduce_compute = 0;  // the first reduction pass as a compute shader, where there are
+  Pipeline::ReductionPath reduction_path = Pipeline::ReductionPath::Auto;
+  bool use_compute = false;
+  bool reduction_measured = false;  // Auto: both paths timed for this frame size
   GLuint scaled_luminance = 0, gaussian = 0, local_zone = 0, downsample = 0, upsample = 0;
   GLuint input = 0;   // ours, for images uploaded from the CPU
   GLuint source = 0;  // what this frame's passes read: `input` or the caller's texture
@@ -149,7 +153,8 @@ struct Pipeline::Impl {
     if (!query_pool.empty())
       gl.DeleteQueries(static_cast<GLsizei>(query_pool.size()), query_pool.data());
     release_local();  // its programs too
-    for (GLuint p : {reduce_luminance, reduce, adaptation, tone_map, copy}) gl.DeleteProgram(p);
+    for (GLuint p : {reduce_luminance, reduce, adaptation, tone_map, copy, reduce_compute})
+      gl.DeleteProgram(p);
     release(output);
     for (Target& t : reduction) release(t);
     release(state[0]);
@@ -215,8 +220,13 @@ struct Pipeline::Impl {
     gl.BindTexture(GL_TEXTURE_2D, texture);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width, height, 0, format,
-                  type, nullptr);
+    // Immutable storage where there is (GL 4.2, ES 3.0): ES binds only such textures as images.
+    if (gl.TexStorage2D) {
+      gl.TexStorage2D(GL_TEXTURE_2D, 1, internal_format, width, height);
+    } else {
+      gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width, height, 0, format,
+                    type, nullptr);
+    }
     return texture;
   }
 
@@ -258,6 +268,7 @@ struct Pipeline::Impl {
       } while (w > 1 || h > 1);
       frame_width = width;
       frame_height = height;
+      reduction_measured = false;
       release(output);
       release_local();
     }
@@ -341,16 +352,13 @@ struct Pipeline::Impl {
     gl.BindVertexArray(vao);
 
     // Log-average and range: block sums straight from the input, then down to 1x1.
+    if (reduction_path == Pipeline::ReductionPath::Auto && !reduction_measured) choose_reduction();
     begin("reduction");
-    gl.UseProgram(reduce_luminance);
-    bind_texture(0, source);
-    gl.Uniform1i(at(reduce_luminance, "u_input"), 0);
-    gl.Uniform2i(at(reduce_luminance, "u_size"), frame_width, frame_height);
-    gl.Uniform1i(at(reduce_luminance, "u_block"), kReductionBlock);
-    gl.Uniform1f(at(reduce_luminance, "u_delta"), static_cast<float>(params.delta));
-    gl.Uniform1f(at(reduce_luminance, "u_largest_finite"), FLT_MAX);
-    gl.Uniform1i(at(reduce_luminance, "u_input_srgb"), input_srgb);
-    draw_into(reduction[0]);
+    if (use_compute) {
+      reduce_with_compute();
+    } else {
+      reduce_with_fragments();
+    }
     gl.UseProgram(reduce);
     gl.Uniform1i(at(reduce, "u_stats"), 0);
     gl.Uniform1i(at(reduce, "u_counts"), 1);
@@ -471,6 +479,90 @@ struct Pipeline::Impl {
   // Waits for the frame just queued: for callers that read the image back anyway.
   void wait_statistics() { collect_statistics(statistics_slots[1 - next_slot], true); }
 
+  // The fragment pass that fills the first reduction level.
+  void reduce_with_fragments() {
+    gl.UseProgram(reduce_luminance);
+    bind_texture(0, source);
+    gl.Uniform1i(at(reduce_luminance, "u_input"), 0);
+    gl.Uniform2i(at(reduce_luminance, "u_size"), frame_width, frame_height);
+    gl.Uniform1i(at(reduce_luminance, "u_block"), kReductionBlock);
+    gl.Uniform1f(at(reduce_luminance, "u_delta"), static_cast<float>(params.delta));
+    gl.Uniform1f(at(reduce_luminance, "u_largest_finite"), FLT_MAX);
+    gl.Uniform1i(at(reduce_luminance, "u_input_srgb"), input_srgb);
+    draw_into(reduction[0]);
+  }
+
+  // Auto: times the first reduction pass both ways on this frame (once per frame size) and
+  // keeps the faster; without compute shaders or timer queries, the fragment path.
+  void choose_reduction() {
+    reduction_measured = true;
+    use_compute = false;
+    const bool timers = !gles || (gl.EXT_disjoint_timer_query && gl.GetQueryObjectui64vEXT);
+    if (!reduce_compute || !timers) return;  // (no stage query is open between frames)
+    GLuint query = 0;
+    gl.GenQueries(1, &query);
+    double best[2] = {1e300, 1e300};
+    for (int round = 0; round < 2; ++round) {  // the first round also compiles
+      for (int path = 0; path < 2; ++path) {
+        gl.Finish();
+        gl.BeginQuery(GL_TIME_ELAPSED, query);
+        if (path == 1) {
+          reduce_with_compute();
+        } else {
+          reduce_with_fragments();
+        }
+        gl.Finish();
+        gl.EndQuery(GL_TIME_ELAPSED);
+        GLuint64 ns = 0;
+        if (gles) {
+          gl.GetQueryObjectui64vEXT(query, GL_QUERY_RESULT, &ns);
+        } else {
+          gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+        }
+        if (round > 0) best[path] = std::min(best[path], static_cast<double>(ns));
+      }
+    }
+    gl.DeleteQueries(1, &query);
+    use_compute = best[1] < best[0];
+  }
+
+  // The first reduction level by compute: one work group of 8x8 invocations per block. Image
+  // units 0 and 1 are the caller's state: put back as they were.
+  void reduce_with_compute() {
+    struct ImageBinding {
+      GLint name = 0, level = 0, layered = 0, layer = 0, access = GL_READ_ONLY, format = GL_R32F;
+    } saved[2];
+    for (GLuint u = 0; u < 2; ++u) {
+      gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, u, &saved[u].name);
+      gl.GetIntegeri_v(GL_IMAGE_BINDING_LEVEL, u, &saved[u].level);
+      gl.GetIntegeri_v(GL_IMAGE_BINDING_LAYERED, u, &saved[u].layered);
+      gl.GetIntegeri_v(GL_IMAGE_BINDING_LAYER, u, &saved[u].layer);
+      gl.GetIntegeri_v(GL_IMAGE_BINDING_ACCESS, u, &saved[u].access);
+      gl.GetIntegeri_v(GL_IMAGE_BINDING_FORMAT, u, &saved[u].format);
+    }
+    const GLuint p = reduce_compute;
+    gl.UseProgram(p);
+    bind_texture(0, source);
+    gl.Uniform1i(at(p, "u_input"), 0);
+    gl.Uniform2i(at(p, "u_size"), frame_width, frame_height);
+    gl.Uniform1f(at(p, "u_delta"), static_cast<float>(params.delta));
+    gl.Uniform1f(at(p, "u_largest_finite"), FLT_MAX);
+    gl.Uniform1i(at(p, "u_input_srgb"), input_srgb);
+    gl.BindImageTexture(0, reduction[0].texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    gl.BindImageTexture(1, reduction[0].counts, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+    gl.DispatchCompute(static_cast<GLuint>(reduction[0].width),
+                       static_cast<GLuint>(reduction[0].height), 1);
+    // What follows reads the level as a texture, or packs it from its framebuffer.
+    gl.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                     GL_PIXEL_BUFFER_BARRIER_BIT);
+    for (GLuint u = 0; u < 2; ++u) {
+      gl.BindImageTexture(u, static_cast<GLuint>(saved[u].name), saved[u].level,
+                          static_cast<GLboolean>(saved[u].layered), saved[u].layer,
+                          static_cast<GLenum>(saved[u].access),
+                          static_cast<GLenum>(saved[u].format));
+    }
+  }
+
   // Two passes of the separable Gaussian of scale `s`: source -> tmp -> into.
   void separable_blur(double s, const Target& source, const Target& tmp, const Target& into) {
     const std::vector<double> kernel = tonemap::gaussian_kernel(s);
@@ -588,6 +680,13 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   GladGLContext& gl = impl->gl;
   const std::string header = version_header(impl->gles);
   impl->reduce_luminance = build_program(gl, header, "reduce_luminance.frag");
+  if (has_compute(gl, impl->gles)) {
+    try {
+      impl->reduce_compute = build_compute_program(gl, impl->gles, "reduce_luminance.comp");
+    } catch (const GpuError&) {
+      impl->reduce_compute = 0;  // the fragment path serves
+    }
+  }
   impl->reduce = build_program(gl, header, "reduce.frag");
   impl->adaptation = build_program(gl, header, "adaptation.frag");
   impl->tone_map = build_program(gl, header, "tone_map.frag");
@@ -731,6 +830,18 @@ void Pipeline::process_texture(unsigned texture, int width, int height, double d
   impl_->poll_statistics();
   impl_->source = texture;
   impl_->run(dt, reset, encoding, seed, Target{0, framebuffer, width, height});
+}
+
+bool Pipeline::set_reduction_path(ReductionPath path) {
+  Impl& p = *impl_;
+  p.reduction_path = path;
+  p.reduction_measured = false;
+  p.use_compute = path == ReductionPath::Compute && p.reduce_compute != 0;
+  return path != ReductionPath::Compute || p.reduce_compute != 0;
+}
+
+bool Pipeline::compute() const {
+  return impl_->use_compute;
 }
 
 void Pipeline::abandon() {

@@ -75,4 +75,35 @@ GLuint build_program(const GladGLContext& gl, const std::string& header,
   throw GpuError("shader " + std::string(fragment) + " does not link: " + log);
 }
 
+bool has_compute(const GladGLContext& gl, bool gles) {
+  return (gles ? gl.ES_VERSION_3_1 : gl.VERSION_4_3) && gl.DispatchCompute && gl.BindImageTexture &&
+         gl.MemoryBarrier;
+}
+
+std::string compute_header(bool gles) {
+  return gles ? "#version 310 es\nprecision highp float;\nprecision highp int;\nprecision highp "
+                "sampler2D;\nprecision highp usampler2D;\n"
+              : "#version 430 core\n";
+}
+
+GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute) {
+  const std::string_view text = shader_source(compute);
+  if (text.empty()) throw GpuError("shader " + std::string(compute) + " is missing");
+  const GLuint shader =
+      compile(gl, GL_COMPUTE_SHADER,
+              compute_header(gles) + std::string(shader_source("common.glsl")) + std::string(text),
+              compute);
+  const GLuint program = gl.CreateProgram();
+  gl.AttachShader(program, shader);
+  gl.LinkProgram(program);
+  gl.DetachShader(program, shader);
+  gl.DeleteShader(shader);
+  GLint ok = GL_FALSE;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok) return program;
+  const std::string log = info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog);
+  gl.DeleteProgram(program);
+  throw GpuError("shader " + std::string(compute) + " does not link: " + log);
+}
+
 }  // namespace tonemap::gpu

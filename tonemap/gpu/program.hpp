@@ -18,4 +18,11 @@ std::string version_header(bool gles);
 // GpuError with the driver's log.
 GLuint build_program(const GladGLContext& gl, const std::string& header, std::string_view fragment);
 
+// Whether the context runs compute shaders (OpenGL 4.3, OpenGL ES 3.1), and their header.
+bool has_compute(const GladGLContext& gl, bool gles);
+std::string compute_header(bool gles);
+
+// Compiles `compute` (common.glsl prepended) into a program; throws GpuError with the log.
+GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute);
+
 }  // namespace tonemap::gpu

@@ -20,6 +20,7 @@ namespace {
 struct BenchArgs {
   Sweep sweep{{"512x512", "1024x1024", "1920x1080", "3840x2160"}};
   std::string json;
+  std::string reduction = "auto";  // the first reduction pass: auto, fragment or compute
 };
 
 // A synthetic HDR frame over six orders of magnitude with structure at every scale.
@@ -42,6 +43,12 @@ int run_bench(const BenchArgs& args) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
   if (!pipeline->set_timing(true)) throw std::runtime_error("GL timer queries are not available");
+  using Path = tonemap::gpu::Pipeline::ReductionPath;
+  const Path path = args.reduction == "compute"    ? Path::Compute
+                    : args.reduction == "fragment" ? Path::Fragment
+                                                   : Path::Auto;
+  if (!pipeline->set_reduction_path(path))
+    throw std::runtime_error("--reduction compute: this context has no compute shaders");
   nlohmann::json rows = nlohmann::json::array();
   std::cout << "| size | zones | blur | precision | total ms | copies | copy ms | stages (ms) |\n"
                "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -83,7 +90,8 @@ int run_bench(const BenchArgs& args) {
                           {"stage_ms", stages},
                           {"total_ms", total},
                           {"copy_ms", copy},
-                          {"copies", total / copy}});
+                          {"copies", total / copy},
+                          {"reduction", pipeline->compute() ? "compute" : "fragment"}});
         }
       }
     }
@@ -99,6 +107,10 @@ Action add_bench_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("bench", "GPU time per stage, in ms and in full-screen copies");
   add_sweep_options(*cmd, args->sweep, "Frame sizes WxH (repeatable)");
+  cmd->add_option("--reduction", args->reduction,
+                  "First reduction pass: auto (the faster, timed), fragment, compute")
+      ->check(CLI::IsMember({"auto", "fragment", "compute"}))
+      ->capture_default_str();
   cmd->add_option("--json", args->json, "Write one object per configuration to this file");
   return [args] { return run_bench(*args); };
 }

@@ -121,6 +121,16 @@ class Pipeline {
   // those of the frame before.
   FrameStatistics last_statistics() const;
 
+  // The first reduction pass (one per input pixel, the frame's heaviest) as a fragment pass
+  // or, where the context has them (OpenGL 4.3, OpenGL ES 3.1), a compute shader. `Auto`
+  // (the default) times both once for each frame size, with GL timer queries, and keeps the
+  // faster; the others force one (to measure them). Returns false for Compute without
+  // compute shaders (the fragment path stays).
+  enum class ReductionPath { Auto, Fragment, Compute };
+  bool set_reduction_path(ReductionPath path);
+  // Whether the last frame's first reduction pass ran as a compute shader.
+  bool compute() const;
+
   // Forgets the GL objects without deleting them, for when the context that holds them is
   // gone or about to go (its destruction frees them): the destructor then makes no GL call.
   void abandon();
