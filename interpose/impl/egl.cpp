@@ -292,14 +292,7 @@ EGLBoolean hook_eglSwapBuffersWithDamageKHR(EGLDisplay d, EGLSurface surface, co
 }
 
 __eglMustCastToProperFunctionPointerType hook_eglGetProcAddress(const char* name) {
-  auto get = REAL(eglGetProcAddress);
-  if (!get) return nullptr;
-  __eglMustCastToProperFunctionPointerType real;
-  {
-    const RealCall call;
-    real = get(name);
-  }
-  return wrap_proc_address(name, real);
+  return hooked_proc_address(REAL(eglGetProcAddress), name);
 }
 
 }  // namespace hdrshim

@@ -351,25 +351,11 @@ void hook_glXDestroyWindow(Display* d, GLXWindow drawable) {
 
 __GLXextFuncPtr hook_glXGetProcAddress(const GLubyte* name) {
   auto get = REAL(glXGetProcAddress);
-  if (!get) get = REAL(glXGetProcAddressARB);
-  if (!get) return nullptr;
-  __GLXextFuncPtr real;
-  {
-    const RealCall call;
-    real = get(name);
-  }
-  return wrap_proc_address(reinterpret_cast<const char*>(name), real);
+  return hooked_proc_address(get ? get : REAL(glXGetProcAddressARB), name);
 }
 
 __GLXextFuncPtr hook_glXGetProcAddressARB(const GLubyte* name) {
-  auto get = REAL(glXGetProcAddressARB);
-  if (!get) return nullptr;
-  __GLXextFuncPtr real;
-  {
-    const RealCall call;
-    real = get(name);
-  }
-  return wrap_proc_address(reinterpret_cast<const char*>(name), real);
+  return hooked_proc_address(REAL(glXGetProcAddressARB), name);
 }
 
 }  // namespace hdrshim

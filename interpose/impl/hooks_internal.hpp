@@ -5,6 +5,7 @@
 #include <glad/gl.h>  // before hooks.h: it stands in for GL/gl.h
 
 #include "hooks.h"
+#include "real.hpp"
 
 namespace hdrshim {
 
@@ -24,6 +25,18 @@ F wrap_proc_address(const char* name, F real) {
   if (!real) return real;
   void* hook = hook_for(name);
   return hook ? reinterpret_cast<F>(hook) : real;
+}
+
+// A GetProcAddress hook: the real `get` (may be NULL), asked as a real call, then wrapped.
+template <typename Get, typename Name>
+auto hooked_proc_address(Get get, Name name) -> decltype(get(name)) {
+  if (!get) return nullptr;
+  decltype(get(name)) real;
+  {
+    const RealCall call;
+    real = get(name);
+  }
+  return wrap_proc_address(reinterpret_cast<const char*>(name), real);
 }
 
 }  // namespace hdrshim

@@ -189,14 +189,7 @@ GLboolean hook_OSMesaMakeCurrent(OSMesaContext context, void* buffer, GLenum typ
 }
 
 OSMESAproc hook_OSMesaGetProcAddress(const char* name) {
-  auto get = REAL(OSMesaGetProcAddress);
-  if (!get) return nullptr;
-  OSMESAproc real;
-  {
-    const RealCall call;
-    real = get(name);
-  }
-  return wrap_proc_address(name, real);
+  return hooked_proc_address(REAL(OSMesaGetProcAddress), name);
 }
 
 }  // namespace hdrshim

@@ -1,6 +1,7 @@
 #include "gpu/program.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <vector>
 
 #include "tonemap/gpu.hpp"
@@ -39,6 +40,23 @@ GLuint compile(const GladGLContext& gl, GLenum type, const std::string& source,
   throw GpuError("shader " + std::string(name) + " does not compile: " + log);
 }
 
+// Links `program` from its attached `shaders`, then frees them (a linked program needs them
+// no more); returns it, or deletes it and throws with the driver's log.
+GLuint link(const GladGLContext& gl, GLuint program, std::initializer_list<GLuint> shaders,
+            std::string_view name) {
+  gl.LinkProgram(program);
+  for (GLuint shader : shaders) {
+    gl.DetachShader(program, shader);
+    gl.DeleteShader(shader);
+  }
+  GLint ok = GL_FALSE;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok) return program;
+  const std::string log = info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog);
+  gl.DeleteProgram(program);
+  throw GpuError("shader " + std::string(name) + " does not link: " + log);
+}
+
 }  // namespace
 
 GLuint build_program(const GladGLContext& gl, const std::string& header,
@@ -61,18 +79,7 @@ GLuint build_program(const GladGLContext& gl, const std::string& header,
   const GLuint program = gl.CreateProgram();
   gl.AttachShader(program, vs);
   gl.AttachShader(program, fs);
-  gl.LinkProgram(program);
-  // Linked, the program needs its shaders no more: detached, they are freed now.
-  gl.DetachShader(program, vs);
-  gl.DetachShader(program, fs);
-  gl.DeleteShader(vs);
-  gl.DeleteShader(fs);
-  GLint ok = GL_FALSE;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok) return program;
-  const std::string log = info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog);
-  gl.DeleteProgram(program);
-  throw GpuError("shader " + std::string(fragment) + " does not link: " + log);
+  return link(gl, program, {vs, fs}, fragment);
 }
 
 bool has_compute(const GladGLContext& gl, bool gles) {
@@ -95,15 +102,7 @@ GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_vie
               compute);
   const GLuint program = gl.CreateProgram();
   gl.AttachShader(program, shader);
-  gl.LinkProgram(program);
-  gl.DetachShader(program, shader);
-  gl.DeleteShader(shader);
-  GLint ok = GL_FALSE;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok) return program;
-  const std::string log = info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog);
-  gl.DeleteProgram(program);
-  throw GpuError("shader " + std::string(compute) + " does not link: " + log);
+  return link(gl, program, {shader}, compute);
 }
 
 }  // namespace tonemap::gpu
