@@ -109,6 +109,7 @@
             (f, a, p, v))                                                                          \
   HOOK_VOID(glPushAttrib, (GLbitfield m), (m))                                                     \
   HOOK_VOID(glPopAttrib, (void), ())                                                               \
+  HOOK_VOID(glViewport, (GLint x, GLint y, GLsizei w, GLsizei h), (x, y, w, h))                    \
   HOOK(GLenum, glGetError, (void), ())                                                             \
   HOOK_VOID(glFinish, (void), ())                                                                  \
   HOOK_VOID(glFlush, (void), ())

@@ -71,6 +71,7 @@ struct ContextRecord {
   GLuint capture_framebuffer = 0;  // the private context's, for reading `color` back
   int width = 0, height = 0;
   int shown_width = 0, shown_height = 0;  // of this frame: what overlaps the drawable
+  int viewport_asked_width = -1, viewport_asked_height = -1;  // this frame's size question
   // What the program believes is bound, and its default framebuffer's draw/read buffers.
   GLuint logical_draw = 0, logical_read = 0;
   GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;

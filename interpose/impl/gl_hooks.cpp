@@ -603,6 +603,21 @@ void hook_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum f
   }
 }
 
+// A program that resized its window sets the new viewport before drawing the frame: the moment
+// to follow the resize (VirtualGL's choice too). Only a full-window viewport of a size other
+// than ours asks the window its size.
+void hook_glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  ContextRecord* c = redirected();
+  auto viewport = GL_REAL(c, Viewport, PFNGLVIEWPORTPROC, glViewport);
+  if (c && x == 0 && y == 0) {
+    try {
+      follow_viewport(*c, width, height);
+    } catch (...) {
+    }
+  }
+  if (viewport) viewport(x, y, width, height);
+}
+
 GLenum hook_glGetError() {
   ContextRecord* c = current_context();
   if (c && !c->pending_errors.empty() && !RealCall::active()) {

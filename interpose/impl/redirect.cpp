@@ -413,6 +413,7 @@ bool present_frame(ContextRecord& c, bool front) {
   // the next frame), and only what overlaps shows.
   int width = c.width, height = c.height;
   c.system->drawable_size(c, width, height);
+  c.viewport_asked_width = c.viewport_asked_height = -1;  // a new frame may ask again
   c.shown_width = std::min(width, c.width);
   c.shown_height = std::min(height, c.height);
   GLsync fence =
@@ -452,6 +453,19 @@ bool present_frame(ContextRecord& c, bool front) {
                      std::to_string(height));
   }
   return true;
+}
+
+void follow_viewport(ContextRecord& c, int width, int height) {
+  if (!c.redirected || c.logical_draw != 0 || (width == c.width && height == c.height)) return;
+  // A program that keeps a viewport smaller than its window asks once per frame, not per call.
+  if (width == c.viewport_asked_width && height == c.viewport_asked_height) return;
+  c.viewport_asked_width = width;
+  c.viewport_asked_height = height;
+  int w = 0, h = 0;
+  if (!c.system->drawable_size(c, w, h) || w != width || h != height) return;
+  if (!ensure_framebuffer(c, w, h))
+    fall_back(
+        c, "cannot resize the float framebuffer to " + std::to_string(w) + "x" + std::to_string(h));
 }
 
 void fall_back(ContextRecord& c, const std::string& why) {

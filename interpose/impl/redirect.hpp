@@ -35,6 +35,10 @@ bool present_frame(ContextRecord& c, bool front_buffer = false);
 // the real default framebuffer, and gives the program back the real framebuffer 0.
 void fall_back(ContextRecord& c, const std::string& why);
 
+// The program set a viewport of width x height at the origin while drawing to the window: if
+// the drawable now has that size (it was resized), ours follows before the frame is drawn.
+void follow_viewport(ContextRecord& c, int width, int height);
+
 // Frees the private side (the pipeline and the private context) without GL calls in the
 // program's context: for destruction.
 void release_private(ContextRecord& c);

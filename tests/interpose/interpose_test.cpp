@@ -364,7 +364,7 @@ TEST_F(Window, GlxResizeEveryFewFrames) {
     EXPECT_LE(max_difference(reference_of(input, 0, key), output), 1) << "frame " << f;
     ++compared;
   }
-  EXPECT_GE(compared, 6);
+  EXPECT_EQ(compared, 9) << "the viewport of the resized window resizes ours before drawing";
 }
 
 TEST_F(Window, GlxContextsDestroyedAndRecreated) {
