@@ -381,8 +381,9 @@ void on_made_current(ContextRecord& c, bool window) {
     }
   }
   int width = 0, height = 0;
-  if (!c.system->drawable_size(c, width, height) || width <= 0 || height <= 0) {
-    unredirect(c);
+  if (!c.system->drawable_size(c, width, height) || width <= 0 || height <= 0 ||
+      width < s.min_width || height < s.min_height) {
+    unredirect(c);  // no drawable size, or smaller than HDRSHIM_MIN_SIZE: left alone
     return;
   }
   if (!c.framebuffer || width != c.width || height != c.height) {

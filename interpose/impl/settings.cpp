@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -213,6 +214,23 @@ Settings parse() {
     }
     s.osmesa = t;
   });
+  read("HDRSHIM_EXCLUDE", "none", [&](const std::string& v) {
+    std::stringstream items(v);
+    std::string item;
+    while (std::getline(items, item, ',')) {
+      if (!item.empty()) s.exclude.push_back(item);
+    }
+    if (s.exclude.empty()) throw std::invalid_argument("expected program names, comma-separated");
+  });
+  read("HDRSHIM_MIN_SIZE", "0x0", [&](const std::string& v) {
+    const size_t x = v.find('x');
+    const auto w = parse_integer(v.substr(0, x));
+    const auto h = x == std::string::npos ? std::nullopt : parse_integer(v.substr(x + 1));
+    if (!w || !h || *w < 0 || *h < 0 || *w > 65536 || *h > 65536)
+      throw std::invalid_argument("expected WxH, for example 64x64");
+    s.min_width = static_cast<int>(*w);
+    s.min_height = static_cast<int>(*h);
+  });
   read("HDRSHIM_FAULT", "none", [&](const std::string& v) {
     if (v == "private-context") {
       s.fault = Fault::PrivateContext;
@@ -226,6 +244,22 @@ Settings parse() {
       throw std::invalid_argument("expected private-context, framebuffer, pipeline or present");
     }
   });
+  if (s.enabled && !s.exclude.empty()) {
+    // The program's name as the kernel knows it (its executable's file name, 15 characters).
+    std::string name;
+    if (FILE* f = std::fopen("/proc/self/comm", "r")) {
+      char text[64] = {};
+      if (std::fgets(text, sizeof text, f)) name = text;
+      std::fclose(f);
+      while (!name.empty() && (name.back() == '\n' || name.back() == '\r')) name.pop_back();
+    }
+    for (const std::string& excluded : s.exclude) {
+      if (name == excluded.substr(0, 15)) {
+        s.enabled = false;
+        log(LogLevel::Info, "HDRSHIM_EXCLUDE names " + name + ": passing everything through");
+      }
+    }
+  }
   return s;
 }
 

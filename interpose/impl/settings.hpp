@@ -53,6 +53,10 @@ struct Settings {
   std::string stats_path;
   OsmesaTriggers osmesa;
   Fault fault = Fault::Off;
+  // Left alone: processes by name (launchers, helpers), and drawables smaller than this
+  // (splash screens, menus, tooltips).
+  std::vector<std::string> exclude;
+  int min_width = 0, min_height = 0;
 };
 
 // The process's settings, parsed from the environment at the first call.

@@ -289,6 +289,21 @@ TEST_F(Osmesa, InvalidSettingsWarnOnceAndUseTheDefaults) {
             0);
 }
 
+// Programs and drawables the user leaves alone: by name, and below a size.
+TEST_F(Osmesa, ExcludedProgramsAndSmallDrawablesPassThrough) {
+  ASSERT_EQ(run_with({}, scene("plain.ppm"), false).exit_code, 0);
+  const Rgb8 plain = read_ppm(dir.file("plain.ppm"));
+  const auto excluded = run_with({{"HDRSHIM_EXCLUDE", "launcher,osmesa_scene"}}, scene("x.ppm"));
+  ASSERT_EQ(excluded.exit_code, 0) << excluded.output;
+  EXPECT_EQ(max_difference(plain, read_ppm(dir.file("x.ppm"))), 0);
+  const auto small = run_with({{"HDRSHIM_MIN_SIZE", "100x40"}}, scene("s.ppm"));  // 64x48
+  ASSERT_EQ(small.exit_code, 0) << small.output;
+  EXPECT_EQ(max_difference(plain, read_ppm(dir.file("s.ppm"))), 0);
+  const auto large_enough = run_with(with(kExact, {{"HDRSHIM_MIN_SIZE", "64x48"}}), scene("l.ppm"));
+  ASSERT_EQ(large_enough.exit_code, 0) << large_enough.output;
+  EXPECT_GT(max_difference(plain, read_ppm(dir.file("l.ppm"))), 100);
+}
+
 TEST_F(Osmesa, CaptureFramesSelectsFrames) {
   const auto r = run_with(
       with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("c")}, {"HDRSHIM_CAPTURE_FRAMES", "1,3-"}}),

@@ -98,6 +98,8 @@ int main(int argc, char** argv) {
       "Frames to capture, like 0,5,10-20,100- (default all)");
   set("--stats", "HDRSHIM_STATS", "Write per-frame statistics as JSON lines to this file");
   set("--log", "HDRSHIM_LOG", "Log level off|error|warn|info|debug, optionally :FILE");
+  set("--exclude", "HDRSHIM_EXCLUDE", "Programs left alone, by name (comma-separated)");
+  set("--min-size", "HDRSHIM_MIN_SIZE", "Drawables smaller than WxH are left alone");
   set("--osmesa-frame", "HDRSHIM_OSMESA_FRAME",
       "Where OSMesa frames end: finish, flush, makecurrent (a list)");
   std::string library = default_library();
