@@ -1,5 +1,6 @@
 #include "context.hpp"
 
+#include <algorithm>
 #include <unordered_map>
 #include <vector>
 
@@ -11,6 +12,10 @@ std::mutex mutex;
 std::unordered_map<void*, std::unique_ptr<ContextRecord>>& records() {
   static auto* map = new std::unordered_map<void*, std::unique_ptr<ContextRecord>>();
   return *map;  // never destroyed: hooks may run during the program's exit
+}
+std::vector<std::unique_ptr<ContextRecord>>& graveyard() {
+  static auto* records = new std::vector<std::unique_ptr<ContextRecord>>();
+  return *records;
 }
 int next_number = 0;
 
@@ -30,17 +35,24 @@ ContextRecord& add_context(Api api, void* handle) {
   record->number = next_number++;
   ContextRecord& r = *record;
   // A handle the program reuses may still name a destroyed record some thread has current:
-  // that one is kept (small) rather than freed under it.
-  static auto* graveyard = new std::vector<std::unique_ptr<ContextRecord>>();
+  // that one moves aside until it is removed itself.
   auto& slot = records()[handle];
-  if (slot) graveyard->push_back(std::move(slot));
+  if (slot) graveyard().push_back(std::move(slot));
   slot = std::move(record);
   return r;
 }
 
-void remove_context(void* handle) {
+void remove_context(ContextRecord* record) {
   const std::lock_guard lock(mutex);
-  records().erase(handle);
+  const auto it = records().find(record->handle);
+  if (it != records().end() && it->second.get() == record) {
+    records().erase(it);
+    return;
+  }
+  auto& aside = graveyard();
+  aside.erase(std::remove_if(aside.begin(), aside.end(),
+                             [record](const auto& r) { return r.get() == record; }),
+              aside.end());
 }
 
 ContextRecord*& current_context() {
@@ -48,14 +60,18 @@ ContextRecord*& current_context() {
   return current;
 }
 
-void switch_current(ContextRecord* next) {
+ContextRecord* switch_current(ContextRecord* next) {
   ContextRecord*& current = current_context();
   ContextRecord* previous = current;
   current = next;
-  if (previous == next) return;
+  if (previous == next) return nullptr;
   if (next) ++next->bound_threads;
-  if (previous && --previous->bound_threads == 0 && previous->destroyed)
-    remove_context(previous->handle);
+  if (previous && --previous->bound_threads == 0 && previous->destroyed) return previous;
+  return nullptr;
+}
+
+bool claim_release(ContextRecord& record) {
+  return !record.released.exchange(true);
 }
 
 }  // namespace hdrshim

@@ -76,7 +76,10 @@ struct ContextRecord {
   GLuint logical_draw = 0, logical_read = 0;
   GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;
   std::vector<GLenum> pending_errors;  // the program's, drained before our calls
-  struct PushedBuffers {               // glPushAttrib: the program's names of its buffers
+  // Compatibility contexts: the program's colour clamping, turned off while redirected.
+  bool clamp_saved = false;
+  GLint clamp_vertex = GL_TRUE, clamp_fragment = 0;
+  struct PushedBuffers {  // glPushAttrib: the program's names of its buffers
     GLbitfield mask;
     GLenum draw_buffer, read_buffer;
   };
@@ -90,7 +93,10 @@ struct ContextRecord {
   // program's again, and the whole boundary (the last two from the frame before).
   double switch_to_private_ms = 0, switch_back_ms = 0, frame_boundary_ms = 0;
   std::chrono::steady_clock::time_point last_present{};
-  bool destroyed = false;  // the program destroyed it while current; removed once unbound
+  // The program destroyed it; while some thread still has it current (GLX and EGL defer the
+  // destruction) our side stays, and the last thread to unbind it releases it.
+  std::atomic<bool> destroyed{false};
+  std::atomic<bool> released{false};
   std::atomic<int> bound_threads{0};  // threads it is current on
 };
 
@@ -114,10 +120,12 @@ class WindowSystem {
 // The registry: contexts by handle, under one lock; the current one per thread.
 ContextRecord* find_context(void* handle);
 ContextRecord& add_context(Api api, void* handle);
-void remove_context(void* handle);
-ContextRecord*& current_context();  // this thread's
-// Makes `next` this thread's current record; a record the program destroyed while it was
-// current is removed once no thread has it current.
-void switch_current(ContextRecord* next);
+void remove_context(ContextRecord* record);  // this record, even if its handle was reused
+ContextRecord*& current_context();           // this thread's
+// Makes `next` this thread's current record; returns the previous one when the program had
+// destroyed it and no thread has it current any more (for the caller to release).
+ContextRecord* switch_current(ContextRecord* next);
+// True for exactly one caller: the one that releases a destroyed record.
+bool claim_release(ContextRecord& record);
 
 }  // namespace hdrshim

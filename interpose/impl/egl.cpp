@@ -249,7 +249,7 @@ EGLBoolean hook_eglMakeCurrent(EGLDisplay d, EGLSurface draw, EGLSurface read, E
   }
   if (!ok || RealCall::active()) return ok;
   ContextRecord* c = context != EGL_NO_CONTEXT ? find_context(context) : nullptr;
-  switch_current(c);
+  make_current_record(c);
   if (!c || c->pass_through) return ok;
   try {
     bool window = false;

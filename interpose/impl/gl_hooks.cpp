@@ -92,6 +92,12 @@ bool spoofed(const ContextRecord& c, GLenum pname, GLint64& value) {
     case GL_SAMPLE_BUFFERS:
       value = c.samples > 1;
       return draw_default;
+    case 0x891A:  // GL_CLAMP_VERTEX_COLOR: the program's value, not ours
+      value = c.clamp_vertex;
+      return c.clamp_saved;
+    case 0x891B:  // GL_CLAMP_FRAGMENT_COLOR
+      value = c.clamp_fragment;
+      return c.clamp_saved;
     case GL_IMPLEMENTATION_COLOR_READ_FORMAT:
       value = GL_RGBA;
       return read_default;

@@ -231,7 +231,7 @@ Bool make_current(Display* d, GLXDrawable draw, GLXDrawable read, GLXContext con
   }
   if (!ok) return ok;
   ContextRecord* c = context ? find_context(context) : nullptr;
-  switch_current(c);
+  make_current_record(c);
   if (!c || c->pass_through) return ok;
   try {
     const bool changed = c->draw != draw || !c->drawable_checked;

@@ -174,7 +174,7 @@ GLboolean hook_OSMesaMakeCurrent(OSMesaContext context, void* buffer, GLenum typ
   }
   if (!ok) return ok;
   ContextRecord* c = find_context(context);
-  switch_current(c);
+  make_current_record(c);
   if (!c || c->pass_through) return ok;
   try {
     c->buffer = buffer;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <type_traits>
 
 #include <glad/gl.h>  // before hooks.h: it stands in for GL/gl.h
 
@@ -35,13 +36,28 @@ F real_function(std::atomic<void*>& slot, const char* name) {
   return reinterpret_cast<F>(p);
 }
 
+// A real function that may be missing: calling a missing one does nothing and returns a
+// zero value (False, NULL, EGL_FALSE), as the process without it would not have got further.
+template <typename F>
+struct SafeReal;
+template <typename R, typename... Args>
+struct SafeReal<R (*)(Args...)> {
+  R (*function)(Args...) = nullptr;
+  explicit operator bool() const { return function != nullptr; }
+  R operator()(Args... args) const {
+    if (function) return function(args...);
+    if constexpr (!std::is_void_v<R>) return R{};
+  }
+};
+
 }  // namespace hdrshim
 
-// REAL(glXSwapBuffers) is the real function, typed as declared, or NULL.
-#define REAL(name)                                                   \
-  ([]() {                                                            \
-    static std::atomic<void*> slot{nullptr};                         \
-    return ::hdrshim::real_function<decltype(&::name)>(slot, #name); \
+// REAL(glXSwapBuffers) is the real function, typed as declared; missing, calls are no-ops.
+#define REAL(name)                                                 \
+  ([]() {                                                          \
+    static std::atomic<void*> slot{nullptr};                       \
+    return ::hdrshim::SafeReal<decltype(&::name)>{                 \
+        ::hdrshim::real_function<decltype(&::name)>(slot, #name)}; \
   }())
 // For functions the system headers do not declare: REAL_AS(type, name).
 #define REAL_AS(type, name)                             \

@@ -191,11 +191,22 @@ void redirect(ContextRecord& c) {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer);
   }
   // Over-bright fixed-function lighting must reach the float buffer unclamped.
-  if (c.compatibility) {
+  if (c.compatibility && !c.clamp_saved) {
+    gl.GetIntegerv(kClampVertexColor, &c.clamp_vertex);
+    gl.GetIntegerv(kClampFragmentColor, &c.clamp_fragment);
     gl.ClampColor(kClampVertexColor, GL_FALSE);
     gl.ClampColor(kClampFragmentColor, GL_FALSE);
+    c.clamp_saved = true;
   }
   c.redirected = true;
+}
+
+// The program's own colour clamping, back.
+void restore_clamping(ContextRecord& c) {
+  if (!c.clamp_saved) return;
+  c.app_gl.ClampColor(kClampVertexColor, static_cast<GLenum>(c.clamp_vertex));
+  c.app_gl.ClampColor(kClampFragmentColor, static_cast<GLenum>(c.clamp_fragment));
+  c.clamp_saved = false;
 }
 
 // Gives the program the real framebuffer 0 back wherever it believes it is bound, with the
@@ -204,6 +215,7 @@ void unredirect(ContextRecord& c) {
   if (!c.redirected) return;
   GladGLContext& gl = c.app_gl;
   ErrorStash stash(c);
+  restore_clamping(c);
   if (c.logical_draw == 0) {
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     if (c.gles) {
@@ -318,7 +330,9 @@ ErrorStash::ErrorStash(ContextRecord& c) : c_(c) {
   for (int i = 0; i < 16; ++i) {
     const GLenum e = c_.app_gl.GetError();
     if (e == GL_NO_ERROR) break;
-    c_.pending_errors.push_back(e);
+    // GL keeps one flag per code: a code already pending is not queued twice.
+    if (std::find(c_.pending_errors.begin(), c_.pending_errors.end(), e) == c_.pending_errors.end())
+      c_.pending_errors.push_back(e);
   }
 }
 
@@ -493,6 +507,7 @@ void fall_back(ContextRecord& c, const std::string& why) {
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.logical_draw);
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.logical_read);
     if (scissor) gl.Enable(GL_SCISSOR_TEST);
+    restore_clamping(c);
     c.redirected = false;
   }
   if (c.app_gl_loaded && (c.framebuffer || c.color || c.depth_stencil || c.color_multisample)) {
@@ -521,11 +536,19 @@ void release_private(ContextRecord& c) {
 void forget_context(void* handle) {
   ContextRecord* c = find_context(handle);
   if (!c) return;
-  release_private(*c);
-  c->destroyed = true;
-  c->redirected = false;
-  c->pass_through = true;
-  if (c->bound_threads == 0) remove_context(handle);
+  c->destroyed = true;  // before the count is read: a thread unbinding it now sees this
+  if (c->bound_threads == 0 && claim_release(*c)) {
+    release_private(*c);
+    remove_context(c);
+  }
+}
+
+void make_current_record(ContextRecord* next) {
+  ContextRecord* unbound = switch_current(next);
+  if (unbound && claim_release(*unbound)) {
+    release_private(*unbound);
+    remove_context(unbound);
+  }
 }
 
 }  // namespace hdrshim

@@ -46,6 +46,8 @@ void release_private(ContextRecord& c);
 // The program destroys its context: our side of it goes now (no GL call in its context), the
 // record once no thread has it current.
 void forget_context(void* handle);
+// Makes `next` this thread's current record, releasing a destroyed one nothing has current.
+void make_current_record(ContextRecord* next);
 
 // Loads the real GL entry points of the program's context (current on this thread).
 bool load_program_gl(ContextRecord& c);
