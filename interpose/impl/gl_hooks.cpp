@@ -590,16 +590,14 @@ void hook_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum f
   GladGLContext& gl = c->app_gl;
   if (resolve) {
     ErrorStash stash(*c);
-    const GLboolean scissor = gl.IsEnabled(GL_SCISSOR_TEST);
+    const ScissorOff scissor(gl);
     GLint draw = 0;
     gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
-    gl.Disable(GL_SCISSOR_TEST);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->resolve_framebuffer);
     gl.BlitFramebuffer(0, 0, c->width, c->height, 0, 0, c->width, c->height, GL_COLOR_BUFFER_BIT,
                        GL_NEAREST);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->resolve_framebuffer);
-    if (scissor) gl.Enable(GL_SCISSOR_TEST);
   }
   if (!bytes || !read_as_window_bytes(*c, read, x, y, width, height, pixels))
     read(x, y, width, height, format, type, pixels);  // the program's own errors, if any

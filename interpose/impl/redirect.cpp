@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 
 #include "frame_output.hpp"
 #include "log.hpp"
@@ -61,17 +62,26 @@ bool depth_stencil_format(const FramebufferFormat& f, GLenum& format, GLenum& at
 // that state back: a new buffer's contents are undefined.
 void clear_new_buffers(ContextRecord& c) {
   GladGLContext& gl = c.app_gl;
-  const GLboolean scissor = gl.IsEnabled(GL_SCISSOR_TEST);
+  const ScissorOff scissor(gl);
   const GLboolean discard = gl.IsEnabled(GL_RASTERIZER_DISCARD);
   GLboolean color_mask[4], depth_mask = GL_TRUE;
   GLint stencil_front = 0, stencil_back = 0;
-  gl.GetBooleanv(GL_COLOR_WRITEMASK, color_mask);
+  // Our framebuffer has one draw buffer: only its mask matters, the others stay as they are.
+  const bool indexed_mask = gl.ColorMaski && gl.GetBooleani_v;
+  if (indexed_mask) {
+    gl.GetBooleani_v(GL_COLOR_WRITEMASK, 0, color_mask);
+  } else {
+    gl.GetBooleanv(GL_COLOR_WRITEMASK, color_mask);
+  }
   gl.GetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
   gl.GetIntegerv(GL_STENCIL_WRITEMASK, &stencil_front);
   gl.GetIntegerv(GL_STENCIL_BACK_WRITEMASK, &stencil_back);
-  gl.Disable(GL_SCISSOR_TEST);
   gl.Disable(GL_RASTERIZER_DISCARD);
-  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (indexed_mask) {
+    gl.ColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  } else {
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
   gl.DepthMask(GL_TRUE);
   gl.StencilMask(0xffffffffu);
   const GLfloat zero[4] = {0, 0, 0, 0};
@@ -85,9 +95,12 @@ void clear_new_buffers(ContextRecord& c) {
     const GLint none = 0;
     gl.ClearBufferiv(GL_STENCIL, 0, &none);
   }
-  if (scissor) gl.Enable(GL_SCISSOR_TEST);
   if (discard) gl.Enable(GL_RASTERIZER_DISCARD);
-  gl.ColorMask(color_mask[0], color_mask[1], color_mask[2], color_mask[3]);
+  if (indexed_mask) {
+    gl.ColorMaski(0, color_mask[0], color_mask[1], color_mask[2], color_mask[3]);
+  } else {
+    gl.ColorMask(color_mask[0], color_mask[1], color_mask[2], color_mask[3]);
+  }
   gl.DepthMask(depth_mask);
   gl.StencilMaskSeparate(GL_FRONT, static_cast<GLuint>(stencil_front));
   gl.StencilMaskSeparate(GL_BACK, static_cast<GLuint>(stencil_back));
@@ -325,6 +338,25 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
 
 }  // namespace
 
+ScissorOff::ScissorOff(const GladGLContext& gl)
+    : gl_(gl), indexed_(gl.VERSION_4_1 && gl.IsEnabledi && gl.Enablei && gl.Disablei) {
+  was_ = indexed_ ? gl_.IsEnabledi(GL_SCISSOR_TEST, 0) : gl_.IsEnabled(GL_SCISSOR_TEST);
+  if (indexed_) {
+    gl_.Disablei(GL_SCISSOR_TEST, 0);
+  } else {
+    gl_.Disable(GL_SCISSOR_TEST);
+  }
+}
+
+ScissorOff::~ScissorOff() {
+  if (!was_) return;
+  if (indexed_) {
+    gl_.Enablei(GL_SCISSOR_TEST, 0);
+  } else {
+    gl_.Enable(GL_SCISSOR_TEST);
+  }
+}
+
 ErrorStash::ErrorStash(ContextRecord& c) : c_(c) {
   if (!c_.app_gl.GetError) return;
   for (int i = 0; i < 16; ++i) {
@@ -491,8 +523,7 @@ void fall_back(ContextRecord& c, const std::string& why) {
     GladGLContext& gl = c.app_gl;
     ErrorStash stash(c);
     // What the frame holds so far goes to the real framebuffer, so no frame is lost.
-    const GLboolean scissor = gl.IsEnabled(GL_SCISSOR_TEST);
-    gl.Disable(GL_SCISSOR_TEST);
+    std::optional<ScissorOff> scissor(std::in_place, gl);
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     if (c.gles) {
@@ -506,7 +537,7 @@ void fall_back(ContextRecord& c, const std::string& why) {
     gl.ReadBuffer(c.read_buffer);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.logical_draw);
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.logical_read);
-    if (scissor) gl.Enable(GL_SCISSOR_TEST);
+    scissor.reset();
     restore_clamping(c);
     c.redirected = false;
   }

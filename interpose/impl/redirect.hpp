@@ -21,6 +21,21 @@ class ErrorStash {
   ContextRecord& c_;
 };
 
+// Clears and blits obey the first viewport's scissor only: this turns that one off for our
+// clears and blits and back, leaving the program's other viewports' scissor state alone.
+class ScissorOff {
+ public:
+  explicit ScissorOff(const GladGLContext& gl);
+  ~ScissorOff();
+  ScissorOff(const ScissorOff&) = delete;
+  ScissorOff& operator=(const ScissorOff&) = delete;
+
+ private:
+  const GladGLContext& gl_;
+  bool indexed_;
+  GLboolean was_;
+};
+
 // After the program's context `c` became current on a drawable: redirects a window's default
 // framebuffer into ours (creating or resizing it), or leaves a pbuffer, pixmap or no
 // drawable alone.
