@@ -194,42 +194,40 @@ EGLBoolean hook_eglDestroyContext(EGLDisplay d, EGLContext context) {
   return REAL(eglDestroyContext)(d, context);
 }
 
-EGLSurface hook_eglCreateWindowSurface(EGLDisplay d, EGLConfig config, EGLNativeWindowType window,
-                                       const EGLint* attributes) {
+namespace {
+
+// Every window-surface creation: the real call, then the surface is recorded as a window
+// (redirected at MakeCurrent) with whether it asked for sRGB encoding.
+template <typename Create, typename Window, typename Attribute>
+EGLSurface create_window_surface(Create create, EGLDisplay d, EGLConfig config, Window window,
+                                 const Attribute* attributes) {
+  if (!create) return EGL_NO_SURFACE;
   EGLSurface surface;
   {
     const RealCall real;
-    surface = REAL(eglCreateWindowSurface)(d, config, window, attributes);
+    surface = create(d, config, window, attributes);
   }
   record_window_surface(surface, asks_srgb(attributes));
   return surface;
+}
+
+}  // namespace
+
+EGLSurface hook_eglCreateWindowSurface(EGLDisplay d, EGLConfig config, EGLNativeWindowType window,
+                                       const EGLint* attributes) {
+  return create_window_surface(REAL(eglCreateWindowSurface), d, config, window, attributes);
 }
 
 EGLSurface hook_eglCreatePlatformWindowSurface(EGLDisplay d, EGLConfig config, void* window,
                                                const EGLAttrib* attributes) {
-  auto create = REAL(eglCreatePlatformWindowSurface);
-  if (!create) return EGL_NO_SURFACE;
-  EGLSurface surface;
-  {
-    const RealCall real;
-    surface = create(d, config, window, attributes);
-  }
-  record_window_surface(surface, asks_srgb(attributes));
-  return surface;
+  return create_window_surface(REAL(eglCreatePlatformWindowSurface), d, config, window, attributes);
 }
 
 EGLSurface hook_eglCreatePlatformWindowSurfaceEXT(EGLDisplay d, EGLConfig config, void* window,
                                                   const EGLint* attributes) {
-  auto create =
-      REAL_AS(PFNEGLCREATEPLATFORMWINDOWSURFACEEXTPROC, eglCreatePlatformWindowSurfaceEXT);
-  if (!create) return EGL_NO_SURFACE;
-  EGLSurface surface;
-  {
-    const RealCall real;
-    surface = create(d, config, window, attributes);
-  }
-  record_window_surface(surface, asks_srgb(attributes));
-  return surface;
+  return create_window_surface(
+      REAL_AS(PFNEGLCREATEPLATFORMWINDOWSURFACEEXTPROC, eglCreatePlatformWindowSurfaceEXT), d,
+      config, window, attributes);
 }
 
 EGLBoolean hook_eglDestroySurface(EGLDisplay d, EGLSurface surface) {
