@@ -1,4 +1,4 @@
-// Further reduction passes: combine blocks of (sum, min, max, count) texels, and add up the
+// Further reduction passes: combine blocks of (sum, min, max, max channel) texels, and add up the
 // sanitising counts (integers: exact for any frame size).
 uniform sampler2D u_stats;
 uniform usampler2D u_counts;
@@ -15,7 +15,7 @@ void main() {
   for (int y = origin.y; y < end.y; ++y) {
     for (int x = origin.x; x < end.x; ++x) {
       vec4 s = texelFetch(u_stats, ivec2(x, y), 0);
-      acc = vec4(acc.x + s.x, min(acc.y, s.y), max(acc.z, s.z), acc.w + s.w);
+      acc = vec4(acc.x + s.x, min(acc.y, s.y), max(acc.z, s.z), max(acc.w, s.w));
       counts += texelFetch(u_counts, ivec2(x, y), 0);
     }
   }

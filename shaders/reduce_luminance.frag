@@ -1,14 +1,19 @@
 // First reduction pass, straight from the input image: each output texel holds, over its
-// block of input pixels, (sum of log(delta + Lw), min Lw, max Lw, pixel count). Sums, not
+// block of input pixels, (sum of log(delta + Lw), min Lw, max Lw, largest channel). Sums, not
 // means, so blocks cut by the image edge carry no weight they do not have (no NPOT bias).
 // The second output counts the samples sanitising replaced: (NaN, +Inf, -Inf, negative).
+// With u_step (zones = auto) a third holds the block's largest step |Lw(right or upper
+// neighbour) - Lw|, one row and column beyond the block read for it.
 uniform sampler2D u_input;
 uniform ivec2 u_size;   // input size
 uniform int u_block;    // block side
 uniform float u_delta;
 uniform float u_largest_finite;
+uniform bool u_step;
 layout(location = 0) out vec4 o_stats;
 layout(location = 1) out uvec4 o_counts;
+layout(location = 2) out vec4 o_step;
+const int kStepBlock = 8;  // u_step: the pipeline's block side (kReductionBlock)
 
 
 void main() {
@@ -17,17 +22,50 @@ void main() {
   float sum = 0.0;
   float lo = 3.402823466e38;
   float hi = 0.0;
+  float channel = 0.0;
   uvec4 counts = uvec4(0u);
-  for (int y = origin.y; y < end.y; ++y) {
-    for (int x = origin.x; x < end.x; ++x) {
-      vec3 raw = texelFetch(u_input, ivec2(x, y), 0).rgb;
-      counts += classify(raw.r) + classify(raw.g) + classify(raw.b);
-      float lw = luminance(linear_input(raw, u_largest_finite));
-      sum += log(u_delta + lw);
-      lo = min(lo, lw);
-      hi = max(hi, lw);
+  float step = 0.0;
+  if (!u_step) {
+    for (int y = origin.y; y < end.y; ++y) {
+      for (int x = origin.x; x < end.x; ++x) {
+        vec3 raw = texelFetch(u_input, ivec2(x, y), 0).rgb;
+        counts += classify(raw.r) + classify(raw.g) + classify(raw.b);
+        vec3 c = linear_input(raw, u_largest_finite);
+        float lw = luminance(c);
+        channel = max(channel, max(c.r, max(c.g, c.b)));
+        sum += log(u_delta + lw);
+        lo = min(lo, lw);
+        hi = max(hi, lw);
+      }
+    }
+  } else {
+    // Fixed bounds (8x8 blocks and one more row and column), so that the compiler unrolls
+    // the loops and the previous row stays in registers.
+    float below[kStepBlock + 1];
+    for (int j = 0; j <= kStepBlock; ++j) {
+      float left = 0.0;
+      for (int i = 0; i <= kStepBlock; ++i) {
+        ivec2 q = origin + ivec2(i, j);
+        if (q.x >= u_size.x || q.y >= u_size.y) continue;
+        vec3 raw = texelFetch(u_input, q, 0).rgb;
+        vec3 c = linear_input(raw, u_largest_finite);
+        float lw = luminance(c);
+        bool inside = i < kStepBlock && j < kStepBlock;
+        if (inside) {
+          counts += classify(raw.r) + classify(raw.g) + classify(raw.b);
+          channel = max(channel, max(c.r, max(c.g, c.b)));
+          sum += log(u_delta + lw);
+          lo = min(lo, lw);
+          hi = max(hi, lw);
+        }
+        if (i > 0 && j < kStepBlock) step = max(step, abs(lw - left));
+        if (j > 0 && i < kStepBlock) step = max(step, abs(lw - below[i]));
+        below[i] = lw;
+        left = lw;
+      }
     }
   }
-  o_stats = vec4(sum, lo, hi, float((end.x - origin.x) * (end.y - origin.y)));
+  o_stats = vec4(sum, lo, hi, channel);
   o_counts = counts;
+  o_step = vec4(step, 0.0, 0.0, 0.0);
 }

@@ -2,7 +2,9 @@
 // the local one from V_m (Eq. 5), colour recovery (Eq. 6), then the output encoding.
 uniform sampler2D u_input;
 uniform bool u_local;
-uniform sampler2D u_selection;  // local operator: (V_m, assigned)
+uniform sampler2D u_selection;  // local operator: (V_m, 1)
+uniform bool u_blocks;          // zones = auto: u_unsettled says which 8x8 blocks have V_m;
+uniform sampler2D u_unsettled;  // the others (settled) take V = L
 uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
 uniform float u_key;
 uniform int u_white_mode;   // 0: inf, 1: max scaled luminance, 2: u_white
@@ -36,8 +38,9 @@ void main() {
   float inv_white2 = (u_white_mode == 0 || white <= 0.0) ? 0.0 : 1.0 / (white * white);
   // Locally, L is taken as the blurs stored it (clamped to the largest fp16 value in fp16
   // storage), so that a spike beyond it keeps the reference's ratio L / (1 + V).
-  float ld = u_local ? min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x)
-                     : (l / (1.0 + l)) * (1.0 + l * inv_white2);
+  bool local = u_local && (!u_blocks || texelFetch(u_unsettled, p / 8, 0).x > 0.5);
+  float ld = local ? min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x)
+                   : (l / (1.0 + l)) * (1.0 + l * inv_white2);
   // GLSL leaves pow(0, 0) undefined; Eq. 6 with saturation 0 is grey Ld.
   vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(c / lw, vec3(u_saturation));
   vec3 rgb = lw > 0.0 ? chroma * ld : vec3(0.0);

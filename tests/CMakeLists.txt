@@ -23,6 +23,7 @@ hdrshim_test(reference_tests
   reference/global_operator_test.cpp
   reference/gaussian_test.cpp
   reference/local_operator_test.cpp
+  reference/adaptive_zones_test.cpp
   reference/color_recovery_test.cpp
   reference/adaptation_test.cpp
   reference/encode_test.cpp
@@ -57,7 +58,8 @@ target_link_libraries(peer_tests PRIVATE test_support GTest::gtest_main)
 target_compile_definitions(peer_tests PRIVATE PEERS_RESULTS="${PEERS_OUT}/results.json")
 gtest_discover_tests(peer_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED peers)
 
-hdrshim_test(gpu_tests gpu/global_pipeline_test.cpp gpu/local_pipeline_test.cpp gpu/state_test.cpp gpu/tm_test.cpp)
+hdrshim_test(gpu_tests gpu/global_pipeline_test.cpp gpu/local_pipeline_test.cpp gpu/auto_zones_test.cpp
+             gpu/state_test.cpp gpu/tm_test.cpp)
 target_link_libraries(gpu_tests PRIVATE OpenGL::EGL OpenGL::GL)
 
 add_test(NAME tm_example COMMAND tm_example)

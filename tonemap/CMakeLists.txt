@@ -6,6 +6,7 @@ add_library(tonemap
   reference/global_operator.cpp
   reference/gaussian.cpp
   reference/local_operator.cpp
+  reference/settled_blocks.cpp
   reference/color_recovery.cpp
   reference/adaptation.cpp
   reference/encode.cpp

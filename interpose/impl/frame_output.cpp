@@ -39,23 +39,27 @@ void copy_flipped(const std::vector<Pixel>& rgba, int width, int height, tonemap
 
 nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_input) {
   const tonemap::gpu::FrameStatistics s = c.pipeline->last_statistics();
-  nlohmann::json j = {{"context", c.number},
-                      {"api", api_name(c.api)},
-                      {"frame", c.frames},
-                      {"dt", dt},
-                      {"width", c.width},
-                      {"height", c.height},
-                      {"input", srgb_input ? "srgb" : "linear"},
-                      {"zones", settings().params.zones},
-                      {"log_average", s.log_average},
-                      {"adapted_luminance", s.key_luminance},
-                      {"min_luminance", s.min_luminance},
-                      {"max_luminance", s.max_luminance},
-                      {"sanitized",
-                       {{"nan", s.sanitized.nan},
-                        {"positive_infinity", s.sanitized.positive_infinity},
-                        {"negative_infinity", s.sanitized.negative_infinity},
-                        {"negative", s.sanitized.negative}}}};
+  nlohmann::json j = {
+      {"context", c.number},
+      {"api", api_name(c.api)},
+      {"frame", c.frames},
+      {"dt", dt},
+      {"width", c.width},
+      {"height", c.height},
+      {"input", srgb_input ? "srgb" : "linear"},
+      {"zones", settings().params.auto_zones ? nlohmann::json("auto")
+                                             : nlohmann::json(settings().params.zones)},
+      {"zones_run", s.zones_run},
+      {"passes", s.passes},
+      {"log_average", s.log_average},
+      {"adapted_luminance", s.key_luminance},
+      {"min_luminance", s.min_luminance},
+      {"max_luminance", s.max_luminance},
+      {"sanitized",
+       {{"nan", s.sanitized.nan},
+        {"positive_infinity", s.sanitized.positive_infinity},
+        {"negative_infinity", s.sanitized.negative_infinity},
+        {"negative", s.sanitized.negative}}}};
   nlohmann::json ms = nlohmann::json::object();
   for (const auto& [stage, value] : c.pipeline->last_stage_ms()) ms[stage] = value;
   j["gpu_ms"] = ms;

@@ -308,8 +308,7 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     c.pipeline->set_parameters(s.params, s.adaptation, s.precision, s.blur);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
     log(LogLevel::Info, context_label(c) + ": tone mapping " + std::to_string(c.width) + "x" +
-                            std::to_string(c.height) + ", " + std::to_string(s.params.zones) +
-                            " zones");
+                            std::to_string(c.height) + ", " + s.params.zones_text() + " zones");
   }
   c.pipeline->set_input_encoding(srgb);
   if (c.samples > 1) resolve_in_private(c);

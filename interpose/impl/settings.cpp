@@ -116,10 +116,18 @@ Settings parse() {
     checked<ToneMapParams>(s.params, [&](ToneMapParams& p) { p.key = number(v, "> 0"); });
   });
   read("HDRSHIM_ZONES", "0", [&](const std::string& v) {
+    if (v == "auto") {
+      s.params.set_zones(v);
+      return;
+    }
     const auto z = parse_integer(v);
     if (!z || *z < 0 || *z > tonemap::kMaxZones)
-      throw std::invalid_argument("expected an integer from 0 to 8");
+      throw std::invalid_argument("expected an integer from 0 to 8, or auto");
     s.params.zones = static_cast<int>(*z);
+  });
+  read("HDRSHIM_ZONE_TOLERANCE", "0.00392 (1/255)", [&](const std::string& v) {
+    checked<ToneMapParams>(s.params,
+                           [&](ToneMapParams& p) { p.zone_tolerance = number(v, "in (0, 1]"); });
   });
   read("HDRSHIM_EPSILON", "0.05", [&](const std::string& v) {
     checked<ToneMapParams>(s.params, [&](ToneMapParams& p) { p.epsilon = number(v, "> 0"); });

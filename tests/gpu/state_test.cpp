@@ -32,9 +32,9 @@ TEST_P(GpuState, ProcessingLeavesTheApplicationsStateAndNoError) {
   ASSERT_GE(gl_state::value_count(before), 100u);
   ASSERT_NE(before.at("program")[0], 0);
   const tonemap::Image image = tonemap::read_image(test::data_path("hdr/studio.exr"));
-  for (int zones : {0, 8}) {
+  for (const char* zones : {"0", "8", "auto"}) {
     tonemap::ToneMapParams params;
-    params.zones = zones;
+    params.set_zones(zones);
     pipeline->set_parameters(params, {}, tonemap::gpu::Precision::Fp16,
                              tonemap::gpu::BlurMethod::Pyramid);
     pipeline->process_linear(image, 0.0, true);
@@ -76,9 +76,9 @@ TEST(GpuTexture, TextureInFramebufferOutEqualsTheUploadPath) {
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, textures[1], 0);
   ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
 
-  for (int zones : {0, 8}) {
+  for (const char* zones : {"0", "8", "auto"}) {
     tonemap::ToneMapParams params;
-    params.zones = zones;
+    params.set_zones(zones);
     pipeline->set_parameters(params);
     const tonemap::ImageD expected = pipeline->process_linear(image, 0.0, true);
     pipeline->process_texture(textures[0], image.width, image.height, 0.0, true, fbo);

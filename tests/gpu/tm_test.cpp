@@ -130,10 +130,31 @@ TEST_F(TmApi, TheLocalOperatorExistsOnlyWhileFramesUseIt) {
   ASSERT_EQ(tmSetZones(8), TM_OK);
   ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
   const size_t local = live_objects();
-  EXPECT_GE(local, global + 3 + 12) << "three programs, six targets (texture + framebuffer)";
+  EXPECT_GE(local, global + 3 + 10 + 1)
+      << "three programs, five targets (texture + framebuffer), a stencil renderbuffer";
   ASSERT_EQ(tmSetZones(0), TM_OK);
   ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
   EXPECT_EQ(live_objects(), global);
+  tmShutdown();
+}
+
+// zones = auto adds its own: three programs, two block targets, the step texture and the
+// occlusion queries; back to fixed zones they go.
+TEST_F(TmApi, AutoZonesObjectsExistOnlyWhileFramesUseThem) {
+  ASSERT_EQ(tmInit(loader(), 64, 32), TM_OK) << tmGetErrorMessage();
+  ASSERT_EQ(tmSetZones(8), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  const size_t eight = live_objects();
+  ASSERT_EQ(tmSetZones(TM_ZONES_AUTO), TM_OK);
+  EXPECT_EQ(tmGetZones(), TM_ZONES_AUTO);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  EXPECT_GE(live_objects(), eight + 3 + 4 + 1 + 1);
+  ASSERT_EQ(tmSetZones(8), TM_OK);
+  ASSERT_EQ(tmCompress(1.0 / 60), TM_OK);
+  EXPECT_EQ(live_objects(), eight);
+  EXPECT_EQ(tmSetZones(-2), TM_ERROR_INVALID_VALUE);
   tmShutdown();
 }
 

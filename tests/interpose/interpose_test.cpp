@@ -240,6 +240,30 @@ TEST_F(Osmesa, LocalOperatorMatchesTheReference) {
   expect_capture_matches_reference(dir.file("capture"), 2, 8);
 }
 
+// zones = auto under the shim: the frame matches the 8-zone reference to one code, and the
+// statistics say how many scales ran.
+TEST_F(Osmesa, AutoZonesMatchTheReferenceAndReportTheirWork) {
+  const auto r = run_with(with(kExact, {{"HDRSHIM_ZONES", "auto"},
+                                        {"HDRSHIM_PRECISION", "fp32"},
+                                        {"HDRSHIM_STATS", dir.file("stats.jsonl")},
+                                        {"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}),
+                          scene("auto.ppm", 3));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_capture_matches_reference(dir.file("capture"), 2, 8);
+  const auto lines = lines_of(dir.file("stats.jsonl"));
+  ASSERT_EQ(lines.size(), 3u);
+  const auto last = nlohmann::json::parse(lines.back());
+  EXPECT_EQ(last["zones"], "auto");
+  EXPECT_GE(last["zones_run"].get<int>(), 1);  // the bands' edges need the local operator
+  EXPECT_GT(last["passes"].get<int>(), 8);
+  const auto bad =
+      run_with(with(kExact, {{"HDRSHIM_ZONES", "automatic"}, {"HDRSHIM_ZONE_TOLERANCE", "2"}}),
+               scene("bad.ppm"));
+  ASSERT_EQ(bad.exit_code, 0) << bad.output;
+  EXPECT_NE(bad.output.find("HDRSHIM_ZONES='automatic'"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("HDRSHIM_ZONE_TOLERANCE='2'"), std::string::npos) << bad.output;
+}
+
 TEST_F(Osmesa, StatisticsLinesDescribeEveryFrame) {
   const auto r =
       run_with(with(kExact, {{"HDRSHIM_STATS", dir.file("stats.jsonl")}}), scene("s.ppm", 4));
@@ -535,6 +559,8 @@ TEST(Launcher, SetsTheVariablesAndPreloadsOnce) {
 
 TEST(Launcher, UsageErrorsExitWithTwo) {
   EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --zones 9 -- true").exit_code, 2);
+  EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --zones auto -- true").exit_code, 0);
+  EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --zone-tolerance 0 -- true").exit_code, 2);
   EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --precision fp8 -- true").exit_code, 2);
   EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " -- /nonexistent/program").exit_code, 127);
 }

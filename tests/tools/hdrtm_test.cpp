@@ -211,7 +211,7 @@ TEST(HdrtmMap, BadArgumentsAreUsageErrors) {
     std::string args, message;
   } cases[] = {
       {"map " + in + " -o " + dir.file("o.png") + " --zones 9",
-       "--zones: Value 9 not in range 0 to 8"},
+       "--zones: expected 'auto' or 0..8, got '9'"},
       {"map " + in + " -o " + dir.file("o.png") + " --key -1", "--key"},
       {"map " + in + " " + in + " -o " + dir.file("o.png"),
        "several inputs need an output pattern with a frame number"},

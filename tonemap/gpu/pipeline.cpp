@@ -18,6 +18,8 @@ namespace tonemap::gpu {
 namespace {
 
 constexpr int kReductionBlock = 8;  // each reduction texel sums an 8x8 block
+// zones = auto decides per reduction block, as the reference does.
+static_assert(kReductionBlock == tonemap::kSettleBlock);
 // A statistics slot: the state texel, the range texel (4 floats each), the counts (4 uints).
 constexpr GLsizeiptr kStatisticsBytes = 8 * sizeof(float) + 4 * sizeof(GLuint);
 
@@ -38,6 +40,50 @@ double pyramid_scale(int zone, int level) {
   const double f = std::ldexp(1.0, 2 * level);  // 4^k
   const double low = (sigma * sigma + 1.0 / 12.0 - (f - 1.0) / 12.0 - f / 6.0) / f - 1.0 / 12.0;
   return 4.0 * std::sqrt(std::max(low, 0.0625));
+}
+
+// How far (pixels) the blur of `zone` reaches: the kernel's radius, or at pyramid level k
+// the low-resolution radius r plus the box and the bilinear tap, within 2^k (r + 1.5).
+int blur_reach(int zone, BlurMethod method) {
+  const int k = method == BlurMethod::Pyramid ? pyramid_level(zone) : 0;
+  if (k == 0) return tonemap::gaussian_radius(tonemap::zone_scale(zone));
+  return (tonemap::gaussian_radius(pyramid_scale(zone, k)) + 2) << k;
+}
+
+// The mean L1 offset sum_u W(p, u) (|ux - px| + |uy - py|) of the blur of `zone` as computed
+// here: the reference's kernel, or for the pyramid the box, the low-resolution kernel and the
+// bilinear taps, followed in 1-D at every phase of p (the largest kept). zones = auto bounds
+// |V - L| by it times the largest step between neighbours.
+double blur_mean_offset(int zone, BlurMethod method) {
+  const int k = method == BlurMethod::Pyramid ? pyramid_level(zone) : 0;
+  const std::vector<double> w =
+      tonemap::gaussian_kernel(k == 0 ? tonemap::zone_scale(zone) : pyramid_scale(zone, k));
+  const int r = static_cast<int>(w.size() / 2);
+  if (k == 0) {
+    double mean = 0;
+    for (int i = -r; i <= r; ++i) mean += w[i + r] * std::abs(i);
+    return 2 * mean;
+  }
+  const int f = 1 << k;
+  double most = 0;
+  for (int phase = 0; phase < f; ++phase) {
+    const double p = phase;  // a pixel of low-resolution texel 0, far from any edge
+    const double u = (p + 0.5) / f - 0.5;
+    const int i0 = static_cast<int>(std::floor(u));
+    const double t = u - i0;
+    double mean = 0;
+    for (int tap = 0; tap < 2; ++tap) {
+      const double tap_weight = tap == 0 ? 1 - t : t;
+      for (int m = -r; m <= r; ++m) {
+        const int texel = i0 + tap + m;  // covers full-resolution pixels texel * f .. + f - 1
+        double offsets = 0;
+        for (int x = texel * f; x < texel * f + f; ++x) offsets += std::abs(x - p);
+        mean += tap_weight * w[m + r] * offsets / f;
+      }
+    }
+    most = std::max(most, mean);
+  }
+  return 2 * most;
 }
 
 // A colour texture with its framebuffer (reduction levels: a second, integer one).
@@ -61,6 +107,7 @@ struct Pipeline::Impl {
   bool use_compute = false;
   bool reduction_measured = false;  // Auto: both paths timed for this frame size
   GLuint scaled_luminance = 0, gaussian = 0, local_zone = 0, downsample = 0, upsample = 0;
+  GLuint zone_window = 0, zone_settle = 0, zone_stencil = 0;  // zones = auto
   GLuint input = 0;   // ours, for images uploaded from the CPU
   GLuint source = 0;  // what this frame's passes read: `input` or the caller's texture
   int uploaded_width = 0, uploaded_height = 0;
@@ -71,10 +118,28 @@ struct Pipeline::Impl {
   bool has_state = false;
   Target output;
   GLenum output_format = 0;
-  // The local operator's buffers: L, the horizontal blur, V_i and V_{i+1}, and the
-  // selection (V_m, assigned) ping-pong. Empty while zones == 0.
-  Target scaled, blur_tmp, blurred[2], selection[2];
-  int current_blur = 0, current_selection = 0;
+  // The local operator's buffers: L, the horizontal blur, V_i and V_{i+1}, the selection
+  // (V_m, 1), and a stencil buffer shared by the last three that closes each pixel once its
+  // zone is found. Empty while zones == 0.
+  Target scaled, blur_tmp, blurred[2], selection;
+  GLuint stencil = 0;  // renderbuffer, DEPTH24_STENCIL8
+  int current_blur = 0;
+  // zones = auto, per 8x8 block: the window along x, and whether some scale could still
+  // change the block. Empty unless zones = auto.
+  Target window_tmp, unsettled;
+  GLuint step = 0;           // R32F beside the first reduction level: each block's largest step
+  bool conditional = false;  // conditional rendering exists
+  bool inverted = false;     // and its inverted modes (OpenGL 4.5)
+  // Which pyramid levels this frame has built (they are built as the scales need them).
+  int levels_built = 0;
+  // The passes of this frame: [0] unconditional, [r + 1] in conditional region r.
+  std::vector<int> pass_counts = {0};
+  bool region_open = false;
+  // zones = auto, from the newest frame that has reached the CPU: every block was settled.
+  // Then the next frame checks once whether the local operator is needed at all, not once a
+  // step (each check waits for the GPU on a deferred renderer); the result is the same.
+  bool last_settled = false;
+  bool stepwise = false;  // this frame checks after each step
   Precision precision = Precision::Fp16;
   BlurMethod blur_method = BlurMethod::Exact;
   GLenum local_format = 0;
@@ -93,11 +158,19 @@ struct Pipeline::Impl {
   struct StatisticsSlot {
     GLuint buffer = 0;
     GLsync fence = nullptr;
+    // The frame's local-operator work, resolved once its queries have results.
+    std::vector<GLuint> queries;  // zones = auto: settled blocks, then pixels open per step
+    int used_queries = 0;
+    std::vector<int> pass_counts;
+    int zones = 0;
+    long long blocks = 0;
+    bool stepwise = false;
   };
   StatisticsSlot statistics_slots[2];
   int next_slot = 0;
   // Timer queries: one per pass while timing is on, summed per stage after the frame.
   bool timing = false;
+  bool per_stage = true;  // else one query spans the frame ("frame")
   std::vector<GLuint> query_pool;
   std::vector<std::pair<std::string, GLuint>> queries;
   std::map<std::string, double> stage_ms;
@@ -106,6 +179,8 @@ struct Pipeline::Impl {
 
   void begin(const char* stage) {
     if (!timing) return;
+    // Consecutive passes of one stage share a query: each query ends with a glFinish.
+    if (query_open && (!per_stage || queries.back().first == stage)) return;
     end();
     if (queries.size() == query_pool.size()) {
       GLuint q = 0;
@@ -162,20 +237,49 @@ struct Pipeline::Impl {
     for (StatisticsSlot& slot : statistics_slots) {
       if (slot.fence) gl.DeleteSync(slot.fence);
       gl.DeleteBuffers(1, &slot.buffer);
+      if (!slot.queries.empty())
+        gl.DeleteQueries(static_cast<GLsizei>(slot.queries.size()), slot.queries.data());
     }
     gl.DeleteTextures(1, &input);
     gl.DeleteVertexArrays(1, &vao);
   }
 
   void release_local() {
-    for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1], &selection[0], &selection[1]})
-      release(*t);
+    for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1], &selection}) release(*t);
+    gl.DeleteRenderbuffers(1, &stencil);
+    stencil = 0;
     release_levels();
+    release_auto();
     for (GLuint* program : {&scaled_luminance, &gaussian, &local_zone}) {
       gl.DeleteProgram(*program);
       *program = 0;
     }
     local_format = 0;
+  }
+
+  void release_auto() {
+    release(window_tmp);
+    release(unsettled);
+    if (step && !reduction.empty()) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, reduction[0].framebuffer);
+      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, 0, 0);
+      const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+      gl.DrawBuffers(2, buffers);
+    }
+    gl.DeleteTextures(1, &step);
+    step = 0;
+    // The occlusion queries are zones = auto's too: a frame still using them is read first.
+    for (StatisticsSlot& slot : statistics_slots) {
+      if (slot.queries.empty()) continue;
+      if (slot.fence) collect_statistics(slot, true);
+      gl.DeleteQueries(static_cast<GLsizei>(slot.queries.size()), slot.queries.data());
+      slot.queries.clear();
+      slot.used_queries = 0;
+    }
+    for (GLuint* program : {&zone_window, &zone_settle, &zone_stencil}) {
+      gl.DeleteProgram(*program);
+      *program = 0;
+    }
   }
 
   void release_levels() {
@@ -283,10 +387,43 @@ struct Pipeline::Impl {
         const GLenum pair = precision == Precision::Fp16 ? GL_RG16F : GL_RG32F;
         for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1]})
           *t = make_target(width, height, wanted, GL_RED, GL_FLOAT);
-        for (Target* t : {&selection[0], &selection[1]})
-          *t = make_target(width, height, pair, GL_RG, GL_FLOAT);
+        selection = make_target(width, height, pair, GL_RG, GL_FLOAT);
+        gl.GenRenderbuffers(1, &stencil);
+        gl.BindRenderbuffer(GL_RENDERBUFFER, stencil);
+        gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+        gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
+        for (Target* t : {&blurred[0], &blurred[1], &selection}) {
+          gl.BindFramebuffer(GL_FRAMEBUFFER, t->framebuffer);
+          gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                     stencil);
+          const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+          if (status != GL_FRAMEBUFFER_COMPLETE) {
+            release_local();
+            throw GpuError("the local operator's stencil buffer is incomplete (status " +
+                           hex_code(status) + ")");
+          }
+        }
       }
       local_format = wanted;
+    }
+    const bool auto_wanted = wanted && params.auto_zones;
+    if (auto_wanted != (unsettled.texture != 0)) {
+      release_auto();
+      if (auto_wanted) {
+        const std::string header = version_header(gles);
+        zone_window = build_program(gl, header, "zone_window.frag");
+        zone_settle = build_program(gl, header, "zone_settle.frag");
+        zone_stencil = build_program(gl, header, "zone_stencil.frag");
+        const int w = reduction[0].width, h = reduction[0].height;
+        window_tmp = make_target(w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
+        unsettled = make_target(w, h, GL_R8, GL_RED, GL_UNSIGNED_BYTE);
+        step = make_texture(w, h, GL_R32F, GL_RED, GL_FLOAT);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, reduction[0].framebuffer);
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, step, 0);
+        const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
+                                   GL_COLOR_ATTACHMENT2};
+        gl.DrawBuffers(3, buffers);
+      }
     }
     const int needed =
         wanted && blur_method == BlurMethod::Pyramid ? pyramid_level(params.zones - 1) : 0;
@@ -344,18 +481,65 @@ struct Pipeline::Impl {
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
     gl.Viewport(0, 0, t.width, t.height);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    ++pass_counts.back();
   }
+
+  // What follows, up to the next region, runs only if `query` counted samples: on the GPU,
+  // without the CPU waiting for it. Without conditional rendering everything runs.
+  void begin_region(GLuint query) {
+    end_region();
+    pass_counts.push_back(0);
+    if (!conditional) return;
+    if (gles) {
+      gl.BeginConditionalRenderNV(query, GL_QUERY_WAIT_NV);
+    } else {
+      gl.BeginConditionalRender(query, GL_QUERY_WAIT);
+    }
+    region_open = true;
+  }
+
+  void end_region() {
+    if (!region_open) return;
+    (gles ? gl.EndConditionalRenderNV : gl.EndConditionalRender)();
+    region_open = false;
+  }
+
+  // The next occlusion query of this frame's slot (GL: samples; ES: any sample).
+  GLuint begin_occlusion() {
+    StatisticsSlot& slot = statistics_slots[next_slot];
+    if (slot.used_queries == static_cast<int>(slot.queries.size())) {
+      GLuint q = 0;
+      gl.GenQueries(1, &q);
+      slot.queries.push_back(q);
+    }
+    const GLuint q = slot.queries[slot.used_queries++];
+    gl.BeginQuery(gles ? GL_ANY_SAMPLES_PASSED : GL_SAMPLES_PASSED, q);
+    return q;
+  }
+
+  void end_occlusion() { gl.EndQuery(gles ? GL_ANY_SAMPLES_PASSED : GL_SAMPLES_PASSED); }
 
   GLint at(GLuint program, const char* name) { return gl.GetUniformLocation(program, name); }
 
   void run(double dt, bool reset, Encoding encoding, unsigned seed, const Target& destination) {
     gl.BindVertexArray(vao);
+    // This frame's slot: a frame still in it (two behind) is collected before its queries
+    // are reused.
+    StatisticsSlot& slot = statistics_slots[next_slot];
+    if (slot.fence) collect_statistics(slot, true);
+    slot.used_queries = 0;
+    pass_counts.assign(1, 0);
+    levels_built = 0;
+    stepwise = false;
 
     // Log-average and range: block sums straight from the input, then down to 1x1.
     if (reduction_path == Pipeline::ReductionPath::Auto && !reduction_measured) choose_reduction();
+    pass_counts.assign(1, 0);  // the trial reductions are not the frame's
+    if (!per_stage) begin("frame");
     begin("reduction");
     if (use_compute) {
       reduce_with_compute();
+      ++pass_counts.back();
     } else {
       reduce_with_fragments();
     }
@@ -391,21 +575,45 @@ struct Pipeline::Impl {
     current_state = next;
     has_state = true;
 
-    if (params.zones > 0) run_local();
+    const GLuint settled_query = params.zones > 0 ? run_local() : 0;
 
-    // The operator and the output encoding.
+    // The operator and the output encoding. zones = auto: the global operator when every
+    // block is settled (only then, with inverted conditions; else always, and overwritten),
+    // the local one when some block is not.
     begin("tone_map");
+    if (settled_query) {
+      if (inverted) gl.BeginConditionalRender(settled_query, GL_QUERY_WAIT_INVERTED);
+      draw_tone_map(encoding, seed, destination, false);
+      if (inverted) gl.EndConditionalRender();
+      begin_region(settled_query);
+      draw_tone_map(encoding, seed, destination, true);
+      end_region();
+      pass_counts.pop_back();
+    } else {
+      draw_tone_map(encoding, seed, destination, params.zones > 0);
+    }
+    ++pass_counts.front();  // one tone map a frame (two where the local overwrites the global)
+    if (timing) collect();
+
+    queue_statistics();
+  }
+
+  void draw_tone_map(Encoding encoding, unsigned seed, const Target& destination, bool local) {
     gl.UseProgram(tone_map);
     bind_texture(0, source);
     bind_texture(1, state[current_state].texture);
     const GLuint p = tone_map;
-    bind_texture(2, params.zones > 0 ? selection[current_selection].texture : 0);
+    bind_texture(2, local ? selection.texture : 0);
+    bind_texture(3, local ? unsettled.texture : 0);
     gl.Uniform1i(at(p, "u_selection"), 2);
-    gl.Uniform1i(at(p, "u_local"), params.zones > 0);
+    gl.Uniform1i(at(p, "u_unsettled"), 3);
+    gl.Uniform1i(at(p, "u_local"), local);
+    gl.Uniform1i(at(p, "u_blocks"), local && params.auto_zones);
     gl.Uniform1i(at(p, "u_input"), 0);
     gl.Uniform1i(at(p, "u_state"), 1);
     gl.Uniform1f(at(p, "u_key"), static_cast<float>(params.key));
-    gl.Uniform1i(at(p, "u_white_mode"), static_cast<int>(params.white.mode));
+    // Burn-out is the global operator's alone (zones = 0).
+    gl.Uniform1i(at(p, "u_white_mode"), params.zones > 0 ? 0 : static_cast<int>(params.white.mode));
     gl.Uniform1f(at(p, "u_white"), static_cast<float>(params.white.value));
     gl.Uniform1f(at(p, "u_saturation"), static_cast<float>(params.saturation));
     gl.Uniform1f(at(p, "u_largest_finite"), FLT_MAX);
@@ -413,18 +621,20 @@ struct Pipeline::Impl {
     gl.Uniform1i(at(p, "u_input_srgb"), input_srgb);
     gl.Uniform1i(at(p, "u_encoding"), static_cast<int>(encoding));
     gl.Uniform1ui(at(p, "u_seed"), seed);
-    draw_into(destination);
-    if (timing) collect();
-
-    queue_statistics();
+    gl.BindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
+    gl.Viewport(0, 0, destination.width, destination.height);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);  // counted by run
   }
 
-  // Packs this frame's state and range texels into the next slot; a slot still in flight
-  // (two frames behind) is collected first.
+  // Packs this frame's state and range texels into its slot (`run` emptied it), with what
+  // its queries will need to be read.
   void queue_statistics() {
     StatisticsSlot& slot = statistics_slots[next_slot];
     next_slot = 1 - next_slot;
-    if (slot.fence) collect_statistics(slot, true);
+    slot.pass_counts = pass_counts;
+    slot.zones = params.zones;
+    slot.stepwise = stepwise;
+    slot.blocks = static_cast<long long>(reduction[0].width) * reduction[0].height;
     if (!slot.buffer) {
       gl.GenBuffers(1, &slot.buffer);
       gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
@@ -466,9 +676,40 @@ struct Pipeline::Impl {
                     v[6],
                     v[5],
                     {counts[0], counts[1], counts[2], counts[3]}};
+      collect_work(slot);
     }
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     return mapped != nullptr;
+  }
+
+  // Which regions ran, from the slot's occlusion queries (done: the fence has passed):
+  // query 0 counts unsettled blocks and opens region 0 (scales 0 and 1), query j counts the
+  // pixels still open after step j - 1 and opens region j.
+  void collect_work(const StatisticsSlot& slot) {
+    std::vector<GLuint> results(slot.used_queries, 1);
+    for (int j = 0; j < slot.used_queries; ++j) {
+      gl.GetQueryObjectuiv(slot.queries[j], GL_QUERY_RESULT, &results[j]);
+    }
+    int passes = slot.pass_counts.empty() ? 0 : slot.pass_counts[0];
+    int zones = slot.zones;
+    if (slot.used_queries > 0) {
+      int regions = 0;
+      while (regions < slot.used_queries && (!conditional || results[regions] > 0)) ++regions;
+      for (int r = 0; r < regions && r + 1 < static_cast<int>(slot.pass_counts.size()); ++r)
+        passes += slot.pass_counts[r + 1];
+      // Region 0 computes scales 0 and 1 (one with Z = 1), region j >= 1 scale j + 1, the last
+      // region only the closing selection.
+      zones = regions == 0 ? 0 : slot.stepwise ? std::min(slot.zones, regions + 1) : slot.zones;
+      last_settled = regions == 0;
+    } else {
+      for (size_t r = 1; r < slot.pass_counts.size(); ++r) passes += slot.pass_counts[r];
+    }
+    statistics.zones_run = zones;
+    statistics.passes = passes;
+    statistics.blocks = slot.used_queries > 0 ? slot.blocks : 0;
+    statistics.unsettled_blocks = slot.used_queries == 0 ? 0
+                                  : gles                 ? -1
+                                                         : static_cast<long long>(results[0]);
   }
 
   // The newest statistics that have arrived without waiting (the older slot first).
@@ -489,6 +730,7 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(reduce_luminance, "u_delta"), static_cast<float>(params.delta));
     gl.Uniform1f(at(reduce_luminance, "u_largest_finite"), FLT_MAX);
     gl.Uniform1i(at(reduce_luminance, "u_input_srgb"), input_srgb);
+    gl.Uniform1i(at(reduce_luminance, "u_step"), step != 0);
     draw_into(reduction[0]);
   }
 
@@ -531,8 +773,8 @@ struct Pipeline::Impl {
   void reduce_with_compute() {
     struct ImageBinding {
       GLint name = 0, level = 0, layered = 0, layer = 0, access = GL_READ_ONLY, format = GL_R32F;
-    } saved[2];
-    for (GLuint u = 0; u < 2; ++u) {
+    } saved[3];
+    for (GLuint u = 0; u < 3; ++u) {
       gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, u, &saved[u].name);
       gl.GetIntegeri_v(GL_IMAGE_BINDING_LEVEL, u, &saved[u].level);
       gl.GetIntegeri_v(GL_IMAGE_BINDING_LAYERED, u, &saved[u].layered);
@@ -548,14 +790,16 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(p, "u_delta"), static_cast<float>(params.delta));
     gl.Uniform1f(at(p, "u_largest_finite"), FLT_MAX);
     gl.Uniform1i(at(p, "u_input_srgb"), input_srgb);
+    gl.Uniform1i(at(p, "u_step"), step != 0);
     gl.BindImageTexture(0, reduction[0].texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     gl.BindImageTexture(1, reduction[0].counts, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+    if (step) gl.BindImageTexture(2, step, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
     gl.DispatchCompute(static_cast<GLuint>(reduction[0].width),
                        static_cast<GLuint>(reduction[0].height), 1);
     // What follows reads the level as a texture, or packs it from its framebuffer.
     gl.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
                      GL_PIXEL_BUFFER_BARRIER_BIT);
-    for (GLuint u = 0; u < 2; ++u) {
+    for (GLuint u = 0; u < 3; ++u) {
       gl.BindImageTexture(u, static_cast<GLuint>(saved[u].name), saved[u].level,
                           static_cast<GLboolean>(saved[u].layered), saved[u].layer,
                           static_cast<GLenum>(saved[u].access),
@@ -587,6 +831,7 @@ struct Pipeline::Impl {
       separable_blur(tonemap::zone_scale(zone), scaled, blur_tmp, into);
       return;
     }
+    build_levels(k);
     Level& level = levels[k - 1];
     separable_blur(pyramid_scale(zone, k), level.scaled, level.tmp, level.blurred);
     begin("upsample");
@@ -598,42 +843,125 @@ struct Pipeline::Impl {
     draw_into(into);
   }
 
-  // The pyramid of L, once per frame, as deep as the largest zone needs.
-  void build_levels() {
-    if (levels.empty()) return;
+  // The pyramid of L up to level k, built as the scales reach it (none a frame never uses).
+  void build_levels(int k) {
+    if (levels_built >= k) return;
     begin("downsample");
     gl.UseProgram(downsample);
     set_rounding(downsample);
     gl.Uniform1i(at(downsample, "u_source"), 0);
-    for (size_t k = 0; k < levels.size(); ++k) {
-      bind_texture(0, k == 0 ? scaled.texture : levels[k - 1].scaled.texture);
-      draw_into(levels[k].scaled);
+    for (; levels_built < k; ++levels_built) {
+      const int i = levels_built;
+      bind_texture(0, i == 0 ? scaled.texture : levels[i - 1].scaled.texture);
+      draw_into(levels[i].scaled);
     }
   }
 
+  // Pixels still open (stencil 0) with |activity| > epsilon take V_i and are closed; the
+  // last step gives every open pixel V_i.
   void select(int zone, bool last) {
-    const int next = 1 - current_selection;
     begin("selection");
     gl.UseProgram(local_zone);
-    bind_texture(0, selection[current_selection].texture);
     bind_texture(1, blurred[current_blur].texture);
     bind_texture(2, blurred[1 - current_blur].texture);
-    gl.Uniform1i(at(local_zone, "u_previous"), 0);
     gl.Uniform1i(at(local_zone, "u_current"), 1);
     gl.Uniform1i(at(local_zone, "u_next"), 2);
     const double s = tonemap::zone_scale(zone);
     gl.Uniform1f(at(local_zone, "u_sharpening"),
                  static_cast<float>(std::exp2(params.phi) * params.key / (s * s)));
     gl.Uniform1f(at(local_zone, "u_epsilon"), static_cast<float>(params.epsilon));
-    gl.Uniform1i(at(local_zone, "u_first"), zone == 0);
     gl.Uniform1i(at(local_zone, "u_last"), last);
-    draw_into(selection[next]);
-    current_selection = next;
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    draw_into(selection);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  }
+
+  // zones = auto: counts the pixels still open (stencil 0) into the next occlusion query, on
+  // which the next region depends.
+  GLuint count_open() {
+    gl.UseProgram(zone_stencil);
+    gl.Uniform1i(at(zone_stencil, "u_mark"), 0);
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    const GLuint q = begin_occlusion();
+    draw_into(selection);
+    end_occlusion();
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    return q;
+  }
+
+  // zones = auto, at block resolution: the window of every block, then which blocks some
+  // scale could still change (counted by the returned query).
+  GLuint settle_blocks() {
+    begin("settle");
+    int reach = 0;
+    double mean_offset = 0;
+    for (int z = 0; z < params.zones; ++z) {
+      reach = std::max(reach, blur_reach(z, blur_method));
+      mean_offset = std::max(mean_offset, blur_mean_offset(z, blur_method));
+    }
+    reach = (reach + kReductionBlock - 1) / kReductionBlock;
+    gl.UseProgram(zone_window);
+    bind_texture(0, reduction[0].texture);
+    bind_texture(1, step);
+    gl.Uniform1i(at(zone_window, "u_stats"), 0);
+    gl.Uniform1i(at(zone_window, "u_step"), 1);
+    gl.Uniform1i(at(zone_window, "u_reach"), reach);
+    draw_into(window_tmp);
+    gl.UseProgram(zone_settle);
+    bind_texture(0, window_tmp.texture);
+    bind_texture(1, reduction[0].texture);
+    bind_texture(2, state[current_state].texture);
+    const GLuint p = zone_settle;
+    gl.Uniform1i(at(p, "u_window"), 0);
+    gl.Uniform1i(at(p, "u_stats"), 1);
+    gl.Uniform1i(at(p, "u_state"), 2);
+    gl.Uniform1i(at(p, "u_reach"), reach);
+    gl.Uniform1f(at(p, "u_mean_offset"), static_cast<float>(mean_offset));
+    gl.Uniform1f(at(p, "u_key"), static_cast<float>(params.key));
+    gl.Uniform1f(at(p, "u_saturation"), static_cast<float>(params.saturation));
+    gl.Uniform1f(at(p, "u_tolerance"), static_cast<float>(params.zone_tolerance));
+    gl.Uniform1f(at(p, "u_storage_max"), precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
+    const GLfloat zero[4] = {0, 0, 0, 0};
+    gl.BindFramebuffer(GL_FRAMEBUFFER, unsettled.framebuffer);
+    gl.ClearBufferfv(GL_COLOR, 0, zero);
+    const GLuint q = begin_occlusion();
+    draw_into(unsettled);
+    end_occlusion();
+    return q;
+  }
+
+  // zones = auto: closes (stencil 1) the pixels of settled blocks.
+  void mark_settled() {
+    gl.UseProgram(zone_stencil);
+    bind_texture(0, unsettled.texture);
+    gl.Uniform1i(at(zone_stencil, "u_unsettled"), 0);
+    gl.Uniform1i(at(zone_stencil, "u_mark"), 1);
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    draw_into(selection);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
 
   // Eq. 4 and 5: the blurs at s_i = 1.6^i with the reference's kernels, then the cumulative
-  // selection of V_m, two V buffers at a time.
-  void run_local() {
+  // selection of V_m, two V buffers at a time. The stencil test keeps every full-resolution
+  // pass after the blurs' first direction to the pixels still without their zone. With
+  // zones = auto each further scale runs only while the previous step left a pixel open, and
+  // none when every block is settled (those take V = L, the global operator). Returns the
+  // query of unsettled blocks (zones = auto) or 0.
+  GLuint run_local() {
+    const bool adaptive = params.auto_zones;
+    const GLint zero_stencil = 0;
+    gl.Enable(GL_STENCIL_TEST);
+    gl.StencilMask(0xff);
+    gl.StencilFunc(GL_EQUAL, 0, 0xff);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    const GLuint settled_query = adaptive ? settle_blocks() : 0;
+    if (adaptive) begin_region(settled_query);
+    stepwise = adaptive && !last_settled;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, selection.framebuffer);
+    gl.ClearBufferiv(GL_STENCIL, 0, &zero_stencil);
+    if (adaptive) mark_settled();
     begin("scaled_luminance");
     gl.UseProgram(scaled_luminance);
     set_rounding(scaled_luminance);
@@ -647,15 +975,19 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(scaled_luminance, "u_storage_max"),
                  precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
     draw_into(scaled);
-    build_levels();
     current_blur = 0;
     blur(0, blurred[current_blur]);
     for (int i = 0; i + 1 < params.zones; ++i) {
+      if (stepwise && i > 0) begin_region(count_open());
       blur(i + 1, blurred[1 - current_blur]);
       select(i, false);
       current_blur = 1 - current_blur;
     }
+    if (stepwise && params.zones > 1) begin_region(count_open());
     select(params.zones - 1, true);
+    end_region();
+    gl.Disable(GL_STENCIL_TEST);
+    return settled_query;
   }
 
   Plane read_plane(const Target& t) {
@@ -690,6 +1022,9 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   impl->reduce = build_program(gl, header, "reduce.frag");
   impl->adaptation = build_program(gl, header, "adaptation.frag");
   impl->tone_map = build_program(gl, header, "tone_map.frag");
+  impl->conditional = impl->gles ? gl.NV_conditional_render && gl.BeginConditionalRenderNV
+                                 : gl.BeginConditionalRender != nullptr;
+  impl->inverted = !impl->gles && gl.VERSION_4_5;
   // The local operator's programs are built with its buffers, when a frame first needs them.
   gl.GenVertexArrays(1, &impl->vao);
   for (Target& t : impl->state) t = impl->make_float_target(1, 1);
@@ -717,12 +1052,19 @@ Plane Pipeline::read_stage(Stage stage) {
   switch (stage) {
     case Stage::ScaledLuminance:
       return impl_->read_plane(impl_->scaled);
-    case Stage::LargestConvolution:
-      return impl_->read_plane(impl_->blurred[impl_->current_blur]);
+    case Stage::LargestConvolution: {
+      // Recomputed at every pixel, unconditionally (the frame may have stopped earlier).
+      Pipeline::Impl& p = *impl_;
+      p.gl.BindVertexArray(p.vao);
+      p.pass_counts.assign(1, 0);
+      p.levels_built = 0;
+      p.blur(p.params.zones - 1, p.blurred[p.current_blur]);
+      return p.read_plane(p.blurred[p.current_blur]);
+    }
     case Stage::LocalLuminance:
       break;
   }
-  return impl_->read_plane(impl_->selection[impl_->current_selection]);
+  return impl_->read_plane(impl_->selection);
 }
 
 namespace {
@@ -767,9 +1109,10 @@ FrameStatistics Pipeline::last_statistics() const {
   return impl_->statistics;
 }
 
-bool Pipeline::set_timing(bool enabled) {
+bool Pipeline::set_timing(bool enabled, bool per_stage) {
   Impl& p = *impl_;
   const bool was = p.timing;
+  p.per_stage = per_stage;
   // ES has GL timer queries through EXT_disjoint_timer_query only.
   p.timing = enabled && (!p.gles || (p.gl.EXT_disjoint_timer_query && p.gl.GetQueryObjectui64vEXT));
   if (p.timing && !was) {
@@ -838,6 +1181,10 @@ bool Pipeline::set_reduction_path(ReductionPath path) {
   p.reduction_measured = false;
   p.use_compute = path == ReductionPath::Compute && p.reduce_compute != 0;
   return path != ReductionPath::Compute || p.reduce_compute != 0;
+}
+
+bool Pipeline::conditional_rendering() const {
+  return impl_->conditional;
 }
 
 bool Pipeline::compute() const {

@@ -29,6 +29,19 @@ StateGuard::StateGuard(const GladGLContext& gl, bool gles) : gl_(gl), gles_(gles
   gl.GetIntegerv(GL_UNPACK_SKIP_ROWS, &unpack_skip_rows_);
   gl.GetIntegerv(GL_UNPACK_SKIP_PIXELS, &unpack_skip_pixels_);
   gl.GetBooleanv(GL_COLOR_WRITEMASK, color_mask_);
+  const GLenum names[2][7] = {
+      {GL_STENCIL_FUNC, GL_STENCIL_REF, GL_STENCIL_VALUE_MASK, GL_STENCIL_FAIL,
+       GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_WRITEMASK},
+      {GL_STENCIL_BACK_FUNC, GL_STENCIL_BACK_REF, GL_STENCIL_BACK_VALUE_MASK, GL_STENCIL_BACK_FAIL,
+       GL_STENCIL_BACK_PASS_DEPTH_FAIL, GL_STENCIL_BACK_PASS_DEPTH_PASS,
+       GL_STENCIL_BACK_WRITEMASK}};
+  for (int f = 0; f < 2; ++f) {
+    StencilFace& s = stencil_[f];
+    GLint* values[7] = {&s.func,       &s.ref,  &s.value_mask, &s.fail,
+                        &s.depth_fail, &s.pass, &s.write_mask};
+    for (int i = 0; i < 7; ++i) gl.GetIntegerv(names[f][i], values[i]);
+  }
+  gl.GetIntegerv(GL_RENDERBUFFER_BINDING, &renderbuffer_);
   for (size_t i = 0; i < sizeof(kCapabilities) / sizeof(kCapabilities[0]); ++i) {
     enabled_[i] = gl.IsEnabled(kCapabilities[i]);
     gl.Disable(kCapabilities[i]);
@@ -61,6 +74,16 @@ StateGuard::~StateGuard() {
     (color_logic_op_ ? gl.Enable : gl.Disable)(GL_COLOR_LOGIC_OP);
   }
   gl.ColorMask(color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]);
+  for (int f = 0; f < 2; ++f) {
+    const StencilFace& s = stencil_[f];
+    const GLenum face = f == 0 ? GL_FRONT : GL_BACK;
+    gl.StencilFuncSeparate(face, static_cast<GLenum>(s.func), s.ref,
+                           static_cast<GLuint>(s.value_mask));
+    gl.StencilOpSeparate(face, static_cast<GLenum>(s.fail), static_cast<GLenum>(s.depth_fail),
+                         static_cast<GLenum>(s.pass));
+    gl.StencilMaskSeparate(face, static_cast<GLuint>(s.write_mask));
+  }
+  gl.BindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(renderbuffer_));
   gl.PixelStorei(GL_PACK_ALIGNMENT, pack_alignment_);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, unpack_alignment_);
   gl.PixelStorei(GL_PACK_ROW_LENGTH, pack_row_length_);

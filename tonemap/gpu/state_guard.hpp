@@ -40,6 +40,13 @@ class StateGuard {
                                              GL_DITHER};
   GLboolean enabled_[sizeof(kCapabilities) / sizeof(kCapabilities[0])] = {};
   GLboolean framebuffer_srgb_ = GL_FALSE, color_logic_op_ = GL_FALSE;
+  // Stencil state of each face (the local operator's selection sets it): func, ref, value
+  // mask, fail, depth-fail, pass operations, write mask.
+  struct StencilFace {
+    GLint func = GL_ALWAYS, ref = 0, value_mask = -1, fail = GL_KEEP, depth_fail = GL_KEEP,
+          pass = GL_KEEP, write_mask = -1;
+  } stencil_[2];
+  GLint renderbuffer_ = 0;
 };
 
 }  // namespace tonemap::gpu

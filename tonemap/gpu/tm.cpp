@@ -221,7 +221,10 @@ TMstatus tmSetKey(double key) {
   return change([&](Settings& s) { s.params.key = key; });
 }
 TMstatus tmSetZones(int zones) {
-  return change([&](Settings& s) { s.params.zones = zones; });
+  return change([&](Settings& s) {
+    s.params.auto_zones = zones == TM_ZONES_AUTO;
+    s.params.zones = s.params.auto_zones ? tonemap::kMaxZones : zones;
+  });
 }
 TMstatus tmSetEpsilon(double epsilon) {
   return change([&](Settings& s) { s.params.epsilon = epsilon; });
@@ -253,7 +256,7 @@ double tmGetKey(void) {
   return settings.params.key;
 }
 int tmGetZones(void) {
-  return settings.params.zones;
+  return settings.params.auto_zones ? TM_ZONES_AUTO : settings.params.zones;
 }
 double tmGetEpsilon(void) {
   return settings.params.epsilon;

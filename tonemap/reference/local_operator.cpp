@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "tonemap/reference.hpp"
@@ -6,7 +7,7 @@
 namespace tonemap {
 
 LocalOperatorResult local_operator(const Plane& scaled_luminance, double key, double phi,
-                                   double epsilon, int zones) {
+                                   double epsilon, int zones, const SettledBlocks* settled) {
   if (zones < 1 || zones > kMaxZones) {
     throw std::invalid_argument("local_operator: zones must be in 1..8");
   }
@@ -19,9 +20,27 @@ LocalOperatorResult local_operator(const Plane& scaled_luminance, double key, do
   result.zone_counts.assign(zones, 0);
 
   size_t unassigned = n;
+  if (settled) {
+    for (int y = 0; y < scaled_luminance.height; ++y) {
+      for (int x = 0; x < scaled_luminance.width; ++x) {
+        if (!settled->pixel(x, y)) continue;
+        const size_t p = static_cast<size_t>(y) * scaled_luminance.width + x;
+        result.zone.data[p] = LocalOperatorResult::kSettled;
+        result.local_luminance.data[p] = scaled_luminance.data[p];
+        ++result.settled_pixels;
+        --unassigned;
+      }
+    }
+  }
+  if (unassigned == 0) {
+    result.display = global_operator(scaled_luminance, std::numeric_limits<double>::infinity());
+    return result;
+  }
   Plane current = gaussian_blur(scaled_luminance, zone_scale(0));
+  result.zones_run = 1;
   for (int i = 0; i + 1 < zones && unassigned > 0; ++i) {
     const Plane next = gaussian_blur(scaled_luminance, zone_scale(i + 1));
+    ++result.zones_run;
     const double s = zone_scale(i);
     const double sharpening = std::exp2(phi) * key / (s * s);
     for (size_t p = 0; p < n; ++p) {

@@ -49,6 +49,9 @@ void ToneMapParams::validate() const {
   auto finite_positive = [](double v) { return std::isfinite(v) && v > 0; };
   require(finite_positive(key), "key: must be a positive number");
   require(zones >= 0 && zones <= kMaxZones, "zones: must be in 0..8");
+  require(!auto_zones || zones >= 1, "zones: auto needs at most 1..8 scales");
+  require(std::isfinite(zone_tolerance) && zone_tolerance > 0 && zone_tolerance <= 1,
+          "zone tolerance: must be in (0, 1]");
   require(std::isfinite(phi) && phi >= 0 && phi <= 64, "phi: must be in [0, 64]");
   require(finite_positive(epsilon), "epsilon: must be a positive number");
   require(std::isfinite(saturation) && saturation >= 0 && saturation <= 4,
@@ -56,6 +59,22 @@ void ToneMapParams::validate() const {
   require(finite_positive(delta), "delta: must be a positive number");
   require(white.mode != White::Mode::Value || finite_positive(white.value),
           "white: must be positive");
+}
+
+void ToneMapParams::set_zones(const std::string& text) {
+  if (text == "auto") {
+    zones = kMaxZones;
+    auto_zones = true;
+    return;
+  }
+  require(text.size() == 1 && text[0] >= '0' && text[0] <= '0' + kMaxZones,
+          "zones: expected 'auto' or 0..8, got '" + text + "'");
+  zones = text[0] - '0';
+  auto_zones = false;
+}
+
+std::string ToneMapParams::zones_text() const {
+  return auto_zones ? "auto" : std::to_string(zones);
 }
 
 }  // namespace tonemap

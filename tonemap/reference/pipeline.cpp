@@ -24,10 +24,19 @@ FrameResult tone_map(const Image& image, const ToneMapParams& params,
     display = global_operator(scaled, result.white);
   } else {
     result.white = std::numeric_limits<double>::infinity();
+    SettledBlocks settled;
+    if (params.auto_zones) {
+      settled = settled_blocks(image, lw, params.key / result.key_luminance, params.saturation,
+                               params.zone_tolerance, gaussian_radius(zone_scale(params.zones - 1)),
+                               kernel_mean_offset(params.zones));
+    }
     LocalOperatorResult local =
-        local_operator(scaled, params.key, params.phi, params.epsilon, params.zones);
+        local_operator(scaled, params.key, params.phi, params.epsilon, params.zones,
+                       params.auto_zones ? &settled : nullptr);
     display = std::move(local.display);
     result.zone_counts = std::move(local.zone_counts);
+    result.zones_run = local.zones_run;
+    result.settled_pixels = local.settled_pixels;
   }
   result.image = color_recovery(image, lw, display, params.saturation);
   return result;

@@ -2,6 +2,7 @@
 // shim's settings in its environment (each option sets one HDRSHIM_* variable; see
 // docs/shim.md). The program's exit code is ours; 127 when it cannot be started.
 #include <unistd.h>
+#include <cmath>
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
@@ -69,8 +70,13 @@ int main(int argc, char** argv) {
   bool off = false;
   app.add_flag("--off", off, "Load the shim but do no tone mapping (HDRSHIM=0)");
   set("--key", "HDRSHIM_KEY", "Key value a, default 0.18", hdrtm::positive_number());
-  set("--zones", "HDRSHIM_ZONES", "Local operator scales 0..8, default 0 (global)",
-      CLI::Range(0, 8));
+  set("--zones", "HDRSHIM_ZONES",
+      "Local operator scales 0..8, or auto (up to 8, as many as a frame needs), default 0 "
+      "(global)",
+      CLI::IsMember({"0", "1", "2", "3", "4", "5", "6", "7", "8", "auto"}));
+  set("--zone-tolerance", "HDRSHIM_ZONE_TOLERANCE",
+      "zones auto: display change below which scales are left out, default 1/255",
+      hdrtm::number_in(std::nextafter(0.0, 1.0), 1, "in (0, 1]"));
   set("--epsilon", "HDRSHIM_EPSILON", "Activity threshold, default 0.05", hdrtm::positive_number());
   set("--phi", "HDRSHIM_PHI", "Sharpening, default 8", hdrtm::non_negative_number());
   set("--saturation", "HDRSHIM_SATURATION", "Colour saturation 0..1, default 0.6",

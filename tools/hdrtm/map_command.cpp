@@ -118,6 +118,7 @@ int run_map(const MapOptions& options) {
       result.sanitized = stats.sanitized;  // counted on the GPU
       result.log_average = stats.log_average;
       result.key_luminance = stats.key_luminance;
+      result.zones_run = stats.zones_run;
       result.white = params.white.mode == tonemap::White::Mode::Value ? params.white.value
                      : params.white.mode == tonemap::White::Mode::Max
                          ? params.key / stats.key_luminance * stats.max_luminance
@@ -140,7 +141,9 @@ int run_map(const MapOptions& options) {
     std::cout << input << " -> " << output << ": " << image.width << "x" << image.height
               << ", log-average " << result.log_average;
     if (sequence) std::cout << ", adapted " << result.key_luminance;
-    std::cout << ", zones " << params.zones << ", " << ms << " ms";
+    std::cout << ", zones " << params.zones_text();
+    if (params.auto_zones) std::cout << " (" << result.zones_run << " run)";
+    std::cout << ", " << ms << " ms";
     if (result.sanitized.total() > 0)
       std::cout << ", " << result.sanitized.total() << " samples sanitised";
     std::cout << '\n';
@@ -159,6 +162,8 @@ int run_map(const MapOptions& options) {
           {"negative", result.sanitized.negative}}},
     };
     if (!result.zone_counts.empty()) frame["zone_counts"] = result.zone_counts;
+    if (params.zones > 0) frame["zones_run"] = result.zones_run;
+    if (params.auto_zones) frame["settled_pixels"] = result.settled_pixels;
     if (gpu.pipeline && !options.json.empty()) {
       nlohmann::json stage_ms = nlohmann::json::object();
       for (const auto& [stage, value] : gpu.pipeline->last_stage_ms()) stage_ms[stage] = value;
@@ -172,7 +177,7 @@ int run_map(const MapOptions& options) {
         {"width", width},
         {"height", height},
         {"log_average", frames[0]["log_average"]},
-        {"zones", params.zones},
+        {"zones", zones_json(params)},
         {"backend", options.backend},
         {"time_ms", total_ms},
         {"parameters",
@@ -181,6 +186,7 @@ int run_map(const MapOptions& options) {
           {"epsilon", params.epsilon},
           {"saturation", params.saturation},
           {"white", params.white.to_string()},
+          {"zone_tolerance", params.zone_tolerance},
           {"delta", params.delta},
           {"dither", options.dither}}},
         {"frames", frames},
@@ -216,9 +222,7 @@ Action add_map_command(CLI::App& app) {
                   "pattern such as out_%04d.png")
       ->required();
   tonemap::ToneMapParams& p = options->params;
-  cmd->add_option("--zones", p.zones, "Local-operator scales, 0 = global operator")
-      ->check(CLI::Range(0, 8))
-      ->capture_default_str();
+  add_zones_options(*cmd, p);
   cmd->add_option("--key", p.key, "Key value a (Eq. 2)")
       ->check(positive_number())
       ->capture_default_str();

@@ -3,9 +3,12 @@
 #include "validators.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <sstream>
+
 #include <stdexcept>
 #include <vector>
+#include "tonemap/encode.hpp"
 
 namespace hdrtm {
 
@@ -21,8 +24,8 @@ std::pair<int, int> parse_size(const std::string& text) {
 
 void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_help) {
   command.add_option("--size", sweep.sizes, size_help)->check(frame_size())->capture_default_str();
-  command.add_option("--zones", sweep.zones, "Zone counts (repeatable)")
-      ->check(CLI::Range(0, 8))
+  command.add_option("--zones", sweep.zones, "Zone counts 0..8 or auto (repeatable)")
+      ->check(CLI::IsMember({"0", "1", "2", "3", "4", "5", "6", "7", "8", "auto"}))
       ->capture_default_str();
   command.add_option("--blur", sweep.blurs, "exact and/or pyramid")
       ->check(CLI::IsMember({"exact", "pyramid"}));
@@ -40,6 +43,7 @@ StageTimes time_frames(tonemap::gpu::Pipeline& pipeline, const tonemap::Image& i
     out.last = pipeline.process_linear(image, 1.0 / 60, f == 0);
     if (f > 0) runs.push_back(pipeline.last_stage_ms());
   }
+  out.zones_run = pipeline.last_statistics().zones_run;
   for (const auto& [stage, unused] : runs.front()) {
     std::vector<double> v;
     for (const auto& r : runs) v.push_back(r.count(stage) ? r.at(stage) : 0.0);
@@ -48,6 +52,18 @@ StageTimes time_frames(tonemap::gpu::Pipeline& pipeline, const tonemap::Image& i
     out.total_ms += v[v.size() / 2];
   }
   return out;
+}
+
+double display_match(const tonemap::ImageD& a, const tonemap::ImageD& b) {
+  const tonemap::Image8 ea = tonemap::encode_srgb8(a), eb = tonemap::encode_srgb8(b);
+  size_t close = 0;
+  for (size_t i = 0; i < ea.pixels(); ++i) {
+    bool ok = true;
+    for (int c = 0; c < std::min(ea.channels, 3); ++c)
+      ok = ok && std::abs(int{ea.pixel(i)[c]} - int{eb.pixel(i)[c]}) <= 1;
+    close += ok;
+  }
+  return ea.pixels() ? static_cast<double>(close) / static_cast<double>(ea.pixels()) : 1.0;
 }
 
 }  // namespace hdrtm

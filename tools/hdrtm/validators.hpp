@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include "tonemap/params.hpp"
 
 namespace hdrtm {
@@ -62,6 +63,35 @@ inline CLI::Validator white_point() {
         return {};
       },
       "inf|max|V");
+}
+
+// --zones 0..8|auto and --zone-tolerance, into `params`.
+inline void add_zones_options(CLI::App& cmd, tonemap::ToneMapParams& params) {
+  cmd.add_option_function<std::string>(
+         "--zones", [&params](const std::string& text) { params.set_zones(text); },
+         "Local-operator scales: 0 = global operator, 1..8, or auto (up to 8, only those a pixel "
+         "needs)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            tonemap::ToneMapParams p;
+            try {
+              p.set_zones(text);
+            } catch (const std::invalid_argument&) {
+              return "expected 'auto' or 0..8, got '" + text + "'";
+            }
+            return {};
+          },
+          "0..8|auto"))
+      ->default_str("0");
+  cmd.add_option("--zone-tolerance", params.zone_tolerance,
+                 "zones auto: display-value change (of 1) below which a scale is not computed")
+      ->check(number_in(std::nextafter(0.0, 1.0), 1.0, "in (0, 1]"))
+      ->capture_default_str();
+}
+
+// "zones" in JSON: the number, or "auto".
+inline nlohmann::json zones_json(const tonemap::ToneMapParams& params) {
+  return params.auto_zones ? nlohmann::json("auto") : nlohmann::json(params.zones);
 }
 
 }  // namespace hdrtm

@@ -17,6 +17,8 @@ import tempfile
 
 CONFIGS = [  # name, environment, frames
     ("global (zones 0)", {"HDRSHIM_ZONES": "0"}, 20),
+    # frame_loop's frame is one flat colour: every block settled, the local operator left out.
+    ("zones auto (flat frame)", {"HDRSHIM_ZONES": "auto", "HDRSHIM_BLUR": "pyramid"}, 20),
     ("8 zones, pyramid", {"HDRSHIM_ZONES": "8", "HDRSHIM_BLUR": "pyramid"}, 6),
     ("8 zones, exact", {"HDRSHIM_ZONES": "8", "HDRSHIM_BLUR": "exact"}, 4),
 ]

@@ -61,6 +61,14 @@ struct FrameStatistics {
   double max_luminance = 0;  // this frame's largest Lw
   double min_luminance = 0;
   SanitizeCounts sanitized;  // R, G and B samples sanitising replaced, as the reference counts
+  // The local operator's work: scales computed (zones = auto: 0 when every block is settled,
+  // fewer than the maximum once no pixel is without its zone), and the GL passes the frame ran.
+  int zones_run = 0;
+  int passes = 0;
+  // zones = auto: 8x8 blocks in the frame, and those some scale could still change (-1 where
+  // only boolean occlusion queries exist, OpenGL ES).
+  long long blocks = 0;
+  long long unsettled_blocks = 0;
 };
 
 // What the last pass writes: linear values, or sRGB-encoded 8-bit values (optionally
@@ -94,8 +102,14 @@ class Pipeline {
   void set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation = {},
                       Precision precision = Precision::Fp16, BlurMethod blur = BlurMethod::Exact);
 
-  // After a frame with zones > 0: L, V_{Z-1} or V_m of that frame, read back.
+  // After a frame with zones > 0: L, V_{Z-1} (recomputed at every pixel: the frame computes
+  // it only where a pixel still needs it) or V_m of that frame, read back.
   Plane read_stage(Stage stage);
+
+  // zones = auto skips scales on the GPU itself (conditional rendering: OpenGL 3.3, or ES
+  // with NV_conditional_render); without, it computes every scale and only the selection
+  // leaves out settled pixels.
+  bool conditional_rendering() const;
 
   // One frame: uploads `image`, advances the adaptation by dt (the first frame, or `reset`,
   // adopts the frame's log-average), tone-maps and reads the result back, as linear floats
@@ -136,9 +150,11 @@ class Pipeline {
   void abandon();
 
   // GPU time per stage with GL timer queries (OpenGL 3.3; ES with EXT_disjoint_timer_query;
-  // false without). While on,
-  // every frame waits for its queries: for benchmarks, not for interactive use.
-  bool set_timing(bool enabled);
+  // false without). While on, every frame waits for its queries: for benchmarks, not for
+  // interactive use. Each stage's query ends with a glFinish (a deferred renderer such as
+  // llvmpipe runs passes only when flushed), which costs a little per stage; `per_stage`
+  // false times the whole frame with one query instead (stage "frame").
+  bool set_timing(bool enabled, bool per_stage = true);
   // Milliseconds per stage of the last frame ("reduction", "adaptation", "scaled_luminance",
   // "downsample", "blur", "upsample", "selection", "tone_map"), stages that ran only.
   std::map<std::string, double> last_stage_ms() const;

@@ -20,8 +20,12 @@ struct White {
 };
 
 struct ToneMapParams {
-  double key = 0.18;        // a, Eq. 2
-  int zones = 0;            // Z: 0 = global operator, 1..8 = local operator scales
+  double key = 0.18;  // a, Eq. 2
+  int zones = 0;      // Z: 0 = global operator, 1..8 = local operator scales
+  // zones = auto: up to `zones` scales, only as many as some pixel still needs, none where no
+  // choice of scale can move a pixel by `zone_tolerance` of display value (operator.md §6a).
+  bool auto_zones = false;
+  double zone_tolerance = 1.0 / 255.0;
   double phi = 8.0;         // sharpening, Eq. 4
   double epsilon = 0.05;    // activity threshold, Eq. 5
   double saturation = 0.6;  // alpha, Eq. 6
@@ -30,6 +34,11 @@ struct ToneMapParams {
 
   // Throws std::invalid_argument naming the first parameter out of its range.
   void validate() const;
+
+  // Sets zones from "auto" (up to 8, adaptive) or "0".."8"; throws std::invalid_argument.
+  void set_zones(const std::string& text);
+  // "auto" or the number.
+  std::string zones_text() const;
 };
 
 }  // namespace tonemap

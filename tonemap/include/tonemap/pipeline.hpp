@@ -16,6 +16,8 @@ struct FrameResult {
   double white = 0;                 // resolved white point (+inf: none)
   SanitizeCounts sanitized;         // input samples the sanitiser replaced
   std::vector<size_t> zone_counts;  // local operator only
+  int zones_run = 0;                // local: scales computed (zones = auto: as many as needed)
+  size_t settled_pixels = 0;        // zones = auto: pixels no scale could change (global)
 };
 
 // Maps the frame's own log-average to the L̄w used in Eq. 2: in a sequence, the adaptation

@@ -54,16 +54,49 @@ std::vector<double> gaussian_kernel(double scale);
 // Separable convolution with gaussian_kernel(scale), borders clamped to the edge.
 Plane gaussian_blur(const Plane& plane, double scale);
 
-struct LocalOperatorResult {
-  Plane display;                    // Ld = L / (1 + V_m)
-  Plane local_luminance;            // V_m
-  Raster<std::uint8_t> zone;        // m per pixel
-  std::vector<size_t> zone_counts;  // how many pixels chose each zone
+// zones = auto (docs/operator.md §6a): the frame in blocks of kSettleBlock^2 pixels, and which
+// blocks are settled, that is no choice of scale can move any of their display values (8-bit
+// sRGB encoding, in [0, 1]) by `tolerance`: they take V = L, the global operator.
+inline constexpr int kSettleBlock = 8;
+struct SettledBlocks {
+  int width = 0, height = 0;          // in blocks
+  std::vector<std::uint8_t> settled;  // row-major, 1 = settled
+  size_t unsettled = 0;
+  bool pixel(int x, int y) const {
+    return settled[static_cast<size_t>(y / kSettleBlock) * width + x / kSettleBlock] != 0;
+  }
 };
 
-// Eq. 4 and 5 with `zones` scales (1..8).
+// The encoded span of display values n / (1 + V) over V in [window_min, window_max].
+double zone_choice_span(double numerator, double window_min, double window_max);
+// A bound on C_d (1 + V) over a block's channels: scale = key / L̄w, the block's largest
+// luminance and largest (sanitised) channel.
+double zone_numerator(double scale, double max_luminance, double max_channel, double saturation);
+// The largest mean L1 offset sum_k w_k (|kx| + |ky|) of the kernels of zones 0..zones-1: V
+// differs from the pixel's own L by at most this times the largest step between neighbours.
+double kernel_mean_offset(int zones);
+// `radius`: the reach in pixels of the largest scale's kernel (gaussian_radius for the
+// reference); windows are the blocks within ceil(radius / kSettleBlock) of each block.
+// `mean_offset`: kernel_mean_offset for the reference.
+SettledBlocks settled_blocks(const Image& image, const Plane& world_luminance, double scale,
+                             double saturation, double tolerance, int radius, double mean_offset);
+
+struct LocalOperatorResult {
+  static constexpr std::uint8_t kSettled = 0xfe;  // zone of a pixel of a settled block
+  Plane display;                                  // Ld = L / (1 + V_m)
+  Plane local_luminance;                          // V_m (L where settled)
+  Raster<std::uint8_t> zone;                      // m per pixel, or kSettled
+  std::vector<size_t> zone_counts;                // how many pixels chose each zone
+  size_t settled_pixels = 0;                      // in settled blocks (zones = auto)
+  int zones_run = 0;  // scales computed (fewer than zones when none was needed)
+};
+
+// Eq. 4 and 5 with `zones` scales (1..8). With `settled` (zones = auto), pixels of settled
+// blocks take V = L, and larger scales are computed only while some other pixel is still
+// without its zone.
 LocalOperatorResult local_operator(const Plane& scaled_luminance, double key, double phi,
-                                   double epsilon, int zones);
+                                   double epsilon, int zones,
+                                   const SettledBlocks* settled = nullptr);
 
 // Eq. 6: C_d = (C_w / L_w)^saturation * L_d per channel; black where L_w = 0.
 // Alpha, if present, is copied.

@@ -53,7 +53,9 @@ TMstatus tmCompress(double dt);
 TMstatus tmBind(int unit);
 
 TMstatus tmSetKey(double key);
-TMstatus tmSetZones(int zones); /* 0 = global, 1..8 local */
+/* 0 = global, 1..8 local, TM_ZONES_AUTO: up to 8, only those a frame needs. */
+#define TM_ZONES_AUTO (-1)
+TMstatus tmSetZones(int zones);
 TMstatus tmSetEpsilon(double epsilon);
 TMstatus tmSetPhi(double phi);
 TMstatus tmSetSaturation(double saturation);
@@ -61,7 +63,7 @@ TMstatus tmSetTau(double tau_up, double tau_down);
 TMstatus tmSetWhite(double white); /* scaled luminance; 0 = infinite (Eq. 3), < 0 = max */
 TMstatus tmSetPrecision(int fp32); /* 0: fp16 (default), 1: fp32 */
 double tmGetKey(void);
-int tmGetZones(void);
+int tmGetZones(void); /* TM_ZONES_AUTO for auto */
 double tmGetEpsilon(void);
 double tmGetPhi(void);
 double tmGetSaturation(void);

@@ -1,0 +1,158 @@
+// zones = auto on the GPU: against fixed 8 zones of the same configuration, against the
+// reference's settled blocks, on low-range, mixed and real frames, in each kind of context.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "scenes.hpp"
+#include "test_support.hpp"
+#include "tonemap/gpu.hpp"
+#include "tonemap/io.hpp"
+#include "tonemap/pipeline.hpp"
+
+namespace {
+
+using tonemap::gpu::BlurMethod;
+using tonemap::gpu::GlApi;
+using tonemap::gpu::HeadlessBackend;
+using tonemap::gpu::Precision;
+
+struct Context {
+  const char* name;
+  GlApi api;
+  HeadlessBackend backend;
+};
+
+tonemap::ToneMapParams with_zones(const char* zones) {
+  tonemap::ToneMapParams p;
+  p.set_zones(zones);
+  return p;
+}
+
+// Pixels whose 8-bit encodings are within one code in every channel.
+double within_one_code(const tonemap::Image8& a, const tonemap::Image8& b) {
+  size_t close = 0;
+  for (size_t i = 0; i < a.pixels(); ++i) {
+    bool ok = true;
+    for (int c = 0; c < 3; ++c) ok = ok && std::abs(a.pixel(i)[c] - b.pixel(i)[c]) <= 1;
+    close += ok;
+  }
+  return static_cast<double>(close) / static_cast<double>(a.pixels());
+}
+
+tonemap::Image real(const char* name) {
+  return tonemap::read_image(test::data_path(std::string("hdr/") + name + ".exr"));
+}
+
+class GpuAuto : public ::testing::TestWithParam<Context> {
+ protected:
+  void SetUp() override {
+    context_ = tonemap::gpu::HeadlessContext::create(GetParam().api, GetParam().backend);
+    automatic_ = tonemap::gpu::Pipeline::create(context_->loader());
+    fixed_ = tonemap::gpu::Pipeline::create(context_->loader());
+  }
+
+  void configure(BlurMethod blur) {
+    automatic_->set_parameters(with_zones("auto"), {}, Precision::Fp16, blur);
+    fixed_->set_parameters(with_zones("8"), {}, Precision::Fp16, blur);
+  }
+
+  bool es() const { return GetParam().api == GlApi::OpenGLES; }
+
+  std::unique_ptr<tonemap::gpu::HeadlessContext> context_;
+  std::unique_ptr<tonemap::gpu::Pipeline> automatic_, fixed_;
+};
+
+// Required: on the real images auto matches full 8 zones within 1/255 on >= 99.9 % of pixels.
+TEST_P(GpuAuto, RealImagesMatchEightZones) {
+  configure(BlurMethod::Pyramid);
+  const bool all = !es() && GetParam().backend == HeadlessBackend::Egl;
+  for (const char* name : {"city", "forest", "interior", "studio", "sunrise"}) {
+    if (!all && std::string(name) != "city") continue;
+    const tonemap::Image image = real(name);
+    const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
+    EXPECT_EQ(automatic_->last_statistics().zones_run, 8) << name;
+    const tonemap::Image8 b = fixed_->process_srgb8(image, 0, true);
+    EXPECT_GE(within_one_code(a, b), 0.999) << name;
+  }
+}
+
+// Low-range frames: no scale runs and the result is the global operator's, byte for byte.
+TEST_P(GpuAuto, LowRangeScenesRunTheGlobalOperatorOnly) {
+  configure(BlurMethod::Pyramid);
+  auto global = tonemap::gpu::Pipeline::create(context_->loader());
+  global->set_parameters(with_zones("0"));
+  for (const auto& [name, image] : test::low_range_scenes(1024, 512)) {
+    const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
+    const tonemap::gpu::FrameStatistics s = automatic_->last_statistics();
+    const tonemap::Image8 g = global->process_srgb8(image, 0, true);
+    if (automatic_->conditional_rendering()) {
+      EXPECT_EQ(s.zones_run, 0) << name;
+      const int global_passes = global->last_statistics().passes;
+      EXPECT_EQ(s.passes, global_passes + 2) << name << ": the block window and settle passes";
+    }
+    EXPECT_EQ(s.blocks, 128 * 64) << name;
+    EXPECT_EQ(s.unsettled_blocks, es() ? -1 : 0) << name;
+    EXPECT_EQ(a.data, g.data) << name;
+  }
+}
+
+// The settled blocks are the reference's, up to fp32 against double near the threshold.
+TEST_P(GpuAuto, SettledBlocksAgreeWithTheReference) {
+  if (es()) GTEST_SKIP() << "ES occlusion queries are boolean: no block count";
+  configure(BlurMethod::Exact);
+  auto scenes = test::mixed_scenes(512, 256);
+  scenes.emplace_back("valleys", test::valleys(1024, 64));
+  scenes.emplace_back("studio", real("studio"));
+  for (const auto& [name, image] : scenes) {
+    const tonemap::FrameResult ref = tonemap::tone_map(image, with_zones("auto"));
+    automatic_->process_srgb8(image, 0, true);
+    const tonemap::gpu::FrameStatistics s = automatic_->last_statistics();
+    const long long ref_unsettled =
+        static_cast<long long>(s.blocks) -
+        static_cast<long long>(ref.settled_pixels / 64);  // interior blocks: 64 pixels each
+    EXPECT_NEAR(static_cast<double>(s.unsettled_blocks), static_cast<double>(ref_unsettled),
+                0.01 * static_cast<double>(s.blocks) + 2)
+        << name;
+    EXPECT_EQ(s.zones_run, ref.zones_run) << name;
+  }
+}
+
+// A checkerboard settles within a few scales: auto stops there with the 8-zone result.
+TEST_P(GpuAuto, StopsWhenNoPixelIsOpen) {
+  configure(BlurMethod::Exact);
+  const tonemap::Image checker = test::mixed_scenes(256, 128)[2].second;
+  const tonemap::Image8 a = automatic_->process_srgb8(checker, 0, true);
+  const int run = automatic_->last_statistics().zones_run;
+  if (automatic_->conditional_rendering()) {
+    EXPECT_EQ(run, tonemap::tone_map(checker, with_zones("auto")).zones_run);
+    EXPECT_LT(run, 8);
+  }
+  EXPECT_EQ(a.data, fixed_->process_srgb8(checker, 0, true).data);
+}
+
+// Frames that switch between settled and not: after a settled frame the next one is checked
+// once, not step by step; every frame still equals 8 zones.
+TEST_P(GpuAuto, SequencesSwitchingBetweenSkipAndFullWork) {
+  configure(BlurMethod::Pyramid);
+  const tonemap::Image sky = test::low_range_scenes(1024, 512)[0].second;
+  const tonemap::Image city = real("city");
+  const tonemap::Image* frames[] = {&sky, &city, &city, &sky, &sky, &city};
+  const int expected[] = {0, 8, 8, 0, 0, 8};
+  for (int f = 0; f < 6; ++f) {
+    const tonemap::Image8 a = automatic_->process_srgb8(*frames[f], 0, true);
+    if (automatic_->conditional_rendering()) {
+      EXPECT_EQ(automatic_->last_statistics().zones_run, expected[f]) << f;
+    }
+    EXPECT_GE(within_one_code(a, fixed_->process_srgb8(*frames[f], 0, true)), 0.999) << f;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Contexts, GpuAuto,
+    ::testing::Values(Context{"EglGL", GlApi::OpenGL, HeadlessBackend::Egl},
+                      Context{"EglGLES", GlApi::OpenGLES, HeadlessBackend::Egl},
+                      Context{"OSMesaGL", GlApi::OpenGL, HeadlessBackend::OSMesa}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace

@@ -1,0 +1,93 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tonemap/encode.hpp"
+#include "tonemap/reference.hpp"
+
+namespace tonemap {
+
+double zone_choice_span(double numerator, double window_min, double window_max) {
+  if (!(numerator >= 0) || !(window_min >= 0) || !(window_max >= window_min)) return 1.0;
+  if (numerator == 0) return 0.0;  // black stays black at every scale
+  // Display value x = n / (1 + V) for V in the window: x in [m q, m], q <= 1. The encoded
+  // span enc(m) - enc(m q) grows with m up to the clamp at 1, so m = min(x_max, 1) bounds it.
+  const double m = std::min(numerator / (1.0 + window_min), 1.0);
+  const double q = std::isinf(window_max) ? 0.0 : (1.0 + window_min) / (1.0 + window_max);
+  return std::isnan(m) ? 1.0 : srgb_encode(m) - srgb_encode(m * q);
+}
+
+double zone_numerator(double scale, double max_luminance, double max_channel, double saturation) {
+  // C_d (1 + V) = scale C^a Lw^(1-a) per channel: increasing in C and (a <= 1) in Lw, so the
+  // block's largest channel and luminance bound it. For a > 1, C / Lw <= 1 / 0.0722 (blue).
+  if (saturation <= 1.0) {
+    return scale * std::pow(max_channel, saturation) * std::pow(max_luminance, 1.0 - saturation);
+  }
+  return scale * max_luminance * std::pow(1.0 / 0.0722, saturation);
+}
+
+double kernel_mean_offset(int zones) {
+  double most = 0;
+  for (int z = 0; z < zones; ++z) {
+    const std::vector<double> w = gaussian_kernel(zone_scale(z));
+    const int r = static_cast<int>(w.size() / 2);
+    double mean = 0;
+    for (int k = -r; k <= r; ++k) mean += w[k + r] * std::abs(k);
+    most = std::max(most, 2 * mean);  // |dx| + |dy| of the separable kernel
+  }
+  return most;
+}
+
+SettledBlocks settled_blocks(const Image& image, const Plane& world_luminance, double scale,
+                             double saturation, double tolerance, int radius, double mean_offset) {
+  SettledBlocks out;
+  out.width = (image.width + kSettleBlock - 1) / kSettleBlock;
+  out.height = (image.height + kSettleBlock - 1) / kSettleBlock;
+  const size_t blocks = static_cast<size_t>(out.width) * out.height;
+  std::vector<double> lo(blocks, std::numeric_limits<double>::infinity()), hi(blocks, 0.0),
+      channel(blocks, 0.0), step(blocks, 0.0);
+  const std::vector<double>& lw = world_luminance.data;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const size_t b = static_cast<size_t>(y / kSettleBlock) * out.width + x / kSettleBlock;
+      const size_t i = static_cast<size_t>(y) * image.width + x;
+      const float* p = image.pixel(i);
+      lo[b] = std::min(lo[b], lw[i]);
+      hi[b] = std::max(hi[b], lw[i]);
+      for (int c = 0; c < 3; ++c) channel[b] = std::max(channel[b], sanitize_sample(p[c]));
+      // The largest step to a right or upper neighbour: a Lipschitz bound along the axes.
+      if (x + 1 < image.width) step[b] = std::max(step[b], std::abs(lw[i + 1] - lw[i]));
+      if (y + 1 < image.height) step[b] = std::max(step[b], std::abs(lw[i + image.width] - lw[i]));
+    }
+  }
+  // Every scale's kernel around a pixel of block b lies within blocks b +- reach.
+  const int reach = (radius + kSettleBlock - 1) / kSettleBlock;
+  out.settled.assign(blocks, 0);
+  for (int by = 0; by < out.height; ++by) {
+    for (int bx = 0; bx < out.width; ++bx) {
+      double window_min = std::numeric_limits<double>::infinity(), window_max = 0.0,
+             window_step = 0.0;
+      for (int y = std::max(0, by - reach); y <= std::min(out.height - 1, by + reach); ++y) {
+        for (int x = std::max(0, bx - reach); x <= std::min(out.width - 1, bx + reach); ++x) {
+          const size_t w = static_cast<size_t>(y) * out.width + x;
+          window_min = std::min(window_min, lo[w]);
+          window_max = std::max(window_max, hi[w]);
+          window_step = std::max(window_step, step[w]);
+        }
+      }
+      const size_t b = static_cast<size_t>(by) * out.width + bx;
+      const double n = zone_numerator(scale, hi[b], channel[b], saturation);
+      // V_m is a weighted mean of L over the window, and within mean_offset * step of the
+      // pixel's own L: the tighter of the two intervals.
+      const double reach_l = scale * window_step * mean_offset;
+      const double v_lo = std::max(scale * window_min, scale * lo[b] - reach_l);
+      const double v_hi = std::min(scale * window_max, scale * hi[b] + reach_l);
+      const bool settled = zone_choice_span(n, v_lo, v_hi) < tolerance;
+      out.settled[b] = settled;
+      if (!settled) ++out.unsettled;
+    }
+  }
+  return out;
+}
+
+}  // namespace tonemap
