@@ -105,6 +105,10 @@ TEST_P(GpuAuto, SettledBlocksAgreeWithTheReference) {
   scenes.emplace_back("valleys", test::valleys(1024, 64));
   scenes.emplace_back("studio", real("studio"));
   for (const auto& [name, image] : scenes) {
+    // A fresh pipeline: after a frame that needed every scale, the next checks only once
+    // (and reports every scale), so each scene is its pipeline's first frame.
+    automatic_ = tonemap::gpu::Pipeline::create(context_->loader());
+    configure(BlurMethod::Exact);
     const tonemap::FrameResult ref = tonemap::tone_map(image, with_zones("auto"));
     automatic_->process_srgb8(image, 0, true);
     const tonemap::gpu::FrameStatistics s = automatic_->last_statistics();
@@ -131,8 +135,9 @@ TEST_P(GpuAuto, StopsWhenNoPixelIsOpen) {
   EXPECT_EQ(a.data, fixed_->process_srgb8(checker, 0, true).data);
 }
 
-// Frames that switch between settled and not: after a settled frame the next one is checked
-// once, not step by step; every frame still equals 8 zones.
+// Frames that switch between settled and not: after a settled frame, or one that needed
+// every scale, the next one is checked once, not step by step; every frame still equals 8
+// zones. A frame that can stop early is found again within eight frames.
 TEST_P(GpuAuto, SequencesSwitchingBetweenSkipAndFullWork) {
   configure(BlurMethod::Pyramid);
   const tonemap::Image sky = test::low_range_scenes(1024, 512)[0].second;
@@ -146,6 +151,16 @@ TEST_P(GpuAuto, SequencesSwitchingBetweenSkipAndFullWork) {
     }
     EXPECT_GE(within_one_code(a, fixed_->process_srgb8(*frames[f], 0, true)), 0.999) << f;
   }
+  if (!automatic_->conditional_rendering()) return;
+  const tonemap::Image checker = test::mixed_scenes(1024, 512)[2].second;
+  int first_early = -1;
+  for (int f = 0; f < 10 && first_early < 0; ++f) {
+    const tonemap::Image8 a = automatic_->process_srgb8(checker, 0, true);
+    if (automatic_->last_statistics().zones_run < 8) first_early = f;
+    ASSERT_EQ(a.data, fixed_->process_srgb8(checker, 0, true).data) << f;
+  }
+  EXPECT_GE(first_early, 0) << "the early stop was never looked for again";
+  EXPECT_LE(first_early, 8);
 }
 
 INSTANTIATE_TEST_SUITE_P(

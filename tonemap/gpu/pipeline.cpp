@@ -18,6 +18,8 @@ namespace tonemap::gpu {
 namespace {
 
 constexpr int kReductionBlock = 8;  // each reduction texel sums an 8x8 block
+// zones = auto checks step by step at least every this many frames (see Impl::stepwise).
+constexpr int kProbeFrames = 8;
 // zones = auto decides per reduction block, as the reference does.
 static_assert(kReductionBlock == tonemap::kSettleBlock);
 // A statistics slot: the state texel, the range texel (4 floats each), the counts (4 uints).
@@ -139,6 +141,11 @@ struct Pipeline::Impl {
   // Then the next frame checks once whether the local operator is needed at all, not once a
   // step (each check waits for the GPU on a deferred renderer); the result is the same.
   bool last_settled = false;
+  // And the scales it ran; frames since the last checked step by step. A frame after one that
+  // needed every scale checks once too, except every kProbeFrames-th, which looks again for
+  // an early stop.
+  int last_zones_run = -1;
+  int frames_since_probe = 0;
   bool stepwise = false;  // this frame checks after each step
   Precision precision = Precision::Fp16;
   BlurMethod blur_method = BlurMethod::Exact;
@@ -701,6 +708,7 @@ struct Pipeline::Impl {
       // region only the closing selection.
       zones = regions == 0 ? 0 : slot.stepwise ? std::min(slot.zones, regions + 1) : slot.zones;
       last_settled = regions == 0;
+      last_zones_run = zones;
     } else {
       for (size_t r = 1; r < slot.pass_counts.size(); ++r) passes += slot.pass_counts[r];
     }
@@ -958,7 +966,9 @@ struct Pipeline::Impl {
     gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     const GLuint settled_query = adaptive ? settle_blocks() : 0;
     if (adaptive) begin_region(settled_query);
-    stepwise = adaptive && !last_settled;
+    const bool needed_all = last_zones_run == params.zones && frames_since_probe < kProbeFrames;
+    stepwise = adaptive && !last_settled && !needed_all;
+    frames_since_probe = stepwise ? 0 : frames_since_probe + 1;
     gl.BindFramebuffer(GL_FRAMEBUFFER, selection.framebuffer);
     gl.ClearBufferiv(GL_STENCIL, 0, &zero_stencil);
     if (adaptive) mark_settled();

@@ -163,6 +163,14 @@ int run_map(const MapOptions& options) {
     };
     if (!result.zone_counts.empty()) frame["zone_counts"] = result.zone_counts;
     if (params.zones > 0) frame["zones_run"] = result.zones_run;
+    if (gpu.pipeline) {
+      const tonemap::gpu::FrameStatistics stats = gpu.pipeline->last_statistics();
+      frame["passes"] = stats.passes;
+      if (params.auto_zones) {
+        frame["blocks"] = stats.blocks;
+        frame["unsettled_blocks"] = stats.unsettled_blocks;
+      }
+    }
     if (params.auto_zones) frame["settled_pixels"] = result.settled_pixels;
     if (gpu.pipeline && !options.json.empty()) {
       nlohmann::json stage_ms = nlohmann::json::object();
