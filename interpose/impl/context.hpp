@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "tonemap/gpu.hpp"
@@ -74,6 +75,9 @@ struct ContextRecord {
   int viewport_asked_width = -1, viewport_asked_height = -1;  // this frame's size question
   // What the program believes is bound, and its default framebuffer's draw/read buffers.
   GLuint logical_draw = 0, logical_read = 0;
+  // The program's framebuffer names a bind has been seen to take: binding them again needs
+  // no query of what is bound (glBindFramebuffer is on hot paths). Deleting forgets them.
+  std::unordered_set<GLuint> known_framebuffers;
   GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;
   std::vector<GLenum> pending_errors;  // the program's, drained before our calls
   // Compatibility contexts: the program's colour clamping, turned off while redirected.

@@ -125,7 +125,19 @@ void update_logical(ContextRecord& c) {
 void bind_framebuffer(ContextRecord& c, PFNGLBINDFRAMEBUFFERPROC bind, GLenum target,
                       GLuint framebuffer) {
   bind(target, framebuffer == 0 ? c.framebuffer : framebuffer);
-  update_logical(c);  // an invalid name changed nothing
+  const bool draw = target == GL_FRAMEBUFFER || target == GL_DRAW_FRAMEBUFFER;
+  const bool read = target == GL_FRAMEBUFFER || target == GL_READ_FRAMEBUFFER;
+  if (!draw && !read) return;  // GL_INVALID_ENUM: nothing changed
+  if (framebuffer != 0 && !c.known_framebuffers.contains(framebuffer)) {
+    // A name not seen bound yet may be invalid (core profiles: never generated), and then
+    // nothing changed: ask what is bound.
+    update_logical(c);
+    if ((draw ? c.logical_draw : c.logical_read) == framebuffer)
+      c.known_framebuffers.insert(framebuffer);
+    return;
+  }
+  if (draw) c.logical_draw = framebuffer;
+  if (read) c.logical_read = framebuffer;
 }
 
 void delete_framebuffers(ContextRecord* c, PFNGLDELETEFRAMEBUFFERSPROC destroy, GLsizei n,
@@ -138,6 +150,7 @@ void delete_framebuffers(ContextRecord* c, PFNGLDELETEFRAMEBUFFERSPROC destroy, 
   // may hit it); deleting what is bound reverts to the default framebuffer: ours.
   std::vector<GLuint> theirs(names, names + n);
   theirs.erase(std::remove(theirs.begin(), theirs.end(), c->framebuffer), theirs.end());
+  for (GLuint name : theirs) c->known_framebuffers.erase(name);
   destroy(static_cast<GLsizei>(theirs.size()), theirs.data());
   GLint draw = 0, read = 0;
   c->app_gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);

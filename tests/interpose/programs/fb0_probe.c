@@ -137,6 +137,29 @@ int main(void) {
   check(px[1] > 0.49f && px[1] < 0.51f, "after the delete, drawing did not reach the window");
   no_error("deleting the bound framebuffer");
 
+  /* Binding the same name again, the default one, and a bad target (the shim remembers
+   * names it has seen bound instead of asking each time). */
+  GLuint again = 0;
+  glGenFramebuffers(1, &again);
+  for (int i = 0; i < 2; ++i) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, again);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &v);
+    check(v == (GLint)again, "a framebuffer bound again is not what is bound");
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &v);
+    check(v == 0, "binding the draw framebuffer changed the read one");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &v);
+    check(v == 0, "binding 0 did not bind the window's framebuffer");
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, again);
+  glBindFramebuffer(GL_TEXTURE_2D, 0);
+  check(glGetError() == GL_INVALID_ENUM, "a bad target did not raise GL_INVALID_ENUM");
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &v);
+  check(v == (GLint)again, "a failed bind changed the read framebuffer");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &again);
+  no_error("binding again");
+
   /* Front-buffer rendering, ended by glFlush. */
   glDrawBuffer(GL_FRONT);
   glClearColor(4.0f, 2.0f, 1.0f, 1.0f);
