@@ -39,10 +39,20 @@ void main() {
   // Locally, L is taken as the blurs stored it (clamped to the largest fp16 value in fp16
   // storage), so that a spike beyond it keeps the reference's ratio L / (1 + V).
   bool local = u_local && (!u_blocks || texelFetch(u_unsettled, p / 8, 0).x > 0.5);
-  float ld = local ? min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x)
-                   : (l / (1.0 + l)) * (1.0 + l * inv_white2);
+  // An L beyond float (a +Inf pixel scaled up by a dim frame) takes the limit 1, as in the
+  // reference, instead of inf / inf; burn-out is then capped at the largest float.
+  bool infinite = (floatBitsToUint(l) & 0x7fffffffu) >= 0x7f800000u;
+  float ratio = infinite ? 1.0 : l / (1.0 + l);
+  float burn = inv_white2 > 0.0 ? min(1.0 + l * inv_white2, u_largest_finite) : 1.0;
+  float ld = infinite ? 1.0
+             : local  ? min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x)
+                      : min(ratio * burn, u_largest_finite);
   // GLSL leaves pow(0, 0) undefined; Eq. 6 with saturation 0 is grey Ld.
-  vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(c / lw, vec3(u_saturation));
+  // C / Lw from channels scaled by 2^-64 where Lw itself overflowed (channels near the
+  // largest float), so that the ratio stays the reference's.
+  bool lw_infinite = (floatBitsToUint(lw) & 0x7fffffffu) >= 0x7f800000u;
+  vec3 ratio_rgb = lw_infinite ? (c * 5.421010862e-20) / luminance(c * 5.421010862e-20) : c / lw;
+  vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(ratio_rgb, vec3(u_saturation));
   vec3 rgb = lw > 0.0 ? chroma * ld : vec3(0.0);
   float alpha = sanitize_sample(texel.a, u_largest_finite);
   if (u_encoding == 0) {

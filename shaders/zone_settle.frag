@@ -11,7 +11,8 @@ uniform float u_mean_offset;  // largest sum_k w_k (|kx| + |ky|) of the blurs
 uniform float u_key;
 uniform float u_saturation;
 uniform float u_tolerance;
-uniform float u_storage_max;  // L as the blurs store it
+uniform float u_storage_max;    // L as the blurs store it
+uniform float u_storage_slack;  // fp16: relative rounding the blurs may add (else 0)
 layout(location = 0) out vec4 o_unsettled;
 
 float srgb_encode(float v) {
@@ -37,12 +38,22 @@ void main() {
             ? scale * pow(own.w, u_saturation) * pow(own.z, 1.0 - u_saturation)
             : scale * own.z * pow(1.0 / 0.0722, u_saturation);
   }
+  // Blocks whose L exceeds what the blurs store are left to the local operator, as are those
+  // of non-finite values (the comparison below fails for NaN).
+  if (!(scale * own.z <= u_storage_max)) {
+    o_unsettled = vec4(1.0);
+    return;
+  }
   float reach = scale * window.z * u_mean_offset;
   float lo = min(max(scale * window.x, scale * own.y - reach), u_storage_max);
   float hi = min(min(scale * window.y, scale * own.z + reach), u_storage_max);
+  // fp16 storage rounds L and every blur pass: V may leave the interval by a few half ulps.
+  lo *= 1.0 - u_storage_slack;
+  hi *= 1.0 + u_storage_slack;
   float m = min(n / (1.0 + lo), 1.0);
   float q = (1.0 + lo) / (1.0 + hi);  // hi = inf gives 0
   float span = n == 0.0 ? 0.0 : srgb_encode(m) - srgb_encode(m * q);
-  if (span < u_tolerance) discard;  // NaN stays unsettled
+  // 2 % margin: the encoded span's slope dips by 1.7 % at the sRGB curve's knee.
+  if (span < 0.98 * u_tolerance) discard;  // NaN stays unsettled
   o_unsettled = vec4(1.0);
 }

@@ -2,6 +2,8 @@
 // reference's settled blocks, on low-range, mixed and real frames, in each kind of context.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "scenes.hpp"
@@ -103,8 +105,13 @@ TEST_P(GpuAuto, SettledBlocksAgreeWithTheReference) {
   configure(BlurMethod::Exact);
   auto scenes = test::mixed_scenes(512, 256);
   scenes.emplace_back("valleys", test::valleys(1024, 64));
+  scenes.emplace_back("pits", test::pits(1024, 128));
   scenes.emplace_back("studio", real("studio"));
   for (const auto& [name, image] : scenes) {
+    // The pyramid reaches further than the exact kernels: never fewer unsettled blocks.
+    auto pyramid = tonemap::gpu::Pipeline::create(context_->loader());
+    pyramid->set_parameters(with_zones("auto"), {}, Precision::Fp16, BlurMethod::Pyramid);
+    pyramid->process_srgb8(image, 0, true);
     // A fresh pipeline: after a frame that needed every scale, the next checks only once
     // (and reports every scale), so each scene is its pipeline's first frame.
     automatic_ = tonemap::gpu::Pipeline::create(context_->loader());
@@ -119,7 +126,46 @@ TEST_P(GpuAuto, SettledBlocksAgreeWithTheReference) {
                 0.01 * static_cast<double>(s.blocks) + 2)
         << name;
     EXPECT_EQ(s.zones_run, ref.zones_run) << name;
+    EXPECT_GE(pyramid->last_statistics().unsettled_blocks, s.unsettled_blocks) << name;
   }
+}
+
+// +Inf pixels in a dim frame scale past float: the global operator's limit is 1, as in the
+// reference, and auto leaves such blocks to the local operator.
+TEST_P(GpuAuto, InfinitePixelsInADimFrameStayWhite) {
+  configure(BlurMethod::Pyramid);
+  const auto scenes = test::mixed_scenes(1024, 512);
+  const tonemap::Image& image = std::find_if(scenes.begin(), scenes.end(), [](const auto& s) {
+                                  return s.first == "infinite";
+                                })->second;
+  for (Precision precision : {Precision::Fp16, Precision::Fp32}) {
+    automatic_->set_parameters(with_zones("auto"), {}, precision, BlurMethod::Pyramid);
+    fixed_->set_parameters(with_zones("8"), {}, precision, BlurMethod::Pyramid);
+    const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
+    const tonemap::Image8 b = fixed_->process_srgb8(image, 0, true);
+    EXPECT_EQ(a.pixel(512 * 1024 / 2 + 512)[0], 255);
+    EXPECT_GE(within_one_code(a, b), 0.999);
+    const tonemap::ImageD linear = automatic_->process_linear(image, 0, true);
+    for (double v : linear.data) ASSERT_TRUE(std::isfinite(v));
+  }
+  auto global = tonemap::gpu::Pipeline::create(context_->loader());
+  global->set_parameters(with_zones("0"));
+  EXPECT_EQ(global->process_srgb8(image, 0, true).pixel(512 * 1024 / 2 + 512)[0], 255);
+}
+
+// Half checker, half flat: the flat half is settled and closed, so the checker half's early
+// stop is the frame's, as in the reference.
+TEST_P(GpuAuto, SettledPixelsDoNotKeepScalesRunning) {
+  if (!automatic_->conditional_rendering()) GTEST_SKIP() << "every scale runs without it";
+  configure(BlurMethod::Exact);
+  const auto scenes = test::mixed_scenes(256, 128);
+  const tonemap::Image& image = std::find_if(scenes.begin(), scenes.end(), [](const auto& s) {
+                                  return s.first == "half checker";
+                                })->second;
+  automatic_->process_srgb8(image, 0, true);
+  const int reference = tonemap::tone_map(image, with_zones("auto")).zones_run;
+  EXPECT_LT(reference, 8);
+  EXPECT_EQ(automatic_->last_statistics().zones_run, reference);
 }
 
 // A checkerboard settles within a few scales: auto stops there with the 8-zone result.

@@ -2,6 +2,7 @@
 // against the full local operator pixel by pixel, on real and generated scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenes.hpp"
@@ -31,6 +32,7 @@ std::vector<std::pair<std::string, tonemap::Image>> all_scenes() {
   auto scenes = test::low_range_scenes(1024, 512);
   for (auto& s : test::mixed_scenes(256, 128)) scenes.push_back(std::move(s));
   scenes.emplace_back("valleys", test::valleys(1024, 64));
+  scenes.emplace_back("pits", test::pits(1024, 128));
   for (const char* name : {"city", "forest", "interior", "studio", "sunrise"})
     scenes.emplace_back(name,
                         tonemap::read_image(test::data_path(std::string("hdr/") + name + ".exr")));
@@ -61,14 +63,20 @@ TEST(AutoZones, SettledBlocksAreWithinTheToleranceOfEightZones) {
         image, lw, p.key / eight.key_luminance, p.saturation, p.zone_tolerance,
         tonemap::gaussian_radius(tonemap::zone_scale(7)), tonemap::kernel_mean_offset(8));
     size_t settled = 0;
+    double worst = 0;
     for (int y = 0; y < image.height; ++y) {
       for (int x = 0; x < image.width; ++x) {
         if (!blocks.pixel(x, y)) continue;
         ++settled;
         const size_t i = static_cast<size_t>(y) * image.width + x;
-        ASSERT_LT(encoded_gap(eight.image, global.image, i), p.zone_tolerance)
-            << name << " at " << x << "," << y;
+        const double gap = encoded_gap(eight.image, global.image, i);
+        worst = std::max(worst, gap);
+        ASSERT_LT(gap, p.zone_tolerance) << name << " at " << x << "," << y;
       }
+    }
+    // The bound is not idle: it settles blocks whose gap is a fair part of the tolerance.
+    if (name == "valleys" || name == "pits") {
+      EXPECT_GE(worst, 0.15 * p.zone_tolerance) << name;
     }
     if (name == "sky" || name == "flat" || name == "black" || name == "fog") {
       EXPECT_EQ(settled, image.pixels()) << name;
@@ -103,14 +111,22 @@ TEST(AutoZones, LowRangeScenesRunNoScale) {
 }
 
 // A 2-pixel checkerboard of 0.01 / 100: every pixel finds its zone within the first scales,
-// so auto stops early, with the 8-zone result.
+// so auto stops early, with the 8-zone result; beside a flat half, only if the settled
+// pixels are closed too.
 TEST(AutoZones, StopsOnceEveryPixelHasItsZone) {
   const auto scenes = test::mixed_scenes(128, 64);
-  const tonemap::Image& checker = scenes[2].second;
-  const tonemap::FrameResult r = tonemap::tone_map(checker, with_zones("auto"));
-  const tonemap::FrameResult eight = tonemap::tone_map(checker, with_zones("8"));
-  EXPECT_LT(r.zones_run, 8);
-  EXPECT_EQ(r.image.data, eight.image.data);
+  for (const char* name : {"checker", "half checker"}) {
+    const tonemap::Image& image = std::find_if(scenes.begin(), scenes.end(), [&](const auto& s) {
+                                    return s.first == name;
+                                  })->second;
+    const tonemap::FrameResult r = tonemap::tone_map(image, with_zones("auto"));
+    const tonemap::FrameResult eight = tonemap::tone_map(image, with_zones("8"));
+    EXPECT_LT(r.zones_run, 8) << name;
+    const tonemap::Image8 a = tonemap::encode_srgb8(r.image),
+                          b = tonemap::encode_srgb8(eight.image);
+    for (size_t i = 0; i < a.data.size(); ++i)
+      ASSERT_LE(std::abs(a.data[i] - b.data[i]), 1) << name;
+  }
 }
 
 // Ordinary photographs: the local operator changes them, so auto must not leave it out.

@@ -2,6 +2,7 @@
 // change, and frames it must not leave out.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -54,6 +55,23 @@ inline std::vector<std::pair<std::string, tonemap::Image>> mixed_scenes(int w, i
       }
     }
   }
+  // A square of +Inf in a 1e-5 room: scaled up past float.
+  tonemap::Image infinite(w, h, 3);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool inside = std::abs(x - w / 2) < h / 8 && std::abs(y - h / 2) < h / 8;
+      for (int c = 0; c < 3; ++c) infinite.at(x, y, c) = inside ? INFINITY : 1e-5f;
+    }
+  }
+  // Half a fine checkerboard, half black: black blocks are settled, the checker finds its
+  // zones within a few scales, so auto stops early only if settled pixels are closed.
+  tonemap::Image half(w, h, 3);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const float v = x < w / 2 ? (((x / 2 + y / 2) % 2) ? 100.0f : 0.01f) : 0.0f;
+      for (int c = 0; c < 3; ++c) half.at(x, y, c) = v;
+    }
+  }
   return {{"fog", fog},
           {"blobs", coloured(w, h,
                              [](double u, double v) {
@@ -62,7 +80,9 @@ inline std::vector<std::pair<std::string, tonemap::Image>> mixed_scenes(int w, i
                              })},
           {"checker", checker},
           {"noise", noise},
-          {"spike", spike}};
+          {"spike", spike},
+          {"infinite", infinite},
+          {"half checker", half}};
 }
 
 // V-shaped valleys 64 px wide whose slope grows by 1.25 from one to the next (0.3 % to 8 %
@@ -75,6 +95,21 @@ inline tonemap::Image valleys(int width, int height) {
       const double slope = 0.003 * std::pow(1.25, x / 64);
       const double l = 1.0 + slope * std::abs(x % 64 - 32);
       for (int c = 0; c < 3; ++c) image.at(x, y, c) = static_cast<float>(l);
+    }
+  }
+  return image;
+}
+
+// Pits 64 px apart, each a flat 8x8 floor on a block with walls rising by G per pixel in x
+// and in y (G growing by 1.3 from pit to pit): the blur leaves L in both directions at once.
+inline tonemap::Image pits(int width, int height) {
+  tonemap::Image image(width, height, 3);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const double g = 0.001 * std::pow(1.3, x / 64 + 16 * (y / 64));
+      const double dx = std::max(0.0, std::abs(x % 64 + 0.5 - 36) - 4);  // floor on a block
+      const double dy = std::max(0.0, std::abs(y % 64 + 0.5 - 36) - 4);
+      for (int c = 0; c < 3; ++c) image.at(x, y, c) = static_cast<float>(1.0 + g * (dx + dy));
     }
   }
   return image;

@@ -355,6 +355,10 @@ struct Pipeline::Impl {
     return t;
   }
 
+  // The largest L the local operator's buffers hold: half's largest value, or in fp32 2^120,
+  // so that no blur, box sum or interpolation of them overflows to +Inf (inf - inf is NaN).
+  float storage_max() const { return precision == Precision::Fp16 ? 65504.0f : 0x1p120f; }
+
   // Every program has u_round_to_half (common.glsl); only the local buffers in fp16 want it.
   void set_rounding(GLuint program) {
     gl.Uniform1i(at(program, "u_round_to_half"), params.zones > 0 && precision == Precision::Fp16);
@@ -430,6 +434,12 @@ struct Pipeline::Impl {
         const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
                                    GL_COLOR_ATTACHMENT2};
         gl.DrawBuffers(3, buffers);
+        const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+          release_auto();
+          throw GpuError("the reduction's step target is incomplete (status " + hex_code(status) +
+                         ")");
+        }
       }
     }
     const int needed =
@@ -624,7 +634,7 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(p, "u_white"), static_cast<float>(params.white.value));
     gl.Uniform1f(at(p, "u_saturation"), static_cast<float>(params.saturation));
     gl.Uniform1f(at(p, "u_largest_finite"), FLT_MAX);
-    gl.Uniform1f(at(p, "u_storage_max"), precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
+    gl.Uniform1f(at(p, "u_storage_max"), storage_max());
     gl.Uniform1i(at(p, "u_input_srgb"), input_srgb);
     gl.Uniform1i(at(p, "u_encoding"), static_cast<int>(encoding));
     gl.Uniform1ui(at(p, "u_seed"), seed);
@@ -928,7 +938,9 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(p, "u_key"), static_cast<float>(params.key));
     gl.Uniform1f(at(p, "u_saturation"), static_cast<float>(params.saturation));
     gl.Uniform1f(at(p, "u_tolerance"), static_cast<float>(params.zone_tolerance));
-    gl.Uniform1f(at(p, "u_storage_max"), precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
+    gl.Uniform1f(at(p, "u_storage_max"), storage_max());
+    // Half rounds to 2^-11 relative at each store: L, and up to three passes of each blur.
+    gl.Uniform1f(at(p, "u_storage_slack"), precision == Precision::Fp16 ? 4.0f / 2048.0f : 0.0f);
     const GLfloat zero[4] = {0, 0, 0, 0};
     gl.BindFramebuffer(GL_FRAMEBUFFER, unsettled.framebuffer);
     gl.ClearBufferfv(GL_COLOR, 0, zero);
@@ -967,8 +979,8 @@ struct Pipeline::Impl {
     const GLuint settled_query = adaptive ? settle_blocks() : 0;
     if (adaptive) begin_region(settled_query);
     const bool needed_all = last_zones_run == params.zones && frames_since_probe < kProbeFrames;
-    stepwise = adaptive && !last_settled && !needed_all;
-    frames_since_probe = stepwise ? 0 : frames_since_probe + 1;
+    stepwise = adaptive && conditional && !last_settled && !needed_all;
+    frames_since_probe = stepwise ? 0 : std::min(frames_since_probe + 1, kProbeFrames);
     gl.BindFramebuffer(GL_FRAMEBUFFER, selection.framebuffer);
     gl.ClearBufferiv(GL_STENCIL, 0, &zero_stencil);
     if (adaptive) mark_settled();
@@ -982,8 +994,7 @@ struct Pipeline::Impl {
     gl.Uniform1f(at(scaled_luminance, "u_key"), static_cast<float>(params.key));
     gl.Uniform1f(at(scaled_luminance, "u_largest_finite"), FLT_MAX);
     gl.Uniform1i(at(scaled_luminance, "u_input_srgb"), input_srgb);
-    gl.Uniform1f(at(scaled_luminance, "u_storage_max"),
-                 precision == Precision::Fp16 ? 65504.0f : FLT_MAX);
+    gl.Uniform1f(at(scaled_luminance, "u_storage_max"), storage_max());
     draw_into(scaled);
     current_blur = 0;
     blur(0, blurred[current_blur]);

@@ -29,6 +29,13 @@ StateGuard::StateGuard(const GladGLContext& gl, bool gles) : gl_(gl), gles_(gles
   gl.GetIntegerv(GL_UNPACK_SKIP_ROWS, &unpack_skip_rows_);
   gl.GetIntegerv(GL_UNPACK_SKIP_PIXELS, &unpack_skip_pixels_);
   gl.GetBooleanv(GL_COLOR_WRITEMASK, color_mask_);
+  if (gl.ColorMaski && gl.GetBooleani_v && (!gles || gl.ES_VERSION_3_2)) {
+    GLint buffers = 0;
+    gl.GetIntegerv(GL_MAX_DRAW_BUFFERS, &buffers);
+    masked_buffers_ = buffers < kMaskedBuffers ? buffers : kMaskedBuffers;
+    for (int i = 0; i < masked_buffers_; ++i)
+      gl.GetBooleani_v(GL_COLOR_WRITEMASK, static_cast<GLuint>(i), buffer_masks_[i]);
+  }
   const GLenum names[2][7] = {
       {GL_STENCIL_FUNC, GL_STENCIL_REF, GL_STENCIL_VALUE_MASK, GL_STENCIL_FAIL,
        GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_WRITEMASK},
@@ -74,6 +81,10 @@ StateGuard::~StateGuard() {
     (color_logic_op_ ? gl.Enable : gl.Disable)(GL_COLOR_LOGIC_OP);
   }
   gl.ColorMask(color_mask_[0], color_mask_[1], color_mask_[2], color_mask_[3]);
+  for (int i = 0; i < masked_buffers_; ++i) {
+    const GLboolean* m = buffer_masks_[i];
+    gl.ColorMaski(static_cast<GLuint>(i), m[0], m[1], m[2], m[3]);
+  }
   for (int f = 0; f < 2; ++f) {
     const StencilFace& s = stencil_[f];
     const GLenum face = f == 0 ? GL_FRONT : GL_BACK;

@@ -28,6 +28,10 @@ class StateGuard {
   GLint unpack_skip_rows_ = 0, unpack_skip_pixels_ = 0, pack_skip_rows_ = 0, pack_skip_pixels_ = 0;
   GLint polygon_mode_[2] = {GL_FILL, GL_FILL};
   GLboolean color_mask_[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+  // Per draw buffer where masks can differ by buffer (OpenGL 3.0, OpenGL ES 3.2).
+  static constexpr int kMaskedBuffers = 8;
+  int masked_buffers_ = 0;
+  GLboolean buffer_masks_[kMaskedBuffers][4] = {};
   static constexpr GLenum kCapabilities[] = {GL_BLEND,
                                              GL_DEPTH_TEST,
                                              GL_STENCIL_TEST,

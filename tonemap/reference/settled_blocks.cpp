@@ -77,12 +77,19 @@ SettledBlocks settled_blocks(const Image& image, const Plane& world_luminance, d
       }
       const size_t b = static_cast<size_t>(by) * out.width + bx;
       const double n = zone_numerator(scale, hi[b], channel[b], saturation);
+      // Scaled luminance beyond float (a +Inf pixel in a dim frame) is the local operator's.
+      if (!(scale * hi[b] <= std::numeric_limits<float>::max())) {
+        ++out.unsettled;
+        continue;
+      }
       // V_m is a weighted mean of L over the window, and within mean_offset * step of the
       // pixel's own L: the tighter of the two intervals.
       const double reach_l = scale * window_step * mean_offset;
       const double v_lo = std::max(scale * window_min, scale * lo[b] - reach_l);
       const double v_hi = std::min(scale * window_max, scale * hi[b] + reach_l);
-      const bool settled = zone_choice_span(n, v_lo, v_hi) < tolerance;
+      // 2 % margin: the encoded span's slope dips by 1.7 % at the sRGB curve's knee, where
+      // it is not quite increasing in m.
+      const bool settled = zone_choice_span(n, v_lo, v_hi) < 0.98 * tolerance;
       out.settled[b] = settled;
       if (!settled) ++out.unsettled;
     }

@@ -103,7 +103,9 @@ class Pipeline {
                       Precision precision = Precision::Fp16, BlurMethod blur = BlurMethod::Exact);
 
   // After a frame with zones > 0: L, V_{Z-1} (recomputed at every pixel: the frame computes
-  // it only where a pixel still needs it) or V_m of that frame, read back.
+  // it only where a pixel still needs it) or V_m of that frame, read back. zones = auto: a
+  // frame whose blocks were all settled computes no L (the previous frame's is read), and
+  // V_m holds 0 at settled pixels (their V is L).
   Plane read_stage(Stage stage);
 
   // zones = auto skips scales on the GPU itself (conditional rendering: OpenGL 3.3, or ES
