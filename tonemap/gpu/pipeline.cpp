@@ -4,6 +4,8 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
+#include <utility>
 #include <vector>
 
 #include "gpu/gl_loader.hpp"
@@ -364,6 +366,12 @@ struct Pipeline::Impl {
     gl.Uniform1i(at(program, "u_round_to_half"), params.zones > 0 && precision == Precision::Fp16);
   }
 
+  // Fragment programs of a feature, built when a frame first needs it.
+  void build_programs(std::initializer_list<std::pair<GLuint*, const char*>> programs) {
+    const std::string header = version_header(gles);
+    for (const auto& [program, fragment] : programs) *program = build_program(gl, header, fragment);
+  }
+
   Target make_float_target(int width, int height) {
     return make_target(width, height, GL_RGBA32F, GL_RGBA, GL_FLOAT);
   }
@@ -391,10 +399,9 @@ struct Pipeline::Impl {
     if (wanted != local_format) {
       release_local();
       if (wanted) {
-        const std::string header = version_header(gles);
-        scaled_luminance = build_program(gl, header, "scaled_luminance.frag");
-        gaussian = build_program(gl, header, "gaussian.frag");
-        local_zone = build_program(gl, header, "local_zone.frag");
+        build_programs({{&scaled_luminance, "scaled_luminance.frag"},
+                        {&gaussian, "gaussian.frag"},
+                        {&local_zone, "local_zone.frag"}});
         const GLenum pair = precision == Precision::Fp16 ? GL_RG16F : GL_RG32F;
         for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1]})
           *t = make_target(width, height, wanted, GL_RED, GL_FLOAT);
@@ -421,10 +428,9 @@ struct Pipeline::Impl {
     if (auto_wanted != (unsettled.texture != 0)) {
       release_auto();
       if (auto_wanted) {
-        const std::string header = version_header(gles);
-        zone_window = build_program(gl, header, "zone_window.frag");
-        zone_settle = build_program(gl, header, "zone_settle.frag");
-        zone_stencil = build_program(gl, header, "zone_stencil.frag");
+        build_programs({{&zone_window, "zone_window.frag"},
+                        {&zone_settle, "zone_settle.frag"},
+                        {&zone_stencil, "zone_stencil.frag"}});
         const int w = reduction[0].width, h = reduction[0].height;
         window_tmp = make_target(w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
         unsettled = make_target(w, h, GL_R8, GL_RED, GL_UNSIGNED_BYTE);
@@ -446,11 +452,8 @@ struct Pipeline::Impl {
         wanted && blur_method == BlurMethod::Pyramid ? pyramid_level(params.zones - 1) : 0;
     if (static_cast<int>(levels.size()) != needed) {
       release_levels();
-      if (needed > 0) {
-        const std::string header = version_header(gles);
-        downsample = build_program(gl, header, "downsample.frag");
-        upsample = build_program(gl, header, "upsample.frag");
-      }
+      if (needed > 0)
+        build_programs({{&downsample, "downsample.frag"}, {&upsample, "upsample.frag"}});
       int w = width, h = height;
       for (int k = 1; k <= needed; ++k) {
         w = (w + 1) / 2;
