@@ -12,8 +12,6 @@ uniform float u_tau_down;
 uniform bool u_reset;           // first frame or cut: adopt the target
 layout(location = 0) out vec4 o_state;
 
-bool finite(float v) { return (floatBitsToUint(v) & 0x7fffffffu) < 0x7f800000u; }
-
 void main() {
   vec4 stats = texelFetch(u_stats, ivec2(0), 0);
   vec4 previous = texelFetch(u_previous, ivec2(0), 0);

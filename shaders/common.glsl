@@ -14,6 +14,14 @@ vec3 sanitize_rgb(vec3 c, float largest_finite) {
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
+bool finite(float v) { return (floatBitsToUint(v) & 0x7fffffffu) < 0x7f800000u; }
+
+// IEC 61966-2-1 sRGB encoding of a linear value, clamped to [0, 1] (docs/operator.md §9).
+float srgb_encode(float v) {
+  v = clamp(v, 0.0, 1.0);
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+}
+
 // Rounds to the nearest half-precision value (11 significant bits) before an fp16 store:
 // drivers may convert by truncation (llvmpipe does), which doubles the storage error. A
 // value already representable in half is stored exactly by either conversion.

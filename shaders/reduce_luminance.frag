@@ -15,27 +15,26 @@ layout(location = 1) out uvec4 o_counts;
 layout(location = 2) out vec4 o_step;
 const int kStepBlock = 8;  // u_step: the pipeline's block side (kReductionBlock)
 
+// One pixel of the block into (sum of log(delta + Lw), min Lw, max Lw, largest channel) and
+// the sanitising counts.
+void add_pixel(vec3 raw, vec3 c, float lw, inout vec4 stats, inout uvec4 counts) {
+  counts += classify(raw.r) + classify(raw.g) + classify(raw.b);
+  stats = vec4(stats.x + log(u_delta + lw), min(stats.y, lw), max(stats.z, lw),
+               max(stats.w, max(c.r, max(c.g, c.b))));
+}
 
 void main() {
   ivec2 origin = ivec2(gl_FragCoord.xy) * u_block;
   ivec2 end = min(origin + u_block, u_size);
-  float sum = 0.0;
-  float lo = 3.402823466e38;
-  float hi = 0.0;
-  float channel = 0.0;
+  vec4 stats = vec4(0.0, 3.402823466e38, 0.0, 0.0);
   uvec4 counts = uvec4(0u);
   float step = 0.0;
   if (!u_step) {
     for (int y = origin.y; y < end.y; ++y) {
       for (int x = origin.x; x < end.x; ++x) {
         vec3 raw = texelFetch(u_input, ivec2(x, y), 0).rgb;
-        counts += classify(raw.r) + classify(raw.g) + classify(raw.b);
         vec3 c = linear_input(raw, u_largest_finite);
-        float lw = luminance(c);
-        channel = max(channel, max(c.r, max(c.g, c.b)));
-        sum += log(u_delta + lw);
-        lo = min(lo, lw);
-        hi = max(hi, lw);
+        add_pixel(raw, c, luminance(c), stats, counts);
       }
     }
   } else {
@@ -50,14 +49,7 @@ void main() {
         vec3 raw = texelFetch(u_input, q, 0).rgb;
         vec3 c = linear_input(raw, u_largest_finite);
         float lw = luminance(c);
-        bool inside = i < kStepBlock && j < kStepBlock;
-        if (inside) {
-          counts += classify(raw.r) + classify(raw.g) + classify(raw.b);
-          channel = max(channel, max(c.r, max(c.g, c.b)));
-          sum += log(u_delta + lw);
-          lo = min(lo, lw);
-          hi = max(hi, lw);
-        }
+        if (i < kStepBlock && j < kStepBlock) add_pixel(raw, c, lw, stats, counts);
         if (i > 0 && j < kStepBlock) step = max(step, abs(lw - left));
         if (j > 0 && i < kStepBlock) step = max(step, abs(lw - below[i]));
         below[i] = lw;
@@ -65,7 +57,7 @@ void main() {
       }
     }
   }
-  o_stats = vec4(sum, lo, hi, channel);
+  o_stats = stats;
   o_counts = counts;
   o_step = vec4(step, 0.0, 0.0, 0.0);
 }

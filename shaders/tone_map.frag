@@ -16,11 +16,6 @@ uniform int u_encoding;     // 0: linear, 1: sRGB, 2: sRGB with dither
 uniform uint u_seed;
 layout(location = 0) out vec4 o_color;
 
-float srgb_encode(float v) {
-  v = clamp(v, 0.0, 1.0);
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
-}
-
 uint hash32(uint x) {
   x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
   return x;
@@ -41,7 +36,7 @@ void main() {
   bool local = u_local && (!u_blocks || texelFetch(u_unsettled, p / 8, 0).x > 0.5);
   // An L beyond float (a +Inf pixel scaled up by a dim frame) takes the limit 1, as in the
   // reference, instead of inf / inf; burn-out is then capped at the largest float.
-  bool infinite = (floatBitsToUint(l) & 0x7fffffffu) >= 0x7f800000u;
+  bool infinite = !finite(l);
   float ratio = infinite ? 1.0 : l / (1.0 + l);
   float burn = inv_white2 > 0.0 ? min(1.0 + l * inv_white2, u_largest_finite) : 1.0;
   float ld = infinite ? 1.0
@@ -50,8 +45,7 @@ void main() {
   // GLSL leaves pow(0, 0) undefined; Eq. 6 with saturation 0 is grey Ld.
   // C / Lw from channels scaled by 2^-64 where Lw itself overflowed (channels near the
   // largest float), so that the ratio stays the reference's.
-  bool lw_infinite = (floatBitsToUint(lw) & 0x7fffffffu) >= 0x7f800000u;
-  vec3 ratio_rgb = lw_infinite ? (c * 5.421010862e-20) / luminance(c * 5.421010862e-20) : c / lw;
+  vec3 ratio_rgb = !finite(lw) ? (c * 5.421010862e-20) / luminance(c * 5.421010862e-20) : c / lw;
   vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(ratio_rgb, vec3(u_saturation));
   vec3 rgb = lw > 0.0 ? chroma * ld : vec3(0.0);
   float alpha = sanitize_sample(texel.a, u_largest_finite);

@@ -15,11 +15,6 @@ uniform float u_storage_max;    // L as the blurs store it
 uniform float u_storage_slack;  // fp16: relative rounding the blurs may add (else 0)
 layout(location = 0) out vec4 o_unsettled;
 
-float srgb_encode(float v) {
-  v = clamp(v, 0.0, 1.0);
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
-}
-
 void main() {
   ivec2 b = ivec2(gl_FragCoord.xy);
   int last = textureSize(u_window, 0).y - 1;

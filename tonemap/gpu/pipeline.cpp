@@ -139,16 +139,18 @@ struct Pipeline::Impl {
   // The passes of this frame: [0] unconditional, [r + 1] in conditional region r.
   std::vector<int> pass_counts = {0};
   bool region_open = false;
-  // zones = auto, from the newest frame that has reached the CPU: every block was settled.
-  // Then the next frame checks once whether the local operator is needed at all, not once a
-  // step (each check waits for the GPU on a deferred renderer); the result is the same.
-  bool last_settled = false;
-  // And the scales it ran; frames since the last checked step by step. A frame after one that
-  // needed every scale checks once too, except every kProbeFrames-th, which looks again for
-  // an early stop.
+  // zones = auto, from the newest frame that has reached the CPU: the scales it ran. After a
+  // frame with none (every block settled) the next checks once whether the local operator is
+  // needed at all, not once a step (each check waits for the GPU on a deferred renderer); so
+  // does one after a frame that needed every scale, except every kProbeFrames-th, which looks
+  // again for an early stop. The result is the same either way.
   int last_zones_run = -1;
-  int frames_since_probe = 0;
-  bool stepwise = false;  // this frame checks after each step
+  // zones = auto, for the parameters set: the largest blur's reach in blocks, and the largest
+  // mean L1 offset of the blurs (blur_reach, blur_mean_offset).
+  int settle_reach = 0;
+  double settle_mean_offset = 0;
+  int frames_since_probe = 0;  // frames since the last that checked step by step
+  bool stepwise = false;       // this frame checks after each step
   Precision precision = Precision::Fp16;
   BlurMethod blur_method = BlurMethod::Exact;
   GLenum local_format = 0;
@@ -720,7 +722,6 @@ struct Pipeline::Impl {
       // Region 0 computes scales 0 and 1 (one with Z = 1), region j >= 1 scale j + 1, the last
       // region only the closing selection.
       zones = regions == 0 ? 0 : slot.stepwise ? std::min(slot.zones, regions + 1) : slot.zones;
-      last_settled = regions == 0;
       last_zones_run = zones;
     } else {
       for (size_t r = 1; r < slot.pass_counts.size(); ++r) passes += slot.pass_counts[r];
@@ -914,13 +915,7 @@ struct Pipeline::Impl {
   // scale could still change (counted by the returned query).
   GLuint settle_blocks() {
     begin("settle");
-    int reach = 0;
-    double mean_offset = 0;
-    for (int z = 0; z < params.zones; ++z) {
-      reach = std::max(reach, blur_reach(z, blur_method));
-      mean_offset = std::max(mean_offset, blur_mean_offset(z, blur_method));
-    }
-    reach = (reach + kReductionBlock - 1) / kReductionBlock;
+    const int reach = settle_reach;
     gl.UseProgram(zone_window);
     bind_texture(0, reduction[0].texture);
     bind_texture(1, step);
@@ -937,7 +932,7 @@ struct Pipeline::Impl {
     gl.Uniform1i(at(p, "u_stats"), 1);
     gl.Uniform1i(at(p, "u_state"), 2);
     gl.Uniform1i(at(p, "u_reach"), reach);
-    gl.Uniform1f(at(p, "u_mean_offset"), static_cast<float>(mean_offset));
+    gl.Uniform1f(at(p, "u_mean_offset"), static_cast<float>(settle_mean_offset));
     gl.Uniform1f(at(p, "u_key"), static_cast<float>(params.key));
     gl.Uniform1f(at(p, "u_saturation"), static_cast<float>(params.saturation));
     gl.Uniform1f(at(p, "u_tolerance"), static_cast<float>(params.zone_tolerance));
@@ -982,7 +977,7 @@ struct Pipeline::Impl {
     const GLuint settled_query = adaptive ? settle_blocks() : 0;
     if (adaptive) begin_region(settled_query);
     const bool needed_all = last_zones_run == params.zones && frames_since_probe < kProbeFrames;
-    stepwise = adaptive && conditional && !last_settled && !needed_all;
+    stepwise = adaptive && conditional && last_zones_run != 0 && !needed_all;
     frames_since_probe = stepwise ? 0 : std::min(frames_since_probe + 1, kProbeFrames);
     gl.BindFramebuffer(GL_FRAMEBUFFER, selection.framebuffer);
     gl.ClearBufferiv(GL_STENCIL, 0, &zero_stencil);
@@ -1068,6 +1063,14 @@ void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParam
   impl_->adaptation_params = adaptation;
   impl_->precision = precision;
   impl_->blur_method = blur;
+  int reach = 0;
+  double mean_offset = 0;
+  for (int z = 0; z < params.zones; ++z) {
+    reach = std::max(reach, blur_reach(z, blur));
+    mean_offset = std::max(mean_offset, blur_mean_offset(z, blur));
+  }
+  impl_->settle_reach = (reach + kReductionBlock - 1) / kReductionBlock;
+  impl_->settle_mean_offset = mean_offset;
 }
 
 Plane Pipeline::read_stage(Stage stage) {

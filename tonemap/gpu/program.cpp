@@ -26,18 +26,27 @@ std::string info_log(GLuint object, GetIv get_iv, GetLog get_log) {
   return log.data();
 }
 
+// `object` when its `status` (GL_COMPILE_STATUS, GL_LINK_STATUS) holds; else it is deleted
+// and `failure` thrown with the driver's log.
+template <typename GetIv, typename GetLog, typename Delete>
+GLuint checked(GLuint object, GLenum status, GetIv get_iv, GetLog get_log, Delete destroy,
+               const std::string& failure) {
+  GLint ok = GL_FALSE;
+  get_iv(object, status, &ok);
+  if (ok) return object;
+  const std::string log = info_log(object, get_iv, get_log);
+  destroy(object);
+  throw GpuError(failure + ": " + log);
+}
+
 GLuint compile(const GladGLContext& gl, GLenum type, const std::string& source,
                std::string_view name) {
   const GLuint shader = gl.CreateShader(type);
   const char* text = source.c_str();
   gl.ShaderSource(shader, 1, &text, nullptr);
   gl.CompileShader(shader);
-  GLint ok = GL_FALSE;
-  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok) return shader;
-  const std::string log = info_log(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
-  gl.DeleteShader(shader);
-  throw GpuError("shader " + std::string(name) + " does not compile: " + log);
+  return checked(shader, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, gl.DeleteShader,
+                 "shader " + std::string(name) + " does not compile");
 }
 
 // Links `program` from its attached `shaders`, then frees them (a linked program needs them
@@ -49,12 +58,8 @@ GLuint link(const GladGLContext& gl, GLuint program, std::initializer_list<GLuin
     gl.DetachShader(program, shader);
     gl.DeleteShader(shader);
   }
-  GLint ok = GL_FALSE;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok) return program;
-  const std::string log = info_log(program, gl.GetProgramiv, gl.GetProgramInfoLog);
-  gl.DeleteProgram(program);
-  throw GpuError("shader " + std::string(name) + " does not link: " + log);
+  return checked(program, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, gl.DeleteProgram,
+                 "shader " + std::string(name) + " does not link");
 }
 
 }  // namespace

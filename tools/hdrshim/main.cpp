@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   set("--zones", "HDRSHIM_ZONES",
       "Local operator scales 0..8, or auto (up to 8, as many as a frame needs), default 0 "
       "(global)",
-      CLI::IsMember({"0", "1", "2", "3", "4", "5", "6", "7", "8", "auto"}));
+      hdrtm::zones_value());
   set("--zone-tolerance", "HDRSHIM_ZONE_TOLERANCE",
       "zones auto: display change below which scales are left out, default 1/255",
       hdrtm::number_in(std::nextafter(0.0, 1.0), 1, "in (0, 1]"));

@@ -25,7 +25,7 @@ std::pair<int, int> parse_size(const std::string& text) {
 void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_help) {
   command.add_option("--size", sweep.sizes, size_help)->check(frame_size())->capture_default_str();
   command.add_option("--zones", sweep.zones, "Zone counts 0..8 or auto (repeatable)")
-      ->check(CLI::IsMember({"0", "1", "2", "3", "4", "5", "6", "7", "8", "auto"}))
+      ->check(zones_value())
       ->capture_default_str();
   command.add_option("--blur", sweep.blurs, "exact and/or pyramid")
       ->check(CLI::IsMember({"exact", "pyramid"}));

@@ -65,23 +65,28 @@ inline CLI::Validator white_point() {
       "inf|max|V");
 }
 
+// A zone count as ToneMapParams::set_zones takes it: 0..8 or auto.
+inline CLI::Validator zones_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        tonemap::ToneMapParams p;
+        try {
+          p.set_zones(text);
+        } catch (const std::invalid_argument&) {
+          return "expected 'auto' or 0..8, got '" + text + "'";
+        }
+        return {};
+      },
+      "0..8|auto");
+}
+
 // --zones 0..8|auto and --zone-tolerance, into `params`.
 inline void add_zones_options(CLI::App& cmd, tonemap::ToneMapParams& params) {
   cmd.add_option_function<std::string>(
          "--zones", [&params](const std::string& text) { params.set_zones(text); },
          "Local-operator scales: 0 = global operator, 1..8, or auto (up to 8, only those a pixel "
          "needs)")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            tonemap::ToneMapParams p;
-            try {
-              p.set_zones(text);
-            } catch (const std::invalid_argument&) {
-              return "expected 'auto' or 0..8, got '" + text + "'";
-            }
-            return {};
-          },
-          "0..8|auto"))
+      ->check(zones_value())
       ->default_str("0");
   cmd.add_option("--zone-tolerance", params.zone_tolerance,
                  "zones auto: display-value change (of 1) below which a scale is not computed")
