@@ -22,6 +22,7 @@ add_library(hdrshim_impl SHARED
   impl/egl.cpp
   impl/osmesa.cpp
   impl/gl_hooks.cpp
+  impl/window_reads.cpp
 )
 target_include_directories(hdrshim_impl PRIVATE . impl)
 target_link_libraries(hdrshim_impl PRIVATE tonemap glad_mx nlohmann_json::nlohmann_json)

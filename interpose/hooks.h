@@ -29,6 +29,8 @@
   HOOK(Bool, glXMakeContextCurrent, (Display * d, GLXDrawable w, GLXDrawable r, GLXContext c),     \
        (d, w, r, c))                                                                               \
   HOOK_VOID(glXSwapBuffers, (Display * d, GLXDrawable w), (d, w))                                  \
+  HOOK(int64_t, glXSwapBuffersMscOML,                                                              \
+       (Display * d, GLXDrawable w, int64_t t, int64_t v, int64_t r), (d, w, t, v, r))             \
   HOOK(GLXWindow, glXCreateWindow, (Display * d, GLXFBConfig c, Window w, const int* a),           \
        (d, c, w, a))                                                                               \
   HOOK_VOID(glXDestroyWindow, (Display * d, GLXWindow w), (d, w))                                  \
@@ -82,8 +84,6 @@
   HOOK_VOID(glGetDoublev, (GLenum p, GLdouble * v), (p, v))                                        \
   HOOK_VOID(glGetFramebufferAttachmentParameteriv, (GLenum t, GLenum a, GLenum p, GLint * v),      \
             (t, a, p, v))                                                                          \
-  HOOK_VOID(glReadPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p),   \
-            (x, y, w, h, f, t, p))                                                                 \
   HOOK_VOID(glInvalidateFramebuffer, (GLenum t, GLsizei n, const GLenum* a), (t, n, a))            \
   HOOK_VOID(glInvalidateSubFramebuffer,                                                            \
             (GLenum t, GLsizei n, const GLenum* a, GLint x, GLint y, GLsizei w, GLsizei h),        \
@@ -95,6 +95,13 @@
   HOOK_VOID(glNamedFramebufferDrawBuffer, (GLuint f, GLenum b), (f, b))                            \
   HOOK_VOID(glNamedFramebufferDrawBuffers, (GLuint f, GLsizei n, const GLenum* b), (f, n, b))      \
   HOOK_VOID(glNamedFramebufferReadBuffer, (GLuint f, GLenum b), (f, b))                            \
+  HOOK_VOID(glFramebufferDrawBufferEXT, (GLuint f, GLenum b), (f, b))                              \
+  HOOK_VOID(glFramebufferDrawBuffersEXT, (GLuint f, GLsizei n, const GLenum* b), (f, n, b))        \
+  HOOK_VOID(glFramebufferReadBufferEXT, (GLuint f, GLenum b), (f, b))                              \
+  HOOK_VOID(glGetFramebufferParameterivEXT, (GLuint f, GLenum p, GLint * v), (f, p, v))            \
+  HOOK_VOID(glGetFramebufferParameteriv, (GLenum t, GLenum p, GLint * v), (t, p, v))               \
+  HOOK_VOID(glClampColor, (GLenum t, GLenum c), (t, c))                                            \
+  HOOK_VOID(glClampColorARB, (GLenum t, GLenum c), (t, c))                                         \
   HOOK_VOID(glClearNamedFramebufferfv, (GLuint f, GLenum b, GLint i, const GLfloat* v),            \
             (f, b, i, v))                                                                          \
   HOOK_VOID(glClearNamedFramebufferiv, (GLuint f, GLenum b, GLint i, const GLint* v),              \
@@ -114,11 +121,106 @@
   HOOK_VOID(glFinish, (void), ())                                                                  \
   HOOK_VOID(glFlush, (void), ())
 
+/* Reads of the window: pixels read, copied, or copied into textures (core, ARB and EXT direct
+ * state access, and EXT_copy_texture's names). x, y, w, h: the region read. */
+#define HDRSHIM_WINDOW_READ_HOOKS(HOOK, HOOK_VOID)                                                 \
+  HOOK_VOID(glReadPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p),   \
+            (x, y, w, h, f, t, p))                                                                 \
+  HOOK_VOID(glReadnPixels,                                                                         \
+            (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, GLsizei n, void* p),      \
+            (x, y, w, h, f, t, n, p))                                                              \
+  HOOK_VOID(glReadnPixelsARB,                                                                      \
+            (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, GLsizei n, void* p),      \
+            (x, y, w, h, f, t, n, p))                                                              \
+  HOOK_VOID(glReadnPixelsKHR,                                                                      \
+            (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, GLsizei n, void* p),      \
+            (x, y, w, h, f, t, n, p))                                                              \
+  HOOK_VOID(glReadnPixelsEXT,                                                                      \
+            (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, GLsizei n, void* p),      \
+            (x, y, w, h, f, t, n, p))                                                              \
+  HOOK_VOID(glCopyPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum type),                   \
+            (x, y, w, h, type))                                                                    \
+  HOOK_VOID(glCopyTexImage1D, (GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLint b), \
+            (t, l, f, x, y, w, b))                                                                 \
+  HOOK_VOID(glCopyTexImage2D,                                                                      \
+            (GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLsizei h, GLint b),        \
+            (t, l, f, x, y, w, h, b))                                                              \
+  HOOK_VOID(glCopyTexImage1DEXT,                                                                   \
+            (GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLint b),                   \
+            (t, l, f, x, y, w, b))                                                                 \
+  HOOK_VOID(glCopyTexImage2DEXT,                                                                   \
+            (GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLsizei h, GLint b),        \
+            (t, l, f, x, y, w, h, b))                                                              \
+  HOOK_VOID(glCopyTexSubImage1D, (GLenum t, GLint l, GLint xo, GLint x, GLint y, GLsizei w),       \
+            (t, l, xo, x, y, w))                                                                   \
+  HOOK_VOID(glCopyTexSubImage2D,                                                                   \
+            (GLenum t, GLint l, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h),       \
+            (t, l, xo, yo, x, y, w, h))                                                            \
+  HOOK_VOID(                                                                                       \
+      glCopyTexSubImage3D,                                                                         \
+      (GLenum t, GLint l, GLint xo, GLint yo, GLint zo, GLint x, GLint y, GLsizei w, GLsizei h),   \
+      (t, l, xo, yo, zo, x, y, w, h))                                                              \
+  HOOK_VOID(glCopyTexSubImage1DEXT, (GLenum t, GLint l, GLint xo, GLint x, GLint y, GLsizei w),    \
+            (t, l, xo, x, y, w))                                                                   \
+  HOOK_VOID(glCopyTexSubImage2DEXT,                                                                \
+            (GLenum t, GLint l, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h),       \
+            (t, l, xo, yo, x, y, w, h))                                                            \
+  HOOK_VOID(                                                                                       \
+      glCopyTexSubImage3DEXT,                                                                      \
+      (GLenum t, GLint l, GLint xo, GLint yo, GLint zo, GLint x, GLint y, GLsizei w, GLsizei h),   \
+      (t, l, xo, yo, zo, x, y, w, h))                                                              \
+  HOOK_VOID(glCopyTextureSubImage1D, (GLuint tex, GLint l, GLint xo, GLint x, GLint y, GLsizei w), \
+            (tex, l, xo, x, y, w))                                                                 \
+  HOOK_VOID(glCopyTextureSubImage2D,                                                               \
+            (GLuint tex, GLint l, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h),     \
+            (tex, l, xo, yo, x, y, w, h))                                                          \
+  HOOK_VOID(                                                                                       \
+      glCopyTextureSubImage3D,                                                                     \
+      (GLuint tex, GLint l, GLint xo, GLint yo, GLint zo, GLint x, GLint y, GLsizei w, GLsizei h), \
+      (tex, l, xo, yo, zo, x, y, w, h))                                                            \
+  HOOK_VOID(glCopyTextureImage1DEXT,                                                               \
+            (GLuint tex, GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLint b),       \
+            (tex, t, l, f, x, y, w, b))                                                            \
+  HOOK_VOID(                                                                                       \
+      glCopyTextureImage2DEXT,                                                                     \
+      (GLuint tex, GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLsizei h, GLint b),  \
+      (tex, t, l, f, x, y, w, h, b))                                                               \
+  HOOK_VOID(glCopyTextureSubImage1DEXT,                                                            \
+            (GLuint tex, GLenum t, GLint l, GLint xo, GLint x, GLint y, GLsizei w),                \
+            (tex, t, l, xo, x, y, w))                                                              \
+  HOOK_VOID(                                                                                       \
+      glCopyTextureSubImage2DEXT,                                                                  \
+      (GLuint tex, GLenum t, GLint l, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h), \
+      (tex, t, l, xo, yo, x, y, w, h))                                                             \
+  HOOK_VOID(glCopyTextureSubImage3DEXT,                                                            \
+            (GLuint tex, GLenum t, GLint l, GLint xo, GLint yo, GLint zo, GLint x, GLint y,        \
+             GLsizei w, GLsizei h),                                                                \
+            (tex, t, l, xo, yo, zo, x, y, w, h))                                                   \
+  HOOK_VOID(glCopyMultiTexImage1DEXT,                                                              \
+            (GLenum u, GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLint b),         \
+            (u, t, l, f, x, y, w, b))                                                              \
+  HOOK_VOID(                                                                                       \
+      glCopyMultiTexImage2DEXT,                                                                    \
+      (GLenum u, GLenum t, GLint l, GLenum f, GLint x, GLint y, GLsizei w, GLsizei h, GLint b),    \
+      (u, t, l, f, x, y, w, h, b))                                                                 \
+  HOOK_VOID(glCopyMultiTexSubImage1DEXT,                                                           \
+            (GLenum u, GLenum t, GLint l, GLint xo, GLint x, GLint y, GLsizei w),                  \
+            (u, t, l, xo, x, y, w))                                                                \
+  HOOK_VOID(                                                                                       \
+      glCopyMultiTexSubImage2DEXT,                                                                 \
+      (GLenum u, GLenum t, GLint l, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h),   \
+      (u, t, l, xo, yo, x, y, w, h))                                                               \
+  HOOK_VOID(glCopyMultiTexSubImage3DEXT,                                                           \
+            (GLenum u, GLenum t, GLint l, GLint xo, GLint yo, GLint zo, GLint x, GLint y,          \
+             GLsizei w, GLsizei h),                                                                \
+            (u, t, l, xo, yo, zo, x, y, w, h))
+
 #define HDRSHIM_HOOKS(HOOK, HOOK_VOID)  \
   HDRSHIM_GLX_HOOKS(HOOK, HOOK_VOID)    \
   HDRSHIM_EGL_HOOKS(HOOK, HOOK_VOID)    \
   HDRSHIM_OSMESA_HOOKS(HOOK, HOOK_VOID) \
-  HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)
+  HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)     \
+  HDRSHIM_WINDOW_READ_HOOKS(HOOK, HOOK_VOID)
 
 /* What the front library hands the implementation: how to find the real functions. */
 struct hdrshim_front {

@@ -68,6 +68,12 @@ struct ContextRecord {
   // made in the private context at each frame (and in the program's for reads of the window).
   int samples = 0;
   GLuint color_multisample = 0, resolve_framebuffer = 0;
+  // Made at the first read of the window that needs them, in the program's context: the
+  // depth/stencil resolve of a multisampled visual, and (ES) the window's colour as bytes.
+  GLuint resolve_depth_stencil = 0;
+  int resolve_depth_width = 0, resolve_depth_height = 0;
+  GLuint bytes_framebuffer = 0, bytes_color = 0;
+  int bytes_width = 0, bytes_height = 0;
   GLuint private_read_framebuffer = 0, private_draw_framebuffer = 0;
   GLuint capture_framebuffer = 0;  // the private context's, for reading `color` back
   int width = 0, height = 0;
@@ -80,12 +86,15 @@ struct ContextRecord {
   std::unordered_set<GLuint> known_framebuffers;
   GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;
   std::vector<GLenum> pending_errors;  // the program's, drained before our calls
-  // Compatibility contexts: the program's colour clamping, turned off while redirected.
-  bool clamp_saved = false;
-  GLint clamp_vertex = GL_TRUE, clamp_fragment = 0;
-  struct PushedBuffers {  // glPushAttrib: the program's names of its buffers
+  // Compatibility contexts: the program's colour clamping, which holds while it draws into
+  // its own framebuffers; while it draws into ours (its window) clamping is off (`clamp_off`),
+  // so over-bright fixed-function lighting reaches the float buffer.
+  bool clamp_off = false;
+  GLint clamp_vertex = GL_TRUE, clamp_fragment = GL_FIXED_ONLY;
+  struct PushedBuffers {  // glPushAttrib: the program's names of its buffers and clamping
     GLbitfield mask;
     GLenum draw_buffer, read_buffer;
+    GLint clamp_vertex, clamp_fragment;
   };
   std::vector<PushedBuffers> attrib_stack;
 

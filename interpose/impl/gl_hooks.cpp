@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "context.hpp"
+#include "gl_hook_support.hpp"
 #include "hooks_internal.hpp"
 #include "real.hpp"
 #include "redirect.hpp"
@@ -17,17 +18,6 @@ namespace hdrshim {
 bool osmesa_frame_end(bool finish);  // osmesa.cpp
 
 namespace {
-
-// This thread's redirected record, or NULL when the call is none of our business.
-ContextRecord* redirected() {
-  ContextRecord* c = current_context();
-  return c && c->redirected && !RealCall::active() ? c : nullptr;
-}
-
-// The real entry point: the record's when a tracked context is current (OSMesa and libGL
-// can both be loaded), else the process's next definition.
-#define GL_REAL(record, member, type, name) \
-  ((record) && (record)->app_gl.member ? (record)->app_gl.member : REAL_AS(type, name))
 
 bool is_window_buffer(GLenum buffer, bool double_buffered) {
   switch (buffer) {
@@ -92,12 +82,12 @@ bool spoofed(const ContextRecord& c, GLenum pname, GLint64& value) {
     case GL_SAMPLE_BUFFERS:
       value = c.samples > 1;
       return draw_default;
-    case 0x891A:  // GL_CLAMP_VERTEX_COLOR: the program's value, not ours
+    case kClampVertexColor:  // the program's value, not ours
       value = c.clamp_vertex;
-      return c.clamp_saved;
-    case 0x891B:  // GL_CLAMP_FRAGMENT_COLOR
+      return c.clamp_off;
+    case kClampFragmentColor:
       value = c.clamp_fragment;
-      return c.clamp_saved;
+      return c.clamp_off;
     case GL_IMPLEMENTATION_COLOR_READ_FORMAT:
       value = GL_RGBA;
       return read_default;
@@ -134,10 +124,11 @@ void bind_framebuffer(ContextRecord& c, PFNGLBINDFRAMEBUFFERPROC bind, GLenum ta
     update_logical(c);
     if ((draw ? c.logical_draw : c.logical_read) == framebuffer)
       c.known_framebuffers.insert(framebuffer);
-    return;
+  } else {
+    if (draw) c.logical_draw = framebuffer;
+    if (read) c.logical_read = framebuffer;
   }
-  if (draw) c.logical_draw = framebuffer;
-  if (read) c.logical_read = framebuffer;
+  if (draw) follow_clamping(c);
 }
 
 void delete_framebuffers(ContextRecord* c, PFNGLDELETEFRAMEBUFFERSPROC destroy, GLsizei n,
@@ -158,6 +149,7 @@ void delete_framebuffers(ContextRecord* c, PFNGLDELETEFRAMEBUFFERSPROC destroy, 
   if (draw == 0) c->app_gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->framebuffer);
   if (read == 0) c->app_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer);
   update_logical(*c);
+  follow_clamping(*c);
 }
 
 template <typename T>
@@ -186,7 +178,7 @@ void hook_glBindFramebufferEXT(GLenum target, GLuint framebuffer) {
   // EXT_framebuffer_object has the core signatures and semantics for what we do here.
   auto bind = c && c->bind_framebuffer_ext
                   ? c->bind_framebuffer_ext
-                  : REAL_AS(PFNGLBINDFRAMEBUFFERPROC, glBindFramebufferEXT);
+                  : GL_EXT_REAL(PFNGLBINDFRAMEBUFFERPROC, glBindFramebufferEXT);
   if (!bind) return;
   if (!c) return bind(target, framebuffer);
   bind_framebuffer(*c, bind, target, framebuffer);
@@ -202,7 +194,7 @@ void hook_glDeleteFramebuffersEXT(GLsizei n, const GLuint* names) {
   ContextRecord* c = redirected();
   auto destroy = c && c->delete_framebuffers_ext
                      ? c->delete_framebuffers_ext
-                     : REAL_AS(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffersEXT);
+                     : GL_EXT_REAL(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffersEXT);
   if (destroy) delete_framebuffers(c, destroy, n, names);
 }
 
@@ -477,11 +469,12 @@ GLenum hook_glCheckNamedFramebufferStatus(GLuint framebuffer, GLenum target) {
   return real ? real(ours(c, framebuffer), target) : 0;
 }
 
-void hook_glNamedFramebufferDrawBuffer(GLuint framebuffer, GLenum buffer) {
-  ContextRecord* c = redirected();
-  auto draw = GL_REAL(c, NamedFramebufferDrawBuffer, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC,
-                      glNamedFramebufferDrawBuffer);
-  if (!draw) return;
+namespace {
+
+// Direct state access to framebuffer 0's draw and read buffers (ARB and EXT: the same
+// signatures): the window's names map onto ours.
+void named_draw_buffer(ContextRecord* c, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC draw,
+                       GLuint framebuffer, GLenum buffer) {
   if (!c || framebuffer != 0) return draw(framebuffer, buffer);
   if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
     draw(c->framebuffer, buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
@@ -491,11 +484,8 @@ void hook_glNamedFramebufferDrawBuffer(GLuint framebuffer, GLenum buffer) {
   }
 }
 
-void hook_glNamedFramebufferDrawBuffers(GLuint framebuffer, GLsizei n, const GLenum* buffers) {
-  ContextRecord* c = redirected();
-  auto draw = GL_REAL(c, NamedFramebufferDrawBuffers, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC,
-                      glNamedFramebufferDrawBuffers);
-  if (!draw) return;
+void named_draw_buffers(ContextRecord* c, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC draw,
+                        GLuint framebuffer, GLsizei n, const GLenum* buffers) {
   if (!c || framebuffer != 0 || n != 1 || !buffers) return draw(ours(c, framebuffer), n, buffers);
   const GLenum b = buffers[0];
   if (b != GL_NONE && b != GL_FRONT_LEFT && !(b == GL_BACK_LEFT && c->format.double_buffered))
@@ -505,11 +495,8 @@ void hook_glNamedFramebufferDrawBuffers(GLuint framebuffer, GLsizei n, const GLe
   c->draw_buffer = b;
 }
 
-void hook_glNamedFramebufferReadBuffer(GLuint framebuffer, GLenum buffer) {
-  ContextRecord* c = redirected();
-  auto read = GL_REAL(c, NamedFramebufferReadBuffer, PFNGLNAMEDFRAMEBUFFERREADBUFFERPROC,
-                      glNamedFramebufferReadBuffer);
-  if (!read) return;
+void named_read_buffer(ContextRecord* c, PFNGLNAMEDFRAMEBUFFERREADBUFFERPROC read,
+                       GLuint framebuffer, GLenum buffer) {
   if (!c || framebuffer != 0) return read(framebuffer, buffer);
   if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
     read(c->framebuffer, buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
@@ -519,13 +506,102 @@ void hook_glNamedFramebufferReadBuffer(GLuint framebuffer, GLenum buffer) {
   }
 }
 
+}  // namespace
+
+void hook_glNamedFramebufferDrawBuffer(GLuint framebuffer, GLenum buffer) {
+  ContextRecord* c = redirected();
+  auto draw = GL_REAL(c, NamedFramebufferDrawBuffer, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC,
+                      glNamedFramebufferDrawBuffer);
+  if (draw) named_draw_buffer(c, draw, framebuffer, buffer);
+}
+
+void hook_glNamedFramebufferDrawBuffers(GLuint framebuffer, GLsizei n, const GLenum* buffers) {
+  ContextRecord* c = redirected();
+  auto draw = GL_REAL(c, NamedFramebufferDrawBuffers, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC,
+                      glNamedFramebufferDrawBuffers);
+  if (draw) named_draw_buffers(c, draw, framebuffer, n, buffers);
+}
+
+void hook_glNamedFramebufferReadBuffer(GLuint framebuffer, GLenum buffer) {
+  ContextRecord* c = redirected();
+  auto read = GL_REAL(c, NamedFramebufferReadBuffer, PFNGLNAMEDFRAMEBUFFERREADBUFFERPROC,
+                      glNamedFramebufferReadBuffer);
+  if (read) named_read_buffer(c, read, framebuffer, buffer);
+}
+
+void hook_glFramebufferDrawBufferEXT(GLuint framebuffer, GLenum buffer) {
+  auto draw = GL_EXT_REAL(PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC, glFramebufferDrawBufferEXT);
+  if (draw) named_draw_buffer(redirected(), draw, framebuffer, buffer);
+}
+
+void hook_glFramebufferDrawBuffersEXT(GLuint framebuffer, GLsizei n, const GLenum* buffers) {
+  auto draw = GL_EXT_REAL(PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC, glFramebufferDrawBuffersEXT);
+  if (draw) named_draw_buffers(redirected(), draw, framebuffer, n, buffers);
+}
+
+void hook_glFramebufferReadBufferEXT(GLuint framebuffer, GLenum buffer) {
+  auto read = GL_EXT_REAL(PFNGLNAMEDFRAMEBUFFERREADBUFFERPROC, glFramebufferReadBufferEXT);
+  if (read) named_read_buffer(redirected(), read, framebuffer, buffer);
+}
+
+// EXT direct state access asks framebuffer 0 for the draw and read buffers the program set.
+void hook_glGetFramebufferParameterivEXT(GLuint framebuffer, GLenum pname, GLint* data) {
+  ContextRecord* c = redirected();
+  auto real = GL_EXT_REAL(void (*)(GLuint, GLenum, GLint*), glGetFramebufferParameterivEXT);
+  if (!real) return;
+  const bool draw = pname == GL_DRAW_BUFFER || pname == GL_DRAW_BUFFER0;
+  if (c && framebuffer == 0 && data && (draw || pname == GL_READ_BUFFER)) {
+    *data = static_cast<GLint>(draw ? c->draw_buffer : c->read_buffer);
+  } else if (c && framebuffer == 0 && data && pname > GL_DRAW_BUFFER0 &&
+             pname <= GL_DRAW_BUFFER15) {
+    *data = GL_NONE;
+  } else {
+    real(framebuffer, pname, data);
+  }
+}
+
+// The parameters a default framebuffer answers (GL 4.5, table 23.74) as the window would; the
+// ones only framebuffer objects have raise the error they raise on the window.
+void hook_glGetFramebufferParameteriv(GLenum target, GLenum pname, GLint* data) {
+  ContextRecord* c = redirected();
+  auto real = GL_REAL(c, GetFramebufferParameteriv, PFNGLGETFRAMEBUFFERPARAMETERIVPROC,
+                      glGetFramebufferParameteriv);
+  if (!real) return;
+  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  if (!c || logical != 0 || !data) return real(target, pname, data);
+  switch (pname) {
+    case GL_DOUBLEBUFFER:
+    case GL_STEREO:
+    case GL_SAMPLES:
+    case GL_SAMPLE_BUFFERS:
+    case GL_IMPLEMENTATION_COLOR_READ_FORMAT:
+    case GL_IMPLEMENTATION_COLOR_READ_TYPE: {
+      GLint64 value = 0;
+      spoofed(*c, pname, value);  // sets the window's value whichever binding it is for
+      *data = static_cast<GLint>(value);
+      return;
+    }
+    case GL_FRAMEBUFFER_DEFAULT_WIDTH:
+    case GL_FRAMEBUFFER_DEFAULT_HEIGHT:
+    case GL_FRAMEBUFFER_DEFAULT_LAYERS:
+    case GL_FRAMEBUFFER_DEFAULT_SAMPLES:
+    case GL_FRAMEBUFFER_DEFAULT_FIXED_SAMPLE_LOCATIONS:
+      raise_program_error(*c, GL_INVALID_OPERATION);
+      return;
+    default:
+      real(target, pname, data);  // GL_INVALID_ENUM, as on the window
+  }
+}
+
 // The attribute stack restores draw and read buffers: the program's names for them follow.
 void hook_glPushAttrib(GLbitfield mask) {
   ContextRecord* c = redirected();
   auto push = REAL_AS(void (*)(GLbitfield), glPushAttrib);
   if (!push) return;
   push(mask);
-  if (c) c->attrib_stack.push_back({mask, c->draw_buffer, c->read_buffer});
+  if (c)
+    c->attrib_stack.push_back(
+        {mask, c->draw_buffer, c->read_buffer, c->clamp_vertex, c->clamp_fragment});
 }
 
 void hook_glPopAttrib() {
@@ -537,87 +613,42 @@ void hook_glPopAttrib() {
   const ContextRecord::PushedBuffers pushed = c->attrib_stack.back();
   c->attrib_stack.pop_back();
   if (pushed.mask & GL_COLOR_BUFFER_BIT) c->draw_buffer = pushed.draw_buffer;
-  constexpr GLbitfield kPixelModeBit = 0x20;  // GL_PIXEL_MODE_BIT, compatibility only
+  // Compatibility-only groups: the read buffer, and where each clamp is saved.
+  constexpr GLbitfield kPixelModeBit = 0x20, kLightingBit = 0x40, kEnableBit = 0x2000;
   if (pushed.mask & kPixelModeBit) c->read_buffer = pushed.read_buffer;
+  const bool vertex = pushed.mask & (kLightingBit | kEnableBit);
+  const bool fragment = pushed.mask & (GL_COLOR_BUFFER_BIT | kEnableBit);
+  if (vertex) c->clamp_vertex = pushed.clamp_vertex;
+  if (fragment) c->clamp_fragment = pushed.clamp_fragment;
+  // The stack put back the clamping of the push, ours or the program's: set what holds now.
+  if (c->compatibility && (vertex || fragment)) set_clamping(*c, c->clamp_off);
 }
 
 namespace {
 
-// OpenGL ES reads a float buffer as GL_FLOAT only, but a program reading its 8-bit window asks
-// for GL_RGBA / GL_UNSIGNED_BYTE: read floats, convert as the window would have stored them
-// (clamped, rounded) and lay them out with the program's pack state.
-bool read_as_window_bytes(ContextRecord& c, PFNGLREADPIXELSPROC read, GLint x, GLint y,
-                          GLsizei width, GLsizei height, void* pixels) {
-  GladGLContext& gl = c.app_gl;
-  GLint pack_buffer = 0, alignment = 4, row_length = 0, skip_rows = 0, skip_pixels = 0;
-  {
-    ErrorStash stash(c);
-    gl.GetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pack_buffer);
-  }
-  if (pack_buffer != 0 || width <= 0 || height <= 0 || !pixels) return false;
-  std::vector<float> rgba(static_cast<size_t>(width) * height * 4);
-  {
-    ErrorStash stash(c);
-    gl.GetIntegerv(GL_PACK_ALIGNMENT, &alignment);
-    gl.GetIntegerv(GL_PACK_ROW_LENGTH, &row_length);
-    gl.GetIntegerv(GL_PACK_SKIP_ROWS, &skip_rows);
-    gl.GetIntegerv(GL_PACK_SKIP_PIXELS, &skip_pixels);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-    gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
-    gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
-    gl.PixelStorei(GL_PACK_SKIP_PIXELS, 0);
-    read(x, y, width, height, GL_RGBA, GL_FLOAT, rgba.data());
-    gl.PixelStorei(GL_PACK_ALIGNMENT, alignment);
-    gl.PixelStorei(GL_PACK_ROW_LENGTH, row_length);
-    gl.PixelStorei(GL_PACK_SKIP_ROWS, skip_rows);
-    gl.PixelStorei(GL_PACK_SKIP_PIXELS, skip_pixels);
-  }
-  const size_t row_pixels = row_length > 0 ? static_cast<size_t>(row_length) : width;
-  const size_t a = alignment > 0 ? static_cast<size_t>(alignment) : 4;
-  const size_t stride = (row_pixels * 4 + a - 1) / a * a;
-  auto* out = static_cast<unsigned char*>(pixels);
-  for (GLsizei r = 0; r < height; ++r) {
-    unsigned char* row = out + (static_cast<size_t>(skip_rows) + r) * stride + skip_pixels * 4;
-    for (size_t i = 0; i < static_cast<size_t>(width) * 4; ++i) {
-      const float v = rgba[static_cast<size_t>(r) * width * 4 + i];
-      row[i] = static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-    }
-  }
-  return true;
+// The program's clamping is its own to set; while it draws into its window ours (off) holds
+// and its values wait until it binds one of its framebuffers.
+void clamp_color(ContextRecord* c, PFNGLCLAMPCOLORPROC clamp_color, GLenum target, GLenum clamp) {
+  const bool valid = clamp == GL_TRUE || clamp == GL_FALSE || clamp == GL_FIXED_ONLY;
+  if (!c || !c->compatibility || !valid ||
+      (target != kClampVertexColor && target != kClampFragmentColor))
+    return clamp_color(target, clamp);  // the read clamp, or the error the call raises
+  (target == kClampVertexColor ? c->clamp_vertex : c->clamp_fragment) = static_cast<GLint>(clamp);
+  if (!c->clamp_off) clamp_color(target, clamp);
 }
 
 }  // namespace
 
-// Reading the window: a multisampled one resolves first (reading our multisampled buffer
-// would be an error), in the program's context with its bindings and scissor kept; in ES,
-// bytes are converted from our floats.
-void hook_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
-                       void* pixels) {
+void hook_glClampColor(GLenum target, GLenum clamp) {
   ContextRecord* c = redirected();
-  auto read = GL_REAL(c, ReadPixels, PFNGLREADPIXELSPROC, glReadPixels);
-  if (!read) return;
-  if (!c || c->logical_read != 0) return read(x, y, width, height, format, type, pixels);
-  const bool resolve = c->samples > 1 && c->resolve_framebuffer;
-  const bool bytes = c->gles && format == GL_RGBA && type == GL_UNSIGNED_BYTE;
-  if (!resolve && !bytes) return read(x, y, width, height, format, type, pixels);
-  GladGLContext& gl = c->app_gl;
-  if (resolve) {
-    ErrorStash stash(*c);
-    const ScissorOff scissor(gl);
-    GLint draw = 0;
-    gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->resolve_framebuffer);
-    gl.BlitFramebuffer(0, 0, c->width, c->height, 0, 0, c->width, c->height, GL_COLOR_BUFFER_BIT,
-                       GL_NEAREST);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->resolve_framebuffer);
-  }
-  if (!bytes || !read_as_window_bytes(*c, read, x, y, width, height, pixels))
-    read(x, y, width, height, format, type, pixels);  // the program's own errors, if any
-  if (resolve) {
-    ErrorStash stash(*c);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer);
-  }
+  auto real = GL_REAL(c, ClampColor, PFNGLCLAMPCOLORPROC, glClampColor);
+  if (real) clamp_color(c, real, target, clamp);
+}
+
+void hook_glClampColorARB(GLenum target, GLenum clamp) {
+  ContextRecord* c = redirected();
+  auto real = GL_EXT_REAL(PFNGLCLAMPCOLORPROC, glClampColorARB);
+  if (real) clamp_color(c, real, target, clamp);
 }
 
 // A program that resized its window sets the new viewport before drawing the frame: the moment

@@ -15,6 +15,14 @@ namespace hdrshim {
 
 namespace {
 
+// A swap asked for with glXSwapBuffersMscOML: the tone-mapped frame is presented the same way,
+// at the media stream counter the program asked for, and the program gets the real result.
+struct MscSwap {
+  int64_t target, divisor, remainder;
+  int64_t result = -1;
+};
+thread_local MscSwap* msc_swap = nullptr;
+
 // X errors from our own requests (a drawable that is not a window, a context the server
 // refuses) must not reach the program's handler, which by default exits.
 class XErrorTrap {
@@ -168,7 +176,12 @@ class GlxSystem final : public WindowSystem {
 
   void present(ContextRecord& c) override {
     const RealCall real;
-    REAL(glXSwapBuffers)(display_of(c), c.draw);
+    if (msc_swap) {
+      msc_swap->result = REAL_AS(PFNGLXSWAPBUFFERSMSCOMLPROC, glXSwapBuffersMscOML)(
+          display_of(c), c.draw, msc_swap->target, msc_swap->divisor, msc_swap->remainder);
+    } else {
+      REAL(glXSwapBuffers)(display_of(c), c.draw);
+    }
   }
 
   tonemap::gpu::ProcLoader loader() const override { return glx_loader; }
@@ -308,20 +321,40 @@ Bool hook_glXMakeContextCurrent(Display* d, GLXDrawable draw, GLXDrawable read,
   return make_current(d, draw, read, context, true);
 }
 
-void hook_glXSwapBuffers(Display* d, GLXDrawable drawable) {
+namespace {
+
+// The frame boundary of a swap of `drawable`: true when the tone-mapped frame was presented.
+bool present_swap(Display* d, GLXDrawable drawable) {
   ContextRecord* c = current_context();
-  if (!RealCall::active() && c && c->redirected && c->draw == drawable &&
-      c->display == static_cast<void*>(d)) {
-    bool presented = false;
-    try {
-      presented = present_frame(*c);
-    } catch (...) {
-      presented = false;
-    }
-    if (presented) return;
+  if (RealCall::active() || !c || !c->redirected || c->draw != drawable ||
+      c->display != static_cast<void*>(d))
+    return false;
+  try {
+    return present_frame(*c);
+  } catch (...) {
+    return false;
   }
+}
+
+}  // namespace
+
+void hook_glXSwapBuffers(Display* d, GLXDrawable drawable) {
+  if (present_swap(d, drawable)) return;
   const RealCall real;
   REAL(glXSwapBuffers)(d, drawable);
+}
+
+int64_t hook_glXSwapBuffersMscOML(Display* d, GLXDrawable drawable, int64_t target, int64_t divisor,
+                                  int64_t remainder) {
+  auto swap = REAL_AS(PFNGLXSWAPBUFFERSMSCOMLPROC, glXSwapBuffersMscOML);
+  if (!swap) return -1;  // the failure OML_sync_control defines
+  MscSwap request{target, divisor, remainder};
+  msc_swap = &request;
+  const bool presented = present_swap(d, drawable);
+  msc_swap = nullptr;
+  if (presented) return request.result;
+  const RealCall real;
+  return swap(d, drawable, target, divisor, remainder);
 }
 
 GLXWindow hook_glXCreateWindow(Display* d, GLXFBConfig config, Window window,

@@ -13,9 +13,6 @@ namespace hdrshim {
 
 namespace {
 
-constexpr GLenum kClampVertexColor = 0x891A;    // compatibility profile only
-constexpr GLenum kClampFragmentColor = 0x891B;  // compatibility profile only
-
 const char* api_label(Api api) {
   return api == Api::Glx ? "GLX" : api == Api::Egl ? "EGL" : "OSMesa";
 }
@@ -39,7 +36,8 @@ GLenum color_format() {
   return settings().precision == tonemap::gpu::Precision::Fp32 ? GL_RGBA32F : GL_RGBA16F;
 }
 
-// The depth/stencil renderbuffer format matching the program's visual, and where it attaches.
+}  // namespace
+
 bool depth_stencil_format(const FramebufferFormat& f, GLenum& format, GLenum& attachment) {
   if (f.depth > 0 && f.stencil > 0) {
     format = f.depth > 24 ? GL_DEPTH32F_STENCIL8 : GL_DEPTH24_STENCIL8;
@@ -57,6 +55,8 @@ bool depth_stencil_format(const FramebufferFormat& f, GLenum& format, GLenum& at
   }
   return true;
 }
+
+namespace {
 
 // Clears our new buffers with the state clears obey set to let them through, then puts
 // that state back: a new buffer's contents are undefined.
@@ -203,23 +203,19 @@ void redirect(ContextRecord& c) {
     c.read_buffer = static_cast<GLenum>(buffer);
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer);
   }
-  // Over-bright fixed-function lighting must reach the float buffer unclamped.
-  if (c.compatibility && !c.clamp_saved) {
+  if (c.compatibility && !c.clamp_off) {  // what is set now is the program's clamping
     gl.GetIntegerv(kClampVertexColor, &c.clamp_vertex);
     gl.GetIntegerv(kClampFragmentColor, &c.clamp_fragment);
-    gl.ClampColor(kClampVertexColor, GL_FALSE);
-    gl.ClampColor(kClampFragmentColor, GL_FALSE);
-    c.clamp_saved = true;
   }
   c.redirected = true;
+  follow_clamping(c);
 }
 
 // The program's own colour clamping, back.
 void restore_clamping(ContextRecord& c) {
-  if (!c.clamp_saved) return;
-  c.app_gl.ClampColor(kClampVertexColor, static_cast<GLenum>(c.clamp_vertex));
-  c.app_gl.ClampColor(kClampFragmentColor, static_cast<GLenum>(c.clamp_fragment));
-  c.clamp_saved = false;
+  if (!c.clamp_off) return;
+  set_clamping(c, false);
+  c.clamp_off = false;
 }
 
 // Gives the program the real framebuffer 0 back wherever it believes it is bound, with the
@@ -361,10 +357,14 @@ ErrorStash::ErrorStash(ContextRecord& c) : c_(c) {
   for (int i = 0; i < 16; ++i) {
     const GLenum e = c_.app_gl.GetError();
     if (e == GL_NO_ERROR) break;
-    // GL keeps one flag per code: a code already pending is not queued twice.
-    if (std::find(c_.pending_errors.begin(), c_.pending_errors.end(), e) == c_.pending_errors.end())
-      c_.pending_errors.push_back(e);
+    raise_program_error(c_, e);
   }
+}
+
+void raise_program_error(ContextRecord& c, GLenum error) {
+  // GL keeps one flag per code: a code already pending is not queued twice.
+  if (std::find(c.pending_errors.begin(), c.pending_errors.end(), error) == c.pending_errors.end())
+    c.pending_errors.push_back(error);
 }
 
 bool ErrorStash::failed() {
@@ -547,9 +547,25 @@ void fall_back(ContextRecord& c, const std::string& why) {
     c.app_gl.DeleteRenderbuffers(1, &c.depth_stencil);
     c.app_gl.DeleteRenderbuffers(1, &c.color_multisample);
     c.app_gl.DeleteFramebuffers(1, &c.resolve_framebuffer);
+    c.app_gl.DeleteRenderbuffers(1, &c.resolve_depth_stencil);
+    c.app_gl.DeleteFramebuffers(1, &c.bytes_framebuffer);
+    c.app_gl.DeleteRenderbuffers(1, &c.bytes_color);
     c.framebuffer = c.color = c.depth_stencil = c.color_multisample = c.resolve_framebuffer = 0;
+    c.resolve_depth_stencil = c.bytes_framebuffer = c.bytes_color = 0;
   }
   release_private(c);
+}
+
+void set_clamping(ContextRecord& c, bool off) {
+  c.app_gl.ClampColor(kClampVertexColor, off ? GL_FALSE : static_cast<GLenum>(c.clamp_vertex));
+  c.app_gl.ClampColor(kClampFragmentColor, off ? GL_FALSE : static_cast<GLenum>(c.clamp_fragment));
+}
+
+void follow_clamping(ContextRecord& c) {
+  const bool off = c.redirected && c.compatibility && c.logical_draw == 0;
+  if (off == c.clamp_off) return;
+  set_clamping(c, off);
+  c.clamp_off = off;
 }
 
 void release_private(ContextRecord& c) {

@@ -21,6 +21,13 @@ class ErrorStash {
   ContextRecord& c_;
 };
 
+// An error the program's glGetError is to see, as if its last call had raised it.
+void raise_program_error(ContextRecord& c, GLenum error);
+
+// The depth/stencil renderbuffer format matching the program's visual, and where it attaches;
+// false when the visual has neither.
+bool depth_stencil_format(const FramebufferFormat& f, GLenum& format, GLenum& attachment);
+
 // Clears and blits obey the first viewport's scissor only: this turns that one off for our
 // clears and blits and back, leaving the program's other viewports' scissor state alone.
 class ScissorOff {
@@ -53,6 +60,17 @@ void fall_back(ContextRecord& c, const std::string& why);
 // The program set a viewport of width x height at the origin while drawing to the window: if
 // the drawable now has that size (it was resized), ours follows before the frame is drawn.
 void follow_viewport(ContextRecord& c, int width, int height);
+
+// Colour clamping, in compatibility contexts (values of GL_CLAMP_*_COLOR, not in glad's
+// core header): off while the program draws into its window (ours), so over-bright
+// fixed-function lighting reaches the float buffer; the program's own values while it draws
+// into its framebuffers, whose results must not change.
+constexpr GLenum kClampVertexColor = 0x891A;
+constexpr GLenum kClampFragmentColor = 0x891B;
+// Sets the real clamping to off, or to the program's values.
+void set_clamping(ContextRecord& c, bool off);
+// After the program's draw framebuffer may have changed: clamping as it should now be.
+void follow_clamping(ContextRecord& c);
 
 // Frees the private side (the pipeline and the private context) without GL calls in the
 // program's context: for destruction.

@@ -17,6 +17,7 @@ scene_program(egl_scene OpenGL::EGL ${GLESV2_LIBRARY} X11::X11)
 scene_program(dlopen_scene X11::X11 ${DL_LIBRARY})  # not libGL: it loads it itself
 scene_program(sdl_scene PkgConfig::SDL2)
 scene_program(fb0_probe OpenGL::GL X11::X11)
+scene_program(window_reads_probe OpenGL::GL X11::X11 m)
 add_executable(state_probe programs/state_probe.cpp)
 target_link_libraries(state_probe PRIVATE OpenGL::GL X11::X11)
 
@@ -31,7 +32,8 @@ target_include_directories(interpose_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpo
 target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_main PkgConfig::STB
                       nlohmann_json::nlohmann_json)
 add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher osmesa_scene glx_scene
-                 egl_scene dlopen_scene sdl_scene state_probe fb0_probe)
+                 egl_scene dlopen_scene sdl_scene state_probe fb0_probe
+                 window_reads_probe)
 target_compile_definitions(interpose_tests PRIVATE
   ${HDRSHIM_TEST_DEFINITIONS}
   SHIM_PATH="$<TARGET_FILE:hdrshim>"

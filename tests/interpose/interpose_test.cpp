@@ -472,6 +472,19 @@ TEST_F(Window, DefaultFramebufferThroughEveryPath) {
   EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 2u) << "glFlush and the swap";
 }
 
+// Reads of a multisampled window (pixels, depth, copies into textures by every API, copy
+// pixels), EXT direct state access of framebuffer 0, default-framebuffer parameters, the
+// program's colour clamping in its own float framebuffer, glXSwapBuffersMscOML: every check
+// holds without the shim and the same under it; the swap at a media stream counter is a frame.
+TEST_F(Window, MultisampledWindowReadsAndClamping) {
+  const auto plain = run_with({}, program("window_reads_probe"), false);
+  ASSERT_EQ(plain.exit_code, 0) << "the checks do not hold for a real window: " << plain.output;
+  const auto shim =
+      run_with({{"HDRSHIM_STATS", dir.file("stats.jsonl")}}, program("window_reads_probe"));
+  EXPECT_EQ(shim.exit_code, 0) << shim.output;
+  EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 2u) << "glXSwapBuffers and the OML swap";
+}
+
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from
 // what the program drew.
 void expect_real_program_frames(const std::string& dir, int frame) {

@@ -1,8 +1,8 @@
 /* An EGL program on the X11 platform (GLES 3, a window under Xvfb) that knows nothing of the
  * shim: bands of known HDR radiance cleared into the window, eglSwapBuffers each frame. It
- * asserts that framebuffer 0 is bound and reads as 0, that GL_READ_BUFFER is GL_BACK, that a
- * pbuffer surface made current in between still works as a pbuffer, and that no GL or EGL
- * error appears.   egl_scene [frames] */
+ * asserts that framebuffer 0 is bound and reads as 0, that GL_READ_BUFFER is GL_BACK, that the
+ * window reads and copies as bytes, that a pbuffer surface made current in between still works
+ * as a pbuffer, and that no GL or EGL error appears.   egl_scene [frames] */
 #include <EGL/egl.h>
 #include <GLES3/gl3.h>
 #include <X11/Xlib.h>
@@ -89,6 +89,25 @@ int main(int argc, char** argv) {
     glReadPixels(6, h / 2 + 6, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px + 4);
     if (glGetError() != GL_NO_ERROR || px[0] < 25 || px[0] > 27 || px[4] != 255)
       return fail("the window did not read back as bytes");
+    /* Copying the window into a texture, as ES programs do for effects: the 8-bit window
+     * copies into RGBA8 (a float buffer could not), band 2 at the copy's (8, 8). */
+    if (f == 0) {
+      GLuint tex = 0, fbo = 0;
+      glGenTextures(1, &tex);
+      glBindTexture(GL_TEXTURE_2D, tex);
+      glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 16, 16);
+      glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, (int)(w * 2.5 / 6) - 8, h / 4 - 8, 16, 16);
+      if (glGetError() != GL_NO_ERROR) return fail("glCopyTexSubImage2D from the window failed");
+      glGenFramebuffers(1, &fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+      glReadPixels(8, 8, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glDeleteFramebuffers(1, &fbo);
+      glDeleteTextures(1, &tex);
+      if (glGetError() != GL_NO_ERROR || px[0] < 25 || px[0] > 27)
+        return fail("the window did not copy into a texture");
+    }
     if (!eglSwapBuffers(d, surface)) return fail("eglSwapBuffers failed");
     if (glGetError() != GL_NO_ERROR) return fail("a GL error appeared");
     /* A pbuffer is not a window: it must be left alone, readable as 8-bit. */
