@@ -117,6 +117,11 @@
   HOOK_VOID(glPushAttrib, (GLbitfield m), (m))                                                     \
   HOOK_VOID(glPopAttrib, (void), ())                                                               \
   HOOK_VOID(glViewport, (GLint x, GLint y, GLsizei w, GLsizei h), (x, y, w, h))                    \
+  HOOK_VOID(glClear, (GLbitfield m), (m))                                                          \
+  HOOK_VOID(glClearBufferfv, (GLenum b, GLint i, const GLfloat* v), (b, i, v))                     \
+  HOOK_VOID(glClearBufferiv, (GLenum b, GLint i, const GLint* v), (b, i, v))                       \
+  HOOK_VOID(glClearBufferuiv, (GLenum b, GLint i, const GLuint* v), (b, i, v))                     \
+  HOOK_VOID(glClearBufferfi, (GLenum b, GLint i, GLfloat d, GLint s), (b, i, d, s))                \
   HOOK(GLenum, glGetError, (void), ())                                                             \
   HOOK_VOID(glFinish, (void), ())                                                                  \
   HOOK_VOID(glFlush, (void), ())

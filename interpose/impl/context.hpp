@@ -79,6 +79,7 @@ struct ContextRecord {
   int width = 0, height = 0;
   int shown_width = 0, shown_height = 0;  // of this frame: what overlaps the drawable
   int viewport_asked_width = -1, viewport_asked_height = -1;  // this frame's size question
+  bool size_asked_at_clear = false;  // this frame's first clear of the window asked its size
   // What the program believes is bound, and its default framebuffer's draw/read buffers.
   GLuint logical_draw = 0, logical_read = 0;
   // The program's framebuffer names a bind has been seen to take: binding them again needs

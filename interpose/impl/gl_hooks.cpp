@@ -666,6 +666,53 @@ void hook_glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   if (viewport) viewport(x, y, width, height);
 }
 
+namespace {
+
+// Before the real clear: a resized window gets its new size first (once a frame).
+void before_clear(ContextRecord* c) {
+  if (!c || c->size_asked_at_clear) return;
+  try {
+    follow_drawable_at_clear(*c);
+  } catch (...) {
+  }
+}
+
+}  // namespace
+
+void hook_glClear(GLbitfield mask) {
+  ContextRecord* c = redirected();
+  before_clear(c);
+  if (auto clear = GL_REAL(c, Clear, PFNGLCLEARPROC, glClear)) clear(mask);
+}
+
+void hook_glClearBufferfv(GLenum buffer, GLint index, const GLfloat* value) {
+  ContextRecord* c = redirected();
+  before_clear(c);
+  if (auto clear = GL_REAL(c, ClearBufferfv, PFNGLCLEARBUFFERFVPROC, glClearBufferfv))
+    clear(buffer, index, value);
+}
+
+void hook_glClearBufferiv(GLenum buffer, GLint index, const GLint* value) {
+  ContextRecord* c = redirected();
+  before_clear(c);
+  if (auto clear = GL_REAL(c, ClearBufferiv, PFNGLCLEARBUFFERIVPROC, glClearBufferiv))
+    clear(buffer, index, value);
+}
+
+void hook_glClearBufferuiv(GLenum buffer, GLint index, const GLuint* value) {
+  ContextRecord* c = redirected();
+  before_clear(c);
+  if (auto clear = GL_REAL(c, ClearBufferuiv, PFNGLCLEARBUFFERUIVPROC, glClearBufferuiv))
+    clear(buffer, index, value);
+}
+
+void hook_glClearBufferfi(GLenum buffer, GLint index, GLfloat depth, GLint stencil) {
+  ContextRecord* c = redirected();
+  before_clear(c);
+  if (auto clear = GL_REAL(c, ClearBufferfi, PFNGLCLEARBUFFERFIPROC, glClearBufferfi))
+    clear(buffer, index, depth, stencil);
+}
+
 GLenum hook_glGetError() {
   ContextRecord* c = current_context();
   if (c && !c->pending_errors.empty() && !RealCall::active()) {

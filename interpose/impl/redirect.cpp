@@ -460,6 +460,7 @@ bool present_frame(ContextRecord& c, bool front) {
   int width = c.width, height = c.height;
   c.system->drawable_size(c, width, height);
   c.viewport_asked_width = c.viewport_asked_height = -1;  // a new frame may ask again
+  c.size_asked_at_clear = false;
   c.shown_width = std::min(width, c.width);
   c.shown_height = std::min(height, c.height);
   GLsync fence =
@@ -509,6 +510,17 @@ void follow_viewport(ContextRecord& c, int width, int height) {
   c.viewport_asked_height = height;
   int w = 0, h = 0;
   if (!c.system->drawable_size(c, w, h) || w != width || h != height) return;
+  if (!ensure_framebuffer(c, w, h))
+    fall_back(
+        c, "cannot resize the float framebuffer to " + std::to_string(w) + "x" + std::to_string(h));
+}
+
+void follow_drawable_at_clear(ContextRecord& c) {
+  if (!c.redirected || c.logical_draw != 0 || c.size_asked_at_clear) return;
+  c.size_asked_at_clear = true;
+  int w = 0, h = 0;
+  if (!c.system->drawable_size(c, w, h) || w <= 0 || h <= 0 || (w == c.width && h == c.height))
+    return;
   if (!ensure_framebuffer(c, w, h))
     fall_back(
         c, "cannot resize the float framebuffer to " + std::to_string(w) + "x" + std::to_string(h));

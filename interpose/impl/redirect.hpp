@@ -72,6 +72,11 @@ void set_clamping(ContextRecord& c, bool off);
 // After the program's draw framebuffer may have changed: clamping as it should now be.
 void follow_clamping(ContextRecord& c);
 
+// The program clears its window: the first time in a frame, the drawable is asked its size, so
+// that a window resized since the last frame (the program handled the event) gets a float
+// framebuffer of the new size before anything is drawn, whatever viewport the program sets.
+void follow_drawable_at_clear(ContextRecord& c);
+
 // Frees the private side (the pipeline and the private context) without GL calls in the
 // program's context: for destruction.
 void release_private(ContextRecord& c);

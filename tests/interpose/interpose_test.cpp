@@ -353,6 +353,7 @@ class Window : public ::testing::Test {
                               {"HDRSHIM_STATS", dir.file("stats.jsonl")}}),
                 more);
   }
+  void expect_resizes_followed(const std::string& resize);
 };
 
 TEST_F(Window, GlxFixedFunctionLegacyContext) {
@@ -377,23 +378,25 @@ TEST_F(Window, GlxCore33Context) {
   expect_capture_matches_reference(dir.file("capture"), 3);
 }
 
-TEST_F(Window, GlxResizeEveryFewFrames) {
+// glx_scene resizing its window every 2 frames: each frame is tone-mapped at the window's size,
+// equal to the reference, with the frame's clear kept. `resize`: 2 (the program sets its
+// viewport before drawing) or -2 (after its clear, so only the clear can tell the size).
+void Window::expect_resizes_followed(const std::string& resize) {
   // Instant adaptation: each frame is shown adapted to the frame before it.
   const auto r = run_with(capture({{"HDRSHIM_TAU_UP", "0"}, {"HDRSHIM_TAU_DOWN", "0"}}),
-                          program("glx_scene") + " core 9 2");
+                          program("glx_scene") + " core 9 " + resize);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::set<int> widths;
   for (const auto& line : lines_of(dir.file("stats.jsonl")))
     widths.insert(nlohmann::json::parse(line)["width"].get<int>());
   EXPECT_EQ(widths, (std::set<int>{96, 128}));
-  // The frame drawn right after a resize is at the old size (ours follows from the next
-  // frame): its output is the overlap and is not compared.
   int compared = 0;
   for (int f = 0; f < 9; ++f) {
     const std::string base = capture_base(dir.file("capture"), f);
     const tonemap::Image input = tonemap::read_image(base + "-input.exr");
     const Rgb8 output = read_png8(base + "-output.png");
     if (input.width != output.width || input.height != output.height) continue;
+    EXPECT_NEAR(input.at(input.width - 2, 1), 0.001f, 1e-5f) << "frame " << f << ": no clear";
     double key = 0;  // frame 0: adopted at once
     if (f > 0) {
       const tonemap::Image before =
@@ -403,7 +406,15 @@ TEST_F(Window, GlxResizeEveryFewFrames) {
     EXPECT_LE(max_difference(reference_of(input, 0, key), output), 1) << "frame " << f;
     ++compared;
   }
-  EXPECT_EQ(compared, 9) << "the viewport of the resized window resizes ours before drawing";
+  EXPECT_EQ(compared, 9) << "a frame drawn after a resize was not at the window's size";
+}
+
+TEST_F(Window, GlxResizeEveryFewFrames) {
+  expect_resizes_followed("2");
+}
+
+TEST_F(Window, GlxResizeWithTheViewportSetAfterTheClear) {
+  expect_resizes_followed("-2");
 }
 
 TEST_F(Window, GlxContextsDestroyedAndRecreated) {

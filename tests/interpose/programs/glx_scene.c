@@ -57,7 +57,9 @@ int main(int argc, char** argv) {
   const int msaa = argc > 1 && strcmp(argv[1], "msaa") == 0;
   const int glx_window = argc > 1 && strcmp(argv[1], "glxwindow") == 0; /* as GLFW does */
   const int frames = argc > 2 ? atoi(argv[2]) : 5;
-  const int resize_every = argc > 3 ? atoi(argv[3]) : 0;
+  /* Negative: the viewport is set after the frame's clear, as programs that set it lazily do. */
+  const int resize_arg = argc > 3 ? atoi(argv[3]) : 0;
+  const int resize_every = abs(resize_arg), viewport_after_clear = resize_arg < 0;
   const int cycles = argc > 4 ? atoi(argv[4]) : 1;
   Display* d = XOpenDisplay(NULL);
   if (!d) return fail("cannot open the X display");
@@ -125,7 +127,7 @@ int main(int argc, char** argv) {
         XResizeWindow(d, win, w, h);
         XSync(d, False);
       }
-      glViewport(0, 0, w, h);
+      if (!viewport_after_clear) glViewport(0, 0, w, h);
       GLint value = -1;
       glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &value);
       if (value != 0) return fail("GL_DRAW_FRAMEBUFFER_BINDING is not 0");
@@ -138,6 +140,7 @@ int main(int argc, char** argv) {
       if (msaa && value != 4) return fail("GL_SAMPLES is not the visual's 4");
       glClearColor(0.001f, 0.001f, 0.001f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      if (viewport_after_clear) glViewport(0, 0, w, h);
       for (int b = 0; b < 7; ++b) {
         float rgb[3] = {1000.0f, 500.0f, 100.0f};
         float x0 = -1.0f + b * (2.0f / 6.0f), x1 = x0 + 2.0f / 6.0f, y0 = -1.0f, y1 = 0.0f;
