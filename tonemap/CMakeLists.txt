@@ -26,6 +26,7 @@ add_library(tonemap
   gpu/program.cpp
   gpu/gl_loader.cpp
   gpu/pipeline.cpp
+  gpu/compute_pass.cpp
   gpu/accuracy.cpp
   gpu/state_guard.cpp
   gpu/tm.cpp

@@ -94,7 +94,7 @@ TEST_P(GpuGlobal, ComputeReductionEqualsTheFragmentPath) {
     image.at(5, 5, 0) = NAN;  // the counts too
     image.at(6, 5, 1) = -1.0f;
     pipeline_->set_parameters({});
-    using Path = tonemap::gpu::Pipeline::ReductionPath;
+    using Path = tonemap::gpu::Pipeline::ComputePath;
     ASSERT_TRUE(pipeline_->set_reduction_path(Path::Compute));  // every context here has it
     const tonemap::ImageD by_compute = pipeline_->process_linear(image, 0.0, true);
     ASSERT_TRUE(pipeline_->compute());

@@ -100,6 +100,45 @@ TEST_F(GpuLocal, EveryZoneCountMatchesTheReference) {
   }
 }
 
+// The blurs' compute twin gives what the fragment passes give, for both storage precisions and
+// both blur methods (the same weights, order of summation and rounding), in GL and ES; in ES
+// with fp16 storage there is no r16f image format and the fragment passes run.
+void expect_compute_blurs_equal_fragment_blurs(tonemap::gpu::Pipeline& pipeline, bool gles) {
+  using Path = tonemap::gpu::Pipeline::ComputePath;
+  using tonemap::gpu::BlurMethod;
+  const tonemap::Image image = tonemap::read_image(test::data_path("hdr/interior.exr"));
+  tonemap::ToneMapParams params;
+  params.zones = 8;
+  for (const Precision precision : {Precision::Fp16, Precision::Fp32}) {
+    for (const BlurMethod method : {BlurMethod::Exact, BlurMethod::Pyramid}) {
+      const std::string what = std::string(precision == Precision::Fp16 ? "fp16 " : "fp32 ") +
+                               (method == BlurMethod::Exact ? "exact" : "pyramid");
+      pipeline.set_parameters(params, {}, precision, method);
+      ASSERT_TRUE(pipeline.set_blur_path(Path::Fragment));
+      const tonemap::ImageD by_fragments = pipeline.process_linear(image, 0.0, true);
+      EXPECT_FALSE(pipeline.compute_blur()) << what;
+      ASSERT_TRUE(pipeline.set_blur_path(Path::Compute)) << "every context here has compute";
+      const tonemap::ImageD by_compute = pipeline.process_linear(image, 0.0, true);
+      const bool twin = !gles || precision == Precision::Fp32;
+      EXPECT_EQ(pipeline.compute_blur(), twin) << what;
+      EXPECT_EQ(tonemap::compare(by_fragments, by_compute, {}).max_abs, 0.0) << what;
+      pipeline.set_blur_path(Path::Auto);  // timed: either may win, the result is the same
+      const tonemap::ImageD by_auto = pipeline.process_linear(image, 0.0, true);
+      EXPECT_EQ(tonemap::compare(by_fragments, by_auto, {}).max_abs, 0.0) << what;
+    }
+  }
+}
+
+TEST_F(GpuLocal, ComputeBlursEqualTheFragmentPasses) {
+  expect_compute_blurs_equal_fragment_blurs(*pipeline_, false);
+}
+
+TEST(GpuLocalGles, ComputeBlursEqualTheFragmentPasses) {
+  auto context = tonemap::gpu::HeadlessContext::create(tonemap::gpu::GlApi::OpenGLES);
+  auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
+  expect_compute_blurs_equal_fragment_blurs(*pipeline, true);
+}
+
 TEST(GpuLocalGles, FinalImageInAnEsContext) {
   auto context = tonemap::gpu::HeadlessContext::create(tonemap::gpu::GlApi::OpenGLES);
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "gpu/compute_pass.hpp"
 #include "gpu/gl_loader.hpp"
 #include "gpu/hex_code.hpp"
 #include "gpu/program.hpp"
@@ -107,9 +108,16 @@ struct Pipeline::Impl {
   GLuint vao = 0;
   GLuint reduce_luminance = 0, reduce = 0, adaptation = 0, tone_map = 0;
   GLuint reduce_compute = 0;  // the first reduction pass as a compute shader, where there are
-  Pipeline::ReductionPath reduction_path = Pipeline::ReductionPath::Auto;
+  Pipeline::ComputePath reduction_path = Pipeline::ComputePath::Auto;
   bool use_compute = false;
   bool reduction_measured = false;  // Auto: both paths timed for this frame size
+  // The blurs' compute twin, built with the local buffers where the storage format can be an
+  // image (not r16f in ES).
+  bool compute_capable = false;
+  GLuint gaussian_compute = 0;
+  Pipeline::ComputePath blur_path = Pipeline::ComputePath::Auto;
+  bool use_compute_blur = false;
+  bool blur_measured = false;
   GLuint scaled_luminance = 0, gaussian = 0, local_zone = 0, downsample = 0, upsample = 0;
   GLuint zone_window = 0, zone_settle = 0, zone_stencil = 0;  // zones = auto
   GLuint input = 0;   // ours, for images uploaded from the CPU
@@ -261,11 +269,12 @@ struct Pipeline::Impl {
     stencil = 0;
     release_levels();
     release_auto();
-    for (GLuint* program : {&scaled_luminance, &gaussian, &local_zone}) {
+    for (GLuint* program : {&scaled_luminance, &gaussian, &local_zone, &gaussian_compute}) {
       gl.DeleteProgram(*program);
       *program = 0;
     }
     local_format = 0;
+    blur_measured = false;
   }
 
   void release_auto() {
@@ -394,6 +403,7 @@ struct Pipeline::Impl {
       frame_width = width;
       frame_height = height;
       reduction_measured = false;
+      blur_measured = false;
       release(output);
       release_local();
     }
@@ -404,6 +414,7 @@ struct Pipeline::Impl {
         build_programs({{&scaled_luminance, "scaled_luminance.frag"},
                         {&gaussian, "gaussian.frag"},
                         {&local_zone, "local_zone.frag"}});
+        build_compute_blur(wanted);
         const GLenum pair = precision == Precision::Fp16 ? GL_RG16F : GL_RG32F;
         for (Target* t : {&scaled, &blur_tmp, &blurred[0], &blurred[1]})
           *t = make_target(width, height, wanted, GL_RED, GL_FLOAT);
@@ -555,8 +566,11 @@ struct Pipeline::Impl {
     stepwise = false;
 
     // Log-average and range: block sums straight from the input, then down to 1x1.
-    if (reduction_path == Pipeline::ReductionPath::Auto && !reduction_measured) choose_reduction();
-    pass_counts.assign(1, 0);  // the trial reductions are not the frame's
+    if (reduction_path == Pipeline::ComputePath::Auto && !reduction_measured) choose_reduction();
+    if (params.zones > 0 && !params.auto_zones && blur_path == Pipeline::ComputePath::Auto &&
+        !blur_measured)
+      choose_blur();
+    pass_counts.assign(1, 0);  // the trial passes are not the frame's
     if (!per_stage) begin("frame");
     begin("reduction");
     if (use_compute) {
@@ -758,52 +772,55 @@ struct Pipeline::Impl {
 
   // Auto: times the first reduction pass both ways on this frame (once per frame size) and
   // keeps the faster; without compute shaders or timer queries, the fragment path.
+  // (No stage query is open between frames, when these run.)
   void choose_reduction() {
     reduction_measured = true;
-    use_compute = false;
-    const bool timers = !gles || (gl.EXT_disjoint_timer_query && gl.GetQueryObjectui64vEXT);
-    if (!reduce_compute || !timers) return;  // (no stage query is open between frames)
-    GLuint query = 0;
-    gl.GenQueries(1, &query);
-    double best[2] = {1e300, 1e300};
-    for (int round = 0; round < 2; ++round) {  // the first round also compiles
-      for (int path = 0; path < 2; ++path) {
-        gl.Finish();
-        gl.BeginQuery(GL_TIME_ELAPSED, query);
-        if (path == 1) {
-          reduce_with_compute();
-        } else {
-          reduce_with_fragments();
-        }
-        gl.Finish();
-        gl.EndQuery(GL_TIME_ELAPSED);
-        GLuint64 ns = 0;
-        if (gles) {
-          gl.GetQueryObjectui64vEXT(query, GL_QUERY_RESULT, &ns);
-        } else {
-          gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
-        }
-        if (round > 0) best[path] = std::min(best[path], static_cast<double>(ns));
-      }
-    }
-    gl.DeleteQueries(1, &query);
-    use_compute = best[1] < best[0];
+    use_compute = reduce_compute &&
+                  compute_is_faster(
+                      gl, gles, [&] { reduce_with_fragments(); }, [&] { reduce_with_compute(); });
   }
 
-  // The first reduction level by compute: one work group of 8x8 invocations per block. Image
-  // units 0 and 1 are the caller's state: put back as they were.
-  void reduce_with_compute() {
-    struct ImageBinding {
-      GLint name = 0, level = 0, layered = 0, layer = 0, access = GL_READ_ONLY, format = GL_R32F;
-    } saved[3];
-    for (GLuint u = 0; u < 3; ++u) {
-      gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, u, &saved[u].name);
-      gl.GetIntegeri_v(GL_IMAGE_BINDING_LEVEL, u, &saved[u].level);
-      gl.GetIntegeri_v(GL_IMAGE_BINDING_LAYERED, u, &saved[u].layered);
-      gl.GetIntegeri_v(GL_IMAGE_BINDING_LAYER, u, &saved[u].layer);
-      gl.GetIntegeri_v(GL_IMAGE_BINDING_ACCESS, u, &saved[u].access);
-      gl.GetIntegeri_v(GL_IMAGE_BINDING_FORMAT, u, &saved[u].format);
+  // Auto, for the blurs: times the largest full-resolution blur of the frame both ways, with
+  // the selection pass that reads it (on llvmpipe that pass is slower after image stores, so
+  // the blur alone would mislead).
+  void choose_blur() {
+    blur_measured = true;
+    use_compute_blur = false;
+    if (!gaussian_compute) return;
+    int zone = params.zones - 1;
+    while (zone > 0 && blur_method == BlurMethod::Pyramid && pyramid_level(zone) > 0) --zone;
+    const std::vector<float> weights = blur_weights(tonemap::zone_scale(zone));
+    current_blur = 0;
+    const bool was_timing = timing;  // the trial's own query times it: no stage queries
+    timing = false;
+    use_compute_blur = compute_is_faster(
+        gl, gles,
+        [&] {
+          blur_with_fragments(weights, scaled, blur_tmp, blurred[1]);
+          select(zone, false);
+        },
+        [&] {
+          blur_with_compute(weights, scaled, blur_tmp, blurred[1]);
+          select(zone, false);
+        });
+    timing = was_timing;
+  }
+
+  void build_compute_blur(GLenum storage) {
+    if (!compute_capable || (gles && storage != GL_R32F)) return;
+    try {
+      gaussian_compute = build_compute_program(
+          gl, gles, "gaussian.comp",
+          storage == GL_R32F ? "#define STORAGE_FORMAT r32f\n" : "#define STORAGE_FORMAT r16f\n");
+    } catch (const GpuError&) {
+      gaussian_compute = 0;  // the fragment passes serve
     }
+    use_compute_blur = gaussian_compute && blur_path == Pipeline::ComputePath::Compute;
+  }
+
+  // The first reduction level by compute: one work group of 8x8 invocations per block.
+  void reduce_with_compute() {
+    const ImageUnitsKept kept(gl);
     const GLuint p = reduce_compute;
     gl.UseProgram(p);
     bind_texture(0, source);
@@ -821,30 +838,72 @@ struct Pipeline::Impl {
     // What follows reads the level as a texture, or packs it from its framebuffer.
     gl.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
                      GL_PIXEL_BUFFER_BARRIER_BIT);
-    for (GLuint u = 0; u < 3; ++u) {
-      gl.BindImageTexture(u, static_cast<GLuint>(saved[u].name), saved[u].level,
-                          static_cast<GLboolean>(saved[u].layered), saved[u].layer,
-                          static_cast<GLenum>(saved[u].access),
-                          static_cast<GLenum>(saved[u].format));
-    }
   }
 
-  // Two passes of the separable Gaussian of scale `s`: source -> tmp -> into.
-  void separable_blur(double s, const Target& source, const Target& tmp, const Target& into) {
+  // zones = auto skips scales by conditional rendering, which does not apply to compute
+  // dispatches: there the fragment passes run.
+  bool compute_blurs() const { return use_compute_blur && gaussian_compute && !params.auto_zones; }
+
+  static std::vector<float> blur_weights(double s) {
     const std::vector<double> kernel = tonemap::gaussian_kernel(s);
-    std::vector<float> weights(kernel.begin(), kernel.end());
-    begin("blur");
-    gl.UseProgram(gaussian);
-    set_rounding(gaussian);
-    gl.Uniform1i(at(gaussian, "u_source"), 0);
-    gl.Uniform1i(at(gaussian, "u_radius"), static_cast<int>(kernel.size() / 2));
-    gl.Uniform1fv(at(gaussian, "u_weights"), static_cast<GLsizei>(weights.size()), weights.data());
+    return {kernel.begin(), kernel.end()};
+  }
+
+  // The uniforms both blur programs share.
+  void set_blur_uniforms(GLuint program, const std::vector<float>& weights) {
+    gl.UseProgram(program);
+    set_rounding(program);
+    gl.Uniform1i(at(program, "u_source"), 0);
+    gl.Uniform1i(at(program, "u_radius"), static_cast<int>(weights.size() / 2));
+    gl.Uniform1fv(at(program, "u_weights"), static_cast<GLsizei>(weights.size()), weights.data());
+  }
+
+  void blur_with_fragments(const std::vector<float>& weights, const Target& source,
+                           const Target& tmp, const Target& into) {
+    set_blur_uniforms(gaussian, weights);
     bind_texture(0, source.texture);
     gl.Uniform2i(at(gaussian, "u_direction"), 1, 0);
     draw_into(tmp);
     bind_texture(0, tmp.texture);
     gl.Uniform2i(at(gaussian, "u_direction"), 0, 1);
     draw_into(into);
+  }
+
+  // One work group a run of 128 texels of a row (then a column). Every pixel is written: the
+  // stencil test that spares closed pixels in the fragment path does not apply, and what it
+  // would have spared is never read.
+  void blur_with_compute(const std::vector<float>& weights, const Target& source, const Target& tmp,
+                         const Target& into) {
+    const ImageUnitsKept kept(gl);
+    set_blur_uniforms(gaussian_compute, weights);
+    const GLenum format = local_format == GL_R32F ? GL_R32F : GL_R16F;
+    const auto pass = [&](const Target& from, const Target& to, bool along_x) {
+      bind_texture(0, from.texture);
+      gl.BindImageTexture(0, to.texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, format);
+      gl.Uniform2i(at(gaussian_compute, "u_direction"), along_x ? 1 : 0, along_x ? 0 : 1);
+      const int length = along_x ? to.width : to.height, lines = along_x ? to.height : to.width;
+      gl.DispatchCompute(static_cast<GLuint>((length + 127) / 128), static_cast<GLuint>(lines), 1);
+      // Read next as a texture, or written by a later pass into its framebuffer.
+      gl.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                       GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+      ++pass_counts.back();
+    };
+    pass(source, tmp, true);
+    pass(tmp, into, false);
+    // Mesa holds the next program made current as the compute stage's until a compute
+    // program is current again, so a deleted fragment program would outlive its deletion.
+    gl.UseProgram(0);
+  }
+
+  // Two passes of the separable Gaussian of scale `s`: source -> tmp -> into.
+  void separable_blur(double s, const Target& source, const Target& tmp, const Target& into) {
+    const std::vector<float> weights = blur_weights(s);
+    begin("blur");
+    if (compute_blurs()) {
+      blur_with_compute(weights, source, tmp, into);
+    } else {
+      blur_with_fragments(weights, source, tmp, into);
+    }
   }
 
   void blur(int zone, Target& into) {
@@ -1031,7 +1090,8 @@ std::unique_ptr<Pipeline> Pipeline::create(ProcLoader loader) {
   GladGLContext& gl = impl->gl;
   const std::string header = version_header(impl->gles);
   impl->reduce_luminance = build_program(gl, header, "reduce_luminance.frag");
-  if (has_compute(gl, impl->gles)) {
+  impl->compute_capable = has_compute(gl, impl->gles);
+  if (impl->compute_capable) {
     try {
       impl->reduce_compute = build_compute_program(gl, impl->gles, "reduce_luminance.comp");
     } catch (const GpuError&) {
@@ -1202,12 +1262,24 @@ void Pipeline::process_texture(unsigned texture, int width, int height, double d
   impl_->run(dt, reset, encoding, seed, Target{0, framebuffer, width, height});
 }
 
-bool Pipeline::set_reduction_path(ReductionPath path) {
+bool Pipeline::set_reduction_path(ComputePath path) {
   Impl& p = *impl_;
   p.reduction_path = path;
   p.reduction_measured = false;
-  p.use_compute = path == ReductionPath::Compute && p.reduce_compute != 0;
-  return path != ReductionPath::Compute || p.reduce_compute != 0;
+  p.use_compute = path == ComputePath::Compute && p.reduce_compute != 0;
+  return path != ComputePath::Compute || p.reduce_compute != 0;
+}
+
+bool Pipeline::set_blur_path(ComputePath path) {
+  Impl& p = *impl_;
+  p.blur_path = path;
+  p.blur_measured = false;
+  p.use_compute_blur = path == ComputePath::Compute && p.gaussian_compute != 0;
+  return path != ComputePath::Compute || p.compute_capable;
+}
+
+bool Pipeline::compute_blur() const {
+  return impl_->compute_blurs();
 }
 
 bool Pipeline::conditional_rendering() const {

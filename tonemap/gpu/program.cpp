@@ -98,13 +98,14 @@ std::string compute_header(bool gles) {
               : "#version 430 core\n";
 }
 
-GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute) {
+GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute,
+                             std::string_view defines) {
   const std::string_view text = shader_source(compute);
   if (text.empty()) throw GpuError("shader " + std::string(compute) + " is missing");
-  const GLuint shader =
-      compile(gl, GL_COMPUTE_SHADER,
-              compute_header(gles) + std::string(shader_source("common.glsl")) + std::string(text),
-              compute);
+  const GLuint shader = compile(gl, GL_COMPUTE_SHADER,
+                                compute_header(gles) + std::string(defines) +
+                                    std::string(shader_source("common.glsl")) + std::string(text),
+                                compute);
   const GLuint program = gl.CreateProgram();
   gl.AttachShader(program, shader);
   return link(gl, program, {shader}, compute);

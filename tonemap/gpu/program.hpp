@@ -22,7 +22,9 @@ GLuint build_program(const GladGLContext& gl, const std::string& header, std::st
 bool has_compute(const GladGLContext& gl, bool gles);
 std::string compute_header(bool gles);
 
-// Compiles `compute` (common.glsl prepended) into a program; throws GpuError with the log.
-GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute);
+// Compiles `compute` (`defines`, then common.glsl prepended) into a program; throws GpuError
+// with the log.
+GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute,
+                             std::string_view defines = {});
 
 }  // namespace tonemap::gpu

@@ -24,6 +24,7 @@ struct BenchArgs {
   Sweep sweep{{"512x512", "1024x1024", "1920x1080", "3840x2160"}};
   std::string json;
   std::string reduction = "auto";  // the first reduction pass: auto, fragment or compute
+  std::string blur_pass = "auto";  // the local operator's blurs: the same choice
   std::string scene = "hdr";
   int repeat = 1;  // the sweep this many times, interleaved; then medians of frame ms
 };
@@ -96,12 +97,14 @@ int run_bench(const BenchArgs& args) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
   if (!pipeline->set_timing(true)) throw std::runtime_error("GL timer queries are not available");
-  using Path = tonemap::gpu::Pipeline::ReductionPath;
-  const Path path = args.reduction == "compute"    ? Path::Compute
-                    : args.reduction == "fragment" ? Path::Fragment
-                                                   : Path::Auto;
-  if (!pipeline->set_reduction_path(path))
+  using Path = tonemap::gpu::Pipeline::ComputePath;
+  const auto path_named = [](const std::string& name) {
+    return name == "compute" ? Path::Compute : name == "fragment" ? Path::Fragment : Path::Auto;
+  };
+  if (!pipeline->set_reduction_path(path_named(args.reduction)))
     throw std::runtime_error("--reduction compute: this context has no compute shaders");
+  if (!pipeline->set_blur_path(path_named(args.blur_pass)))
+    throw std::runtime_error("--blur-pass compute: this context has no compute shaders");
   nlohmann::json rows = nlohmann::json::array();
   std::cout << "| size | zones | blur | precision | total ms | copies | copy ms | frame ms | "
                "stages (ms) |\n"
@@ -157,7 +160,10 @@ int run_bench(const BenchArgs& args) {
                             {"frame_ms", frame_ms},
                             {"copy_ms", copy},
                             {"copies", total / copy},
-                            {"reduction", pipeline->compute() ? "compute" : "fragment"}});
+                            {"reduction", pipeline->compute() ? "compute" : "fragment"},
+                            {"blur_pass", zones == 0                 ? "-"
+                                          : pipeline->compute_blur() ? "compute"
+                                                                     : "fragment"}});
           }
         }
       }
@@ -177,6 +183,10 @@ Action add_bench_command(CLI::App& app) {
   add_sweep_options(*cmd, args->sweep, "Frame sizes WxH (repeatable)");
   cmd->add_option("--reduction", args->reduction,
                   "First reduction pass: auto (the faster, timed), fragment, compute")
+      ->check(CLI::IsMember({"auto", "fragment", "compute"}))
+      ->capture_default_str();
+  cmd->add_option("--blur-pass", args->blur_pass,
+                  "The local operator's blurs: auto (the faster, timed), fragment, compute")
       ->check(CLI::IsMember({"auto", "fragment", "compute"}))
       ->capture_default_str();
   cmd->add_option("--scene", args->scene,

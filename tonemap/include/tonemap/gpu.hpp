@@ -137,15 +137,22 @@ class Pipeline {
   // those of the frame before.
   FrameStatistics last_statistics() const;
 
-  // The first reduction pass (one per input pixel, the frame's heaviest) as a fragment pass
-  // or, where the context has them (OpenGL 4.3, OpenGL ES 3.1), a compute shader. `Auto`
-  // (the default) times both once for each frame size, with GL timer queries, and keeps the
-  // faster; the others force one (to measure them). Returns false for Compute without
-  // compute shaders (the fragment path stays).
-  enum class ReductionPath { Auto, Fragment, Compute };
-  bool set_reduction_path(ReductionPath path);
+  // Passes with a compute-shader twin, for contexts that have them (OpenGL 4.3, OpenGL ES
+  // 3.1): the first reduction pass (one per input pixel, the frame's heaviest) and the
+  // blurs of the local operator (shared-memory runs instead of 2r + 1 fetches a pixel).
+  // `Auto` (the default) times both once for each frame size, with GL timer queries, and
+  // keeps the faster; the others force one (to measure them). Both twins give the same
+  // results as their fragment passes. Returns false for Compute without compute shaders (the
+  // fragment path stays); the blur's twin also needs fp32 storage in ES (no r16f images),
+  // and zones = auto keeps the fragment blurs (conditional rendering, which skips the scales
+  // it does not need, does not apply to compute dispatches).
+  enum class ComputePath { Auto, Fragment, Compute };
+  bool set_reduction_path(ComputePath path);
+  bool set_blur_path(ComputePath path);
   // Whether the last frame's first reduction pass ran as a compute shader.
   bool compute() const;
+  // Whether the last frame's blurs ran as compute shaders.
+  bool compute_blur() const;
 
   // Forgets the GL objects without deleting them, for when the context that holds them is
   // gone or about to go (its destruction frees them): the destructor then makes no GL call.
