@@ -52,9 +52,11 @@ bool size_resolve_depth_stencil(ContextRecord& c) {
   return true;
 }
 
+// An sRGB window surface stores encoded bytes: so does its copy (ES blits encode into sRGB).
 void size_bytes(ContextRecord& c) {
   if (!c.bytes_framebuffer) c.app_gl.GenFramebuffers(1, &c.bytes_framebuffer);
-  size_renderbuffer(c, c.bytes_color, c.bytes_width, c.bytes_height, GL_RGBA8, c.bytes_framebuffer,
+  size_renderbuffer(c, c.bytes_color, c.bytes_width, c.bytes_height,
+                    c.egl_srgb_surface ? GL_SRGB8_ALPHA8 : GL_RGBA8, c.bytes_framebuffer,
                     GL_COLOR_ATTACHMENT0);
 }
 
