@@ -159,6 +159,9 @@ struct Pipeline::Impl {
   double settle_mean_offset = 0;
   int frames_since_probe = 0;  // frames since the last that checked step by step
   bool stepwise = false;       // this frame checks after each step
+  // zones = auto: this frame's scales may be left out by conditional rendering, which does
+  // not apply to compute dispatches (the blurs then run as fragment passes).
+  bool scales_may_skip = false;
   Precision precision = Precision::Fp16;
   BlurMethod blur_method = BlurMethod::Exact;
   GLenum local_format = 0;
@@ -567,8 +570,7 @@ struct Pipeline::Impl {
 
     // Log-average and range: block sums straight from the input, then down to 1x1.
     if (reduction_path == Pipeline::ComputePath::Auto && !reduction_measured) choose_reduction();
-    if (params.zones > 0 && !params.auto_zones && blur_path == Pipeline::ComputePath::Auto &&
-        !blur_measured)
+    if (params.zones > 0 && blur_path == Pipeline::ComputePath::Auto && !blur_measured)
       choose_blur();
     pass_counts.assign(1, 0);  // the trial passes are not the frame's
     if (!per_stage) begin("frame");
@@ -840,9 +842,7 @@ struct Pipeline::Impl {
                      GL_PIXEL_BUFFER_BARRIER_BIT);
   }
 
-  // zones = auto skips scales by conditional rendering, which does not apply to compute
-  // dispatches: there the fragment passes run.
-  bool compute_blurs() const { return use_compute_blur && gaussian_compute && !params.auto_zones; }
+  bool compute_blurs() const { return use_compute_blur && gaussian_compute && !scales_may_skip; }
 
   static std::vector<float> blur_weights(double s) {
     const std::vector<double> kernel = tonemap::gaussian_kernel(s);
@@ -1037,6 +1037,9 @@ struct Pipeline::Impl {
     if (adaptive) begin_region(settled_query);
     const bool needed_all = last_zones_run == params.zones && frames_since_probe < kProbeFrames;
     stepwise = adaptive && conditional && last_zones_run != 0 && !needed_all;
+    // A frame after one that needed every scale (a photograph) runs them all unless every
+    // block settles: there the compute blurs may serve; elsewhere scales are skipped.
+    scales_may_skip = adaptive && conditional && (stepwise || last_zones_run != params.zones);
     frames_since_probe = stepwise ? 0 : std::min(frames_since_probe + 1, kProbeFrames);
     gl.BindFramebuffer(GL_FRAMEBUFFER, selection.framebuffer);
     gl.ClearBufferiv(GL_STENCIL, 0, &zero_stencil);

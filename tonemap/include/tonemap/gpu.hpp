@@ -143,9 +143,10 @@ class Pipeline {
   // `Auto` (the default) times both once for each frame size, with GL timer queries, and
   // keeps the faster; the others force one (to measure them). Both twins give the same
   // results as their fragment passes. Returns false for Compute without compute shaders (the
-  // fragment path stays); the blur's twin also needs fp32 storage in ES (no r16f images),
-  // and zones = auto keeps the fragment blurs (conditional rendering, which skips the scales
-  // it does not need, does not apply to compute dispatches).
+  // fragment path stays); the blur's twin also needs fp32 storage in ES (no r16f images).
+  // zones = auto runs it only on frames that run every scale (after a frame that needed
+  // them all): conditional rendering, which leaves out the scales a frame does not need,
+  // does not apply to compute dispatches.
   enum class ComputePath { Auto, Fragment, Compute };
   bool set_reduction_path(ComputePath path);
   bool set_blur_path(ComputePath path);
