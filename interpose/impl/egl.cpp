@@ -158,13 +158,7 @@ EglSystem& egl_system() {
 // damage rectangles are not needed.
 bool swap(EGLDisplay d, EGLSurface surface) {
   ContextRecord* c = current_context();
-  if (RealCall::active() || !c || !c->redirected || c->draw_surface != surface || c->display != d)
-    return false;
-  try {
-    return present_frame(*c);
-  } catch (...) {
-    return false;
-  }
+  return c && c->draw_surface == surface && c->display == d && present_if_redirected(c);
 }
 
 }  // namespace

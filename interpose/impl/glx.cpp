@@ -326,14 +326,8 @@ namespace {
 // The frame boundary of a swap of `drawable`: true when the tone-mapped frame was presented.
 bool present_swap(Display* d, GLXDrawable drawable) {
   ContextRecord* c = current_context();
-  if (RealCall::active() || !c || !c->redirected || c->draw != drawable ||
-      c->display != static_cast<void*>(d))
-    return false;
-  try {
-    return present_frame(*c);
-  } catch (...) {
-    return false;
-  }
+  return c && c->draw == drawable && c->display == static_cast<void*>(d) &&
+         present_if_redirected(c);
 }
 
 }  // namespace

@@ -515,6 +515,15 @@ void follow_viewport(ContextRecord& c, int width, int height) {
         c, "cannot resize the float framebuffer to " + std::to_string(w) + "x" + std::to_string(h));
 }
 
+bool present_if_redirected(ContextRecord* c) {
+  if (RealCall::active() || !c || !c->redirected) return false;
+  try {
+    return present_frame(*c);
+  } catch (...) {
+    return false;
+  }
+}
+
 void follow_drawable_at_clear(ContextRecord& c) {
   if (!c.redirected || c.logical_draw != 0 || c.size_asked_at_clear) return;
   c.size_asked_at_clear = true;

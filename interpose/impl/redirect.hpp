@@ -53,6 +53,10 @@ void on_made_current(ContextRecord& c, bool window);
 // swap itself: pass-through).
 bool present_frame(ContextRecord& c, bool front_buffer = false);
 
+// A swap of the drawable `c` (this thread's record, may be NULL) has current: present_frame
+// when the program's context is redirected and the call is the program's, never throwing.
+bool present_if_redirected(ContextRecord* c);
+
 // Switches `c` to pass-through for good: says why once, puts what the frame holds so far into
 // the real default framebuffer, and gives the program back the real framebuffer 0.
 void fall_back(ContextRecord& c, const std::string& why);
