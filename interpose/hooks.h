@@ -88,10 +88,6 @@
   HOOK_VOID(glInvalidateSubFramebuffer,                                                            \
             (GLenum t, GLsizei n, const GLenum* a, GLint x, GLint y, GLsizei w, GLsizei h),        \
             (t, n, a, x, y, w, h))                                                                 \
-  HOOK_VOID(glBlitNamedFramebuffer,                                                                \
-            (GLuint r, GLuint d, GLint a, GLint b, GLint c, GLint e, GLint f, GLint g, GLint h,    \
-             GLint i, GLbitfield m, GLenum l),                                                     \
-            (r, d, a, b, c, e, f, g, h, i, m, l))                                                  \
   HOOK_VOID(glNamedFramebufferDrawBuffer, (GLuint f, GLenum b), (f, b))                            \
   HOOK_VOID(glNamedFramebufferDrawBuffers, (GLuint f, GLsizei n, const GLenum* b), (f, n, b))      \
   HOOK_VOID(glNamedFramebufferReadBuffer, (GLuint f, GLenum b), (f, b))                            \
@@ -129,6 +125,18 @@
 /* Reads of the window: pixels read, copied, or copied into textures (core, ARB and EXT direct
  * state access, and EXT_copy_texture's names). x, y, w, h: the region read. */
 #define HDRSHIM_WINDOW_READ_HOOKS(HOOK, HOOK_VOID)                                                 \
+  HOOK_VOID(glBlitNamedFramebuffer,                                                                \
+            (GLuint r, GLuint d, GLint a, GLint b, GLint c, GLint e, GLint f, GLint g, GLint h,    \
+             GLint i, GLbitfield m, GLenum l),                                                     \
+            (r, d, a, b, c, e, f, g, h, i, m, l))                                                  \
+  HOOK_VOID(glBlitFramebuffer,                                                                     \
+            (GLint a, GLint b, GLint c, GLint e, GLint f, GLint g, GLint h, GLint i, GLbitfield m, \
+             GLenum l),                                                                            \
+            (a, b, c, e, f, g, h, i, m, l))                                                        \
+  HOOK_VOID(glBlitFramebufferEXT,                                                                  \
+            (GLint a, GLint b, GLint c, GLint e, GLint f, GLint g, GLint h, GLint i, GLbitfield m, \
+             GLenum l),                                                                            \
+            (a, b, c, e, f, g, h, i, m, l))                                                        \
   HOOK_VOID(glReadPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p),   \
             (x, y, w, h, f, t, p))                                                                 \
   HOOK_VOID(glReadnPixels,                                                                         \

@@ -74,6 +74,7 @@ struct ContextRecord {
   int resolve_depth_width = 0, resolve_depth_height = 0;
   GLuint bytes_framebuffer = 0, bytes_color = 0;
   int bytes_width = 0, bytes_height = 0;
+  GLenum bytes_format = 0;
   GLuint private_read_framebuffer = 0, private_draw_framebuffer = 0;
   GLuint capture_framebuffer = 0;  // the private context's, for reading `color` back
   int width = 0, height = 0;

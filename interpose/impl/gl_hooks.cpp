@@ -419,17 +419,6 @@ void hook_glInvalidateNamedFramebufferData(GLuint framebuffer, GLsizei n,
   real(c->framebuffer, n, mapped.data());
 }
 
-// Direct state access with framebuffer 0 means the window: ours.
-void hook_glBlitNamedFramebuffer(GLuint read, GLuint draw, GLint sx0, GLint sy0, GLint sx1,
-                                 GLint sy1, GLint dx0, GLint dy0, GLint dx1, GLint dy1,
-                                 GLbitfield mask, GLenum filter) {
-  ContextRecord* c = redirected();
-  auto real =
-      GL_REAL(c, BlitNamedFramebuffer, PFNGLBLITNAMEDFRAMEBUFFERPROC, glBlitNamedFramebuffer);
-  if (real)
-    real(ours(c, read), ours(c, draw), sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
-}
-
 void hook_glClearNamedFramebufferfv(GLuint framebuffer, GLenum buffer, GLint index,
                                     const GLfloat* value) {
   ContextRecord* c = redirected();
@@ -567,8 +556,13 @@ void hook_glGetFramebufferParameteriv(GLenum target, GLenum pname, GLint* data) 
   auto real = GL_REAL(c, GetFramebufferParameteriv, PFNGLGETFRAMEBUFFERPARAMETERIVPROC,
                       glGetFramebufferParameteriv);
   if (!real) return;
+  const bool target_ok =
+      target == GL_FRAMEBUFFER || target == GL_DRAW_FRAMEBUFFER || target == GL_READ_FRAMEBUFFER;
   const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
-  if (!c || logical != 0 || !data) return real(target, pname, data);
+  if (!c || !target_ok || logical != 0 || !data) return real(target, pname, data);
+  // Only OpenGL 4.5 answers these for a default framebuffer; before, and in ES, asking one is
+  // an error.
+  if (c->gles || !c->app_gl.VERSION_4_5) return raise_program_error(*c, GL_INVALID_OPERATION);
   switch (pname) {
     case GL_DOUBLEBUFFER:
     case GL_STEREO:

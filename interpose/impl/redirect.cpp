@@ -502,8 +502,17 @@ bool present_frame(ContextRecord& c, bool front) {
   return true;
 }
 
+bool compiling_display_list(ContextRecord& c) {
+  if (!c.compatibility) return false;
+  constexpr GLenum kListIndex = 0x0B33;  // GL_LIST_INDEX, compatibility only
+  GLint list = 0;
+  c.app_gl.GetIntegerv(kListIndex, &list);
+  return list != 0;
+}
+
 void follow_viewport(ContextRecord& c, int width, int height) {
   if (!c.redirected || c.logical_draw != 0 || (width == c.width && height == c.height)) return;
+  if (compiling_display_list(c)) return;  // glViewport is compiled, not run, and so would ours be
   // A program that keeps a viewport smaller than its window asks once per frame, not per call.
   if (width == c.viewport_asked_width && height == c.viewport_asked_height) return;
   c.viewport_asked_width = width;
@@ -526,6 +535,7 @@ bool present_if_redirected(ContextRecord* c) {
 
 void follow_drawable_at_clear(ContextRecord& c) {
   if (!c.redirected || c.logical_draw != 0 || c.size_asked_at_clear) return;
+  if (compiling_display_list(c)) return;  // the clear is compiled, and so would our calls be
   c.size_asked_at_clear = true;
   int w = 0, h = 0;
   if (!c.system->drawable_size(c, w, h) || w <= 0 || h <= 0 || (w == c.width && h == c.height))

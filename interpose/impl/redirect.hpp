@@ -76,6 +76,10 @@ void set_clamping(ContextRecord& c, bool off);
 // After the program's draw framebuffer may have changed: clamping as it should now be.
 void follow_clamping(ContextRecord& c);
 
+// Whether the program is compiling a display list (compatibility contexts): GL calls of ours
+// would be compiled into it instead of run.
+bool compiling_display_list(ContextRecord& c);
+
 // The program clears its window: the first time in a frame, the drawable is asked its size, so
 // that a window resized since the last frame (the program handled the event) gets a float
 // framebuffer of the new size before anything is drawn, whatever viewport the program sets.

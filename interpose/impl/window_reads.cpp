@@ -53,31 +53,38 @@ bool size_resolve_depth_stencil(ContextRecord& c) {
 }
 
 // An sRGB window surface stores encoded bytes: so does its copy (ES blits encode into sRGB).
+// The context may since be current on a surface of the other kind.
 void size_bytes(ContextRecord& c) {
+  const GLenum format = c.egl_srgb_surface ? GL_SRGB8_ALPHA8 : GL_RGBA8;
   if (!c.bytes_framebuffer) c.app_gl.GenFramebuffers(1, &c.bytes_framebuffer);
-  size_renderbuffer(c, c.bytes_color, c.bytes_width, c.bytes_height,
-                    c.egl_srgb_surface ? GL_SRGB8_ALPHA8 : GL_RGBA8, c.bytes_framebuffer,
+  if (c.bytes_format != format) c.bytes_width = 0;
+  size_renderbuffer(c, c.bytes_color, c.bytes_width, c.bytes_height, format, c.bytes_framebuffer,
                     GL_COLOR_ATTACHMENT0);
+  c.bytes_format = format;
 }
 
 class WindowSource {
  public:
-  // `buffers`: which of the window's buffers the call reads (GL_*_BUFFER_BIT).
-  WindowSource(ContextRecord* c, Region r, GLbitfield buffers) {
-    if (!c || c->logical_read != 0) return;
+  // `buffers`: which of the window's buffers the call reads (GL_*_BUFFER_BIT). `by_name`: the
+  // call names the window (direct state access with framebuffer 0) whatever is bound.
+  WindowSource(ContextRecord* c, Region r, GLbitfield buffers, bool by_name = false) {
+    if (!c || (!by_name && c->logical_read != 0)) return;
     if (c->gles) buffers &= GL_COLOR_BUFFER_BIT;  // ES reads and copies colour only
+    // Without a read buffer colour reads fail as they would on the window: left to GL.
+    const bool no_read_buffer = c->read_buffer == GL_NONE;
+    if (no_read_buffer) buffers &= ~GL_COLOR_BUFFER_BIT;
     const bool multisampled = c->samples > 1 && c->resolve_framebuffer;
     const bool bytes = c->gles && buffers;
-    // Without a read buffer the call fails as it would on the window: leave it to GL.
-    if ((!multisampled && !bytes) || (c->read_buffer == GL_NONE && buffers == GL_COLOR_BUFFER_BIT))
-      return;
+    // Display lists compile some of our calls (scissor, enables) but run the blits now.
+    if ((!multisampled && !bytes) || !buffers || compiling_display_list(*c)) return;
     GladGLContext& gl = c->app_gl;
     ErrorStash stash(*c);
     const ScissorOff scissor(gl);
     const GLboolean discard = gl.IsEnabled(GL_RASTERIZER_DISCARD);
     if (discard) gl.Disable(GL_RASTERIZER_DISCARD);
-    GLint draw = 0;
+    GLint draw = 0, read = 0;
     gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+    gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
     // The region read, inside the window (the rest reads as undefined either way).
     const auto clip = [](long long v, int size) {
       return static_cast<GLint>(std::clamp<long long>(v, 0, size));
@@ -86,7 +93,9 @@ class WindowSource {
                 x1 = clip(static_cast<long long>(r.x) + r.width, c->width);
     const GLint y0 = clip(r.y, c->height),
                 y1 = clip(static_cast<long long>(r.y) + r.height, c->height);
-    const auto blit = [&](GLbitfield mask) {
+    const auto blit = [&](GLuint from, GLuint into, GLbitfield mask) {
+      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from);
+      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, into);
       if (mask && x1 > x0 && y1 > y0)
         gl.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, mask, GL_NEAREST);
     };
@@ -96,34 +105,45 @@ class WindowSource {
       if ((c->resolve_depth_stencil || (buffers & ~GL_COLOR_BUFFER_BIT)) &&
           size_resolve_depth_stencil(*c))
         resolved |= buffers & (GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->resolve_framebuffer);
-      blit(resolved);
+      blit(c->framebuffer, c->resolve_framebuffer, resolved);
       source = c->resolve_framebuffer;
     }
     if (bytes) {
       size_bytes(*c);
-      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, source);
-      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->bytes_framebuffer);
-      blit(GL_COLOR_BUFFER_BIT);
+      if (source != c->framebuffer) {
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, source);
+        gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+      }
+      blit(source, c->bytes_framebuffer, GL_COLOR_BUFFER_BIT);
       source = c->bytes_framebuffer;
     }
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, source);
+    // The program's read buffer, as its window's (none: colour reads fail there too).
+    gl.ReadBuffer(no_read_buffer ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    if (by_name) gl.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
     if (discard) gl.Enable(GL_RASTERIZER_DISCARD);
     c_ = c;
+    source_ = source;
+    restore_read_ = by_name ? 0 : static_cast<GLuint>(read);
   }
 
   ~WindowSource() {
-    if (!c_) return;
+    if (!c_ || restore_read_ == 0) return;
     ErrorStash stash(*c_);
-    c_->app_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c_->framebuffer);
+    c_->app_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, restore_read_);
   }
+
+  // What a call naming the window's framebuffer reads now.
+  GLuint framebuffer(const ContextRecord& c) const { return c_ ? source_ : c.framebuffer; }
 
   WindowSource(const WindowSource&) = delete;
   WindowSource& operator=(const WindowSource&) = delete;
 
  private:
-  ContextRecord* c_ = nullptr;  // set while another framebuffer is bound for the read
+  ContextRecord* c_ = nullptr;  // set while another framebuffer serves the window's reads
+  GLuint source_ = 0;
+  GLuint restore_read_ = 0;  // the read binding to put back (ours), unless by name
 };
 
 // The real call, made while the read framebuffer serves it as the window would.
@@ -181,6 +201,51 @@ void copy_sub_image(ContextRecord* c, auto real, Region region, auto... args) {
 }
 
 }  // namespace
+
+namespace {
+
+// Blits from the window: a multisampled source resolves first (a resolve blit into a format
+// other than ours would fail where the window's would not), ES reads the window's bytes.
+Region blit_source(GLint x0, GLint y0, GLint x1, GLint y1) {
+  return {std::min(x0, x1), std::min(y0, y1), std::abs(x1 - x0), std::abs(y1 - y0)};
+}
+
+void blit_framebuffer(ContextRecord* c, PFNGLBLITFRAMEBUFFERPROC blit, GLint sx0, GLint sy0,
+                      GLint sx1, GLint sy1, GLint dx0, GLint dy0, GLint dx1, GLint dy1,
+                      GLbitfield mask, GLenum filter) {
+  if (!blit) return;
+  const WindowSource source(c, blit_source(sx0, sy0, sx1, sy1), mask);
+  blit(sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+}
+
+}  // namespace
+
+void hook_glBlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLint dy0,
+                            GLint dx1, GLint dy1, GLbitfield mask, GLenum filter) {
+  ContextRecord* c = redirected();
+  blit_framebuffer(c, GL_REAL(c, BlitFramebuffer, PFNGLBLITFRAMEBUFFERPROC, glBlitFramebuffer), sx0,
+                   sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+}
+
+void hook_glBlitFramebufferEXT(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLint dy0,
+                               GLint dx1, GLint dy1, GLbitfield mask, GLenum filter) {
+  blit_framebuffer(redirected(), GL_EXT_REAL(PFNGLBLITFRAMEBUFFERPROC, glBlitFramebufferEXT), sx0,
+                   sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+}
+
+// Direct state access with framebuffer 0 means the window: ours, or what serves its reads.
+void hook_glBlitNamedFramebuffer(GLuint read, GLuint draw, GLint sx0, GLint sy0, GLint sx1,
+                                 GLint sy1, GLint dx0, GLint dy0, GLint dx1, GLint dy1,
+                                 GLbitfield mask, GLenum filter) {
+  ContextRecord* c = redirected();
+  auto real =
+      GL_REAL(c, BlitNamedFramebuffer, PFNGLBLITNAMEDFRAMEBUFFERPROC, glBlitNamedFramebuffer);
+  if (!real) return;
+  if (!c) return real(read, draw, sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+  const WindowSource source(read == 0 ? c : nullptr, blit_source(sx0, sy0, sx1, sy1), mask, true);
+  real(read == 0 ? source.framebuffer(*c) : read, draw == 0 ? c->framebuffer : draw, sx0, sy0, sx1,
+       sy1, dx0, dy0, dx1, dy1, mask, filter);
+}
 
 void hook_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p) {
   ContextRecord* c = redirected();

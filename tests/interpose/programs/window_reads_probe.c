@@ -1,9 +1,10 @@
 /* Reads of a multisampled window, asked every way a program can: glReadPixels and
  * glReadnPixels of colour and depth, glCopyPixels, copies into textures (core, ARB and EXT
- * direct state access), EXT direct state access of framebuffer 0's draw and read buffers,
- * default-framebuffer parameters; colour clamping in the program's own float framebuffer
- * while the window is redirected; glXSwapBuffersMscOML. Every check holds for a real window;
- * under the shim it must hold the same.   window_reads_probe */
+ * direct state access), blits (bound and by name), a copy without a read buffer, EXT direct state
+ * access of framebuffer 0's draw and read buffers, default-framebuffer parameters; colour clamping
+ * in the program's own float framebuffer while the window is redirected; glXSwapBuffersMscOML.
+ * Every check holds for a real window; under the shim it must hold the same.   window_reads_probe
+ */
 #define GL_GLEXT_PROTOTYPES
 #define GLX_GLXEXT_PROTOTYPES
 #include <GL/gl.h>
@@ -126,6 +127,50 @@ static void check_copies(void) {
   glReadPixels(41, 31, 1, 1, GL_RGBA, GL_FLOAT, rgba);
   check(near(rgba[0], 0.75f) && near(rgba[2], 0.25f), "glCopyPixels: did not copy the square");
   no_error("glCopyPixels");
+
+  /* Without a read buffer, copying colour from the window fails. */
+  glGenTextures(1, tex);
+  glBindTexture(GL_TEXTURE_2D, tex[0]);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+  glReadBuffer(GL_NONE);
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 8, 8);
+  check(glGetError() == GL_INVALID_OPERATION, "a copy without a read buffer did not fail");
+  glReadBuffer(GL_BACK);
+  glDeleteTextures(1, tex);
+}
+
+/* Blits from the window into an RGBA8 framebuffer of the program's, bound and by name: the
+ * window's multisampled colour resolves into it. */
+static void check_blits(void) {
+  GLuint fbo = 0, rb = 0;
+  unsigned char px[4] = {0};
+  glGenRenderbuffers(1, &rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, kWidth, kHeight);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+  glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+  glBlitFramebuffer(0, 0, kWidth, kHeight, 0, 0, kWidth, kHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  check(abs(px[0] - 191) <= 1 && abs(px[2] - 64) <= 1, "glBlitFramebuffer: not the square");
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBlitNamedFramebuffer(0, fbo, 0, 0, kWidth, kHeight, 0, 0, kWidth, kHeight, GL_COLOR_BUFFER_BIT,
+                         GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glReadPixels(40, 30, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  check(abs(px[0] - 64) <= 1 && abs(px[1] - 128) <= 1, "glBlitNamedFramebuffer(0): not the clear");
+  GLint read = -1;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glBlitNamedFramebuffer(0, fbo, 0, 0, 8, 8, 0, 0, 8, 8, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  check(read == (GLint)fbo, "glBlitNamedFramebuffer changed the read binding");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteRenderbuffers(1, &rb);
+  no_error("blits from the window");
 }
 
 static void check_direct_state_access(int samples) {
@@ -272,6 +317,8 @@ int main(void) {
   draw_window();
   check_reads();
   check_copies();
+  draw_window();
+  check_blits();
   check_direct_state_access(samples);
   check_clamping();
   glXSwapBuffers(d, win);
