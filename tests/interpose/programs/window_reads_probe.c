@@ -1,10 +1,10 @@
 /* Reads of a multisampled window, asked every way a program can: glReadPixels and
  * glReadnPixels of colour and depth, glCopyPixels, copies into textures (core, ARB and EXT
- * direct state access), blits (bound and by name), a copy without a read buffer, EXT direct state
- * access of framebuffer 0's draw and read buffers, default-framebuffer parameters; colour clamping
- * in the program's own float framebuffer while the window is redirected; glXSwapBuffersMscOML.
- * Every check holds for a real window; under the shim it must hold the same.   window_reads_probe
- */
+ * direct state access), blits (bound and by name), a copy without a read buffer, EXT direct
+ * state access of framebuffer 0's draw and read buffers, default-framebuffer parameters;
+ * colour clamping in the program's own float framebuffer while the window is redirected;
+ * glXSwapBuffersMscOML. Every check holds for a real window; under the shim it must hold the
+ * same.   window_reads_probe */
 #define GL_GLEXT_PROTOTYPES
 #define GLX_GLXEXT_PROTOTYPES
 #include <GL/gl.h>
