@@ -441,6 +441,17 @@ void on_made_current(ContextRecord& c, bool window) {
   if (!c.redirected) redirect(c);
 }
 
+namespace {
+
+// A drawable of a new size: ours follows, or the context falls back (pass-through).
+void resize_or_fall_back(ContextRecord& c, int width, int height) {
+  if (!ensure_framebuffer(c, width, height))
+    fall_back(c, "cannot resize the float framebuffer to " + std::to_string(width) + "x" +
+                     std::to_string(height));
+}
+
+}  // namespace
+
 bool present_frame(ContextRecord& c, bool front) {
   if (!c.redirected) return false;
   const auto start = std::chrono::steady_clock::now();
@@ -494,11 +505,8 @@ bool present_frame(ContextRecord& c, bool front) {
     fall_back(c, failure);
     return false;
   }
-  if (width > 0 && height > 0 && (width != c.width || height != c.height) &&
-      !ensure_framebuffer(c, width, height)) {
-    fall_back(c, "cannot resize the float framebuffer to " + std::to_string(width) + "x" +
-                     std::to_string(height));
-  }
+  if (width > 0 && height > 0 && (width != c.width || height != c.height))
+    resize_or_fall_back(c, width, height);
   return true;
 }
 
@@ -519,9 +527,7 @@ void follow_viewport(ContextRecord& c, int width, int height) {
   c.viewport_asked_height = height;
   int w = 0, h = 0;
   if (!c.system->drawable_size(c, w, h) || w != width || h != height) return;
-  if (!ensure_framebuffer(c, w, h))
-    fall_back(
-        c, "cannot resize the float framebuffer to " + std::to_string(w) + "x" + std::to_string(h));
+  resize_or_fall_back(c, w, h);
 }
 
 bool present_if_redirected(ContextRecord* c) {
@@ -540,9 +546,7 @@ void follow_drawable_at_clear(ContextRecord& c) {
   int w = 0, h = 0;
   if (!c.system->drawable_size(c, w, h) || w <= 0 || h <= 0 || (w == c.width && h == c.height))
     return;
-  if (!ensure_framebuffer(c, w, h))
-    fall_back(
-        c, "cannot resize the float framebuffer to " + std::to_string(w) + "x" + std::to_string(h));
+  resize_or_fall_back(c, w, h);
 }
 
 void fall_back(ContextRecord& c, const std::string& why) {

@@ -200,22 +200,10 @@ void copy_sub_image(ContextRecord* c, auto real, Region region, auto... args) {
   read_window(c, real, region, kAllBuffers, args...);
 }
 
-}  // namespace
-
-namespace {
-
 // Blits from the window: a multisampled source resolves first (a resolve blit into a format
 // other than ours would fail where the window's would not), ES reads the window's bytes.
 Region blit_source(GLint x0, GLint y0, GLint x1, GLint y1) {
   return {std::min(x0, x1), std::min(y0, y1), std::abs(x1 - x0), std::abs(y1 - y0)};
-}
-
-void blit_framebuffer(ContextRecord* c, PFNGLBLITFRAMEBUFFERPROC blit, GLint sx0, GLint sy0,
-                      GLint sx1, GLint sy1, GLint dx0, GLint dy0, GLint dx1, GLint dy1,
-                      GLbitfield mask, GLenum filter) {
-  if (!blit) return;
-  const WindowSource source(c, blit_source(sx0, sy0, sx1, sy1), mask);
-  blit(sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
 }
 
 }  // namespace
@@ -223,14 +211,16 @@ void blit_framebuffer(ContextRecord* c, PFNGLBLITFRAMEBUFFERPROC blit, GLint sx0
 void hook_glBlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLint dy0,
                             GLint dx1, GLint dy1, GLbitfield mask, GLenum filter) {
   ContextRecord* c = redirected();
-  blit_framebuffer(c, GL_REAL(c, BlitFramebuffer, PFNGLBLITFRAMEBUFFERPROC, glBlitFramebuffer), sx0,
-                   sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+  read_window(c, GL_REAL(c, BlitFramebuffer, PFNGLBLITFRAMEBUFFERPROC, glBlitFramebuffer),
+              blit_source(sx0, sy0, sx1, sy1), mask, sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask,
+              filter);
 }
 
 void hook_glBlitFramebufferEXT(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLint dy0,
                                GLint dx1, GLint dy1, GLbitfield mask, GLenum filter) {
-  blit_framebuffer(redirected(), GL_EXT_REAL(PFNGLBLITFRAMEBUFFERPROC, glBlitFramebufferEXT), sx0,
-                   sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+  read_window(redirected(), GL_EXT_REAL(PFNGLBLITFRAMEBUFFERPROC, glBlitFramebufferEXT),
+              blit_source(sx0, sy0, sx1, sy1), mask, sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask,
+              filter);
 }
 
 // Direct state access with framebuffer 0 means the window: ours, or what serves its reads.

@@ -97,13 +97,9 @@ int run_bench(const BenchArgs& args) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
   if (!pipeline->set_timing(true)) throw std::runtime_error("GL timer queries are not available");
-  using Path = tonemap::gpu::Pipeline::ComputePath;
-  const auto path_named = [](const std::string& name) {
-    return name == "compute" ? Path::Compute : name == "fragment" ? Path::Fragment : Path::Auto;
-  };
-  if (!pipeline->set_reduction_path(path_named(args.reduction)))
+  if (!pipeline->set_reduction_path(compute_path_named(args.reduction)))
     throw std::runtime_error("--reduction compute: this context has no compute shaders");
-  if (!pipeline->set_blur_path(path_named(args.blur_pass)))
+  if (!pipeline->set_blur_path(compute_path_named(args.blur_pass)))
     throw std::runtime_error("--blur-pass compute: this context has no compute shaders");
   nlohmann::json rows = nlohmann::json::array();
   std::cout << "| size | zones | blur | precision | total ms | copies | copy ms | frame ms | "

@@ -1,4 +1,5 @@
-// The GPU options' words (--precision fp16|fp32, --blur exact|pyramid) as the pipeline's
+// The GPU options' words (--precision fp16|fp32, --blur exact|pyramid, --reduction and
+// --blur-pass auto|fragment|compute) as the pipeline's
 // enums, in one place for every subcommand; the option checks admit only these words.
 #pragma once
 
@@ -14,6 +15,11 @@ inline tonemap::gpu::Precision precision_named(const std::string& name) {
 
 inline tonemap::gpu::BlurMethod blur_named(const std::string& name) {
   return name == "pyramid" ? tonemap::gpu::BlurMethod::Pyramid : tonemap::gpu::BlurMethod::Exact;
+}
+
+inline tonemap::gpu::Pipeline::ComputePath compute_path_named(const std::string& name) {
+  using Path = tonemap::gpu::Pipeline::ComputePath;
+  return name == "compute" ? Path::Compute : name == "fragment" ? Path::Fragment : Path::Auto;
 }
 
 }  // namespace hdrtm
