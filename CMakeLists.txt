@@ -10,13 +10,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HDRSHIM_WERROR "Treat compiler warnings as errors" OFF)
+# The 32-bit build (cmake/Multilib.cmake) needs the interposer and its test programs alone.
+option(HDRSHIM_SHIM_ONLY "Build only libtonemap, the interposer and its test programs" OFF)
 add_compile_options(-Wall -Wextra)
 if(HDRSHIM_WERROR)
   add_compile_options(-Werror)
 endif()
 
 find_package(OpenEXR 3 REQUIRED CONFIG)
-find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(TIFF REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -29,9 +30,17 @@ find_library(GLESV2_LIBRARY GLESv2 REQUIRED)  # FindOpenGL of CMake 3.25 has no 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(Glad)
 include(EmbedShaders)
+include(Multilib)
 
 add_subdirectory(tonemap)
 add_subdirectory(interpose)
+if(HDRSHIM_SHIM_ONLY)
+  add_subdirectory(tests/interpose/programs)
+  return()
+endif()
+
+find_package(CLI11 REQUIRED CONFIG)
+hdrshim_add_32bit_build()
 add_subdirectory(tools)
 
 include(CTest)

@@ -1,7 +1,7 @@
 # libhdrshim.so (front/, libc only, what LD_PRELOAD names) and libhdrshim_impl.so (impl/, the
-# interposer proper, loaded privately by the front). Both land in ${PROJECT_BINARY_DIR}/lib,
+# interposer proper, loaded privately by the front). Both land in HDRSHIM_LIBRARY_DIR (the
+# build's lib/x86_64-linux-gnu, or lib/i386-linux-gnu in the 32-bit build: cmake/Multilib.cmake),
 # next to each other, where the front looks for the implementation.
-set(HDRSHIM_LIBRARY_DIR "${PROJECT_BINARY_DIR}/lib")
 
 add_library(hdrshim SHARED front/front.c)
 target_include_directories(hdrshim PRIVATE .)

@@ -175,6 +175,42 @@ __asm__(
     "1:\n"
     "  jmp *%rax\n"
     ".size dlsym, .-dlsym\n");
+#elif defined(__i386__)
+/* The same on 32-bit x86, where the arguments are on the stack: the handle path jumps into a C
+ * function that then sees the program's return address as its own. The real dlsym's pointer is
+ * read through the GOT register (PIC without a thunk: call, pop). */
+__attribute__((visibility("hidden"), used, noinline)) void* hdrshim_dlsym_jumped(void* handle,
+                                                                                 const char* name) {
+  return hdrshim_dlsym_handle(handle, name, __builtin_return_address(0));
+}
+__asm__(
+    ".text\n"
+    ".globl dlsym\n"
+    ".type dlsym, @function\n"
+    "dlsym:\n"
+    "  call 0f\n"
+    "0:\n"
+    "  popl %ecx\n"
+    "  addl $_GLOBAL_OFFSET_TABLE_+[.-0b], %ecx\n"
+    "  movl hdrshim_real_dlsym@GOTOFF(%ecx), %eax\n"
+    "  testl %eax, %eax\n"
+    "  jnz 2f\n"
+    "  pushl %ecx\n"
+    "  subl $8, %esp\n" /* 16-byte alignment at the call */
+    "  call hdrshim_find_real_dlsym\n"
+    "  addl $8, %esp\n"
+    "  popl %ecx\n"
+    "  movl hdrshim_real_dlsym@GOTOFF(%ecx), %eax\n"
+    "2:\n"
+    "  movl 4(%esp), %edx\n"
+    "  cmpl $-1, %edx\n"
+    "  je 1f\n"
+    "  testl %edx, %edx\n"
+    "  je 1f\n"
+    "  jmp hdrshim_dlsym_jumped\n"
+    "1:\n"
+    "  jmp *%eax\n"
+    ".size dlsym, .-dlsym\n");
 #else
 /* Elsewhere a C tail call; RTLD_NEXT from the program then searches after the front library,
  * which is where the program's own next definition is anyway (the front is preloaded first). */

@@ -2,24 +2,7 @@
 # Debian's glxgears and glmark2, run under libhdrshim.so (windows on an Xvfb started once as a
 # CTest fixture), checked from the outside: exit codes, captures against the CPU reference,
 # statistics, exports.
-find_package(PkgConfig REQUIRED)
-find_package(Threads REQUIRED)
-pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
-find_library(DL_LIBRARY dl)
-
-function(scene_program name)
-  add_executable(${name} programs/${name}.c)
-  target_link_libraries(${name} PRIVATE ${ARGN})
-endfunction()
-scene_program(osmesa_scene PkgConfig::OSMESA Threads::Threads)
-scene_program(glx_scene OpenGL::GL X11::X11 m)
-scene_program(egl_scene OpenGL::EGL ${GLESV2_LIBRARY} X11::X11)
-scene_program(dlopen_scene X11::X11 ${DL_LIBRARY})  # not libGL: it loads it itself
-scene_program(sdl_scene PkgConfig::SDL2)
-scene_program(fb0_probe OpenGL::GL X11::X11)
-scene_program(window_reads_probe OpenGL::GL X11::X11 m)
-add_executable(state_probe programs/state_probe.cpp)
-target_link_libraries(state_probe PRIVATE OpenGL::GL X11::X11)
+add_subdirectory(programs)
 
 set(XVFB_STATE "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
 add_test(NAME xvfb_start COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh start ${XVFB_STATE})
@@ -38,8 +21,14 @@ target_compile_definitions(interpose_tests PRIVATE
   ${HDRSHIM_TEST_DEFINITIONS}
   SHIM_PATH="$<TARGET_FILE:hdrshim>"
   LAUNCHER_PATH="$<TARGET_FILE:hdrshim_launcher>"
-  PROGRAMS_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  PROGRAMS_DIR="${CMAKE_CURRENT_BINARY_DIR}/programs"
   XVFB_DISPLAY_FILE="${XVFB_STATE}.display")
+if(HDRSHIM_32BIT_BUILT)  # the same programs and shim, 32-bit (cmake/Multilib.cmake)
+  add_dependencies(interpose_tests hdrshim_32bit)
+  target_compile_definitions(interpose_tests PRIVATE
+    SHIM32_PATH="${HDRSHIM_32BIT_LIBRARY_DIR}/libhdrshim.so"
+    PROGRAMS32_DIR="${HDRSHIM_32BIT_PROGRAMS_DIR}")
+endif()
 gtest_discover_tests(interpose_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED xvfb)
 

@@ -9,7 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -152,12 +154,12 @@ Env with(Env env, const Env& more) {
 
 // --- Exports and linkage ------------------------------------------------------------------
 
-TEST(Shim, ExportsOnlyTheInterposedNames) {
+void expect_exports_only_the_interposed_names(const std::string& shim) {
   std::set<std::string> expected = {"dlsym"};
 #define NAME(ret, name, params, args) expected.insert(#name);
 #define NAME_VOID(name, params, args) expected.insert(#name);
   HDRSHIM_HOOKS(NAME, NAME_VOID)
-  const auto nm = test::run("nm -D --defined-only " + test::quote(SHIM_PATH));
+  const auto nm = test::run("nm -D --defined-only " + test::quote(shim));
   ASSERT_EQ(nm.exit_code, 0) << nm.output;
   std::set<std::string> exported;
   std::istringstream lines(nm.output);
@@ -165,16 +167,24 @@ TEST(Shim, ExportsOnlyTheInterposedNames) {
     const std::string name = line.substr(line.find_last_of(' ') + 1);
     if (!name.empty()) exported.insert(name);
   }
-  EXPECT_EQ(exported, expected);
+  EXPECT_EQ(exported, expected) << shim;
 }
 
-TEST(Shim, DependsOnLibcAlone) {
-  const auto readelf = test::run("readelf -d " + test::quote(SHIM_PATH) + " | grep NEEDED");
+void expect_depends_on_libc_alone(const std::string& shim) {
+  const auto readelf = test::run("readelf -d " + test::quote(shim) + " | grep NEEDED");
   EXPECT_NE(readelf.output.find("libc.so.6"), std::string::npos) << readelf.output;
   std::istringstream lines(readelf.output);
   int needed = 0;
   for (std::string line; std::getline(lines, line);) ++needed;
   EXPECT_EQ(needed, 1) << readelf.output;
+}
+
+TEST(Shim, ExportsOnlyTheInterposedNames) {
+  expect_exports_only_the_interposed_names(SHIM_PATH);
+}
+
+TEST(Shim, DependsOnLibcAlone) {
+  expect_depends_on_libc_alone(SHIM_PATH);
 }
 
 // --- OSMesa ---------------------------------------------------------------------------------
@@ -561,6 +571,147 @@ TEST_F(Window, Glmark2Es2OverEgl) {
   expect_real_program_frames(dir.file("capture"), 20);
 }
 
+// Another interposer (tests/interpose/programs/other_interposer.c) preloaded after the shim
+// and before it: each sees every swap, the shim tone-maps every frame, nothing recurses.
+// `preload(other)` gives the two orders of LD_PRELOAD, `run` runs glx_scene with one of them.
+void expect_beside_another_interposer(
+    const std::string& shim, const std::string& other,
+    const std::function<test::CommandResult(const std::string&, const Env&)>& run) {
+  test::TempDir dir;
+  for (const std::string& preload : {shim + " " + other, other + " " + shim}) {
+    const auto r = run(preload, {{"HDRSHIM_STATS", dir.file("stats.jsonl")}});
+    EXPECT_EQ(r.exit_code, 0) << preload << ": " << r.output;
+    EXPECT_NE(r.output.find("other_interposer: 4 swaps"), std::string::npos)
+        << preload << ": " << r.output;
+    EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 4u) << preload;
+  }
+}
+
+TEST_F(Window, BesideAnotherInterposer) {
+  expect_beside_another_interposer(SHIM_PATH, program("other_interposer.so"),
+                                   [&](const std::string& preload, const Env& env) {
+                                     return run_with(with(env, {{"LD_PRELOAD", preload}}),
+                                                     program("glx_scene") + " core 4", false);
+                                   });
+}
+
+// --- The 32-bit shim ------------------------------------------------------------------------
+// The same programs built 32-bit (cmake/Multilib.cmake) under the 32-bit shim. A kernel
+// without 32-bit support (some VMs) runs them in qemu-i386's user-mode emulation.
+
+#ifdef SHIM32_PATH
+std::string program32(const std::string& name) {
+  return std::string(PROGRAMS32_DIR) + "/" + name;
+}
+
+enum class Runs32 { natively, emulated, not_at_all };
+
+// Whether this kernel runs 32-bit programs, else whether qemu-i386 can.
+Runs32 runs32() {
+  static const Runs32 answer = [] {
+    // osmesa_scene without arguments prints its usage and exits 2; 126: cannot execute.
+    if (test::run(test::quote(program32("osmesa_scene"))).exit_code != 126) return Runs32::natively;
+    return test::have_program("qemu-i386") ? Runs32::emulated : Runs32::not_at_all;
+  }();
+  return answer;
+}
+
+// The command line that starts 32-bit `command` here, with `preload` as its LD_PRELOAD (for
+// qemu-i386 given to the emulated program alone: qemu itself is 64-bit).
+std::string start32(const std::string& command, const std::string& preload) {
+  if (runs32() == Runs32::natively)
+    return "env LD_PRELOAD=" + test::quote(preload) + " " + program32(command);
+  return "qemu-i386 -L / -E " + test::quote("LD_PRELOAD=" + preload) + " " + program32(command);
+}
+#endif
+
+class Shim32 : public Window {
+ protected:
+  void SetUp() override {
+#ifndef SHIM32_PATH
+    GTEST_SKIP() << "no 32-bit build (HDRSHIM_32BIT: gcc -m32 and the i386 libraries)";
+#else
+    if (runs32() == Runs32::not_at_all)
+      GTEST_SKIP() << "this kernel runs no 32-bit programs, and qemu-i386 is missing";
+    Window::SetUp();
+#endif
+  }
+#ifdef SHIM32_PATH
+  // Runs the 32-bit `command` (a program of PROGRAMS32_DIR and its arguments) with `env`.
+  test::CommandResult run32(const Env& env, const std::string& command,
+                            const std::string& preload = SHIM32_PATH) {
+    return run_with(env, start32(command, preload), false);
+  }
+#endif
+};
+
+#ifdef SHIM32_PATH
+TEST_F(Shim32, ExportsOnlyTheInterposedNamesAndDependsOnLibcAlone) {
+  expect_exports_only_the_interposed_names(SHIM32_PATH);
+  expect_depends_on_libc_alone(SHIM32_PATH);
+}
+
+TEST_F(Shim32, OsmesaOutputIsTheReferenceOfWhatWasDrawn) {
+  const auto r = run32(with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}),
+                       "osmesa_scene " + test::quote(dir.file("shim.ppm")) + " 3 threads");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_capture_matches_reference(dir.file("capture"), 2);
+  const tonemap::Image input =
+      tonemap::read_image(capture_base(dir.file("capture"), 2) + "-input.exr");
+  EXPECT_NEAR(input.at(5, 40, 0), 1e-3, 1e-6);  // the darkest band, as drawn
+}
+
+// GLX (legacy, core, GLXWindow), EGL, a program that dlopens libGL, the state probe, the
+// default-framebuffer and window-read probes: as their 64-bit builds.
+TEST_F(Shim32, WindowProgramsAsTheir64BitBuilds) {
+  const Env hdr = {{"HDRSHIM_EXPECT_HDR", "1"}}, linear = {{"HDRSHIM_INPUT", "linear"}};
+  for (const auto& [command, env] :
+       std::vector<std::pair<std::string, Env>>{{"glx_scene legacy 4", hdr},
+                                                {"glx_scene core 4", hdr},
+                                                {"glx_scene glxwindow 4", hdr},
+                                                {"egl_scene 4", linear},
+                                                {"dlopen_scene 4", {}}}) {
+    test::TempDir each;
+    const auto r = run32(with(with(kExact, env), {{"HDRSHIM_CAPTURE_DIR", each.file("capture")},
+                                                  {"HDRSHIM_STATS", each.file("stats.jsonl")}}),
+                         command);
+    ASSERT_EQ(r.exit_code, 0) << command << ": " << r.output;
+    EXPECT_EQ(lines_of(each.file("stats.jsonl")).size(), 4u) << command;
+    expect_capture_matches_reference(each.file("capture"), 3);
+  }
+  for (const std::string command :
+       {"state_probe compatibility 4", "state_probe core 4", "fb0_probe", "window_reads_probe"}) {
+    const auto r = run32({}, command);
+    EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
+  }
+}
+
+TEST_F(Shim32, BesideAnotherInterposer) {
+  expect_beside_another_interposer(SHIM32_PATH, program32("other_interposer.so"),
+                                   [&](const std::string& preload, const Env& env) {
+                                     return run32(env, "glx_scene core 4", preload);
+                                   });
+}
+
+// One launcher, one LD_PRELOAD ("build/$LIB/libhdrshim.so"), a 32-bit and a 64-bit program
+// in the same process tree: each gets its own shim, and the dynamic linker complains of none.
+TEST_F(Shim32, OneLauncherServesBoth) {
+  // Emulated, qemu-i386 (64-bit) gets the 64-bit shim from $LIB, and passes LD_PRELOAD on to
+  // the program it runs, where the 32-bit dynamic linker expands $LIB its own way.
+  const std::string emulator = runs32() == Runs32::emulated ? "qemu-i386 -L / " : "";
+  const std::string both = "HDRSHIM_STATS=" + test::quote(dir.file("32.jsonl")) + " " + emulator +
+                           program32("glx_scene") +
+                           " core 3 && HDRSHIM_STATS=" + test::quote(dir.file("64.jsonl")) + " " +
+                           program("glx_scene") + " core 3";
+  const auto r = test::run("env DISPLAY=" + test::quote(x_display()) + " " + LAUNCHER_PATH +
+                           " -- sh -c " + test::quote(both));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("ld.so"), std::string::npos) << r.output;
+  EXPECT_EQ(lines_of(dir.file("32.jsonl")).size(), 3u);
+  EXPECT_EQ(lines_of(dir.file("64.jsonl")).size(), 3u);
+}
+#endif
+
 // --- The launcher ---------------------------------------------------------------------------
 
 TEST(Launcher, SetsTheVariablesAndPreloadsOnce) {
@@ -570,7 +721,11 @@ TEST(Launcher, SetsTheVariablesAndPreloadsOnce) {
                            test::quote("echo $LD_PRELOAD; " + program("osmesa_scene") + " " +
                                        test::quote(dir.file("x.ppm")) + " 2"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output.find(SHIM_PATH), r.output.rfind(SHIM_PATH)) << r.output;
+  const auto once = [](const std::string& output) {  // one libhdrshim.so in LD_PRELOAD
+    const size_t at = output.find("libhdrshim.so");
+    return at != std::string::npos && output.find("libhdrshim.so", at + 1) == std::string::npos;
+  };
+  EXPECT_TRUE(once(r.output)) << r.output;
   const auto lines = lines_of(dir.file("s.jsonl"));
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(nlohmann::json::parse(lines[0])["zones"], 2);
@@ -578,7 +733,7 @@ TEST(Launcher, SetsTheVariablesAndPreloadsOnce) {
   // Already preloaded: not added twice.
   const auto twice = test::run("env LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + LAUNCHER_PATH +
                                " -- sh -c 'echo $LD_PRELOAD'");
-  EXPECT_EQ(twice.output.find(SHIM_PATH), twice.output.rfind(SHIM_PATH)) << twice.output;
+  EXPECT_TRUE(once(twice.output)) << twice.output;
 }
 
 TEST(Launcher, UsageErrorsExitWithTwo) {

@@ -19,16 +19,30 @@
 
 namespace {
 
-// The folder of this executable, to find ../lib/libhdrshim.so next to it.
+// The folder of this executable, to find the shim in the build beside it.
 std::filesystem::path executable_folder() {
   std::error_code error;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
   return error ? std::filesystem::path() : self.parent_path();
 }
 
+// ../$LIB/libhdrshim.so, with $LIB left for the dynamic linker to expand in each process: the
+// 64-bit shim for 64-bit programs, the 32-bit one for 32-bit programs (cmake/Multilib.cmake).
 std::string default_library() {
   if (const char* env = std::getenv("HDRSHIM_LIBRARY"); env && *env) return env;
-  return (executable_folder() / ".." / "lib" / "libhdrshim.so").lexically_normal().string();
+  return (executable_folder() / ".." / HDRSHIM_PRELOAD_DIR / "libhdrshim.so")
+      .lexically_normal()
+      .string();
+}
+
+// The library a 64-bit process will load for `preload`: $LIB as this process's dynamic linker
+// expands it.
+std::string as_loaded_here(std::string preload) {
+  for (const std::string token : {"${LIB}", "$LIB"}) {
+    for (size_t at; (at = preload.find(token)) != std::string::npos;)
+      preload.replace(at, token.size(), HDRSHIM_LIB_DIR);
+  }
+  return preload;
 }
 
 // LD_PRELOAD with `library` first, not added twice (a launcher started under itself, or a
@@ -124,8 +138,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (!std::filesystem::exists(library)) {
-    std::cerr << "hdrshim: " << library << " does not exist (use --library)\n";
+  if (!std::filesystem::exists(as_loaded_here(library))) {
+    std::cerr << "hdrshim: " << as_loaded_here(library) << " does not exist (use --library)\n";
     return 2;
   }
   if (off) env["HDRSHIM"] = "0";

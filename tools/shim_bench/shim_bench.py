@@ -38,6 +38,13 @@ def start_xvfb():
     return server, ":" + display
 
 
+def shim_path(build):
+    """build/$LIB/libhdrshim.so, or build/lib/ where ld.so has no multiarch $LIB
+    (cmake/Multilib.cmake)."""
+    plain = os.path.join(build, "lib", "libhdrshim.so")
+    return plain if os.path.exists(plain) else os.path.join(build, "$LIB", "libhdrshim.so")
+
+
 def run(command, env):
     result = subprocess.run(command, env=env, capture_output=True, text=True, timeout=1800)
     if result.returncode != 0:
@@ -57,7 +64,7 @@ def frame_loop(build, display, size, frames, shim_env, statistics=False):
     with tempfile.TemporaryDirectory() as tmp:
         stats = os.path.join(tmp, "stats.jsonl")
         if shim_env is not None:
-            env.update(shim_env, LD_PRELOAD=os.path.join(build, "lib", "libhdrshim.so"),
+            env.update(shim_env, LD_PRELOAD=shim_path(build),
                        HDRSHIM_DT="0.016")
             if statistics:
                 env["HDRSHIM_STATS"] = stats
@@ -73,7 +80,7 @@ def frame_loop(build, display, size, frames, shim_env, statistics=False):
 def glmark2_fps(display, shim, build):
     env = dict(os.environ, DISPLAY=display)
     if shim:
-        env["LD_PRELOAD"] = os.path.join(build, "lib", "libhdrshim.so")
+        env["LD_PRELOAD"] = shim_path(build)
     command = ["glmark2", "-s", "640x360"]
     for scene in GLMARK2_SCENES:
         command += ["-b", scene]

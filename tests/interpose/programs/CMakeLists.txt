@@ -1,0 +1,24 @@
+# The interposer's test programs: small GLX, EGL, OSMesa, dlopen and SDL2 programs that know
+# nothing of the shim. The 32-bit build (cmake/Multilib.cmake) builds them too, but SDL2.
+find_package(Threads REQUIRED)
+find_library(DL_LIBRARY dl)
+
+function(scene_program name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+endfunction()
+scene_program(osmesa_scene PkgConfig::OSMESA Threads::Threads)
+scene_program(glx_scene OpenGL::GL X11::X11 m)
+scene_program(egl_scene OpenGL::EGL ${GLESV2_LIBRARY} X11::X11)
+scene_program(dlopen_scene X11::X11 ${DL_LIBRARY})  # not libGL: it loads it itself
+scene_program(fb0_probe OpenGL::GL X11::X11)
+scene_program(window_reads_probe OpenGL::GL X11::X11 m)
+add_library(other_interposer MODULE other_interposer.c)
+target_link_libraries(other_interposer PRIVATE ${DL_LIBRARY})
+set_target_properties(other_interposer PROPERTIES PREFIX "")
+add_executable(state_probe state_probe.cpp)
+target_link_libraries(state_probe PRIVATE OpenGL::GL X11::X11)
+if(NOT HDRSHIM_SHIM_ONLY)
+  pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+  scene_program(sdl_scene PkgConfig::SDL2)
+endif()
