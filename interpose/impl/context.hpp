@@ -97,6 +97,7 @@ struct ContextRecord {
     GLbitfield mask;
     GLenum draw_buffer, read_buffer;
     GLint clamp_vertex, clamp_fragment;
+    GLint depth;  // GL_ATTRIB_STACK_DEPTH with this entry on the stack
   };
   std::vector<PushedBuffers> attrib_stack;
 

@@ -587,23 +587,48 @@ void hook_glGetFramebufferParameteriv(GLenum target, GLenum pname, GLint* data) 
   }
 }
 
+namespace {
+
+// The attribute stack's depth: a push that overflows, one compiled into a display list, or a
+// pop that underflows changes nothing, and lists called later push and pop without us.
+GLint attrib_stack_depth(ContextRecord* c) {
+  auto get = GL_REAL(c, GetIntegerv, PFNGLGETINTEGERVPROC, glGetIntegerv);
+  constexpr GLenum kAttribStackDepth = 0x0BB0;  // compatibility only: not in our loader
+  GLint depth = -1;
+  if (get) get(kAttribStackDepth, &depth);
+  return depth;
+}
+
+}  // namespace
+
 // The attribute stack restores draw and read buffers: the program's names for them follow.
+// Only pushes that took are recorded, and a pop restores our record only if it pops that push.
 void hook_glPushAttrib(GLbitfield mask) {
   ContextRecord* c = redirected();
   auto push = REAL_AS(void (*)(GLbitfield), glPushAttrib);
   if (!push) return;
+  if (!c || !c->compatibility) return push(mask);  // no stack: the program's error
+  const GLint before = attrib_stack_depth(c);
   push(mask);
-  if (c)
+  const GLint after = attrib_stack_depth(c);
+  if (before >= 0 && after == before + 1)
     c->attrib_stack.push_back(
-        {mask, c->draw_buffer, c->read_buffer, c->clamp_vertex, c->clamp_fragment});
+        {mask, c->draw_buffer, c->read_buffer, c->clamp_vertex, c->clamp_fragment, after});
 }
 
 void hook_glPopAttrib() {
   ContextRecord* c = redirected();
   auto pop = REAL_AS(void (*)(), glPopAttrib);
   if (!pop) return;
+  if (!c || !c->compatibility) return pop();
+  const GLint before = attrib_stack_depth(c);
   pop();
-  if (!c || c->attrib_stack.empty()) return;
+  // Entries above the one popped were pushed where we did not see them (a display list).
+  while (!c->attrib_stack.empty() && c->attrib_stack.back().depth > before)
+    c->attrib_stack.pop_back();
+  if (c->attrib_stack.empty() || c->attrib_stack.back().depth != before ||
+      attrib_stack_depth(c) != before - 1)
+    return;
   const ContextRecord::PushedBuffers pushed = c->attrib_stack.back();
   c->attrib_stack.pop_back();
   if (pushed.mask & GL_COLOR_BUFFER_BIT) c->draw_buffer = pushed.draw_buffer;

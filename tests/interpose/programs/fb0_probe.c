@@ -122,6 +122,30 @@ int main(void) {
   glPopAttrib();
   glGetIntegerv(GL_DRAW_BUFFER, &v);
   check(v == GL_BACK, "glPopAttrib did not restore GL_BACK");
+  /* A push that overflows the stack, or one compiled into a display list, saves nothing; a
+   * pop that underflows restores nothing. */
+  GLint max_depth = 0;
+  glGetIntegerv(GL_MAX_ATTRIB_STACK_DEPTH, &max_depth);
+  for (int i = 0; i < max_depth; ++i) glPushAttrib(GL_COLOR_BUFFER_BIT); /* all GL_BACK */
+  glDrawBuffer(GL_FRONT);
+  glPushAttrib(GL_COLOR_BUFFER_BIT);
+  check(glGetError() == GL_STACK_OVERFLOW, "a push past the stack's depth did not overflow");
+  glPopAttrib();
+  glGetIntegerv(GL_DRAW_BUFFER, &v);
+  check(v == GL_BACK, "the pop after an overflow did not restore GL_BACK");
+  for (int i = 1; i < max_depth; ++i) glPopAttrib();
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glPushAttrib(GL_COLOR_BUFFER_BIT); /* compiled, not done */
+  glEndList();
+  glDrawBuffer(GL_FRONT);
+  glPopAttrib();
+  check(glGetError() == GL_STACK_UNDERFLOW, "a pop of the empty stack did not underflow");
+  glGetIntegerv(GL_DRAW_BUFFER, &v);
+  check(v == GL_FRONT, "a pop of the empty stack changed the draw buffer");
+  glDeleteLists(list, 1);
+  glDrawBuffer(GL_BACK);
+  no_error("the attribute stack's limits");
   glDrawBuffer(GL_BACK_RIGHT); /* the window has no right buffer */
   check(glGetError() == GL_INVALID_OPERATION, "GL_BACK_RIGHT did not raise GL_INVALID_OPERATION");
   no_error("the attribute stack");
