@@ -8,6 +8,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -102,6 +103,7 @@ struct ContextRecord {
   std::vector<PushedBuffers> attrib_stack;
 
   bool drawable_checked = false;  // GLX: whether `draw` is a window, asked once per drawable
+  unsigned long title_checked_drawable = 0;  // the last drawable whose title match was logged
   bool drawable_is_window = false;
 
   long long frames = 0;
@@ -128,6 +130,8 @@ class WindowSystem {
   virtual void destroy_private(ContextRecord& c) = 0;
   // The current draw drawable's size; false if it cannot be told.
   virtual bool drawable_size(ContextRecord& c, int& width, int& height) = 0;
+  // The current draw drawable's window title, where the window system has one.
+  virtual std::optional<std::string> window_title(ContextRecord&) { return std::nullopt; }
   // Shows what the private context drew into the drawable (a swap; OSMesa: finish).
   virtual void present(ContextRecord& c) = 0;
   virtual tonemap::gpu::ProcLoader loader() const = 0;

@@ -174,6 +174,33 @@ class GlxSystem final : public WindowSystem {
     return true;
   }
 
+  // _NET_WM_NAME (UTF-8, what toolkits set), else WM_NAME.
+  std::optional<std::string> window_title(ContextRecord& c) override {
+    auto intern = REAL(XInternAtom);
+    auto property = REAL(XGetWindowProperty);
+    auto fetch_name = REAL(XFetchName);
+    auto free = REAL(XFree);
+    if (!intern || !property || !fetch_name || !free || !c.draw) return std::nullopt;
+    Display* d = display_of(c);
+    const Window window = x_window_of(c.draw);
+    XErrorTrap trap(d);
+    std::optional<std::string> title;
+    Atom type = None;
+    int format = 0;
+    unsigned long items = 0, left = 0;
+    unsigned char* data = nullptr;
+    if (property(d, window, intern(d, "_NET_WM_NAME", False), 0, 1024, False,
+                 intern(d, "UTF8_STRING", False), &type, &format, &items, &left,
+                 &data) == Success &&
+        data && format == 8 && items > 0)
+      title.emplace(reinterpret_cast<const char*>(data), items);
+    if (data) free(data);
+    char* name = nullptr;
+    if (!title && fetch_name(d, window, &name) && name) title.emplace(name);
+    if (name) free(name);
+    return trap.ok() ? title : std::nullopt;
+  }
+
   void present(ContextRecord& c) override {
     const RealCall real;
     if (msc_swap) {

@@ -1,5 +1,7 @@
 #include "redirect.hpp"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <cstring>
 #include <optional>
@@ -408,6 +410,25 @@ bool load_program_gl(ContextRecord& c) {
   return true;
 }
 
+namespace {
+
+// Whether the drawable's window title matches HDRSHIM_WINDOW_TITLE; windows without a title
+// the window system can tell (EGL, OSMesa) always do. Said once per drawable.
+bool title_matches(ContextRecord& c, const std::string& pattern) {
+  if (pattern == "*") return true;
+  const std::optional<std::string> title = c.system->window_title(c);
+  const bool matches = !title || fnmatch(pattern.c_str(), title->c_str(), 0) == 0;
+  if (title && c.title_checked_drawable != c.draw) {
+    c.title_checked_drawable = c.draw;
+    log(LogLevel::Info, std::string(c.system->name()) + " window \"" + *title + "\" " +
+                            (matches ? "matches" : "does not match") + " HDRSHIM_WINDOW_TITLE" +
+                            (matches ? "" : ": left alone"));
+  }
+  return matches;
+}
+
+}  // namespace
+
 void on_made_current(ContextRecord& c, bool window) {
   const Settings& s = settings();
   if (!s.enabled || c.pass_through || c.destroyed) return;
@@ -429,6 +450,10 @@ void on_made_current(ContextRecord& c, bool window) {
   if (!c.system->drawable_size(c, width, height) || width <= 0 || height <= 0 ||
       width < s.min_width || height < s.min_height) {
     unredirect(c);  // no drawable size, or smaller than HDRSHIM_MIN_SIZE: left alone
+    return;
+  }
+  if (!title_matches(c, s.window_title)) {
+    unredirect(c);  // a splash, launcher or menu window HDRSHIM_WINDOW_TITLE leaves alone
     return;
   }
   if (!c.framebuffer || width != c.width || height != c.height) {

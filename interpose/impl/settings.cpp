@@ -239,6 +239,10 @@ Settings parse() {
     s.min_width = static_cast<int>(*w);
     s.min_height = static_cast<int>(*h);
   });
+  read("HDRSHIM_WINDOW_TITLE", "*", [&](const std::string& v) {
+    if (v.empty()) throw std::invalid_argument("expected a title pattern, for example 'Quake*'");
+    s.window_title = v;
+  });
   read("HDRSHIM_FAULT", "none", [&](const std::string& v) {
     if (v == "private-context") {
       s.fault = Fault::PrivateContext;

@@ -57,6 +57,7 @@ struct Settings {
   // (splash screens, menus, tooltips).
   std::vector<std::string> exclude;
   int min_width = 0, min_height = 0;
+  std::string window_title = "*";  // fnmatch(3) pattern: windows whose title matches
 };
 
 // The process's settings, parsed from the environment at the first call.

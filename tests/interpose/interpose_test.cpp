@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "hooks.h"
@@ -425,6 +426,29 @@ TEST_F(Window, GlxResizeEveryFewFrames) {
 
 TEST_F(Window, GlxResizeWithTheViewportSetAfterTheClear) {
   expect_resizes_followed("-2");
+}
+
+// HDRSHIM_WINDOW_TITLE: a window whose title (WM_NAME, or SDL's _NET_WM_NAME) matches is
+// tone-mapped, another is left alone and says so once.
+TEST_F(Window, WindowTitleFilter) {
+  for (const auto& [command, pattern, frames] :
+       std::vector<std::tuple<std::string, std::string, size_t>>{{"glx_scene core 3", "glx_*", 3},
+                                                                 {"glx_scene core 3", "Splash*", 0},
+                                                                 {"sdl_scene 3", "sdl_sc?ne", 3},
+                                                                 {"sdl_scene 3", "glx_scene", 0}}) {
+    test::TempDir each;
+    const auto r = run_with({{"HDRSHIM_WINDOW_TITLE", pattern},
+                             {"HDRSHIM_LOG", "info"},
+                             {"HDRSHIM_STATS", each.file("stats.jsonl")}},
+                            program(command));
+    ASSERT_EQ(r.exit_code, 0) << command << ": " << r.output;
+    EXPECT_EQ(lines_of(each.file("stats.jsonl")).size(), frames) << command << ", " << pattern;
+    const std::string said =
+        frames ? "matches HDRSHIM_WINDOW_TITLE" : "does not match HDRSHIM_WINDOW_TITLE: left alone";
+    const size_t at = r.output.find(said);
+    EXPECT_NE(at, std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find(said, at + 1), std::string::npos) << "said twice: " << r.output;
+  }
 }
 
 TEST_F(Window, GlxContextsDestroyedAndRecreated) {

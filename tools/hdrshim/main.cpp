@@ -120,6 +120,8 @@ int main(int argc, char** argv) {
   set("--log", "HDRSHIM_LOG", "Log level off|error|warn|info|debug, optionally :FILE");
   set("--exclude", "HDRSHIM_EXCLUDE", "Programs left alone, by name (comma-separated)");
   set("--min-size", "HDRSHIM_MIN_SIZE", "Drawables smaller than WxH are left alone");
+  set("--window-title", "HDRSHIM_WINDOW_TITLE",
+      "Only windows whose title matches this pattern (* ? [...]) are tone-mapped, default *");
   set("--osmesa-frame", "HDRSHIM_OSMESA_FRAME",
       "Where OSMesa frames end: finish, flush, makecurrent (a list)");
   std::string library = default_library();

@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
   swa.colormap = XCreateColormap(d, RootWindow(d, vi->screen), vi->visual, AllocNone);
   Window win = XCreateWindow(d, RootWindow(d, vi->screen), 0, 0, w, h, 0, vi->depth, InputOutput,
                              vi->visual, CWColormap, &swa);
+  XStoreName(d, win, "glx_scene");
   XMapWindow(d, win);
   XSync(d, False);
   for (int cycle = 0; cycle < cycles; ++cycle) { /* contexts destroyed and recreated */
