@@ -8,6 +8,7 @@ run without the shim. Prints a Markdown table; --json writes the numbers.
   shim_bench.py --build build [--sizes 1280x720 1920x1080] [--json out.json]
 """
 import argparse
+import glob
 import json
 import os
 import re
@@ -39,10 +40,11 @@ def start_xvfb():
 
 
 def shim_path(build):
-    """build/$LIB/libhdrshim.so, or build/lib/ where ld.so has no multiarch $LIB
+    """build/$LIB/libhdrshim.so where the build has the multiarch layout, else build/lib/
     (cmake/Multilib.cmake)."""
-    plain = os.path.join(build, "lib", "libhdrshim.so")
-    return plain if os.path.exists(plain) else os.path.join(build, "$LIB", "libhdrshim.so")
+    if glob.glob(os.path.join(build, "lib", "*-linux-gnu*", "libhdrshim.so")):
+        return os.path.join(build, "$LIB", "libhdrshim.so")
+    return os.path.join(build, "lib", "libhdrshim.so")
 
 
 def run(command, env):
