@@ -440,12 +440,6 @@ void on_made_current(ContextRecord& c, bool window) {
     unredirect(c);
     return;
   }
-  if (!c.private_context) {
-    if (s.fault == Fault::PrivateContext || !c.system->create_private(c)) {
-      fall_back(c, "cannot create the private context that runs the tone mapping");
-      return;
-    }
-  }
   int width = 0, height = 0;
   if (!c.system->drawable_size(c, width, height) || width <= 0 || height <= 0 ||
       width < s.min_width || height < s.min_height) {
@@ -455,6 +449,13 @@ void on_made_current(ContextRecord& c, bool window) {
   if (!title_matches(c, s.window_title)) {
     unredirect(c);  // a splash, launcher or menu window HDRSHIM_WINDOW_TITLE leaves alone
     return;
+  }
+  // Only a window that is tone-mapped costs a private context.
+  if (!c.private_context) {
+    if (s.fault == Fault::PrivateContext || !c.system->create_private(c)) {
+      fall_back(c, "cannot create the private context that runs the tone mapping");
+      return;
+    }
   }
   if (!c.framebuffer || width != c.width || height != c.height) {
     if (!ensure_framebuffer(c, width, height)) {
