@@ -56,8 +56,10 @@ function(hdrshim_add_32bit_build)
       "-DHDRSHIM_LIBRARY_ROOT=${HDRSHIM_LIBRARY_ROOT}"
     BUILD_ALWAYS TRUE  # its own build system knows what changed
     INSTALL_COMMAND "")
+  # Where the 32-bit build's HDRSHIM_LIBRARY_DIR is (its toolchain file's multiarch triplet).
+  set(library_dir "${HDRSHIM_LIBRARY_ROOT}/lib/i386-linux-gnu")
   set(HDRSHIM_32BIT_BUILT TRUE PARENT_SCOPE)
-  set(HDRSHIM_32BIT_LIBRARY_DIR "${HDRSHIM_LIBRARY_ROOT}/lib/i386-linux-gnu" PARENT_SCOPE)
+  set(HDRSHIM_32BIT_LIBRARY_DIR "${library_dir}" PARENT_SCOPE)
   set(HDRSHIM_32BIT_PROGRAMS_DIR "${PROJECT_BINARY_DIR}/i386/tests/interpose/programs" PARENT_SCOPE)
-  message(STATUS "The 32-bit shim is built too (i386/, libraries in ${HDRSHIM_LIBRARY_ROOT}/lib/i386-linux-gnu)")
+  message(STATUS "The 32-bit shim is built too (i386/, libraries in ${library_dir})")
 endfunction()

@@ -597,7 +597,7 @@ TEST_F(Window, Glmark2Es2OverEgl) {
 
 // Another interposer (tests/interpose/programs/other_interposer.c) preloaded after the shim
 // and before it: each sees every swap, the shim tone-maps every frame, nothing recurses.
-// `preload(other)` gives the two orders of LD_PRELOAD, `run` runs glx_scene with one of them.
+// `run` runs glx_scene with the LD_PRELOAD it is given, in each order.
 void expect_beside_another_interposer(
     const std::string& shim, const std::string& other,
     const std::function<test::CommandResult(const std::string&, const Env&)>& run) {

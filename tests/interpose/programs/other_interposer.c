@@ -9,16 +9,20 @@
 
 static int swaps;
 
-__attribute__((visibility("default"))) void glXSwapBuffers(Display* display, GLXDrawable drawable) {
+/* The swap itself, by a local name: the exported glXSwapBuffers named here would be the first
+ * definition in the process (the shim's, when it is preloaded first), not this one. */
+static void swap(Display* display, GLXDrawable drawable) {
   static void (*next)(Display*, GLXDrawable);
   if (!next) next = (void (*)(Display*, GLXDrawable))dlsym(RTLD_NEXT, "glXSwapBuffers");
-  if (next == glXSwapBuffers) {
+  if (next == swap) {
     fprintf(stderr, "other_interposer: RTLD_NEXT found this library again\n");
     return;
   }
   ++swaps;
   if (next) next(display, drawable);
 }
+
+__attribute__((visibility("default"), alias("swap"))) void glXSwapBuffers(Display*, GLXDrawable);
 
 __attribute__((destructor)) static void report(void) {
   fprintf(stderr, "other_interposer: %d swaps\n", swaps);
