@@ -2,6 +2,7 @@
 // adapted luminance, advanced over dt by the exact solution of dl/dt = (l* - l) / tau
 // towards the previous frame's target (held over the interval it was on screen).
 // Output: (state l, exp(l), this frame's max Lw, the target held for the next interval).
+#include "luminance.glsl"
 uniform sampler2D u_stats;      // 1x1 (sum of log(delta + Lw), min, max, max channel)
 uniform sampler2D u_previous;   // 1x1 previous output of this pass
 uniform float u_inverse_count;  // 1 / pixel count, computed in double on the CPU

@@ -4,6 +4,7 @@
 // the kernel's reach on both sides into shared memory, so each texel is fetched about
 // (128 + 2r) / 128 times instead of 2r + 1. STORAGE_FORMAT (r16f or r32f) is defined by the
 // pipeline.
+#include "storage.glsl"
 layout(local_size_x = 128, local_size_y = 1) in;
 uniform sampler2D u_source;
 uniform ivec2 u_direction;  // (1, 0) or (0, 1)

@@ -1,5 +1,6 @@
 // One direction of the separable Gaussian of docs/operator.md §6, with the reference's
 // weights (uploaded from gaussian_kernel()), borders clamped to the edge.
+#include "storage.glsl"
 uniform sampler2D u_source;
 uniform ivec2 u_direction;  // (1, 0) or (0, 1)
 uniform int u_radius;

@@ -25,6 +25,16 @@ add_library(tonemap
   gpu/headless_context.cpp
   gpu/program.cpp
   gpu/gl_loader.cpp
+  gpu/targets.cpp
+  gpu/stage_timer.cpp
+  gpu/passes.cpp
+  gpu/log_average.cpp
+  gpu/adaptation.cpp
+  gpu/gaussian.cpp
+  gpu/settled_blocks.cpp
+  gpu/local_operator.cpp
+  gpu/display.cpp
+  gpu/statistics_readback.cpp
   gpu/pipeline.cpp
   gpu/compute_pass.cpp
   gpu/accuracy.cpp

@@ -95,15 +95,15 @@ TEST_P(GpuGlobal, ComputeReductionEqualsTheFragmentPath) {
     image.at(6, 5, 1) = -1.0f;
     pipeline_->set_parameters({});
     using Path = tonemap::gpu::Pipeline::ComputePath;
-    ASSERT_TRUE(pipeline_->set_reduction_path(Path::Compute));  // every context here has it
+    ASSERT_TRUE(pipeline_->set_log_average_path(Path::Compute));  // every context here has it
     const tonemap::ImageD by_compute = pipeline_->process_linear(image, 0.0, true);
-    ASSERT_TRUE(pipeline_->compute());
+    ASSERT_TRUE(pipeline_->compute_log_average());
     const tonemap::gpu::FrameStatistics c = pipeline_->last_statistics();
-    pipeline_->set_reduction_path(Path::Fragment);
+    pipeline_->set_log_average_path(Path::Fragment);
     const tonemap::ImageD by_fragments = pipeline_->process_linear(image, 0.0, true);
-    ASSERT_FALSE(pipeline_->compute());
+    ASSERT_FALSE(pipeline_->compute_log_average());
     const tonemap::gpu::FrameStatistics f = pipeline_->last_statistics();
-    pipeline_->set_reduction_path(Path::Auto);  // timed: either may win, the result is the same
+    pipeline_->set_log_average_path(Path::Auto);  // timed: either may win, the result is the same
     const tonemap::ImageD by_auto = pipeline_->process_linear(image, 0.0, true);
     EXPECT_LE(tonemap::compare(by_fragments, by_auto, {}).rms_percent, 1e-3) << name;
     EXPECT_NEAR(c.log_average, f.log_average, 1e-6 * f.log_average) << name;

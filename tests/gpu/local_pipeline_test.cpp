@@ -114,15 +114,15 @@ void expect_compute_blurs_equal_fragment_blurs(tonemap::gpu::Pipeline& pipeline,
       const std::string what = std::string(precision == Precision::Fp16 ? "fp16 " : "fp32 ") +
                                (method == BlurMethod::Exact ? "exact" : "pyramid");
       pipeline.set_parameters(params, {}, precision, method);
-      ASSERT_TRUE(pipeline.set_blur_path(Path::Fragment));
+      ASSERT_TRUE(pipeline.set_gaussian_path(Path::Fragment));
       const tonemap::ImageD by_fragments = pipeline.process_linear(image, 0.0, true);
-      EXPECT_FALSE(pipeline.compute_blur()) << what;
-      ASSERT_TRUE(pipeline.set_blur_path(Path::Compute)) << "every context here has compute";
+      EXPECT_FALSE(pipeline.compute_gaussian()) << what;
+      ASSERT_TRUE(pipeline.set_gaussian_path(Path::Compute)) << "every context here has compute";
       const tonemap::ImageD by_compute = pipeline.process_linear(image, 0.0, true);
       const bool twin = !gles || precision == Precision::Fp32;
-      EXPECT_EQ(pipeline.compute_blur(), twin) << what;
+      EXPECT_EQ(pipeline.compute_gaussian(), twin) << what;
       EXPECT_EQ(tonemap::compare(by_fragments, by_compute, {}).max_abs, 0.0) << what;
-      pipeline.set_blur_path(Path::Auto);  // timed: either may win, the result is the same
+      pipeline.set_gaussian_path(Path::Auto);  // timed: either may win, the result is the same
       const tonemap::ImageD by_auto = pipeline.process_linear(image, 0.0, true);
       EXPECT_EQ(tonemap::compare(by_fragments, by_auto, {}).max_abs, 0.0) << what;
     }

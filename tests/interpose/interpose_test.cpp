@@ -287,7 +287,7 @@ TEST_F(Osmesa, StatisticsLinesDescribeEveryFrame) {
   EXPECT_DOUBLE_EQ(last["dt"].get<double>(), 0.016);
   EXPECT_GT(last["log_average"].get<double>(), 0.0);  // a frame late, but there
   EXPECT_NEAR(last["adapted_luminance"].get<double>(), last["log_average"].get<double>(), 1e-6);
-  EXPECT_TRUE(last["gpu_ms"].contains("tone_map"));
+  EXPECT_TRUE(last["gpu_ms"].contains("display"));
 }
 
 // Each failure class forced: the program still renders (pass-through, its own buffer as

@@ -118,15 +118,15 @@ TEST(HdrtmMap, GpuBackendCountsSanitisedSamplesAndTimesItsStages) {
   const auto gpu = json_file(dir.file("gpu.json"))["frames"][0];
   EXPECT_EQ(gpu["sanitized"], cpu["sanitized"]);
   EXPECT_EQ(gpu["sanitized"]["nan"], 2);
-  EXPECT_TRUE(gpu["gpu_ms"].contains("reduction"));
-  EXPECT_TRUE(gpu["gpu_ms"].contains("tone_map"));
+  EXPECT_TRUE(gpu["gpu_ms"].contains("log_average"));
+  EXPECT_TRUE(gpu["gpu_ms"].contains("display"));
   // OpenGL ES times its stages too (EXT_disjoint_timer_query).
   ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("es.exr") +
                             " --backend gpu --gles --json " + dir.file("es.json")))
                 .exit_code,
             0);
   const auto es = json_file(dir.file("es.json"))["frames"][0];
-  EXPECT_TRUE(es["gpu_ms"].contains("reduction"));
+  EXPECT_TRUE(es["gpu_ms"].contains("log_average"));
   EXPECT_EQ(es["sanitized"], cpu["sanitized"]);
 }
 
@@ -176,8 +176,8 @@ TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {
     EXPECT_NEAR(row["copies"].get<double>(),
                 row["total_ms"].get<double>() / row["copy_ms"].get<double>(), 1e-9);
   }
-  EXPECT_TRUE(rows[1]["stage_ms"].contains("blur"));
-  EXPECT_FALSE(rows[0]["stage_ms"].contains("blur"));  // the global operator runs no blur pass
+  EXPECT_TRUE(rows[1]["stage_ms"].contains("gaussian"));
+  EXPECT_FALSE(rows[0]["stage_ms"].contains("gaussian"));  // the global operator runs no blur
 }
 
 TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {

@@ -39,14 +39,57 @@ GLuint checked(GLuint object, GLenum status, GetIv get_iv, GetLog get_log, Delet
   throw GpuError(failure + ": " + log);
 }
 
-GLuint compile(const GladGLContext& gl, GLenum type, const std::string& source,
+// A shader's text with its `#include "name.glsl"` lines replaced by those files, each file
+// once; `#line` directives number the files (0: the shader itself) so that the driver's log
+// points into the right one, and `files` lists them in that order.
+std::string expand(std::string_view name, std::vector<std::string>& files) {
+  const std::string_view text = shader_source(name);
+  if (text.empty()) throw GpuError("shader " + std::string(name) + " is missing");
+  const int number = static_cast<int>(files.size());
+  files.emplace_back(name);
+  std::string out = "#line 1 " + std::to_string(number) + "\n";
+  int line = 0;
+  for (size_t at = 0; at < text.size();) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view row = text.substr(at, end - at);
+    at = end + 1;
+    ++line;
+    constexpr std::string_view kInclude = "#include \"";
+    if (row.substr(0, kInclude.size()) != kInclude) {
+      out.append(row).append("\n");
+      continue;
+    }
+    const size_t close = row.find('"', kInclude.size());
+    if (close == std::string_view::npos)
+      throw GpuError("shader " + std::string(name) + " line " + std::to_string(line) +
+                     ": an #include without its closing quote");
+    const std::string included(row.substr(kInclude.size(), close - kInclude.size()));
+    if (std::find(files.begin(), files.end(), included) == files.end())
+      out += expand(included, files);
+    out += "#line " + std::to_string(line + 1) + " " + std::to_string(number) + "\n";
+  }
+  return out;
+}
+
+// "0 = a.frag, 1 = luminance.glsl": which file each source number of a log is.
+std::string legend(const std::vector<std::string>& files) {
+  std::string out;
+  for (size_t i = 0; i < files.size(); ++i)
+    out += (i ? ", " : "") + std::to_string(i) + " = " + files[i];
+  return out;
+}
+
+// Compiles `prefix` (the version header and defines) followed by `name` with its includes.
+GLuint compile(const GladGLContext& gl, GLenum type, const std::string& prefix,
                std::string_view name) {
+  std::vector<std::string> files;
+  const std::string source = prefix + expand(name, files);
   const GLuint shader = gl.CreateShader(type);
   const char* text = source.c_str();
   gl.ShaderSource(shader, 1, &text, nullptr);
   gl.CompileShader(shader);
   return checked(shader, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, gl.DeleteShader,
-                 "shader " + std::string(name) + " does not compile");
+                 "shader " + std::string(name) + " does not compile (files " + legend(files) + ")");
 }
 
 // Links `program` from its attached `shaders`, then frees them (a linked program needs them
@@ -66,17 +109,10 @@ GLuint link(const GladGLContext& gl, GLuint program, std::initializer_list<GLuin
 
 GLuint build_program(const GladGLContext& gl, const std::string& header,
                      std::string_view fragment) {
-  const std::string_view vertex_text = shader_source("fullscreen.vert");
-  const std::string_view fragment_text = shader_source(fragment);
-  if (vertex_text.empty() || fragment_text.empty())
-    throw GpuError("shader " + std::string(fragment) + " is missing");
-  const GLuint vs =
-      compile(gl, GL_VERTEX_SHADER, header + std::string(vertex_text), "fullscreen.vert");
+  const GLuint vs = compile(gl, GL_VERTEX_SHADER, header, "fullscreen.vert");
   GLuint fs = 0;
   try {
-    fs = compile(gl, GL_FRAGMENT_SHADER,
-                 header + std::string(shader_source("common.glsl")) + std::string(fragment_text),
-                 fragment);
+    fs = compile(gl, GL_FRAGMENT_SHADER, header, fragment);
   } catch (...) {
     gl.DeleteShader(vs);
     throw;
@@ -100,12 +136,8 @@ std::string compute_header(bool gles) {
 
 GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute,
                              std::string_view defines) {
-  const std::string_view text = shader_source(compute);
-  if (text.empty()) throw GpuError("shader " + std::string(compute) + " is missing");
-  const GLuint shader = compile(gl, GL_COMPUTE_SHADER,
-                                compute_header(gles) + std::string(defines) +
-                                    std::string(shader_source("common.glsl")) + std::string(text),
-                                compute);
+  const GLuint shader =
+      compile(gl, GL_COMPUTE_SHADER, compute_header(gles) + std::string(defines), compute);
   const GLuint program = gl.CreateProgram();
   gl.AttachShader(program, shader);
   return link(gl, program, {shader}, compute);

@@ -23,8 +23,8 @@ namespace {
 struct BenchArgs {
   Sweep sweep{{"512x512", "1024x1024", "1920x1080", "3840x2160"}};
   std::string json;
-  std::string reduction = "auto";  // the first reduction pass: auto, fragment or compute
-  std::string blur_pass = "auto";  // the local operator's blurs: the same choice
+  std::string log_average_pass = "auto";  // the log-average's first pass: auto, fragment, compute
+  std::string gaussian_pass = "auto";     // the local operator's blurs: the same choice
   std::string scene = "hdr";
   int repeat = 1;  // the sweep this many times, interleaved; then medians of frame ms
 };
@@ -97,10 +97,10 @@ int run_bench(const BenchArgs& args) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
   if (!pipeline->set_timing(true)) throw std::runtime_error("GL timer queries are not available");
-  if (!pipeline->set_reduction_path(compute_path_named(args.reduction)))
-    throw std::runtime_error("--reduction compute: this context has no compute shaders");
-  if (!pipeline->set_blur_path(compute_path_named(args.blur_pass)))
-    throw std::runtime_error("--blur-pass compute: this context has no compute shaders");
+  if (!pipeline->set_log_average_path(compute_path_named(args.log_average_pass)))
+    throw std::runtime_error("--log-average-pass compute: this context has no compute shaders");
+  if (!pipeline->set_gaussian_path(compute_path_named(args.gaussian_pass)))
+    throw std::runtime_error("--gaussian-pass compute: this context has no compute shaders");
   nlohmann::json rows = nlohmann::json::array();
   std::cout << "| size | zones | blur | precision | total ms | copies | copy ms | frame ms | "
                "stages (ms) |\n"
@@ -144,22 +144,23 @@ int run_bench(const BenchArgs& args) {
                           zones == 0 ? "-" : precision.c_str(), total, total / copy, copy, frame_ms,
                           detail.c_str());
             std::cout << row << std::flush;
-            rows.push_back({{"width", w},
-                            {"height", h},
-                            {"zones", zones_json(params)},
-                            {"zones_run", times.zones_run},
-                            {"scene", args.scene},
-                            {"blur", blur},
-                            {"precision", precision},
-                            {"stage_ms", stages},
-                            {"total_ms", total},
-                            {"frame_ms", frame_ms},
-                            {"copy_ms", copy},
-                            {"copies", total / copy},
-                            {"reduction", pipeline->compute() ? "compute" : "fragment"},
-                            {"blur_pass", zones == 0                 ? "-"
-                                          : pipeline->compute_blur() ? "compute"
-                                                                     : "fragment"}});
+            rows.push_back(
+                {{"width", w},
+                 {"height", h},
+                 {"zones", zones_json(params)},
+                 {"zones_run", times.zones_run},
+                 {"scene", args.scene},
+                 {"blur", blur},
+                 {"precision", precision},
+                 {"stage_ms", stages},
+                 {"total_ms", total},
+                 {"frame_ms", frame_ms},
+                 {"copy_ms", copy},
+                 {"copies", total / copy},
+                 {"log_average_pass", pipeline->compute_log_average() ? "compute" : "fragment"},
+                 {"gaussian_pass", zones == 0                     ? "-"
+                                   : pipeline->compute_gaussian() ? "compute"
+                                                                  : "fragment"}});
           }
         }
       }
@@ -177,11 +178,11 @@ Action add_bench_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("bench", "GPU time per stage, in ms and in full-screen copies");
   add_sweep_options(*cmd, args->sweep, "Frame sizes WxH (repeatable)");
-  cmd->add_option("--reduction", args->reduction,
-                  "First reduction pass: auto (the faster, timed), fragment, compute")
+  cmd->add_option("--log-average-pass", args->log_average_pass,
+                  "The log-average's first pass: auto (the faster, timed), fragment, compute")
       ->check(CLI::IsMember({"auto", "fragment", "compute"}))
       ->capture_default_str();
-  cmd->add_option("--blur-pass", args->blur_pass,
+  cmd->add_option("--gaussian-pass", args->gaussian_pass,
                   "The local operator's blurs: auto (the faster, timed), fragment, compute")
       ->check(CLI::IsMember({"auto", "fragment", "compute"}))
       ->capture_default_str();

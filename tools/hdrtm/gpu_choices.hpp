@@ -1,5 +1,5 @@
-// The GPU options' words (--precision fp16|fp32, --blur exact|pyramid, --reduction and
-// --blur-pass auto|fragment|compute) as the pipeline's
+// The GPU options' words (--precision fp16|fp32, --blur exact|pyramid, --log-average-pass and
+// --gaussian-pass auto|fragment|compute) as the pipeline's
 // enums, in one place for every subcommand; the option checks admit only these words.
 #pragma once
 

@@ -85,8 +85,9 @@ enum class Precision { Fp16, Fp32 };
 // least 3 px (box-downsampled, blurred with the remaining variance, bilinearly upsampled).
 enum class BlurMethod { Exact, Pyramid };
 
-// Intermediate results that tests compare stage by stage with the reference.
-enum class Stage { ScaledLuminance, LargestConvolution, LocalLuminance };
+// Intermediate results that tests compare stage by stage with the reference: the local
+// operator's L, its largest blur V_{Z-1} and V_m, and the display luminance Ld (either operator).
+enum class Stage { ScaledLuminance, LargestConvolution, LocalLuminance, DisplayLuminance };
 
 class Pipeline {
  public:
@@ -105,7 +106,8 @@ class Pipeline {
   // After a frame with zones > 0: L, V_{Z-1} (recomputed at every pixel: the frame computes
   // it only where a pixel still needs it) or V_m of that frame, read back. zones = auto: a
   // frame whose blocks were all settled computes no L (the previous frame's is read), and
-  // V_m holds 0 at settled pixels (their V is L).
+  // V_m holds 0 at settled pixels (their V is L). After any process_linear or process_srgb8
+  // frame: Ld, the display luminance before colour recovery (recomputed from that frame).
   Plane read_stage(Stage stage);
 
   // zones = auto skips scales on the GPU itself (conditional rendering: OpenGL 3.3, or ES
@@ -138,8 +140,8 @@ class Pipeline {
   FrameStatistics last_statistics() const;
 
   // Passes with a compute-shader twin, for contexts that have them (OpenGL 4.3, OpenGL ES
-  // 3.1): the first reduction pass (one per input pixel, the frame's heaviest) and the
-  // blurs of the local operator (shared-memory runs instead of 2r + 1 fetches a pixel).
+  // 3.1): the log-average stage's first pass (one per input pixel, the frame's heaviest) and
+  // the gaussian stage's blurs (shared-memory runs instead of 2r + 1 fetches a pixel).
   // `Auto` (the default) times both once for each frame size, with GL timer queries, and
   // keeps the faster; the others force one (to measure them). Both twins give the same
   // results as their fragment passes. Returns false for Compute without compute shaders (the
@@ -148,12 +150,12 @@ class Pipeline {
   // them all): conditional rendering, which leaves out the scales a frame does not need,
   // does not apply to compute dispatches.
   enum class ComputePath { Auto, Fragment, Compute };
-  bool set_reduction_path(ComputePath path);
-  bool set_blur_path(ComputePath path);
-  // Whether the last frame's first reduction pass ran as a compute shader.
-  bool compute() const;
-  // Whether the last frame's blurs ran as compute shaders.
-  bool compute_blur() const;
+  bool set_log_average_path(ComputePath path);
+  bool set_gaussian_path(ComputePath path);
+  // Whether the last frame's first log-average pass ran as a compute shader.
+  bool compute_log_average() const;
+  // Whether the last frame's blurs (the gaussian stage) ran as compute shaders.
+  bool compute_gaussian() const;
 
   // Forgets the GL objects without deleting them, for when the context that holds them is
   // gone or about to go (its destruction frees them): the destructor then makes no GL call.
@@ -165,8 +167,9 @@ class Pipeline {
   // llvmpipe runs passes only when flushed), which costs a little per stage; `per_stage`
   // false times the whole frame with one query instead (stage "frame").
   bool set_timing(bool enabled, bool per_stage = true);
-  // Milliseconds per stage of the last frame ("reduction", "adaptation", "scaled_luminance",
-  // "downsample", "blur", "upsample", "selection", "tone_map"), stages that ran only.
+  // Milliseconds per stage of the last frame, by the stages' names ("log_average",
+  // "adaptation", "settled_blocks", "local_operator", "gaussian", "display"; docs/
+  // architecture.md), stages that ran only.
   std::map<std::string, double> last_stage_ms() const;
   // The median GPU time of `repeats` full-screen copies of a width x height RGBA16F texture
   // into an RGBA8 framebuffer, the unit `hdrtm bench` reports costs in.

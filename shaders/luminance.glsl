@@ -1,5 +1,6 @@
-// Shared by every stage: the reference's sanitising and luminance (docs/operator.md §1, §2).
-// Bit tests instead of isnan/isinf, which optimisers may fold away.
+// The luminance stage (reference/luminance.cpp, docs/operator.md §1, §2): what every pass that
+// reads the frame does first, sanitising each sample and taking its Rec. 709 luminance. Bit
+// tests instead of isnan/isinf, which optimisers may fold away.
 float sanitize_sample(float v, float largest_finite) {
   uint bits = floatBitsToUint(v) & 0x7fffffffu;
   if (bits > 0x7f800000u) return 0.0;                                   // NaN
@@ -15,26 +16,6 @@ vec3 sanitize_rgb(vec3 c, float largest_finite) {
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 bool finite(float v) { return (floatBitsToUint(v) & 0x7fffffffu) < 0x7f800000u; }
-
-// IEC 61966-2-1 sRGB encoding of a linear value, clamped to [0, 1] (docs/operator.md §9).
-float srgb_encode(float v) {
-  v = clamp(v, 0.0, 1.0);
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
-}
-
-// Rounds to the nearest half-precision value (11 significant bits) before an fp16 store:
-// drivers may convert by truncation (llvmpipe does), which doubles the storage error. A
-// value already representable in half is stored exactly by either conversion.
-uniform bool u_round_to_half;
-
-float storage_round(float v) {
-  if (!u_round_to_half) return v;
-  if (abs(v) < 6.103515625e-05) return round(v * 16777216.0) / 16777216.0;  // half denormals: step 2^-24
-  // Keep 10 of float's 23 mantissa bits, rounding half to even; a carry moves the exponent.
-  uint bits = floatBitsToUint(v);
-  bits = (bits + 0x00000fffu + ((bits >> 13u) & 1u)) & ~0x00001fffu;
-  return uintBitsToFloat(bits);
-}
 
 // What the frame's pixels hold: linear radiance, or display values in sRGB encoding (programs
 // that never enabled GL_FRAMEBUFFER_SRGB), decoded here along the curve's extension past 1.

@@ -1,8 +1,9 @@
 // The first reduction pass as a compute shader (GL 4.3 / GLES 3.1, chosen when present): one
 // invocation per input pixel, one 8x8 work group per output texel, the fragment path's
 // blocks, summed in shared memory instead of by one fragment's 64 fetches. The same outputs
-// as reduce_luminance.frag: (sum of log(delta + Lw), min, max, max channel) and the sanitising
+// as log_average.frag: (sum of log(delta + Lw), min, max, max channel) and the sanitising
 // counts.
+#include "luminance.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 uniform sampler2D u_input;
 uniform ivec2 u_size;  // input size

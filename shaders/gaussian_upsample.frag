@@ -1,5 +1,6 @@
 // The pyramid blur's way back: bilinear interpolation of a level 2^k times smaller, by hand
 // (fp32 textures are not filterable everywhere), texel centres aligned.
+#include "storage.glsl"
 uniform sampler2D u_source;
 uniform float u_factor;  // 2^k
 layout(location = 0) out vec4 o_blurred;

@@ -1,5 +1,6 @@
 // One level of the pyramid blur: the 2x2 box average of the level below (edge texels
 // repeated where the size is odd, as clamp-to-edge).
+#include "storage.glsl"
 uniform sampler2D u_source;
 layout(location = 0) out vec4 o_level;
 

@@ -1,9 +1,11 @@
-// First reduction pass, straight from the input image: each output texel holds, over its
-// block of input pixels, (sum of log(delta + Lw), min Lw, max Lw, largest channel). Sums, not
-// means, so blocks cut by the image edge carry no weight they do not have (no NPOT bias).
+// The log-average stage's first pass (Eq. 1), straight from the input image: each output
+// texel holds, over its block of input pixels, (sum of log(delta + Lw), min Lw, max Lw,
+// largest channel). Sums, not means, so blocks cut by the image edge carry no weight they do
+// not have (no NPOT bias).
 // The second output counts the samples sanitising replaced: (NaN, +Inf, -Inf, negative).
 // With u_step (zones = auto) a third holds the block's largest step |Lw(right or upper
 // neighbour) - Lw|, one row and column beyond the block read for it.
+#include "luminance.glsl"
 uniform sampler2D u_input;
 uniform ivec2 u_size;   // input size
 uniform int u_block;    // block side

@@ -1,6 +1,8 @@
-// Eq. 2 for the local operator's blurs: L = key / L̄w * Lw, in the storage precision.
+// The local operator's first pass, Eq. 2 for its blurs: L = key / L̄w * Lw, in the storage precision.
 // L is clamped to u_storage_max (fp16: the largest half, 65504; fp32: 2^120, so that sums in
 // the blurs stay finite) instead of becoming +Inf.
+#include "luminance.glsl"
+#include "storage.glsl"
 uniform sampler2D u_input;
 uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
 uniform float u_key;

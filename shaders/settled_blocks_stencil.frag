@@ -2,7 +2,7 @@
 // blocks survive (and the stencil operation marks them); without, every fragment survives
 // the shader and the stencil test alone decides (an occlusion query counts the pixels
 // still without their zone).
-uniform sampler2D u_unsettled;  // zone_settle.frag's output, one texel per 8x8 block
+uniform sampler2D u_unsettled;  // settled_blocks.frag's output, one texel per 8x8 block
 uniform bool u_mark;
 layout(location = 0) out vec4 o_color;
 

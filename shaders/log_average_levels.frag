@@ -1,5 +1,5 @@
-// Further reduction passes: combine blocks of (sum, min, max, max channel) texels, and add up the
-// sanitising counts (integers: exact for any frame size).
+// The log-average stage's further passes, down to 1x1: combine blocks of (sum, min, max, max
+// channel) texels, and add up the sanitising counts (integers: exact for any frame size).
 uniform sampler2D u_stats;
 uniform usampler2D u_counts;
 uniform ivec2 u_size;  // size of u_stats

@@ -3,7 +3,8 @@
 // weighted mean of L over the window, and within u_mean_offset times the window's largest
 // neighbour step of the pixel's own L. Settled blocks are discarded (an occlusion query
 // counts the others); unsettled ones write 1.
-uniform sampler2D u_window;  // zone_window.frag's output
+#include "encode.glsl"
+uniform sampler2D u_window;  // settled_blocks_window.frag's output
 uniform sampler2D u_stats;   // first reduction level: (sum, min Lw, max Lw, max channel)
 uniform sampler2D u_state;   // adaptation output: (l, exp(l), max Lw, l*)
 uniform int u_reach;

@@ -1,6 +1,6 @@
 // zones = auto, first pass (docs/operator.md §6a), one texel per 8x8 block: the smallest and
 // largest Lw and the largest neighbour step over the blocks within u_reach along x.
-// zone_settle.frag does y.
+// settled_blocks.frag does y.
 uniform sampler2D u_stats;  // first reduction level: (sum, min Lw, max Lw, max channel)
 uniform sampler2D u_step;   // first reduction level: the block's largest neighbour step
 uniform int u_reach;

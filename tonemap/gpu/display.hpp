@@ -1,0 +1,48 @@
+// The frame's last pass (display.frag): Ld from the global operator (reference/
+// global_operator.cpp, Eq. 3, 4) or from the local operator's V_m (Eq. 5), colour recovery
+// (reference/color_recovery.cpp, Eq. 6) and the output encoding (reference/encode.cpp). Three
+// stages fused into one pass so that the frame is read and written once; their GLSL is
+// global_operator.glsl, color_recovery.glsl and encode.glsl.
+#pragma once
+
+#include <glad/gl.h>
+
+#include "gpu/passes.hpp"
+#include "tonemap/gpu.hpp"
+#include "tonemap/params.hpp"
+
+namespace tonemap::gpu {
+
+class DisplayStage {
+ public:
+  static constexpr const char* kName = "display";
+
+  explicit DisplayStage(Passes& passes);
+  ~DisplayStage();
+  DisplayStage(const DisplayStage&) = delete;
+  DisplayStage& operator=(const DisplayStage&) = delete;
+
+  // What the pass writes: the encodings of tonemap/gpu.hpp, or for the stage tests the
+  // display luminance (Ld, Lw, 0, 1).
+  enum class Output { Linear, Srgb, SrgbDither, DisplayLuminance };
+
+  // The local operator's results, where it ran: (V_m, 1) and, for zones = auto, one texel
+  // per block, 1 where V_m holds (the others take V = L).
+  struct Local {
+    GLuint selection = 0;
+    GLuint unsettled = 0;
+    float storage_max = 0;
+  };
+
+  // Writes the frame into `destination` (its size) from the input and the adapted `state`.
+  // `local` null: the global operator (with burn-out).
+  void draw(const FrameInput& input, const Target& state, const Local* local,
+            const ToneMapParams& params, Output output, unsigned seed, const Target& destination);
+
+ private:
+  Passes& passes_;
+  const GladGLContext& gl_;
+  GLuint program_ = 0;
+};
+
+}  // namespace tonemap::gpu

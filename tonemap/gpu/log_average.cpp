@@ -1,0 +1,161 @@
+#include "gpu/log_average.hpp"
+
+#include <cfloat>
+#include <string>
+
+#include "gpu/compute_pass.hpp"
+#include "gpu/program.hpp"
+
+namespace tonemap::gpu {
+
+LogAverageStage::LogAverageStage(Passes& passes) : passes_(passes), gl_(passes.gl) {
+  first_ = build_program(gl_, version_header(passes.gles), "log_average.frag");
+  levels_program_ = build_program(gl_, version_header(passes.gles), "log_average_levels.frag");
+  if (passes.compute) {
+    try {
+      compute_ = build_compute_program(gl_, passes.gles, "log_average.comp");
+    } catch (const GpuError&) {
+      compute_ = 0;  // the fragment pass serves
+    }
+  }
+}
+
+LogAverageStage::~LogAverageStage() {
+  if (!gl_.DeleteProgram) return;
+  set_steps(false);
+  release_levels();
+  for (GLuint p : {first_, levels_program_, compute_}) gl_.DeleteProgram(p);
+}
+
+LogAverageStage::Level LogAverageStage::make_level(int width, int height) {
+  Level level{make_float_target(gl_, width, height),
+              make_texture(gl_, width, height, GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT)};
+  try {
+    attach_color(
+        gl_, level.stats, 1, level.counts,
+        ("a " + std::to_string(width) + "x" + std::to_string(height) + " log-average level")
+            .c_str());
+  } catch (...) {
+    gl_.DeleteTextures(1, &level.counts);
+    release(gl_, level.stats);
+    throw;
+  }
+  return level;
+}
+
+void LogAverageStage::release_levels() {
+  for (Level& level : levels_) {
+    gl_.DeleteTextures(1, &level.counts);
+    release(gl_, level.stats);
+  }
+  levels_.clear();
+}
+
+void LogAverageStage::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  const bool steps = steps_ != 0;
+  set_steps(false);
+  release_levels();
+  int w = width, h = height;
+  do {
+    w = (w + kBlock - 1) / kBlock;
+    h = (h + kBlock - 1) / kBlock;
+    levels_.push_back(make_level(w, h));
+  } while (w > 1 || h > 1);
+  width_ = width;
+  height_ = height;
+  measured_ = false;
+  set_steps(steps);
+}
+
+void LogAverageStage::set_steps(bool on) {
+  if (on == (steps_ != 0) || levels_.empty()) return;
+  if (on) {
+    steps_ = make_texture(gl_, blocks().width, blocks().height, GL_R32F, GL_RED, GL_FLOAT);
+    try {
+      attach_color(gl_, blocks(), 2, steps_, "the log-average's step target");
+    } catch (...) {
+      set_steps(false);
+      throw;
+    }
+    return;
+  }
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, blocks().framebuffer);
+  gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, 0, 0);
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  gl_.DrawBuffers(2, buffers);
+  gl_.DeleteTextures(1, &steps_);
+  steps_ = 0;
+}
+
+bool LogAverageStage::set_path(Pipeline::ComputePath path) {
+  path_ = path;
+  measured_ = false;
+  use_compute_ = path == Pipeline::ComputePath::Compute && compute_ != 0;
+  return path != Pipeline::ComputePath::Compute || compute_ != 0;
+}
+
+void LogAverageStage::first_level_by_fragments(const FrameInput& input, float delta) {
+  passes_.use(first_);
+  passes_.bind_texture(0, input.texture);
+  gl_.Uniform1i(passes_.uniform(first_, "u_input"), 0);
+  gl_.Uniform2i(passes_.uniform(first_, "u_size"), width_, height_);
+  gl_.Uniform1i(passes_.uniform(first_, "u_block"), kBlock);
+  gl_.Uniform1f(passes_.uniform(first_, "u_delta"), delta);
+  gl_.Uniform1f(passes_.uniform(first_, "u_largest_finite"), FLT_MAX);
+  gl_.Uniform1i(passes_.uniform(first_, "u_input_srgb"), input.srgb);
+  gl_.Uniform1i(passes_.uniform(first_, "u_step"), steps_ != 0);
+  passes_.draw_into(blocks());
+}
+
+// One work group of 8x8 invocations per block.
+void LogAverageStage::first_level_by_compute(const FrameInput& input, float delta) {
+  const ImageUnitsKept kept(gl_);
+  const GLuint p = compute_;
+  passes_.use(p);
+  passes_.bind_texture(0, input.texture);
+  gl_.Uniform1i(passes_.uniform(p, "u_input"), 0);
+  gl_.Uniform2i(passes_.uniform(p, "u_size"), width_, height_);
+  gl_.Uniform1f(passes_.uniform(p, "u_delta"), delta);
+  gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);
+  gl_.Uniform1i(passes_.uniform(p, "u_input_srgb"), input.srgb);
+  gl_.Uniform1i(passes_.uniform(p, "u_step"), steps_ != 0);
+  gl_.BindImageTexture(0, blocks().texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  gl_.BindImageTexture(1, levels_.front().counts, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+  if (steps_) gl_.BindImageTexture(2, steps_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  gl_.DispatchCompute(static_cast<GLuint>(blocks().width), static_cast<GLuint>(blocks().height), 1);
+  // What follows reads the level as a texture, or packs it from its framebuffer.
+  gl_.MemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                    GL_PIXEL_BUFFER_BARRIER_BIT);
+  passes_.count();
+}
+
+void LogAverageStage::choose_path(const FrameInput& input, float delta) {
+  if (path_ != Pipeline::ComputePath::Auto || measured_) return;
+  measured_ = true;
+  use_compute_ = compute_ && compute_is_faster(
+                                 gl_, passes_.gles, [&] { first_level_by_fragments(input, delta); },
+                                 [&] { first_level_by_compute(input, delta); });
+}
+
+void LogAverageStage::run(const FrameInput& input, float delta) {
+  passes_.timer.begin(kName);
+  if (use_compute_) {
+    first_level_by_compute(input, delta);
+  } else {
+    first_level_by_fragments(input, delta);
+  }
+  passes_.use(levels_program_);
+  gl_.Uniform1i(passes_.uniform(levels_program_, "u_stats"), 0);
+  gl_.Uniform1i(passes_.uniform(levels_program_, "u_counts"), 1);
+  gl_.Uniform1i(passes_.uniform(levels_program_, "u_block"), kBlock);
+  for (size_t i = 1; i < levels_.size(); ++i) {
+    passes_.bind_texture(0, levels_[i - 1].stats.texture);
+    passes_.bind_texture(1, levels_[i - 1].counts);
+    gl_.Uniform2i(passes_.uniform(levels_program_, "u_size"), levels_[i - 1].stats.width,
+                  levels_[i - 1].stats.height);
+    passes_.draw_into(levels_[i].stats);
+  }
+}
+
+}  // namespace tonemap::gpu

@@ -1,0 +1,68 @@
+// The log-average stage on the GPU (reference/log_average.cpp, Eq. 1), with the frame's range:
+// block sums of log(delta + Lw), min and max Lw and the largest channel, and the samples
+// sanitising replaced, reduced level by level down to 1x1 (log_average*.frag, .comp).
+#pragma once
+
+#include <glad/gl.h>
+
+#include <vector>
+
+#include "gpu/passes.hpp"
+#include "tonemap/gpu.hpp"
+
+namespace tonemap::gpu {
+
+class LogAverageStage {
+ public:
+  static constexpr const char* kName = "log_average";
+  static constexpr int kBlock = 8;  // each texel of a level sums an 8x8 block of the one below
+
+  explicit LogAverageStage(Passes& passes);
+  ~LogAverageStage();
+  LogAverageStage(const LogAverageStage&) = delete;
+  LogAverageStage& operator=(const LogAverageStage&) = delete;
+
+  // The levels for a frame size (nothing is reallocated while it stays the same).
+  void resize(int width, int height);
+  // zones = auto: the first level also holds each block's largest step between neighbours.
+  void set_steps(bool on);
+
+  // The first pass as a compute shader where there is one (Pipeline::set_reduction_path).
+  bool set_path(Pipeline::ComputePath path);
+  bool compute() const { return use_compute_; }
+
+  // Auto: times both first passes on `input` once per frame size and keeps the faster
+  // (before the frame's passes: no timer query may be open).
+  void choose_path(const FrameInput& input, float delta);
+  // Reduces the frame.
+  void run(const FrameInput& input, float delta);
+
+  // The first level (kBlock x kBlock sums) and its steps; the 1x1 result and its counts.
+  const Target& blocks() const { return levels_.front().stats; }
+  GLuint steps() const { return steps_; }
+  const Target& result() const { return levels_.back().stats; }
+  GLuint result_counts() const { return levels_.back().counts; }
+  long long pixels() const { return static_cast<long long>(width_) * height_; }
+
+ private:
+  struct Level {
+    Target stats;       // RGBA32F: (sum of log(delta + Lw), min Lw, max Lw, largest channel)
+    GLuint counts = 0;  // RGBA32UI at attachment 1: (NaN, +Inf, -Inf, negative)
+  };
+  Level make_level(int width, int height);
+  void release_levels();
+  void first_level_by_fragments(const FrameInput& input, float delta);
+  void first_level_by_compute(const FrameInput& input, float delta);
+
+  Passes& passes_;
+  const GladGLContext& gl_;
+  GLuint first_ = 0, levels_program_ = 0, compute_ = 0;
+  Pipeline::ComputePath path_ = Pipeline::ComputePath::Auto;
+  bool use_compute_ = false;
+  bool measured_ = false;  // Auto: both paths timed for this frame size
+  int width_ = 0, height_ = 0;
+  std::vector<Level> levels_;
+  GLuint steps_ = 0;  // R32F at attachment 2 of the first level
+};
+
+}  // namespace tonemap::gpu
