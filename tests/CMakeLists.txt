@@ -19,11 +19,12 @@ target_link_libraries(test_support PUBLIC tonemap GTest::gtest nlohmann_json::nl
 target_compile_definitions(test_support PRIVATE ${HDRSHIM_TEST_DEFINITIONS})
 
 hdrshim_test(reference_tests
+  reference/luminance_test.cpp
   reference/log_average_test.cpp
   reference/global_operator_test.cpp
   reference/gaussian_test.cpp
   reference/local_operator_test.cpp
-  reference/adaptive_zones_test.cpp
+  reference/settled_blocks_test.cpp
   reference/color_recovery_test.cpp
   reference/adaptation_test.cpp
   reference/encode_test.cpp
@@ -58,8 +59,21 @@ target_link_libraries(peer_tests PRIVATE test_support GTest::gtest_main)
 target_compile_definitions(peer_tests PRIVATE PEERS_RESULTS="${PEERS_OUT}/results.json")
 gtest_discover_tests(peer_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED peers)
 
-hdrshim_test(gpu_tests gpu/global_pipeline_test.cpp gpu/local_pipeline_test.cpp gpu/auto_zones_test.cpp
-             gpu/state_test.cpp gpu/tm_test.cpp)
+# One file per stage, named as the stage's reference test beside it (docs/architecture.md).
+hdrshim_test(gpu_tests
+  gpu/gpu_test_support.cpp
+  gpu/luminance_test.cpp
+  gpu/log_average_test.cpp
+  gpu/adaptation_test.cpp
+  gpu/global_operator_test.cpp
+  gpu/gaussian_test.cpp
+  gpu/local_operator_test.cpp
+  gpu/settled_blocks_test.cpp
+  gpu/color_recovery_test.cpp
+  gpu/encode_test.cpp
+  gpu/pipeline_test.cpp
+  gpu/state_guard_test.cpp
+  gpu/tm_test.cpp)
 target_link_libraries(gpu_tests PRIVATE OpenGL::EGL OpenGL::GL)
 
 add_test(NAME tm_example COMMAND tm_example)

@@ -51,7 +51,8 @@ struct Pipeline::Impl {
 
   GLuint input = 0;  // ours, for images uploaded from the CPU
   int uploaded_width = 0, uploaded_height = 0;
-  Target output;  // ours, for process_linear / process_srgb8
+  bool last_frame_uploaded = false;  // the newest frame read `input` (not a caller's texture)
+  Target output;                     // ours, for process_linear / process_srgb8
   GLenum output_format = 0;
   GLuint copy = 0;  // copy_ms's program
 
@@ -213,7 +214,7 @@ void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParam
 Plane Pipeline::read_stage(Stage stage) {
   Impl& p = *impl_;
   const StateGuard guard(p.gl, p.gles);
-  if (stage == Stage::DisplayLuminance) {
+  if (stage == Stage::WorldLuminance || stage == Stage::DisplayLuminance) {
     if (!p.output.texture)
       throw GpuError("read_stage: no process_linear or process_srgb8 frame has run");
     // The display pass again, writing (Ld, Lw): it depends on nothing the frame changed since.
@@ -224,7 +225,7 @@ Plane Pipeline::read_stage(Stage stage) {
     const bool local = p.params.zones > 0 && p.local_operator->configured();
     p.display->draw(frame, p.adaptation->state(), local ? &results : nullptr, p.params,
                     DisplayStage::Output::DisplayLuminance, 0, scratch);
-    Plane out = p.read_plane(scratch);
+    Plane out = p.read_plane(scratch, stage == Stage::WorldLuminance ? 1 : 0);
     release(p.gl, scratch);
     return out;
   }
@@ -238,6 +239,7 @@ Plane Pipeline::read_stage(Stage stage) {
       p.passes->forget_passes();
       return p.read_plane(p.local_operator->largest_convolution());
     case Stage::LocalLuminance:
+    case Stage::WorldLuminance:
     case Stage::DisplayLuminance:
       break;
   }
@@ -270,6 +272,7 @@ ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
   const FrameInput frame = p.upload(image);
   p.run(frame, dt, reset, DisplayStage::Output::Linear, 0,
         p.output_target(image.width, image.height, GL_RGBA32F));
+  p.last_frame_uploaded = true;
   p.readback->wait();
   return convert_raster<double>(read_output<float>(p, image, GL_FLOAT));
 }
@@ -282,6 +285,7 @@ Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool d
   const FrameInput frame = p.upload(image);
   p.run(frame, dt, reset, dither ? DisplayStage::Output::SrgbDither : DisplayStage::Output::Srgb,
         seed, p.output_target(image.width, image.height, GL_RGBA8));
+  p.last_frame_uploaded = true;
   p.readback->wait();
   return read_output<unsigned char>(p, image, GL_UNSIGNED_BYTE);
 }
@@ -293,6 +297,7 @@ void Pipeline::process_texture(unsigned texture, int width, int height, double d
   const StateGuard guard(p.gl, p.gles);
   p.prepare(width, height);
   p.readback->poll();
+  p.last_frame_uploaded = false;
   p.run({texture, width, height, p.input_srgb}, dt, reset,
         static_cast<DisplayStage::Output>(encoding), seed, Target{0, framebuffer, width, height});
 }

@@ -35,6 +35,15 @@ double uniform01(std::uint32_t h) {
 
 }  // namespace
 
+double dither_noise(int x, int y, int channel, unsigned seed) {
+  const std::uint32_t h = hash32(
+      seed ^
+      hash32(static_cast<std::uint32_t>(x) ^
+             hash32(static_cast<std::uint32_t>(y) ^ hash32(static_cast<std::uint32_t>(channel)))));
+  // Triangular PDF on (-1, 1): the sum of two uniforms minus 1.
+  return uniform01(h) + uniform01(hash32(h)) - 1.0;
+}
+
 Image8 encode_srgb8(const ImageD& linear, bool dither, unsigned seed) {
   Image8 out(linear.width, linear.height, linear.channels);
   for (int y = 0; y < linear.height; ++y) {
@@ -43,11 +52,7 @@ Image8 encode_srgb8(const ImageD& linear, bool dither, unsigned seed) {
         const double v = linear.at(x, y, c);
         double encoded = c < 3 ? srgb_encode(v) : std::clamp(std::isnan(v) ? 0.0 : v, 0.0, 1.0);
         encoded *= 255.0;
-        if (dither) {
-          const std::uint32_t h = hash32(seed ^ hash32(x ^ hash32(y ^ hash32(c))));
-          // Triangular PDF on (-1, 1): the sum of two uniforms minus 1.
-          encoded += uniform01(h) + uniform01(hash32(h)) - 1.0;
-        }
+        if (dither) encoded += dither_noise(x, y, c, seed);
         out.at(x, y, c) = static_cast<std::uint8_t>(std::clamp(std::lround(encoded), 0L, 255L));
       }
     }

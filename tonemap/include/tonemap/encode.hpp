@@ -13,6 +13,8 @@ double srgb_decode(double encoded);
 // `dither`, triangular noise of +-1 LSB from a hash of (x, y, channel, seed) is added before
 // rounding, so the result is reproducible.
 Image8 encode_srgb8(const ImageD& linear, bool dither = false, unsigned seed = 0);
+// That noise, in codes, at pixel (x, y) and `channel`.
+double dither_noise(int x, int y, int channel, unsigned seed);
 
 // Inverse of encode_srgb8 without dither: 8-bit sRGB to linear [0, 1].
 ImageD decode_srgb8(const Image8& encoded);

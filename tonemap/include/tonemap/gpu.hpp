@@ -86,8 +86,15 @@ enum class Precision { Fp16, Fp32 };
 enum class BlurMethod { Exact, Pyramid };
 
 // Intermediate results that tests compare stage by stage with the reference: the local
-// operator's L, its largest blur V_{Z-1} and V_m, and the display luminance Ld (either operator).
-enum class Stage { ScaledLuminance, LargestConvolution, LocalLuminance, DisplayLuminance };
+// operator's L, its largest blur V_{Z-1} and V_m; and for either operator the frame's
+// luminance Lw and its display luminance Ld (before colour recovery).
+enum class Stage {
+  ScaledLuminance,
+  LargestConvolution,
+  LocalLuminance,
+  WorldLuminance,
+  DisplayLuminance
+};
 
 class Pipeline {
  public:
@@ -107,7 +114,7 @@ class Pipeline {
   // it only where a pixel still needs it) or V_m of that frame, read back. zones = auto: a
   // frame whose blocks were all settled computes no L (the previous frame's is read), and
   // V_m holds 0 at settled pixels (their V is L). After any process_linear or process_srgb8
-  // frame: Ld, the display luminance before colour recovery (recomputed from that frame).
+  // frame: Lw or Ld (the display pass again, on that frame).
   Plane read_stage(Stage stage);
 
   // zones = auto skips scales on the GPU itself (conditional rendering: OpenGL 3.3, or ES

@@ -1,5 +1,7 @@
-// zones = auto on the GPU: against fixed 8 zones of the same configuration, against the
-// reference's settled blocks, on low-range, mixed and real frames, in each kind of context.
+// The settled-blocks stage on the GPU (gpu/settled_blocks.cpp, shaders/settled_blocks*), that
+// is zones = auto: against fixed 8 zones of the same configuration, against the reference's
+// settled blocks (reference/settled_blocks.cpp), on low-range, mixed and real frames, in each
+// kind of context.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,9 +70,7 @@ class GpuAuto : public ::testing::TestWithParam<Context> {
 // Required: on the real images auto matches full 8 zones within 1/255 on >= 99.9 % of pixels.
 TEST_P(GpuAuto, RealImagesMatchEightZones) {
   configure(BlurMethod::Pyramid);
-  const bool all = !es() && GetParam().backend == HeadlessBackend::Egl;
   for (const char* name : {"city", "forest", "interior", "studio", "sunrise"}) {
-    if (!all && std::string(name) != "city") continue;
     const tonemap::Image image = real(name);
     const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
     EXPECT_EQ(automatic_->last_statistics().zones_run, 8) << name;
