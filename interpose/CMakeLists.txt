@@ -1,17 +1,29 @@
 # libhdrshim.so (front/, libc only, what LD_PRELOAD names) and libhdrshim_impl.so (impl/, the
 # interposer proper, loaded privately by the front). Both land in HDRSHIM_LIBRARY_DIR (the
 # build's lib/x86_64-linux-gnu, or lib/i386-linux-gnu in the 32-bit build: cmake/Multilib.cmake),
-# next to each other, where the front looks for the implementation.
+# next to each other, where the front looks for the implementation. Each has a version script:
+# the front exports the interposed names alone, the implementation its entry point alone.
 
-add_library(hdrshim SHARED front/front.c)
+# The front's version script, from the hook list itself (front/libhdrshim.map.in).
+set(front_map "${CMAKE_CURRENT_BINARY_DIR}/libhdrshim.map")
+add_custom_command(
+  OUTPUT "${front_map}"
+  COMMAND "${CMAKE_C_COMPILER}" -E -P -x c -imacros "${CMAKE_CURRENT_SOURCE_DIR}/hooks.h"
+          "${CMAKE_CURRENT_SOURCE_DIR}/front/libhdrshim.map.in" -o "${front_map}"
+  DEPENDS hooks.h front/libhdrshim.map.in
+  COMMENT "The version script of libhdrshim.so, from hooks.h")
+add_library(hdrshim SHARED front/front.c "${front_map}")
 target_include_directories(hdrshim PRIVATE .)
-set_target_properties(hdrshim PROPERTIES C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY
-                                                                 "${HDRSHIM_LIBRARY_DIR}")
+set_target_properties(hdrshim PROPERTIES C_VISIBILITY_PRESET hidden
+                                         LIBRARY_OUTPUT_DIRECTORY "${HDRSHIM_LIBRARY_DIR}"
+                                         LINK_DEPENDS "${front_map}")
 target_compile_options(hdrshim PRIVATE -O2)  # the dlsym jump and forwarders stay tiny
-target_link_options(hdrshim PRIVATE -Wl,--no-undefined -Wl,-z,now)
+target_link_options(hdrshim PRIVATE -Wl,--no-undefined -Wl,-z,now
+                    "-Wl,--version-script=${front_map}")
 
-add_library(hdrshim_impl SHARED
-  impl/entry.cpp
+# The implementation's code, a static library: libhdrshim_impl.so is it and its entry point,
+# and the unit tests (tests/interpose/unit) link it without going through the front.
+add_library(hdrshim_impl_code STATIC
   impl/real.cpp
   impl/log.cpp
   impl/settings.cpp
@@ -24,10 +36,18 @@ add_library(hdrshim_impl SHARED
   impl/gl_hooks.cpp
   impl/window_reads.cpp
 )
-target_include_directories(hdrshim_impl PRIVATE . impl)
-target_link_libraries(hdrshim_impl PRIVATE tonemap glad_mx nlohmann_json::nlohmann_json)
+target_include_directories(hdrshim_impl_code PUBLIC . impl)
+target_link_libraries(hdrshim_impl_code PUBLIC tonemap glad_mx nlohmann_json::nlohmann_json)
+set_target_properties(hdrshim_impl_code PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                   VISIBILITY_INLINES_HIDDEN ON)
+
+set(impl_map "${CMAKE_CURRENT_SOURCE_DIR}/impl/libhdrshim_impl.map")
+add_library(hdrshim_impl SHARED impl/entry.cpp)
+target_link_libraries(hdrshim_impl PRIVATE hdrshim_impl_code)
 set_target_properties(hdrshim_impl PROPERTIES CXX_VISIBILITY_PRESET hidden
                                               VISIBILITY_INLINES_HIDDEN ON
-                                              LIBRARY_OUTPUT_DIRECTORY "${HDRSHIM_LIBRARY_DIR}")
+                                              LIBRARY_OUTPUT_DIRECTORY "${HDRSHIM_LIBRARY_DIR}"
+                                              LINK_DEPENDS "${impl_map}")
 # Our own symbols bind to ourselves, whatever else the process defines.
-target_link_options(hdrshim_impl PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,-z,now)
+target_link_options(hdrshim_impl PRIVATE -Wl,-Bsymbolic -Wl,-z,now
+                    "-Wl,--version-script=${impl_map}")

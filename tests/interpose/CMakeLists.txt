@@ -14,7 +14,7 @@ add_executable(interpose_tests interpose_test.cpp)
 target_include_directories(interpose_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpose)
 target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_main PkgConfig::STB
                       nlohmann_json::nlohmann_json)
-add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher osmesa_scene glx_scene
+add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher other_interposer osmesa_scene glx_scene
                  egl_scene dlopen_scene sdl_scene state_probe fb0_probe
                  window_reads_probe)
 target_compile_definitions(interpose_tests PRIVATE

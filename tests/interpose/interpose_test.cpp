@@ -155,20 +155,33 @@ Env with(Env env, const Env& more) {
 
 // --- Exports and linkage ------------------------------------------------------------------
 
-void expect_exports_only_the_interposed_names(const std::string& shim) {
-  std::set<std::string> expected = {"dlsym"};
-#define NAME(ret, name, params, args) expected.insert(#name);
-#define NAME_VOID(name, params, args) expected.insert(#name);
-  HDRSHIM_HOOKS(NAME, NAME_VOID)
-  const auto nm = test::run("nm -D --defined-only " + test::quote(shim));
-  ASSERT_EQ(nm.exit_code, 0) << nm.output;
+// The dynamic symbols `library` defines.
+std::set<std::string> exports_of(const std::string& library) {
+  const auto nm = test::run("nm -D --defined-only " + test::quote(library));
+  EXPECT_EQ(nm.exit_code, 0) << nm.output;
   std::set<std::string> exported;
   std::istringstream lines(nm.output);
   for (std::string line; std::getline(lines, line);) {
     const std::string name = line.substr(line.find_last_of(' ') + 1);
     if (!name.empty()) exported.insert(name);
   }
-  EXPECT_EQ(exported, expected) << shim;
+  return exported;
+}
+
+void expect_exports_only_the_interposed_names(const std::string& shim) {
+  std::set<std::string> expected = {"dlsym"};
+#define NAME(ret, name, params, args) expected.insert(#name);
+#define NAME_VOID(name, params, args) expected.insert(#name);
+  HDRSHIM_HOOKS(NAME, NAME_VOID)
+  EXPECT_EQ(exports_of(shim), expected) << shim;
+}
+
+// libhdrshim_impl.so, beside the front library: its entry point and nothing else (no weak
+// std:: template instances another library could bind to).
+void expect_implementation_exports_its_entry_alone(const std::string& shim) {
+  const std::string impl =
+      std::filesystem::path(shim).replace_filename("libhdrshim_impl.so").string();
+  EXPECT_EQ(exports_of(impl), std::set<std::string>{HDRSHIM_IMPL_ENTRY}) << impl;
 }
 
 void expect_depends_on_libc_alone(const std::string& shim) {
@@ -186,6 +199,10 @@ TEST(Shim, ExportsOnlyTheInterposedNames) {
 
 TEST(Shim, DependsOnLibcAlone) {
   expect_depends_on_libc_alone(SHIM_PATH);
+}
+
+TEST(Shim, ImplementationExportsItsEntryPointAlone) {
+  expect_implementation_exports_its_entry_alone(SHIM_PATH);
 }
 
 // --- OSMesa ---------------------------------------------------------------------------------
@@ -670,9 +687,10 @@ class Shim32 : public Window {
 };
 
 #ifdef SHIM32_PATH
-TEST_F(Shim32, ExportsOnlyTheInterposedNamesAndDependsOnLibcAlone) {
+TEST_F(Shim32, ExportsAsThe64BitBuildAndDependsOnLibcAlone) {
   expect_exports_only_the_interposed_names(SHIM32_PATH);
   expect_depends_on_libc_alone(SHIM32_PATH);
+  expect_implementation_exports_its_entry_alone(SHIM32_PATH);
 }
 
 TEST_F(Shim32, OsmesaOutputIsTheReferenceOfWhatWasDrawn) {
