@@ -28,6 +28,8 @@ add_library(hdrshim_impl_code STATIC
   impl/log.cpp
   impl/settings.cpp
   impl/context.cpp
+  impl/redirected_framebuffer.cpp
+  impl/scissor_off.cpp
   impl/redirect.cpp
   impl/frame_output.cpp
   impl/glx.cpp

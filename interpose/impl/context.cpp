@@ -1,6 +1,7 @@
 #include "context.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <unordered_map>
 #include <vector>
 
@@ -72,6 +73,35 @@ ContextRecord* switch_current(ContextRecord* next) {
 
 bool claim_release(ContextRecord& record) {
   return !record.released.exchange(true);
+}
+
+void release_private(ContextRecord& c) {
+  if (c.pipeline) {
+    c.pipeline->abandon();  // its objects go with the private context
+    c.pipeline.reset();
+  }
+  if (c.private_context) c.system->destroy_private(c);
+  c.private_context = nullptr;
+  c.private_gl = GladGLContext{};
+  c.framebuffer.forget_private();
+}
+
+void forget_context(void* handle) {
+  ContextRecord* c = find_context(handle);
+  if (!c) return;
+  c->destroyed = true;  // before the count is read: a thread unbinding it now sees this
+  if (c->bound_threads == 0 && claim_release(*c)) {
+    release_private(*c);
+    remove_context(c);
+  }
+}
+
+void make_current_record(ContextRecord* next) {
+  ContextRecord* unbound = switch_current(next);
+  if (unbound && claim_release(*unbound)) {
+    release_private(*unbound);
+    remove_context(unbound);
+  }
 }
 
 }  // namespace hdrshim

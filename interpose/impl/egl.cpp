@@ -4,6 +4,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdint>
+#include <memory>
 #include <mutex>
 #include <unordered_map>
 
@@ -59,6 +61,18 @@ class ApiScope {
   EGLenum previous_, api_ = 0;
 };
 
+// What EGL keeps of a context: its display, config and API, and the surfaces it is current on.
+struct EglState final : WindowSystemState {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLConfig config = nullptr;
+  EGLenum api = 0;  // EGL_OPENGL_API or EGL_OPENGL_ES_API, as bound at creation
+  EGLSurface draw = EGL_NO_SURFACE, read = EGL_NO_SURFACE;
+};
+
+EglState& egl(ContextRecord& c) {
+  return static_cast<EglState&>(*c.system_state);  // EGL records are made with one
+}
+
 EGLConfig config_of_surface(EGLDisplay d, EGLSurface surface) {
   EGLint id = 0, n = 0;
   if (!REAL(eglQuerySurface)(d, surface, EGL_CONFIG_ID, &id)) return nullptr;
@@ -89,11 +103,11 @@ class EglSystem final : public WindowSystem {
   const char* name() const override { return "EGL"; }
 
   bool create_private(ContextRecord& c) override {
-    EGLDisplay d = c.display;
-    EGLConfig config = static_cast<EGLConfig>(c.config);
-    if (!config) config = config_of_surface(d, c.draw_surface);
+    const EglState& e = egl(c);
+    EGLConfig config = e.config;
+    if (!config) config = config_of_surface(e.display, e.draw);
     if (!config) return false;
-    const bool gl = c.egl_api == EGL_OPENGL_API;
+    const bool gl = e.api == EGL_OPENGL_API;
     const EGLint gl_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
                                     3,
                                     EGL_CONTEXT_MINOR_VERSION,
@@ -102,39 +116,41 @@ class EglSystem final : public WindowSystem {
                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                     EGL_NONE};
     const EGLint es_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
-    const ApiScope api(c.egl_api);
+    const ApiScope api(e.api);
     const RealCall real;
     EGLContext context =
-        REAL(eglCreateContext)(d, config, c.handle, gl ? gl_attributes : es_attributes);
+        REAL(eglCreateContext)(e.display, config, c.handle, gl ? gl_attributes : es_attributes);
     if (context == EGL_NO_CONTEXT) {
       REAL(eglGetError)();  // the program's call succeeded: its next eglGetError says so
       return false;
     }
     c.private_context = context;
-    c.private_config = config;
     return true;
   }
 
   bool make_private_current(ContextRecord& c) override {
+    const EglState& e = egl(c);
     const RealCall real;
-    return REAL(eglMakeCurrent)(c.display, c.draw_surface, c.draw_surface, c.private_context);
+    return REAL(eglMakeCurrent)(e.display, e.draw, e.draw, c.private_context);
   }
 
   void make_program_current(ContextRecord& c) override {
+    const EglState& e = egl(c);
     const RealCall real;
-    REAL(eglMakeCurrent)(c.display, c.draw_surface, c.read_surface, c.handle);
+    REAL(eglMakeCurrent)(e.display, e.draw, e.read, c.handle);
   }
 
   void destroy_private(ContextRecord& c) override {
     const RealCall real;
-    REAL(eglDestroyContext)(c.display, c.private_context);
+    REAL(eglDestroyContext)(egl(c).display, c.private_context);
   }
 
   bool drawable_size(ContextRecord& c, int& width, int& height) override {
+    const EglState& e = egl(c);
     EGLint w = 0, h = 0;
     const RealCall real;
-    if (!REAL(eglQuerySurface)(c.display, c.draw_surface, EGL_WIDTH, &w) ||
-        !REAL(eglQuerySurface)(c.display, c.draw_surface, EGL_HEIGHT, &h))
+    if (!REAL(eglQuerySurface)(e.display, e.draw, EGL_WIDTH, &w) ||
+        !REAL(eglQuerySurface)(e.display, e.draw, EGL_HEIGHT, &h))
       return false;
     width = w;
     height = h;
@@ -143,7 +159,7 @@ class EglSystem final : public WindowSystem {
 
   void present(ContextRecord& c) override {
     const RealCall real;
-    REAL(eglSwapBuffers)(c.display, c.draw_surface);
+    REAL(eglSwapBuffers)(egl(c).display, egl(c).draw);
   }
 
   tonemap::gpu::ProcLoader loader() const override { return egl_loader; }
@@ -158,7 +174,8 @@ EglSystem& egl_system() {
 // damage rectangles are not needed.
 bool swap(EGLDisplay d, EGLSurface surface) {
   ContextRecord* c = current_context();
-  return c && c->draw_surface == surface && c->display == d && present_if_redirected(c);
+  return c && c->api == Api::Egl && egl(*c).draw == surface && egl(*c).display == d &&
+         present_if_redirected(c);
 }
 
 }  // namespace
@@ -171,12 +188,14 @@ EGLContext hook_eglCreateContext(EGLDisplay d, EGLConfig config, EGLContext shar
     context = REAL(eglCreateContext)(d, config, share, attributes);
   }
   if (context == EGL_NO_CONTEXT || RealCall::active()) return context;
+  auto state = std::make_unique<EglState>();
+  state->display = d;
+  state->config = config;
+  state->api = REAL(eglQueryAPI)();
   ContextRecord& c = add_context(Api::Egl, context);
   c.system = &egl_system();
-  c.display = d;
-  c.config = config;
-  c.egl_api = REAL(eglQueryAPI)();
   c.format = format_of_config(d, config);
+  c.system_state = std::move(state);
   return context;
 }
 
@@ -249,12 +268,13 @@ EGLBoolean hook_eglMakeCurrent(EGLDisplay d, EGLSurface draw, EGLSurface read, E
       const std::lock_guard lock(surfaces_mutex);
       const auto it = window_surfaces().find(draw);
       window = it != window_surfaces().end();
-      c->egl_srgb_surface = window && it->second;
+      c->format.srgb_surface = window && it->second;
     }
-    c->display = d;
-    c->draw_surface = draw;
-    c->read_surface = read;
-    on_made_current(*c, window);
+    EglState& e = egl(*c);
+    e.display = d;
+    e.draw = draw;
+    e.read = read;
+    on_made_current(*c, window, reinterpret_cast<std::uintptr_t>(draw));
   } catch (...) {
     c->pass_through = true;
   }

@@ -42,10 +42,10 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
   nlohmann::json j = {
       {"context", c.number},
       {"api", api_name(c.api)},
-      {"frame", c.frames},
+      {"frame", c.timing.frames},
       {"dt", dt},
-      {"width", c.width},
-      {"height", c.height},
+      {"width", c.framebuffer.width()},
+      {"height", c.framebuffer.height()},
       {"input", srgb_input ? "srgb" : "linear"},
       {"zones", settings().params.auto_zones ? nlohmann::json("auto")
                                              : nlohmann::json(settings().params.zones)},
@@ -63,9 +63,9 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
   nlohmann::json ms = nlohmann::json::object();
   for (const auto& [stage, value] : c.pipeline->last_stage_ms()) ms[stage] = value;
   j["gpu_ms"] = ms;
-  j["cpu_ms"] = {{"switch_to_private", c.switch_to_private_ms},
-                 {"switch_back", c.switch_back_ms},
-                 {"frame_boundary", c.frame_boundary_ms}};
+  j["cpu_ms"] = {{"switch_to_private", c.timing.switch_to_private_ms},
+                 {"switch_back", c.timing.switch_back_ms},
+                 {"frame_boundary", c.timing.frame_boundary_ms}};
   return j;
 }
 
@@ -92,14 +92,14 @@ void write_statistics_line(const nlohmann::json& statistics) {
 
 bool capture_wanted(const ContextRecord& c) {
   const Settings& s = settings();
-  return !s.capture_dir.empty() && s.capture_frames.contains(c.frames);
+  return !s.capture_dir.empty() && s.capture_frames.contains(c.timing.frames);
 }
 
 void capture_frame(ContextRecord& c, const nlohmann::json& statistics, bool front) {
   GladGLContext& gl = c.private_gl;
-  const int w = c.width, h = c.height;
+  const int w = c.framebuffer.width(), h = c.framebuffer.height();
   char name[64];
-  std::snprintf(name, sizeof name, "ctx%d-frame%06lld", c.number, c.frames);
+  std::snprintf(name, sizeof name, "ctx%d-frame%06lld", c.number, c.timing.frames);
   const std::filesystem::path base = std::filesystem::path(settings().capture_dir) / name;
   try {
     std::filesystem::create_directories(settings().capture_dir);
@@ -107,9 +107,7 @@ void capture_frame(ContextRecord& c, const nlohmann::json& statistics, bool fron
     gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
 
-    if (!c.capture_framebuffer) gl.GenFramebuffers(1, &c.capture_framebuffer);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.capture_framebuffer);
-    gl.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color, 0);
+    c.framebuffer.bind_color_for_reading(gl);
     std::vector<float> hdr(static_cast<size_t>(w) * h * 4);
     gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, hdr.data());
     tonemap::Image input(w, h, 3);
@@ -120,8 +118,8 @@ void capture_frame(ContextRecord& c, const nlohmann::json& statistics, bool fron
     gl.GetIntegerv(GL_READ_BUFFER, &read_buffer);
     if (front) gl.ReadBuffer(GL_FRONT);
     // What the drawable shows: after a resize, the overlap of our frame with it.
-    const int sw = c.shown_width > 0 ? c.shown_width : w,
-              sh = c.shown_height > 0 ? c.shown_height : h;
+    const int sw = c.size_checks.shown_width > 0 ? c.size_checks.shown_width : w,
+              sh = c.size_checks.shown_height > 0 ? c.size_checks.shown_height : h;
     std::vector<unsigned char> ldr(static_cast<size_t>(sw) * sh * 4);
     gl.ReadPixels(0, 0, sw, sh, GL_RGBA, GL_UNSIGNED_BYTE, ldr.data());
     if (front) gl.ReadBuffer(static_cast<GLenum>(read_buffer));

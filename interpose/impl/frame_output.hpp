@@ -12,7 +12,7 @@ namespace hdrshim {
 nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_input);
 void write_statistics_line(const nlohmann::json& statistics);
 bool capture_wanted(const ContextRecord& c);
-// Reads the program's frame (c.color) and what we drew into the drawable back, and writes
+// Reads the program's frame (our colour buffer) and what we drew into the drawable back, and writes
 // them; `front` when the frame went to the front buffer.
 void capture_frame(ContextRecord& c, const nlohmann::json& statistics, bool front);
 

@@ -1,7 +1,8 @@
 // The GL calls through which a program could notice that its default framebuffer is ours:
 // binding framebuffer 0 binds ours, queries answer as the window would, draw and read
 // buffers map the window's names onto our attachment, and glGetError returns the program's
-// errors that our own calls drained. glFinish and glFlush end OSMesa frames.
+// errors that our own calls drained. glFinish and glFlush end frames where the window system
+// says they do.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -14,8 +15,6 @@
 #include "redirect.hpp"
 
 namespace hdrshim {
-
-bool osmesa_frame_end(bool finish);  // osmesa.cpp
 
 namespace {
 
@@ -36,21 +35,21 @@ bool is_window_buffer(GLenum buffer, bool double_buffered) {
 
 // Answers for queries that would reveal the redirection; false: ask the real GL.
 bool spoofed(const ContextRecord& c, GLenum pname, GLint64& value) {
-  const bool draw_default = c.logical_draw == 0, read_default = c.logical_read == 0;
+  const bool draw_default = c.program.logical_draw == 0, read_default = c.program.logical_read == 0;
   const FramebufferFormat& f = c.format;
   switch (pname) {
     case GL_DRAW_FRAMEBUFFER_BINDING:
-      value = c.logical_draw;
+      value = c.program.logical_draw;
       return true;
     case GL_READ_FRAMEBUFFER_BINDING:
-      value = c.logical_read;
+      value = c.program.logical_read;
       return true;
     case GL_DRAW_BUFFER:
     case GL_DRAW_BUFFER0:
-      value = c.draw_buffer;
+      value = c.program.draw_buffer;
       return draw_default;
     case GL_READ_BUFFER:
-      value = c.read_buffer;
+      value = c.program.read_buffer;
       return read_default;
     case GL_DOUBLEBUFFER:
       value = f.double_buffered;
@@ -77,17 +76,17 @@ bool spoofed(const ContextRecord& c, GLenum pname, GLint64& value) {
       value = f.stencil;
       return draw_default;
     case GL_SAMPLES:
-      value = c.samples > 1 ? c.samples : 0;
+      value = c.framebuffer.samples() > 1 ? c.framebuffer.samples() : 0;
       return draw_default;
     case GL_SAMPLE_BUFFERS:
-      value = c.samples > 1;
+      value = c.framebuffer.samples() > 1;
       return draw_default;
     case kClampVertexColor:  // the program's value, not ours
-      value = c.clamp_vertex;
-      return c.clamp_off;
+      value = c.program.clamp_vertex;
+      return c.program.clamp_off;
     case kClampFragmentColor:
-      value = c.clamp_fragment;
-      return c.clamp_off;
+      value = c.program.clamp_fragment;
+      return c.program.clamp_off;
     case GL_IMPLEMENTATION_COLOR_READ_FORMAT:
       value = GL_RGBA;
       return read_default;
@@ -108,25 +107,27 @@ void update_logical(ContextRecord& c) {
   GLint draw = 0, read = 0;
   c.app_gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
   c.app_gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-  c.logical_draw = static_cast<GLuint>(draw) == c.framebuffer ? 0 : static_cast<GLuint>(draw);
-  c.logical_read = static_cast<GLuint>(read) == c.framebuffer ? 0 : static_cast<GLuint>(read);
+  c.program.logical_draw =
+      static_cast<GLuint>(draw) == c.framebuffer.name() ? 0 : static_cast<GLuint>(draw);
+  c.program.logical_read =
+      static_cast<GLuint>(read) == c.framebuffer.name() ? 0 : static_cast<GLuint>(read);
 }
 
 void bind_framebuffer(ContextRecord& c, PFNGLBINDFRAMEBUFFERPROC bind, GLenum target,
                       GLuint framebuffer) {
-  bind(target, framebuffer == 0 ? c.framebuffer : framebuffer);
+  bind(target, framebuffer == 0 ? c.framebuffer.name() : framebuffer);
   const bool draw = target == GL_FRAMEBUFFER || target == GL_DRAW_FRAMEBUFFER;
   const bool read = target == GL_FRAMEBUFFER || target == GL_READ_FRAMEBUFFER;
   if (!draw && !read) return;  // GL_INVALID_ENUM: nothing changed
-  if (framebuffer != 0 && !c.known_framebuffers.contains(framebuffer)) {
+  if (framebuffer != 0 && !c.program.known_framebuffers.contains(framebuffer)) {
     // A name not seen bound yet may be invalid (core profiles: never generated), and then
     // nothing changed: ask what is bound.
     update_logical(c);
-    if ((draw ? c.logical_draw : c.logical_read) == framebuffer)
-      c.known_framebuffers.insert(framebuffer);
+    if ((draw ? c.program.logical_draw : c.program.logical_read) == framebuffer)
+      c.program.known_framebuffers.insert(framebuffer);
   } else {
-    if (draw) c.logical_draw = framebuffer;
-    if (read) c.logical_read = framebuffer;
+    if (draw) c.program.logical_draw = framebuffer;
+    if (read) c.program.logical_read = framebuffer;
   }
   if (draw) follow_clamping(c);
 }
@@ -140,14 +141,14 @@ void delete_framebuffers(ContextRecord* c, PFNGLDELETEFRAMEBUFFERSPROC destroy, 
   // Our framebuffer is not the program's to delete (programs that pick names themselves
   // may hit it); deleting what is bound reverts to the default framebuffer: ours.
   std::vector<GLuint> theirs(names, names + n);
-  theirs.erase(std::remove(theirs.begin(), theirs.end(), c->framebuffer), theirs.end());
-  for (GLuint name : theirs) c->known_framebuffers.erase(name);
+  theirs.erase(std::remove(theirs.begin(), theirs.end(), c->framebuffer.name()), theirs.end());
+  for (GLuint name : theirs) c->program.known_framebuffers.erase(name);
   destroy(static_cast<GLsizei>(theirs.size()), theirs.data());
   GLint draw = 0, read = 0;
   c->app_gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
   c->app_gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-  if (draw == 0) c->app_gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->framebuffer);
-  if (read == 0) c->app_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer);
+  if (draw == 0) c->app_gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c->framebuffer.name());
+  if (read == 0) c->app_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c->framebuffer.name());
   update_logical(*c);
   follow_clamping(*c);
 }
@@ -202,10 +203,10 @@ void hook_glDrawBuffer(GLenum buffer) {
   ContextRecord* c = redirected();
   auto draw = GL_REAL(c, DrawBuffer, PFNGLDRAWBUFFERPROC, glDrawBuffer);
   if (!draw) return;
-  if (!c || c->logical_draw != 0) return draw(buffer);
+  if (!c || c->program.logical_draw != 0) return draw(buffer);
   if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
     draw(buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
-    c->draw_buffer = buffer;
+    c->program.draw_buffer = buffer;
   } else {
     // A buffer the window lacks (right, aux, an attachment): the same error it would raise.
     draw(GL_FRONT_LEFT);
@@ -216,24 +217,24 @@ void hook_glDrawBuffers(GLsizei n, const GLenum* buffers) {
   ContextRecord* c = redirected();
   auto draw = GL_REAL(c, DrawBuffers, PFNGLDRAWBUFFERSPROC, glDrawBuffers);
   if (!draw) return;
-  if (!c || c->logical_draw != 0 || n != 1 || !buffers) return draw(n, buffers);
+  if (!c || c->program.logical_draw != 0 || n != 1 || !buffers) return draw(n, buffers);
   const GLenum b = buffers[0];
   const bool window = b == GL_NONE || b == GL_FRONT_LEFT ||
                       (b == GL_BACK_LEFT && c->format.double_buffered) || (b == GL_BACK && c->gles);
   if (!window) return draw(n, buffers);
   const GLenum mapped = b == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0;
   draw(1, &mapped);
-  c->draw_buffer = b;
+  c->program.draw_buffer = b;
 }
 
 void hook_glReadBuffer(GLenum buffer) {
   ContextRecord* c = redirected();
   auto read = GL_REAL(c, ReadBuffer, PFNGLREADBUFFERPROC, glReadBuffer);
   if (!read) return;
-  if (!c || c->logical_read != 0) return read(buffer);
+  if (!c || c->program.logical_read != 0) return read(buffer);
   if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
     read(buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
-    c->read_buffer = buffer;
+    c->program.read_buffer = buffer;
   } else {
     read(GL_FRONT_LEFT);
   }
@@ -332,7 +333,7 @@ bool default_attachment_parameter(const ContextRecord& c, GLenum attachment, GLe
       *data = stencil ? GL_UNSIGNED_INT : GL_UNSIGNED_NORMALIZED;
       return true;
     case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING:
-      *data = c.egl_srgb_surface ? GL_SRGB : GL_LINEAR;
+      *data = c.format.srgb_surface ? GL_SRGB : GL_LINEAR;
       return true;
     default:
       return false;
@@ -353,7 +354,7 @@ std::vector<GLenum> our_attachments(GLsizei n, const GLenum* attachments) {
 
 // The program's framebuffer name in our terms: its 0 is ours.
 GLuint ours(const ContextRecord* c, GLuint framebuffer) {
-  return c && framebuffer == 0 ? c->framebuffer : framebuffer;
+  return c && framebuffer == 0 ? c->framebuffer.name() : framebuffer;
 }
 
 }  // namespace
@@ -365,7 +366,9 @@ void hook_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment
       GL_REAL(c, GetFramebufferAttachmentParameteriv, PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC,
               glGetFramebufferAttachmentParameteriv);
   if (!real) return;
-  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  const GLuint logical = !c                              ? 1
+                         : target == GL_READ_FRAMEBUFFER ? c->program.logical_read
+                                                         : c->program.logical_draw;
   if (c && logical == 0 && data && default_attachment_parameter(*c, attachment, pname, data))
     return;
   real(target, attachment, pname, data);
@@ -390,7 +393,9 @@ void hook_glInvalidateFramebuffer(GLenum target, GLsizei n, const GLenum* attach
   auto real =
       GL_REAL(c, InvalidateFramebuffer, PFNGLINVALIDATEFRAMEBUFFERPROC, glInvalidateFramebuffer);
   if (!real) return;
-  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  const GLuint logical = !c                              ? 1
+                         : target == GL_READ_FRAMEBUFFER ? c->program.logical_read
+                                                         : c->program.logical_draw;
   if (!c || logical != 0 || !attachments) return real(target, n, attachments);
   const std::vector<GLenum> mapped = our_attachments(n, attachments);
   real(target, n, mapped.data());
@@ -402,7 +407,9 @@ void hook_glInvalidateSubFramebuffer(GLenum target, GLsizei n, const GLenum* att
   auto real = GL_REAL(c, InvalidateSubFramebuffer, PFNGLINVALIDATESUBFRAMEBUFFERPROC,
                       glInvalidateSubFramebuffer);
   if (!real) return;
-  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  const GLuint logical = !c                              ? 1
+                         : target == GL_READ_FRAMEBUFFER ? c->program.logical_read
+                                                         : c->program.logical_draw;
   if (!c || logical != 0 || !attachments) return real(target, n, attachments, x, y, width, height);
   const std::vector<GLenum> mapped = our_attachments(n, attachments);
   real(target, n, mapped.data(), x, y, width, height);
@@ -416,7 +423,7 @@ void hook_glInvalidateNamedFramebufferData(GLuint framebuffer, GLsizei n,
   if (!real) return;
   if (!c || framebuffer != 0 || !attachments) return real(framebuffer, n, attachments);
   const std::vector<GLenum> mapped = our_attachments(n, attachments);
-  real(c->framebuffer, n, mapped.data());
+  real(c->framebuffer.name(), n, mapped.data());
 }
 
 void hook_glClearNamedFramebufferfv(GLuint framebuffer, GLenum buffer, GLint index,
@@ -466,10 +473,10 @@ void named_draw_buffer(ContextRecord* c, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC dra
                        GLuint framebuffer, GLenum buffer) {
   if (!c || framebuffer != 0) return draw(framebuffer, buffer);
   if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
-    draw(c->framebuffer, buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
-    c->draw_buffer = buffer;
+    draw(c->framebuffer.name(), buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    c->program.draw_buffer = buffer;
   } else {
-    draw(c->framebuffer, GL_FRONT_LEFT);  // the error the window would raise
+    draw(c->framebuffer.name(), GL_FRONT_LEFT);  // the error the window would raise
   }
 }
 
@@ -478,20 +485,20 @@ void named_draw_buffers(ContextRecord* c, PFNGLNAMEDFRAMEBUFFERDRAWBUFFERSPROC d
   if (!c || framebuffer != 0 || n != 1 || !buffers) return draw(ours(c, framebuffer), n, buffers);
   const GLenum b = buffers[0];
   if (b != GL_NONE && b != GL_FRONT_LEFT && !(b == GL_BACK_LEFT && c->format.double_buffered))
-    return draw(c->framebuffer, n, buffers);
+    return draw(c->framebuffer.name(), n, buffers);
   const GLenum mapped = b == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0;
-  draw(c->framebuffer, 1, &mapped);
-  c->draw_buffer = b;
+  draw(c->framebuffer.name(), 1, &mapped);
+  c->program.draw_buffer = b;
 }
 
 void named_read_buffer(ContextRecord* c, PFNGLNAMEDFRAMEBUFFERREADBUFFERPROC read,
                        GLuint framebuffer, GLenum buffer) {
   if (!c || framebuffer != 0) return read(framebuffer, buffer);
   if (buffer == GL_NONE || is_window_buffer(buffer, c->format.double_buffered)) {
-    read(c->framebuffer, buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
-    c->read_buffer = buffer;
+    read(c->framebuffer.name(), buffer == GL_NONE ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    c->program.read_buffer = buffer;
   } else {
-    read(c->framebuffer, GL_FRONT_LEFT);
+    read(c->framebuffer.name(), GL_FRONT_LEFT);
   }
 }
 
@@ -540,7 +547,7 @@ void hook_glGetFramebufferParameterivEXT(GLuint framebuffer, GLenum pname, GLint
   if (!real) return;
   const bool draw = pname == GL_DRAW_BUFFER || pname == GL_DRAW_BUFFER0;
   if (c && framebuffer == 0 && data && (draw || pname == GL_READ_BUFFER)) {
-    *data = static_cast<GLint>(draw ? c->draw_buffer : c->read_buffer);
+    *data = static_cast<GLint>(draw ? c->program.draw_buffer : c->program.read_buffer);
   } else if (c && framebuffer == 0 && data && pname > GL_DRAW_BUFFER0 &&
              pname <= GL_DRAW_BUFFER15) {
     *data = GL_NONE;
@@ -558,7 +565,9 @@ void hook_glGetFramebufferParameteriv(GLenum target, GLenum pname, GLint* data) 
   if (!real) return;
   const bool target_ok =
       target == GL_FRAMEBUFFER || target == GL_DRAW_FRAMEBUFFER || target == GL_READ_FRAMEBUFFER;
-  const GLuint logical = !c ? 1 : target == GL_READ_FRAMEBUFFER ? c->logical_read : c->logical_draw;
+  const GLuint logical = !c                              ? 1
+                         : target == GL_READ_FRAMEBUFFER ? c->program.logical_read
+                                                         : c->program.logical_draw;
   if (!c || !target_ok || logical != 0 || !data) return real(target, pname, data);
   // Only OpenGL 4.5 answers these for a default framebuffer; before, and in ES, asking one is
   // an error.
@@ -612,8 +621,8 @@ void hook_glPushAttrib(GLbitfield mask) {
   push(mask);
   const GLint after = attrib_stack_depth(c);
   if (before >= 0 && after == before + 1)
-    c->attrib_stack.push_back(
-        {mask, c->draw_buffer, c->read_buffer, c->clamp_vertex, c->clamp_fragment, after});
+    c->program.attrib_stack.push_back({mask, c->program.draw_buffer, c->program.read_buffer,
+                                       c->program.clamp_vertex, c->program.clamp_fragment, after});
 }
 
 void hook_glPopAttrib() {
@@ -624,23 +633,23 @@ void hook_glPopAttrib() {
   const GLint before = attrib_stack_depth(c);
   pop();
   // Entries above the one popped were pushed where we did not see them (a display list).
-  while (!c->attrib_stack.empty() && c->attrib_stack.back().depth > before)
-    c->attrib_stack.pop_back();
-  if (c->attrib_stack.empty() || c->attrib_stack.back().depth != before ||
+  while (!c->program.attrib_stack.empty() && c->program.attrib_stack.back().depth > before)
+    c->program.attrib_stack.pop_back();
+  if (c->program.attrib_stack.empty() || c->program.attrib_stack.back().depth != before ||
       attrib_stack_depth(c) != before - 1)
     return;
-  const ContextRecord::PushedBuffers pushed = c->attrib_stack.back();
-  c->attrib_stack.pop_back();
-  if (pushed.mask & GL_COLOR_BUFFER_BIT) c->draw_buffer = pushed.draw_buffer;
+  const ProgramState::PushedBuffers pushed = c->program.attrib_stack.back();
+  c->program.attrib_stack.pop_back();
+  if (pushed.mask & GL_COLOR_BUFFER_BIT) c->program.draw_buffer = pushed.draw_buffer;
   // Compatibility-only groups: the read buffer, and where each clamp is saved.
   constexpr GLbitfield kPixelModeBit = 0x20, kLightingBit = 0x40, kEnableBit = 0x2000;
-  if (pushed.mask & kPixelModeBit) c->read_buffer = pushed.read_buffer;
+  if (pushed.mask & kPixelModeBit) c->program.read_buffer = pushed.read_buffer;
   const bool vertex = pushed.mask & (kLightingBit | kEnableBit);
   const bool fragment = pushed.mask & (GL_COLOR_BUFFER_BIT | kEnableBit);
-  if (vertex) c->clamp_vertex = pushed.clamp_vertex;
-  if (fragment) c->clamp_fragment = pushed.clamp_fragment;
+  if (vertex) c->program.clamp_vertex = pushed.clamp_vertex;
+  if (fragment) c->program.clamp_fragment = pushed.clamp_fragment;
   // The stack put back the clamping of the push, ours or the program's: set what holds now.
-  if (c->compatibility && (vertex || fragment)) set_clamping(*c, c->clamp_off);
+  if (c->compatibility && (vertex || fragment)) set_clamping(*c, c->program.clamp_off);
 }
 
 namespace {
@@ -652,8 +661,9 @@ void clamp_color(ContextRecord* c, PFNGLCLAMPCOLORPROC clamp_color, GLenum targe
   if (!c || !c->compatibility || !valid ||
       (target != kClampVertexColor && target != kClampFragmentColor))
     return clamp_color(target, clamp);  // the read clamp, or the error the call raises
-  (target == kClampVertexColor ? c->clamp_vertex : c->clamp_fragment) = static_cast<GLint>(clamp);
-  if (!c->clamp_off) clamp_color(target, clamp);
+  (target == kClampVertexColor ? c->program.clamp_vertex : c->program.clamp_fragment) =
+      static_cast<GLint>(clamp);
+  if (!c->program.clamp_off) clamp_color(target, clamp);
 }
 
 }  // namespace
@@ -689,7 +699,7 @@ namespace {
 
 // Before the real clear: a resized window gets its new size first (once a frame).
 void before_clear(ContextRecord* c) {
-  if (!c || c->size_asked_at_clear) return;
+  if (!c || c->size_checks.asked_at_clear) return;
   try {
     follow_drawable_at_clear(*c);
   } catch (...) {
@@ -734,9 +744,9 @@ void hook_glClearBufferfi(GLenum buffer, GLint index, GLfloat depth, GLint stenc
 
 GLenum hook_glGetError() {
   ContextRecord* c = current_context();
-  if (c && !c->pending_errors.empty() && !RealCall::active()) {
-    const GLenum e = c->pending_errors.front();
-    c->pending_errors.erase(c->pending_errors.begin());
+  if (c && !c->program.pending_errors.empty() && !RealCall::active()) {
+    const GLenum e = c->program.pending_errors.front();
+    c->program.pending_errors.erase(c->program.pending_errors.begin());
     return e;
   }
   auto real = GL_REAL(c, GetError, PFNGLGETERRORPROC, glGetError);
@@ -745,15 +755,27 @@ GLenum hook_glGetError() {
 
 namespace {
 
-// glFinish and glFlush end a frame of OSMesa, and of front-buffer rendering to a window.
+// glFinish and glFlush end a frame where the window system says so (OSMesa), and a frame of
+// front-buffer rendering to a window.
 void frame_boundary(bool finish) {
-  if (osmesa_frame_end(finish)) return;
   ContextRecord* c = redirected();
-  if (!c || c->api == Api::OSMesa || c->gles || c->logical_draw != 0) return;
-  const GLenum b = c->draw_buffer;
-  if (b != GL_FRONT && b != GL_FRONT_LEFT && b != GL_FRONT_AND_BACK && b != GL_LEFT) return;
+  if (!c) return;
+  bool front = false;
+  switch (c->system->flush_ends(finish)) {
+    case WindowSystem::FlushEnds::Nothing:
+      return;
+    case WindowSystem::FlushEnds::Frame:
+      break;
+    case WindowSystem::FlushEnds::FrontBufferFrame: {
+      if (c->gles || c->program.logical_draw != 0) return;
+      const GLenum b = c->program.draw_buffer;
+      if (b != GL_FRONT && b != GL_FRONT_LEFT && b != GL_FRONT_AND_BACK && b != GL_LEFT) return;
+      front = true;
+      break;
+    }
+  }
   try {
-    present_frame(*c, true);
+    present_frame(*c, front);
   } catch (...) {
   }
 }

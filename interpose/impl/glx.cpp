@@ -1,6 +1,7 @@
 // GLX: context creation records the visual or FBConfig, MakeCurrent redirects windows, the
 // swap tone-maps. The private context is a GL 3.3 core context on the same FBConfig, sharing
 // objects with the program's, made current on the program's window for the tone map only.
+#include <memory>
 #include <mutex>
 #include <unordered_map>
 
@@ -67,8 +68,25 @@ tonemap::gpu::ProcAddress glx_loader(const char* name) {
   return get ? get(reinterpret_cast<const GLubyte*>(name)) : nullptr;
 }
 
-Display* display_of(const ContextRecord& c) {
-  return static_cast<Display*>(c.display);
+// What GLX keeps of a context: its display, its visual or FBConfig, what it is current on.
+struct GlxState final : WindowSystemState {
+  Display* display = nullptr;
+  // Null for a context made from a visual (glXCreateContext) until the private context is
+  // made, on the FBConfig of that visual.
+  GLXFBConfig config = nullptr;
+  unsigned long visual_id = 0;
+  int screen = 0;
+  GLXDrawable draw = 0, read = 0;
+  bool drawable_checked = false;  // whether `draw` is a window, asked once per drawable
+  bool drawable_is_window = false;
+};
+
+GlxState& glx(ContextRecord& c) {
+  return static_cast<GlxState&>(*c.system_state);  // GLX records are made with one
+}
+
+Display* display_of(ContextRecord& c) {
+  return glx(c).display;
 }
 
 GLXFBConfig config_for_visual(Display* d, int screen, unsigned long visual_id) {
@@ -125,8 +143,9 @@ class GlxSystem final : public WindowSystem {
   bool create_private(ContextRecord& c) override {
     Display* d = display_of(c);
     auto create = REAL_AS(PFNGLXCREATECONTEXTATTRIBSARBPROC, glXCreateContextAttribsARB);
-    GLXFBConfig config = static_cast<GLXFBConfig>(c.config);
-    if (!config) config = config_for_visual(d, c.screen, c.visual_id);
+    GlxState& g = glx(c);
+    GLXFBConfig config = g.config;
+    if (!config) config = config_for_visual(d, g.screen, g.visual_id);
     if (!create || !config) return false;
     const int attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
                               3,
@@ -140,19 +159,20 @@ class GlxSystem final : public WindowSystem {
     GLXContext context = create(d, config, static_cast<GLXContext>(c.handle), True, attributes);
     if (!trap.ok() || !context) return false;
     c.private_context = context;
-    c.config = config;
+    g.config = config;
     return true;
   }
 
   bool make_private_current(ContextRecord& c) override {
     const RealCall real;
-    return REAL(glXMakeContextCurrent)(display_of(c), c.draw, c.draw,
+    return REAL(glXMakeContextCurrent)(display_of(c), glx(c).draw, glx(c).draw,
                                        static_cast<GLXContext>(c.private_context));
   }
 
   void make_program_current(ContextRecord& c) override {
     const RealCall real;
-    REAL(glXMakeContextCurrent)(display_of(c), c.draw, c.read, static_cast<GLXContext>(c.handle));
+    REAL(glXMakeContextCurrent)
+    (display_of(c), glx(c).draw, glx(c).read, static_cast<GLXContext>(c.handle));
   }
 
   void destroy_private(ContextRecord& c) override {
@@ -163,11 +183,12 @@ class GlxSystem final : public WindowSystem {
 
   bool drawable_size(ContextRecord& c, int& width, int& height) override {
     auto geometry = REAL(XGetGeometry);
-    if (!geometry || !c.draw) return false;
+    const GLXDrawable draw = glx(c).draw;
+    if (!geometry || !draw) return false;
     Window root;
     int x, y;
     unsigned w = 0, h = 0, border, depth;
-    if (!geometry(display_of(c), x_window_of(c.draw), &root, &x, &y, &w, &h, &border, &depth))
+    if (!geometry(display_of(c), x_window_of(draw), &root, &x, &y, &w, &h, &border, &depth))
       return false;
     width = static_cast<int>(w);
     height = static_cast<int>(h);
@@ -180,9 +201,9 @@ class GlxSystem final : public WindowSystem {
     auto property = REAL(XGetWindowProperty);
     auto fetch_name = REAL(XFetchName);
     auto free = REAL(XFree);
-    if (!intern || !property || !fetch_name || !free || !c.draw) return std::nullopt;
+    if (!intern || !property || !fetch_name || !free || !glx(c).draw) return std::nullopt;
     Display* d = display_of(c);
-    const Window window = x_window_of(c.draw);
+    const Window window = x_window_of(glx(c).draw);
     XErrorTrap trap(d);
     std::optional<std::string> title;
     Atom type = None;
@@ -205,9 +226,9 @@ class GlxSystem final : public WindowSystem {
     const RealCall real;
     if (msc_swap) {
       msc_swap->result = REAL_AS(PFNGLXSWAPBUFFERSMSCOMLPROC, glXSwapBuffersMscOML)(
-          display_of(c), c.draw, msc_swap->target, msc_swap->divisor, msc_swap->remainder);
+          display_of(c), glx(c).draw, msc_swap->target, msc_swap->divisor, msc_swap->remainder);
     } else {
-      REAL(glXSwapBuffers)(display_of(c), c.draw);
+      REAL(glXSwapBuffers)(display_of(c), glx(c).draw);
     }
   }
 
@@ -237,11 +258,12 @@ void record_context(GLXContext context, Display* d, GLXFBConfig config, XVisualI
   if (!context) return;
   ContextRecord& c = add_context(Api::Glx, context);
   c.system = &glx_system();
-  c.display = d;
-  c.config = config;
+  auto state = std::make_unique<GlxState>();
+  state->display = d;
+  state->config = config;
   if (visual) {
-    c.visual_id = visual->visualid;
-    c.screen = visual->screen;
+    state->visual_id = visual->visualid;
+    state->screen = visual->screen;
     auto get = REAL(glXGetConfig);
     FramebufferFormat& f = c.format;
     int v = 0;
@@ -258,6 +280,7 @@ void record_context(GLXContext context, Display* d, GLXFBConfig config, XVisualI
   } else {
     c.format = format_of_config(d, config);
   }
+  c.system_state = std::move(state);
   log(LogLevel::Debug, "GLX context " + std::to_string(c.number) + " created");
 }
 
@@ -274,15 +297,16 @@ Bool make_current(Display* d, GLXDrawable draw, GLXDrawable read, GLXContext con
   make_current_record(c);
   if (!c || c->pass_through) return ok;
   try {
-    const bool changed = c->draw != draw || !c->drawable_checked;
-    c->display = d;
-    c->draw = draw;
-    c->read = read;
+    GlxState& g = glx(*c);
+    const bool changed = g.draw != draw || !g.drawable_checked;
+    g.display = d;
+    g.draw = draw;
+    g.read = read;
     if (changed) {
-      c->drawable_is_window = settings().enabled && is_window(d, draw);
-      c->drawable_checked = true;
+      g.drawable_is_window = settings().enabled && is_window(d, draw);
+      g.drawable_checked = true;
     }
-    on_made_current(*c, c->drawable_is_window);
+    on_made_current(*c, g.drawable_is_window, draw);
   } catch (...) {
     c->pass_through = true;
   }
@@ -353,7 +377,7 @@ namespace {
 // The frame boundary of a swap of `drawable`: true when the tone-mapped frame was presented.
 bool present_swap(Display* d, GLXDrawable drawable) {
   ContextRecord* c = current_context();
-  return c && c->draw == drawable && c->display == static_cast<void*>(d) &&
+  return c && c->api == Api::Glx && glx(*c).draw == drawable && glx(*c).display == d &&
          present_if_redirected(c);
 }
 

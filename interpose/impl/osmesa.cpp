@@ -1,6 +1,9 @@
 // OSMesa: no window and no swap. A frame ends at glFinish (HDRSHIM_OSMESA_FRAME adds glFlush
 // and re-MakeCurrent); the tone-mapped frame is in the program's own buffer before that call
 // returns, written by a private GL 3.3 core context made current on the same buffer.
+#include <cstdint>
+#include <memory>
+
 #include "context.hpp"
 #include "hooks_internal.hpp"
 #include "log.hpp"
@@ -17,6 +20,18 @@ tonemap::gpu::ProcAddress osmesa_loader(const char* name) {
   return get ? reinterpret_cast<tonemap::gpu::ProcAddress>(get(name)) : nullptr;
 }
 
+// What OSMesa keeps of a context: its pixel format and the program's buffer it is current on.
+struct OsmesaState final : WindowSystemState {
+  GLenum format = 0;  // OSMESA_RGBA, ...
+  void* buffer = nullptr;
+  GLenum buffer_type = 0;
+  int width = 0, height = 0;
+};
+
+OsmesaState& osmesa(ContextRecord& c) {
+  return static_cast<OsmesaState&>(*c.system_state);  // OSMesa records are made with one
+}
+
 class OsmesaSystem final : public WindowSystem {
  public:
   const char* name() const override { return "OSMesa"; }
@@ -25,7 +40,7 @@ class OsmesaSystem final : public WindowSystem {
     auto create = REAL(OSMesaCreateContextAttribs);
     if (!create) return false;
     const int attributes[] = {OSMESA_FORMAT,
-                              static_cast<int>(c.osmesa_format),
+                              static_cast<int>(osmesa(c).format),
                               OSMESA_DEPTH_BITS,
                               0,
                               OSMESA_STENCIL_BITS,
@@ -49,19 +64,20 @@ class OsmesaSystem final : public WindowSystem {
   bool make_private_current(ContextRecord& c) override {
     GLint y_up = 1;
     if (auto get = REAL(OSMesaGetIntegerv)) get(OSMESA_Y_UP, &y_up);
+    const OsmesaState& o = osmesa(c);
     const RealCall real;
-    if (!REAL(OSMesaMakeCurrent)(static_cast<OSMesaContext>(c.private_context), c.buffer,
-                                 c.buffer_type, c.buffer_width, c.buffer_height))
+    if (!REAL(OSMesaMakeCurrent)(static_cast<OSMesaContext>(c.private_context), o.buffer,
+                                 o.buffer_type, o.width, o.height))
       return false;
     if (auto store = REAL(OSMesaPixelStore)) store(OSMESA_Y_UP, y_up);  // rows as the program's
     return true;
   }
 
   void make_program_current(ContextRecord& c) override {
+    const OsmesaState& o = osmesa(c);
     const RealCall real;
     REAL(OSMesaMakeCurrent)
-    (static_cast<OSMesaContext>(c.handle), c.buffer, c.buffer_type, c.buffer_width,
-     c.buffer_height);
+    (static_cast<OSMesaContext>(c.handle), o.buffer, o.buffer_type, o.width, o.height);
   }
 
   void destroy_private(ContextRecord& c) override {
@@ -70,12 +86,20 @@ class OsmesaSystem final : public WindowSystem {
   }
 
   bool drawable_size(ContextRecord& c, int& width, int& height) override {
-    width = c.buffer_width;
-    height = c.buffer_height;
-    return c.buffer != nullptr;
+    const OsmesaState& o = osmesa(c);
+    width = o.width;
+    height = o.height;
+    return o.buffer != nullptr;
   }
 
   void present(ContextRecord& c) override { c.private_gl.Finish(); }
+
+  // No swap: glFinish ends a frame, and glFlush where HDRSHIM_OSMESA_FRAME says so. The
+  // buffer is never a window's front buffer.
+  FlushEnds flush_ends(bool finish) const override {
+    const OsmesaTriggers& t = settings().osmesa;
+    return (finish ? t.finish : t.flush) ? FlushEnds::Frame : FlushEnds::Nothing;
+  }
 
   tonemap::gpu::ProcLoader loader() const override { return osmesa_loader; }
 };
@@ -87,9 +111,11 @@ OsmesaSystem& osmesa_system() {
 
 OSMesaContext record(OSMesaContext context, GLenum format, int depth, int stencil) {
   if (!context || RealCall::active()) return context;
+  auto state = std::make_unique<OsmesaState>();
+  state->format = format;
   ContextRecord& c = add_context(Api::OSMesa, context);
   c.system = &osmesa_system();
-  c.osmesa_format = format;
+  c.system_state = std::move(state);
   c.format.double_buffered = false;
   c.format.depth = depth;
   c.format.stencil = stencil;
@@ -98,19 +124,6 @@ OSMesaContext record(OSMesaContext context, GLenum format, int depth, int stenci
 }
 
 }  // namespace
-
-// The OSMesa frame boundaries, from the GL hooks.
-bool osmesa_frame_end(bool finish) {
-  ContextRecord* c = current_context();
-  if (!c || c->api != Api::OSMesa || !c->redirected || RealCall::active()) return false;
-  const OsmesaTriggers& t = settings().osmesa;
-  if (!(finish ? t.finish : t.flush)) return false;
-  try {
-    return present_frame(*c);
-  } catch (...) {
-    return false;
-  }
-}
 
 OSMesaContext hook_OSMesaCreateContext(GLenum format, OSMesaContext share) {
   OSMesaContext context;
@@ -177,11 +190,12 @@ GLboolean hook_OSMesaMakeCurrent(OSMesaContext context, void* buffer, GLenum typ
   make_current_record(c);
   if (!c || c->pass_through) return ok;
   try {
-    c->buffer = buffer;
-    c->buffer_type = type;
-    c->buffer_width = width;
-    c->buffer_height = height;
-    on_made_current(*c, buffer != nullptr);
+    OsmesaState& o = osmesa(*c);
+    o.buffer = buffer;
+    o.buffer_type = type;
+    o.width = width;
+    o.height = height;
+    on_made_current(*c, buffer != nullptr, reinterpret_cast<std::uintptr_t>(buffer));
   } catch (...) {
     c->pass_through = true;
   }

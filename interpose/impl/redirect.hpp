@@ -2,6 +2,7 @@
 // when it becomes current, at each frame boundary, and when anything fails.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "context.hpp"
@@ -24,29 +25,10 @@ class ErrorStash {
 // An error the program's glGetError is to see, as if its last call had raised it.
 void raise_program_error(ContextRecord& c, GLenum error);
 
-// The depth/stencil renderbuffer format matching the program's visual, and where it attaches;
-// false when the visual has neither.
-bool depth_stencil_format(const FramebufferFormat& f, GLenum& format, GLenum& attachment);
-
-// Clears and blits obey the first viewport's scissor only: this turns that one off for our
-// clears and blits and back, leaving the program's other viewports' scissor state alone.
-class ScissorOff {
- public:
-  explicit ScissorOff(const GladGLContext& gl);
-  ~ScissorOff();
-  ScissorOff(const ScissorOff&) = delete;
-  ScissorOff& operator=(const ScissorOff&) = delete;
-
- private:
-  const GladGLContext& gl_;
-  bool indexed_;
-  GLboolean was_;
-};
-
 // After the program's context `c` became current on a drawable: redirects a window's default
 // framebuffer into ours (creating or resizing it), or leaves a pbuffer, pixmap or no
-// drawable alone.
-void on_made_current(ContextRecord& c, bool window);
+// drawable alone. `drawable` tells drawables apart (what is said of one is said once).
+void on_made_current(ContextRecord& c, bool window, std::uintptr_t drawable);
 
 // The frame boundary: tone-maps the frame into the drawable in the private context and
 // presents it there. False when the frame was not presented (the caller then does the real
@@ -84,16 +66,6 @@ bool compiling_display_list(ContextRecord& c);
 // that a window resized since the last frame (the program handled the event) gets a float
 // framebuffer of the new size before anything is drawn, whatever viewport the program sets.
 void follow_drawable_at_clear(ContextRecord& c);
-
-// Frees the private side (the pipeline and the private context) without GL calls in the
-// program's context: for destruction.
-void release_private(ContextRecord& c);
-
-// The program destroys its context: our side of it goes now (no GL call in its context), the
-// record once no thread has it current.
-void forget_context(void* handle);
-// Makes `next` this thread's current record, releasing a destroyed one nothing has current.
-void make_current_record(ContextRecord* next);
 
 // Loads the real GL entry points of the program's context (current on this thread).
 bool load_program_gl(ContextRecord& c);

@@ -11,6 +11,7 @@
 #include "gl_hook_support.hpp"
 #include "hooks_internal.hpp"
 #include "redirect.hpp"
+#include "scissor_off.hpp"
 
 namespace hdrshim {
 
@@ -24,56 +25,18 @@ struct Region {
   GLsizei width, height;
 };
 
-// Creates or resizes a renderbuffer of ours to the window's size and attaches it to
-// `framebuffer`, keeping the program's renderbuffer binding. `made_*` is the size it has.
-void size_renderbuffer(ContextRecord& c, GLuint& renderbuffer, int& made_width, int& made_height,
-                       GLenum format, GLuint framebuffer, GLenum attachment) {
-  if (renderbuffer && made_width == c.width && made_height == c.height) return;
-  GladGLContext& gl = c.app_gl;
-  GLint bound = 0;
-  gl.GetIntegerv(GL_RENDERBUFFER_BINDING, &bound);
-  if (!renderbuffer) gl.GenRenderbuffers(1, &renderbuffer);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffer);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, format, c.width, c.height);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(bound));
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-  gl.FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, attachment, GL_RENDERBUFFER, renderbuffer);
-  made_width = c.width;
-  made_height = c.height;
-}
-
-// The resolve framebuffer's depth/stencil, sized with the window; false when the visual has
-// none. Kept in step once made: a smaller stale attachment would clip colour resolves too.
-bool size_resolve_depth_stencil(ContextRecord& c) {
-  GLenum format = 0, attachment = 0;
-  if (!depth_stencil_format(c.format, format, attachment)) return false;
-  size_renderbuffer(c, c.resolve_depth_stencil, c.resolve_depth_width, c.resolve_depth_height,
-                    format, c.resolve_framebuffer, attachment);
-  return true;
-}
-
-// An sRGB window surface stores encoded bytes: so does its copy (ES blits encode into sRGB).
-// The context may since be current on a surface of the other kind.
-void size_bytes(ContextRecord& c) {
-  const GLenum format = c.egl_srgb_surface ? GL_SRGB8_ALPHA8 : GL_RGBA8;
-  if (!c.bytes_framebuffer) c.app_gl.GenFramebuffers(1, &c.bytes_framebuffer);
-  if (c.bytes_format != format) c.bytes_width = 0;
-  size_renderbuffer(c, c.bytes_color, c.bytes_width, c.bytes_height, format, c.bytes_framebuffer,
-                    GL_COLOR_ATTACHMENT0);
-  c.bytes_format = format;
-}
-
 class WindowSource {
  public:
   // `buffers`: which of the window's buffers the call reads (GL_*_BUFFER_BIT). `by_name`: the
   // call names the window (direct state access with framebuffer 0) whatever is bound.
   WindowSource(ContextRecord* c, Region r, GLbitfield buffers, bool by_name = false) {
-    if (!c || (!by_name && c->logical_read != 0)) return;
+    if (!c || (!by_name && c->program.logical_read != 0)) return;
     if (c->gles) buffers &= GL_COLOR_BUFFER_BIT;  // ES reads and copies colour only
     // Without a read buffer colour reads fail as they would on the window: left to GL.
-    const bool no_read_buffer = c->read_buffer == GL_NONE;
+    const bool no_read_buffer = c->program.read_buffer == GL_NONE;
     if (no_read_buffer) buffers &= ~GL_COLOR_BUFFER_BIT;
-    const bool multisampled = c->samples > 1 && c->resolve_framebuffer;
+    RedirectedFramebuffer& ours = c->framebuffer;
+    const bool multisampled = ours.samples() > 1 && ours.resolve_framebuffer();
     const bool bytes = c->gles && buffers;
     // Display lists compile some of our calls (scissor, enables) but run the blits now.
     if ((!multisampled && !bytes) || !buffers || compiling_display_list(*c)) return;
@@ -89,33 +52,33 @@ class WindowSource {
     const auto clip = [](long long v, int size) {
       return static_cast<GLint>(std::clamp<long long>(v, 0, size));
     };
-    const GLint x0 = clip(r.x, c->width),
-                x1 = clip(static_cast<long long>(r.x) + r.width, c->width);
-    const GLint y0 = clip(r.y, c->height),
-                y1 = clip(static_cast<long long>(r.y) + r.height, c->height);
+    const GLint x0 = clip(r.x, ours.width()),
+                x1 = clip(static_cast<long long>(r.x) + r.width, ours.width());
+    const GLint y0 = clip(r.y, ours.height()),
+                y1 = clip(static_cast<long long>(r.y) + r.height, ours.height());
     const auto blit = [&](GLuint from, GLuint into, GLbitfield mask) {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from);
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, into);
       if (mask && x1 > x0 && y1 > y0)
         gl.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, mask, GL_NEAREST);
     };
-    GLuint source = c->framebuffer;
+    GLuint source = ours.name();
     if (multisampled) {
       GLbitfield resolved = buffers & GL_COLOR_BUFFER_BIT;
-      if ((c->resolve_depth_stencil || (buffers & ~GL_COLOR_BUFFER_BIT)) &&
-          size_resolve_depth_stencil(*c))
+      if ((ours.has_resolve_depth_stencil() || (buffers & ~GL_COLOR_BUFFER_BIT)) &&
+          ours.size_resolve_depth_stencil(gl, c->format))
         resolved |= buffers & (GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-      blit(c->framebuffer, c->resolve_framebuffer, resolved);
-      source = c->resolve_framebuffer;
+      blit(ours.name(), ours.resolve_framebuffer(), resolved);
+      source = ours.resolve_framebuffer();
     }
     if (bytes) {
-      size_bytes(*c);
-      if (source != c->framebuffer) {
+      ours.size_bytes(gl, c->format.srgb_surface);
+      if (source != ours.name()) {
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, source);
         gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
       }
-      blit(source, c->bytes_framebuffer, GL_COLOR_BUFFER_BIT);
-      source = c->bytes_framebuffer;
+      blit(source, ours.bytes_framebuffer(), GL_COLOR_BUFFER_BIT);
+      source = ours.bytes_framebuffer();
     }
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, source);
@@ -135,7 +98,7 @@ class WindowSource {
   }
 
   // What a call naming the window's framebuffer reads now.
-  GLuint framebuffer(const ContextRecord& c) const { return c_ ? source_ : c.framebuffer; }
+  GLuint framebuffer(const ContextRecord& c) const { return c_ ? source_ : c.framebuffer.name(); }
 
   WindowSource(const WindowSource&) = delete;
   WindowSource& operator=(const WindowSource&) = delete;
@@ -233,8 +196,8 @@ void hook_glBlitNamedFramebuffer(GLuint read, GLuint draw, GLint sx0, GLint sy0,
   if (!real) return;
   if (!c) return real(read, draw, sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
   const WindowSource source(read == 0 ? c : nullptr, blit_source(sx0, sy0, sx1, sy1), mask, true);
-  real(read == 0 ? source.framebuffer(*c) : read, draw == 0 ? c->framebuffer : draw, sx0, sy0, sx1,
-       sy1, dx0, dy0, dx1, dy1, mask, filter);
+  real(read == 0 ? source.framebuffer(*c) : read, draw == 0 ? c->framebuffer.name() : draw, sx0,
+       sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
 }
 
 void hook_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p) {
