@@ -4,6 +4,12 @@
 # statistics, exports.
 add_subdirectory(programs)
 
+# The implementation's pieces without the front or GL, from its static library (unit/).
+find_package(Threads REQUIRED)
+add_executable(shim_unit_tests unit/context_registry_test.cpp)
+target_link_libraries(shim_unit_tests PRIVATE hdrshim_impl_code GTest::gtest_main Threads::Threads)
+gtest_discover_tests(shim_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 set(XVFB_STATE "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
 add_test(NAME xvfb_start COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh start ${XVFB_STATE})
 add_test(NAME xvfb_stop COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh stop ${XVFB_STATE})
