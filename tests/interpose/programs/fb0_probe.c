@@ -11,6 +11,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "glx_window.h"
+
 static int failures = 0;
 
 static void check(int ok, const char* what) {
@@ -28,11 +30,7 @@ static void no_error(const char* after) {
   }
 }
 
-typedef GLXContext (*CreateContextAttribs)(Display*, GLXFBConfig, GLXContext, Bool, const int*);
-
 int main(void) {
-  Display* d = XOpenDisplay(NULL);
-  if (!d) return 1;
   const int attributes[] = {GLX_DRAWABLE_TYPE,
                             GLX_WINDOW_BIT,
                             GLX_RENDER_TYPE,
@@ -44,27 +42,11 @@ int main(void) {
                             GLX_STENCIL_SIZE,
                             8,
                             None};
-  int n = 0;
-  GLXFBConfig* configs = glXChooseFBConfig(d, DefaultScreen(d), attributes, &n);
-  if (!configs || !n) return 1;
-  XVisualInfo* vi = glXGetVisualFromFBConfig(d, configs[0]);
-  XSetWindowAttributes swa;
-  memset(&swa, 0, sizeof swa);
-  swa.colormap = XCreateColormap(d, RootWindow(d, vi->screen), vi->visual, AllocNone);
-  Window win = XCreateWindow(d, RootWindow(d, vi->screen), 0, 0, 64, 48, 0, vi->depth, InputOutput,
-                             vi->visual, CWColormap, &swa);
-  XMapWindow(d, win);
-  XSync(d, False);
-  CreateContextAttribs create =
-      (CreateContextAttribs)glXGetProcAddressARB((const GLubyte*)"glXCreateContextAttribsARB");
-  const int context_attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
-                                    4,
-                                    GLX_CONTEXT_MINOR_VERSION_ARB,
-                                    5,
-                                    GLX_CONTEXT_PROFILE_MASK_ARB,
-                                    GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB,
-                                    None};
-  GLXContext ctx = create ? create(d, configs[0], NULL, True, context_attributes) : NULL;
+  struct glx_window window;
+  if (!glx_window_open(&window, "fb0_probe", attributes, 64, 48, NULL)) return 1;
+  Display* d = window.display;
+  const Window win = window.window;
+  GLXContext ctx = glx_window_context(&window, 4, 5, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB);
   if (!ctx || !glXMakeCurrent(d, win, ctx)) return 1;
   GLint v = 0;
 
@@ -196,8 +178,7 @@ int main(void) {
   no_error("the swap");
   glXMakeCurrent(d, None, NULL);
   glXDestroyContext(d, ctx);
-  XDestroyWindow(d, win);
-  XCloseDisplay(d);
+  glx_window_close(&window);
   if (!failures) printf("fb0_probe: every check holds\n");
   return failures ? 1 : 0;
 }

@@ -18,6 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "glx_window.h"
+
 static int fail(const char* what) {
   fprintf(stderr, "glx_scene: %s\n", what);
   return 1;
@@ -50,19 +52,15 @@ static const char* fragment_source =
     "out vec4 o;\n"
     "void main() { o = vec4(colour, 1.0); }\n";
 
-typedef GLXContext (*CreateContextAttribs)(Display*, GLXFBConfig, GLXContext, Bool, const int*);
-
 int main(int argc, char** argv) {
   const int core = argc > 1 && strcmp(argv[1], "core") == 0;
   const int msaa = argc > 1 && strcmp(argv[1], "msaa") == 0;
-  const int glx_window = argc > 1 && strcmp(argv[1], "glxwindow") == 0; /* as GLFW does */
+  const int use_glx_window = argc > 1 && strcmp(argv[1], "glxwindow") == 0; /* as GLFW does */
   const int frames = argc > 2 ? atoi(argv[2]) : 5;
   /* Negative: the viewport is set after the frame's clear, as programs that set it lazily do. */
   const int resize_arg = argc > 3 ? atoi(argv[3]) : 0;
   const int resize_every = abs(resize_arg), viewport_after_clear = resize_arg < 0;
   const int cycles = argc > 4 ? atoi(argv[4]) : 1;
-  Display* d = XOpenDisplay(NULL);
-  if (!d) return fail("cannot open the X display");
   int w = 96, h = 64;
   /* clang-format off */
   const int visual_attributes[] = {
@@ -72,37 +70,20 @@ int main(int argc, char** argv) {
       GLX_SAMPLE_BUFFERS, msaa ? 1 : 0, GLX_SAMPLES, msaa ? 4 : 0,
       None};
   /* clang-format on */
-  int n = 0;
-  GLXFBConfig* configs = glXChooseFBConfig(d, DefaultScreen(d), visual_attributes, &n);
-  if (!configs || n == 0) return fail("no FBConfig");
-  XVisualInfo* vi = glXGetVisualFromFBConfig(d, configs[0]);
-  XSetWindowAttributes swa;
-  memset(&swa, 0, sizeof swa);
-  swa.colormap = XCreateColormap(d, RootWindow(d, vi->screen), vi->visual, AllocNone);
-  Window win = XCreateWindow(d, RootWindow(d, vi->screen), 0, 0, w, h, 0, vi->depth, InputOutput,
-                             vi->visual, CWColormap, &swa);
-  XStoreName(d, win, "glx_scene");
-  XMapWindow(d, win);
-  XSync(d, False);
+  struct glx_window window;
+  if (!glx_window_open(&window, "glx_scene", visual_attributes, w, h, "glx_scene")) return 1;
+  Display* d = window.display;
+  const Window win = window.window;
   for (int cycle = 0; cycle < cycles; ++cycle) { /* contexts destroyed and recreated */
     GLXContext ctx;
     if (core) {
-      CreateContextAttribs create =
-          (CreateContextAttribs)glXGetProcAddressARB((const GLubyte*)"glXCreateContextAttribsARB");
-      const int attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
-                                3,
-                                GLX_CONTEXT_MINOR_VERSION_ARB,
-                                3,
-                                GLX_CONTEXT_PROFILE_MASK_ARB,
-                                GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
-                                None};
-      ctx = create ? create(d, configs[0], NULL, True, attributes) : NULL;
+      ctx = glx_window_context(&window, 3, 3, GLX_CONTEXT_CORE_PROFILE_BIT_ARB);
     } else {
-      ctx = glXCreateContext(d, vi, NULL, True);
+      ctx = glXCreateContext(d, window.visual, NULL, True);
     }
     if (!ctx) return fail("cannot create the context");
     GLXDrawable drawable = win;
-    if (glx_window) drawable = glXCreateWindow(d, configs[0], win, NULL);
+    if (use_glx_window) drawable = glXCreateWindow(d, window.config, win, NULL);
     if (!glXMakeContextCurrent(d, drawable, drawable, ctx)) return fail("MakeCurrent failed");
 
     GLuint program = 0, vao = 0, vbo = 0;
@@ -177,10 +158,9 @@ int main(int argc, char** argv) {
       if (glGetError() != GL_NO_ERROR) return fail("a GL error appeared");
     }
     glXMakeCurrent(d, None, NULL);
-    if (glx_window) glXDestroyWindow(d, drawable);
+    if (use_glx_window) glXDestroyWindow(d, drawable);
     glXDestroyContext(d, ctx);
   }
-  XDestroyWindow(d, win);
-  XCloseDisplay(d);
+  glx_window_close(&window);
   return 0;
 }

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "glx_window.h"
+
 namespace {
 
 using Snapshot = std::map<std::string, std::vector<double>>;
@@ -362,15 +364,11 @@ int fail(const char* what) {
   return 1;
 }
 
-typedef GLXContext (*CreateContextAttribs)(Display*, GLXFBConfig, GLXContext, Bool, const int*);
-
 }  // namespace
 
 int main(int argc, char** argv) {
   compatibility = !(argc > 1 && std::strcmp(argv[1], "core") == 0);
   const int frames = argc > 2 ? std::atoi(argv[2]) : 6;
-  Display* d = XOpenDisplay(nullptr);
-  if (!d) return fail("cannot open the X display");
   const int attributes[] = {GLX_DRAWABLE_TYPE,
                             GLX_WINDOW_BIT,
                             GLX_RENDER_TYPE,
@@ -382,27 +380,13 @@ int main(int argc, char** argv) {
                             GLX_STENCIL_SIZE,
                             8,
                             None};
-  int n = 0;
-  GLXFBConfig* configs = glXChooseFBConfig(d, DefaultScreen(d), attributes, &n);
-  if (!configs || n == 0) return fail("no FBConfig");
-  XVisualInfo* vi = glXGetVisualFromFBConfig(d, configs[0]);
-  XSetWindowAttributes swa{};
-  swa.colormap = XCreateColormap(d, RootWindow(d, vi->screen), vi->visual, AllocNone);
-  Window win = XCreateWindow(d, RootWindow(d, vi->screen), 0, 0, 64, 48, 0, vi->depth, InputOutput,
-                             vi->visual, CWColormap, &swa);
-  XMapWindow(d, win);
-  XSync(d, False);
-  auto create = reinterpret_cast<CreateContextAttribs>(
-      glXGetProcAddressARB(reinterpret_cast<const GLubyte*>("glXCreateContextAttribsARB")));
-  const int context_attributes[] = {
-      GLX_CONTEXT_MAJOR_VERSION_ARB,
-      4,
-      GLX_CONTEXT_MINOR_VERSION_ARB,
-      5,
-      GLX_CONTEXT_PROFILE_MASK_ARB,
-      compatibility ? GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB : GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
-      None};
-  GLXContext ctx = create ? create(d, configs[0], nullptr, True, context_attributes) : nullptr;
+  glx_window window;
+  if (!glx_window_open(&window, "state_probe", attributes, 64, 48, nullptr)) return 1;
+  Display* d = window.display;
+  const Window win = window.window;
+  GLXContext ctx = glx_window_context(
+      &window, 4, 5,
+      compatibility ? GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB : GLX_CONTEXT_CORE_PROFILE_BIT_ARB);
   if (!ctx || !glXMakeCurrent(d, win, ctx)) return fail("cannot make a 4.5 context current");
   GLuint fbos[2], color[2];
   glGenFramebuffers(2, fbos);
@@ -448,7 +432,6 @@ int main(int argc, char** argv) {
   std::printf("state_probe: %zu pieces of state unchanged across %d swaps\n", pieces, frames);
   glXMakeCurrent(d, None, nullptr);
   glXDestroyContext(d, ctx);
-  XDestroyWindow(d, win);
-  XCloseDisplay(d);
+  glx_window_close(&window);
   return 0;
 }

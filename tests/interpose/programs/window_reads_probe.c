@@ -17,6 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "glx_window.h"
+
 enum { kWidth = 64, kHeight = 48 };
 
 static int failures = 0;
@@ -256,11 +258,7 @@ static void check_clamping(void) {
   no_error("colour clamping");
 }
 
-typedef GLXContext (*CreateContextAttribs)(Display*, GLXFBConfig, GLXContext, Bool, const int*);
-
 int main(void) {
-  Display* d = XOpenDisplay(NULL);
-  if (!d) return 1;
   const int attributes[] = {GLX_DRAWABLE_TYPE,
                             GLX_WINDOW_BIT,
                             GLX_RENDER_TYPE,
@@ -276,31 +274,13 @@ int main(void) {
                             GLX_SAMPLES,
                             4,
                             None};
-  int n = 0, samples = 0;
-  GLXFBConfig* configs = glXChooseFBConfig(d, DefaultScreen(d), attributes, &n);
-  if (!configs || !n) {
-    fprintf(stderr, "window_reads_probe: no multisampled config\n");
-    return 1;
-  }
-  glXGetFBConfigAttrib(d, configs[0], GLX_SAMPLES, &samples);
-  XVisualInfo* vi = glXGetVisualFromFBConfig(d, configs[0]);
-  XSetWindowAttributes swa;
-  memset(&swa, 0, sizeof swa);
-  swa.colormap = XCreateColormap(d, RootWindow(d, vi->screen), vi->visual, AllocNone);
-  Window win = XCreateWindow(d, RootWindow(d, vi->screen), 0, 0, kWidth, kHeight, 0, vi->depth,
-                             InputOutput, vi->visual, CWColormap, &swa);
-  XMapWindow(d, win);
-  XSync(d, False);
-  CreateContextAttribs create =
-      (CreateContextAttribs)glXGetProcAddressARB((const GLubyte*)"glXCreateContextAttribsARB");
-  const int context_attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
-                                    4,
-                                    GLX_CONTEXT_MINOR_VERSION_ARB,
-                                    5,
-                                    GLX_CONTEXT_PROFILE_MASK_ARB,
-                                    GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB,
-                                    None};
-  GLXContext ctx = create ? create(d, configs[0], NULL, True, context_attributes) : NULL;
+  struct glx_window window;
+  if (!glx_window_open(&window, "window_reads_probe", attributes, kWidth, kHeight, NULL)) return 1;
+  Display* d = window.display;
+  const Window win = window.window;
+  int samples = 0;
+  glXGetFBConfigAttrib(d, window.config, GLX_SAMPLES, &samples);
+  GLXContext ctx = glx_window_context(&window, 4, 5, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB);
   if (!ctx || !glXMakeCurrent(d, win, ctx)) return 1;
   PFNGLXSWAPBUFFERSMSCOMLPROC swap_msc =
       (PFNGLXSWAPBUFFERSMSCOMLPROC)glXGetProcAddressARB((const GLubyte*)"glXSwapBuffersMscOML");
@@ -331,8 +311,7 @@ int main(void) {
 
   glXMakeCurrent(d, None, NULL);
   glXDestroyContext(d, ctx);
-  XDestroyWindow(d, win);
-  XCloseDisplay(d);
+  glx_window_close(&window);
   if (!failures) printf("window_reads_probe: every check holds\n");
   return failures ? 1 : 0;
 }
