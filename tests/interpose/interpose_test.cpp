@@ -1,6 +1,5 @@
 // libhdrshim.so end to end: real programs run under the shim, checked from the outside.
 #include <gtest/gtest.h>
-#include <stb/stb_image.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
@@ -20,6 +19,7 @@
 #include <vector>
 
 #include "hooks.h"
+#include "shim_test_support.hpp"
 #include "test_support.hpp"
 #include "tonemap/encode.hpp"
 #include "tonemap/io.hpp"
@@ -27,131 +27,7 @@
 
 namespace {
 
-using Env = std::map<std::string, std::string>;
-
-std::string program(const std::string& name) {
-  return std::string(PROGRAMS_DIR) + "/" + name;
-}
-
-std::string x_display() {
-  std::ifstream in(XVFB_DISPLAY_FILE);
-  std::string number;
-  in >> number;
-  return number.empty() ? "" : ":" + number;
-}
-
-// Runs `command` with `env` added (and DISPLAY set to the tests' Xvfb); `shim` preloads us.
-test::CommandResult run_with(const Env& env, const std::string& command, bool shim = true) {
-  std::string line = "env DISPLAY=" + test::quote(x_display());
-  if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);
-  for (const auto& [name, value] : env) line += " " + name + "=" + test::quote(value);
-  return test::run(line + " " + command);
-}
-
-struct Rgb8 {
-  int width = 0, height = 0;
-  std::vector<unsigned char> data;  // RGB, rows top-down
-};
-
-Rgb8 read_ppm(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string magic;
-  int max = 0;
-  Rgb8 out;
-  in >> magic >> out.width >> out.height >> max;
-  in.get();
-  out.data.resize(static_cast<size_t>(out.width) * out.height * 3);
-  in.read(reinterpret_cast<char*>(out.data.data()), static_cast<std::streamsize>(out.data.size()));
-  if (magic != "P6" || !in) ADD_FAILURE() << path << " is not a whole PPM";
-  return out;
-}
-
-Rgb8 read_png8(const std::string& path) {
-  Rgb8 out;
-  int channels = 0;
-  unsigned char* pixels = stbi_load(path.c_str(), &out.width, &out.height, &channels, 3);
-  if (!pixels) {
-    ADD_FAILURE() << "cannot read " << path;
-    return out;
-  }
-  out.data.assign(pixels, pixels + static_cast<size_t>(out.width) * out.height * 3);
-  stbi_image_free(pixels);
-  return out;
-}
-
-// The double-precision reference of what the shim does to a captured frame: the global
-// operator with the frame's own log-average as the key luminance (the adaptation has converged
-// on a still scene), or with `key` when given, and sRGB 8-bit encoding without dither.
-Rgb8 reference_of(const tonemap::Image& input, int zones = 0, double key = 0) {
-  tonemap::ToneMapParams params;
-  params.zones = zones;
-  tonemap::KeyLuminance key_luminance;
-  if (key > 0) key_luminance = [key](double) { return key; };
-  const tonemap::Image8 encoded =
-      tonemap::encode_srgb8(tonemap::tone_map(input, params, key_luminance).image);
-  Rgb8 out{encoded.width, encoded.height, {}};
-  for (size_t i = 0; i < encoded.pixels(); ++i) {
-    for (int c = 0; c < 3; ++c) out.data.push_back(encoded.pixel(i)[c]);
-  }
-  return out;
-}
-
-// Largest difference in 8-bit steps.
-int max_difference(const Rgb8& a, const Rgb8& b) {
-  if (a.width != b.width || a.height != b.height) return 256;
-  int worst = 0;
-  for (size_t i = 0; i < a.data.size(); ++i)
-    worst = std::max(worst, std::abs(a.data[i] - b.data[i]));
-  return worst;
-}
-
-// The capture of `frame` ("DIR/ctxN-frameF"), of whichever context drew it (programs such as
-// SDL create a context of their own first); the newest context wins.
-std::string capture_base(const std::string& dir, int frame) {
-  char suffix[64];
-  std::snprintf(suffix, sizeof suffix, "-frame%06d-input.exr", frame);
-  std::string best;
-  int best_context = -1;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("ctx", 0) != 0 || name.size() < std::strlen(suffix) ||
-        name.compare(name.size() - std::strlen(suffix), std::string::npos, suffix) != 0)
-      continue;
-    const int context = std::atoi(name.c_str() + 3);
-    if (context > best_context) {
-      best_context = context;
-      best = dir + "/" + name.substr(0, name.size() - std::strlen("-input.exr"));
-    }
-  }
-  if (best.empty()) ADD_FAILURE() << "no capture of frame " << frame << " in " << dir;
-  return best;
-}
-
-// Checks a captured frame: the output is the reference tone mapping of the input (to one
-// 8-bit step: GPU float against CPU double at rounding boundaries) and the input is finite.
-void expect_capture_matches_reference(const std::string& dir, int frame, int zones = 0) {
-  const std::string base = capture_base(dir, frame);
-  if (base.empty()) return;
-  const tonemap::Image input = tonemap::read_image(base + "-input.exr");
-  for (float v : input.data) ASSERT_TRUE(std::isfinite(v)) << base << ": non-finite input";
-  const Rgb8 output = read_png8(base + "-output.png");
-  EXPECT_LE(max_difference(reference_of(input, zones), output), 1) << base;
-}
-
-std::vector<std::string> lines_of(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-const Env kExact = {{"HDRSHIM_DITHER", "0"}, {"HDRSHIM_DT", "0.016"}};
-
-Env with(Env env, const Env& more) {
-  for (const auto& [k, v] : more) env[k] = v;
-  return env;
-}
+using namespace shim_test;
 
 // --- Exports and linkage ------------------------------------------------------------------
 
@@ -233,7 +109,7 @@ TEST_F(Osmesa, OutputIsTheReferenceOfWhatWasDrawn) {
   expect_capture_matches_reference(dir.file("capture"), 2);
   // The program's own buffer holds exactly what was captured as the output.
   EXPECT_EQ(max_difference(read_ppm(dir.file("shim.ppm")),
-                           read_png8(dir.file("capture/ctx0-frame000002-output.png"))),
+                           read_image8(dir.file("capture/ctx0-frame000002-output.png"))),
             0);
 }
 
@@ -422,7 +298,7 @@ void Window::expect_resizes_followed(const std::string& resize) {
   for (int f = 0; f < 9; ++f) {
     const std::string base = capture_base(dir.file("capture"), f);
     const tonemap::Image input = tonemap::read_image(base + "-input.exr");
-    const Rgb8 output = read_png8(base + "-output.png");
+    const Rgb8 output = read_image8(base + "-output.png");
     if (input.width != output.width || input.height != output.height) continue;
     EXPECT_NEAR(input.at(input.width - 2, 1), 0.001f, 1e-5f) << "frame " << f << ": no clear";
     double key = 0;  // frame 0: adopted at once
@@ -554,12 +430,8 @@ void expect_real_program_frames(const std::string& dir, int frame) {
   if (base.empty()) return;
   const tonemap::Image input = tonemap::read_image(base + "-input.exr");
   for (float v : input.data) ASSERT_TRUE(std::isfinite(v));
-  const Rgb8 output = read_png8(base + "-output.png");
-  Rgb8 drawn{input.width, input.height, {}};  // pass-through: the program's values, clamped
-  for (float v : input.data)
-    drawn.data.push_back(
-        static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)));
-  EXPECT_GT(max_difference(drawn, output), 16);
+  const Rgb8 output = read_image8(base + "-output.png");
+  EXPECT_GT(max_difference(as_window_bytes(input), output), 16);
 }
 
 TEST_F(Window, Glxgears) {
