@@ -1,7 +1,7 @@
 # The interposer end to end: our own small GLX, EGL, OSMesa, dlopen and SDL2 programs, and
-# Debian's glxgears and glmark2, run under libhdrshim.so (windows on an Xvfb started once as a
-# CTest fixture), checked from the outside: exit codes, captures against the CPU reference,
-# statistics, exports.
+# Debian's glxgears, glmark2 and ioquake3, run under libhdrshim.so (windows on an Xvfb started
+# once as a CTest fixture), checked from the outside: exit codes, captures against the CPU
+# reference, statistics, exports.
 add_subdirectory(programs)
 
 # The implementation's pieces without the front or GL, from its static library (unit/).
@@ -16,7 +16,7 @@ add_test(NAME xvfb_stop COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh stop ${XV
 set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
-add_executable(interpose_tests interpose_test.cpp shim_test_support.cpp)
+add_executable(interpose_tests interpose_test.cpp ioquake3_test.cpp shim_test_support.cpp)
 target_include_directories(interpose_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpose)
 target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_main PkgConfig::STB
                       nlohmann_json::nlohmann_json)
