@@ -62,8 +62,11 @@ hdrshim_test(gpu_tests gpu/global_pipeline_test.cpp gpu/local_pipeline_test.cpp 
              gpu/state_test.cpp gpu/tm_test.cpp)
 target_link_libraries(gpu_tests PRIVATE OpenGL::EGL OpenGL::GL)
 
-add_test(NAME tm_example COMMAND tm_example)
-set_tests_properties(tm_example PROPERTIES PASS_REGULAR_EXPRESSION "frame 55: ")
+# The tm* API's example program against the CPU reference (its statistics and last frame).
+hdrshim_test(tm_example_tests tools/tm_example_test.cpp)
+target_link_libraries(tm_example_tests PRIVATE PkgConfig::STB)
+target_compile_definitions(tm_example_tests PRIVATE TM_EXAMPLE_PATH="$<TARGET_FILE:tm_example>")
+add_dependencies(tm_example_tests tm_example)
 add_subdirectory(interpose)
 
 # CPU memory under LeakSanitizer (gcc's runtime, liblsan): 200 tm* cycles leave nothing of ours.
