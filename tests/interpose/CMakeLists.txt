@@ -16,17 +16,19 @@ add_test(NAME xvfb_stop COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh stop ${XV
 set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
-add_executable(interpose_tests interpose_test.cpp ioquake3_test.cpp shim_test_support.cpp)
+add_executable(interpose_tests interpose_test.cpp ioquake3_test.cpp hdr_scene_test.cpp
+                               shim_test_support.cpp)
 target_include_directories(interpose_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpose)
 target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_main PkgConfig::STB
                       nlohmann_json::nlohmann_json)
-add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher other_interposer osmesa_scene glx_scene
-                 egl_scene dlopen_scene sdl_scene state_probe fb0_probe
+add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher hdr_scene other_interposer
+                 osmesa_scene glx_scene egl_scene dlopen_scene sdl_scene state_probe fb0_probe
                  window_reads_probe)
 target_compile_definitions(interpose_tests PRIVATE
   ${HDRSHIM_TEST_DEFINITIONS}
   SHIM_PATH="$<TARGET_FILE:hdrshim>"
   LAUNCHER_PATH="$<TARGET_FILE:hdrshim_launcher>"
+  HDR_SCENE_PATH="$<TARGET_FILE:hdr_scene>"
   PROGRAMS_DIR="${CMAKE_CURRENT_BINARY_DIR}/programs"
   XVFB_DISPLAY_FILE="${XVFB_STATE}.display")
 if(HDRSHIM_32BIT_BUILT)  # the same programs and shim, 32-bit (cmake/Multilib.cmake)
@@ -37,9 +39,3 @@ if(HDRSHIM_32BIT_BUILT)  # the same programs and shim, 32-bit (cmake/Multilib.cm
 endif()
 gtest_discover_tests(interpose_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED xvfb)
-
-# The demo's scene program under the shim (what scripts/demo runs), headless, short.
-add_test(NAME hdr_scene_under_shim
-  COMMAND $<TARGET_FILE:hdrshim_launcher> --dt 0.0333 --stats ${CMAKE_CURRENT_BINARY_DIR}/hdr_scene.jsonl
-          -- $<TARGET_FILE:hdr_scene> ${CMAKE_CURRENT_BINARY_DIR}/hdr_scene.png 1 30 10)
-set_tests_properties(hdr_scene_under_shim PROPERTIES PASS_REGULAR_EXPRESSION "30 frames, 3 in")
