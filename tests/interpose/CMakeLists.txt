@@ -6,7 +6,7 @@ add_subdirectory(programs)
 
 # The implementation's pieces without the front or GL, from its static library (unit/).
 find_package(Threads REQUIRED)
-add_executable(shim_unit_tests unit/context_registry_test.cpp)
+add_executable(shim_unit_tests unit/context_registry_test.cpp unit/redirected_framebuffer_test.cpp)
 target_link_libraries(shim_unit_tests PRIVATE hdrshim_impl_code GTest::gtest_main Threads::Threads)
 gtest_discover_tests(shim_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
