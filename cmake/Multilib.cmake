@@ -34,10 +34,10 @@ function(hdrshim_add_32bit_build)
               SOURCES "${PROJECT_SOURCE_DIR}/cmake/multilib_check.c"
               COMPILE_DEFINITIONS -m32
               LINK_OPTIONS -m32
-              LINK_LIBRARIES GL EGL GLESv2 OSMesa X11 tiff
+              LINK_LIBRARIES GL EGL GLESv2 OSMesa X11
               OUTPUT_VARIABLE log)
   if(NOT links32 OR NOT exr32)
-    set(why "gcc -m32 cannot link the i386 GL, X11 and TIFF libraries, or OpenEXR's i386 runtime is missing (scripts/setup installs them)")
+    set(why "gcc -m32 cannot link the i386 GL and X11 libraries, or OpenEXR's i386 runtime is missing (scripts/setup installs them)")
     if(HDRSHIM_32BIT STREQUAL "ON")
       message(FATAL_ERROR "HDRSHIM_32BIT=ON, but ${why}")
     endif()

@@ -39,7 +39,7 @@ add_library(hdrshim_impl_code STATIC
   impl/window_reads.cpp
 )
 target_include_directories(hdrshim_impl_code PUBLIC . impl)
-target_link_libraries(hdrshim_impl_code PUBLIC tonemap glad_mx nlohmann_json::nlohmann_json)
+target_link_libraries(hdrshim_impl_code PUBLIC tonemap_gpu tonemap_io glad_mx nlohmann_json::nlohmann_json)
 set_target_properties(hdrshim_impl_code PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                    VISIBILITY_INLINES_HIDDEN ON)
 

@@ -1,5 +1,11 @@
-# libtonemap: the double-precision reference (reference/) and image I/O (io/).
-add_library(tonemap
+# libtonemap in four static libraries, so that each user links what it needs:
+#   tonemap_reference  the double-precision stages and their parameters (no dependency)
+#   tonemap_io         the formats the library reads and writes itself (OpenEXR, stb)
+#   tonemap_files      any image file by its content: tonemap_io plus TIFF (libtiff)
+#   tonemap_gpu        the GPU pipeline and the tm* C API (glad, EGL, OSMesa)
+# `tonemap` is all four. The shim links tonemap_gpu and tonemap_io alone (captures are EXR and
+# PNG): no libtiff in a game's process, and less to install for the 32-bit build.
+add_library(tonemap_reference STATIC
   reference/params.cpp
   reference/luminance.cpp
   reference/log_average.cpp
@@ -13,15 +19,22 @@ add_library(tonemap
   reference/metrics.cpp
   reference/statistics.cpp
   reference/pipeline.cpp
+)
+target_include_directories(tonemap_reference PUBLIC include PRIVATE .)
+
+add_library(tonemap_io STATIC
   io/error.cpp
   io/atomic_file.cpp
   io/exr.cpp
   io/radiance_hdr.cpp
   io/pfm.cpp
   io/png.cpp
-  io/tiff.cpp
   io/stb_codec.cpp
-  io/image_file.cpp
+)
+target_include_directories(tonemap_io PUBLIC include PRIVATE .)
+target_link_libraries(tonemap_io PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+
+add_library(tonemap_gpu STATIC
   gpu/headless_context.cpp
   gpu/program.cpp
   gpu/gl_loader.cpp
@@ -46,5 +59,19 @@ file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" 
      "${PROJECT_SOURCE_DIR}/shaders/*.comp"
      "${PROJECT_SOURCE_DIR}/shaders/*.glsl")
 embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp" ${SHADER_FILES})
-target_include_directories(tonemap PUBLIC include PRIVATE .)
-target_link_libraries(tonemap PRIVATE OpenEXR::OpenEXR PkgConfig::STB TIFF::TIFF glad_mx OpenGL::EGL PkgConfig::OSMESA)
+target_include_directories(tonemap_gpu PUBLIC include PRIVATE .)
+target_link_libraries(tonemap_gpu PUBLIC tonemap_reference PRIVATE glad_mx OpenGL::EGL PkgConfig::OSMESA)
+
+if(HDRSHIM_SHIM_ONLY)
+  return()
+endif()
+
+add_library(tonemap_files STATIC
+  io/tiff.cpp
+  io/image_file.cpp
+)
+target_include_directories(tonemap_files PUBLIC include PRIVATE .)
+target_link_libraries(tonemap_files PUBLIC tonemap_io PRIVATE TIFF::TIFF)
+
+add_library(tonemap INTERFACE)
+target_link_libraries(tonemap INTERFACE tonemap_reference tonemap_io tonemap_files tonemap_gpu)

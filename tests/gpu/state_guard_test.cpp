@@ -31,6 +31,7 @@ TEST_P(GpuState, ProcessingLeavesTheApplicationsStateAndNoError) {
   ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   const Snapshot before = snapshot();
   ASSERT_GE(gl_state::value_count(before), 100u);
+  RecordProperty("values", static_cast<int>(gl_state::value_count(before)));
   ASSERT_NE(before.at("program")[0], 0);
   const tonemap::Image image = tonemap::read_image(test::data_path("hdr/studio.exr"));
   for (const char* zones : {"0", "8", "auto"}) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 
 #include <cmath>
 #include <string>
@@ -17,7 +18,19 @@ namespace {
 
 class TmApi : public ::testing::Test {
  protected:
-  void SetUp() override { context_ = tonemap::gpu::HeadlessContext::create(); }
+  void SetUp() override {
+    context_ = tonemap::gpu::HeadlessContext::create();
+    // The settings are the thread's and outlive tmShutdown: each test starts from the defaults
+    // (tm.h), as it would in a process of its own.
+    tmSetKey(0.18);
+    tmSetZones(0);
+    tmSetEpsilon(0.05);
+    tmSetPhi(8);
+    tmSetSaturation(0.6);
+    tmSetTau(0.1, 0.4);
+    tmSetWhite(0);
+    tmSetPrecision(0);
+  }
   void TearDown() override { tmShutdown(); }
   TMloader loader() const { return reinterpret_cast<TMloader>(context_->loader()); }
   std::unique_ptr<tonemap::gpu::HeadlessContext> context_;
@@ -48,6 +61,7 @@ TEST_F(TmApi, DisableRestoresEveryPieceOfStateAndCompressLeavesItAlone) {
   ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   const gl_state::Snapshot before = gl_state::snapshot();
   ASSERT_GE(gl_state::value_count(before), 100u);
+  RecordProperty("values", static_cast<int>(gl_state::value_count(before)));
   ASSERT_EQ(tmEnable(), TM_OK);
   glClear(GL_COLOR_BUFFER_BIT);  // the program draws with its own state
   ASSERT_EQ(tmCompress(1.0 / 60), TM_OK) << tmGetErrorMessage();
@@ -100,9 +114,26 @@ TEST_F(TmApi, CompressTonemapsWhatWasRendered) {
 // Live GL objects of every kind the library makes, by probing names (Mesa hands out ever
 // larger names, so a freed name is not reused and cannot reveal a leak by itself).
 size_t live_objects() {
-  // Names run high when one process runs every test (ctest runs them one by one).
+  // Up to the newest name of each kind and beyond: names run high when one process runs every
+  // test (a fixed limit made objects made late in such a process invisible).
+  GLuint newest[7] = {};
+  glGenTextures(1, &newest[0]);
+  glGenFramebuffers(1, &newest[1]);
+  glGenRenderbuffers(1, &newest[2]);
+  glGenVertexArrays(1, &newest[3]);
+  glGenQueries(1, &newest[4]);
+  glGenBuffers(1, &newest[5]);
+  newest[6] = glCreateProgram();  // programs and shaders share one name space
+  glDeleteTextures(1, &newest[0]);
+  glDeleteFramebuffers(1, &newest[1]);
+  glDeleteRenderbuffers(1, &newest[2]);
+  glDeleteVertexArrays(1, &newest[3]);
+  glDeleteQueries(1, &newest[4]);
+  glDeleteBuffers(1, &newest[5]);
+  glDeleteProgram(newest[6]);
+  const GLuint limit = *std::max_element(std::begin(newest), std::end(newest)) + 1000;
   size_t n = 0;
-  for (GLuint name = 1; name < 100000; ++name) {
+  for (GLuint name = 1; name < limit; ++name) {
     n += glIsTexture(name) + glIsFramebuffer(name) + glIsRenderbuffer(name) + glIsProgram(name) +
          glIsShader(name) + glIsVertexArray(name) + glIsQuery(name) + glIsBuffer(name);
   }

@@ -58,6 +58,11 @@ void expect_implementation_exports_its_entry_alone(const std::string& shim) {
   const std::string impl =
       std::filesystem::path(shim).replace_filename("libhdrshim_impl.so").string();
   EXPECT_EQ(exports_of(impl), std::set<std::string>{HDRSHIM_IMPL_ENTRY}) << impl;
+  // What it loads into the program's process: GL, OpenEXR and PNG for captures, no libtiff
+  // (hdrtm's read-only format, tonemap_files) and no other image library.
+  const auto readelf = test::run("readelf -d " + test::quote(impl) + " | grep NEEDED");
+  EXPECT_EQ(readelf.output.find("libtiff"), std::string::npos) << readelf.output;
+  EXPECT_NE(readelf.output.find("libOpenEXR"), std::string::npos) << readelf.output;
 }
 
 void expect_depends_on_libc_alone(const std::string& shim) {

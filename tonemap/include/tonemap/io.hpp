@@ -27,6 +27,9 @@ class IoError : public std::runtime_error {
 
 enum class FileFormat { OpenExr, RadianceHdr, Pfm, Png, Tiff };
 
+// tonemap_files (which adds libtiff): detection, read_image and read_tiff. The rest is
+// tonemap_io's, which the shim links alone.
+
 // Detects the format from the file's first bytes (never from its name).
 FileFormat detect_format(const std::string& path);
 // The output format for a file name: .exr, .hdr, .pfm or .png (case-insensitive); TIFF is
