@@ -1,6 +1,9 @@
 # libtonemap: the double-precision reference (reference/) and image I/O (io/).
 add_library(tonemap
   reference/params.cpp
+  reference/parameters.cpp
+  reference/text_values.cpp
+  reference/frame_set.cpp
   reference/luminance.cpp
   reference/log_average.cpp
   reference/global_operator.cpp

@@ -4,18 +4,20 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+
+#include "tonemap/parameters.hpp"
 
 namespace tonemap {
 
 void AdaptationParams::validate() const {
-  // tau = 0 means "adapt at once"; dt_max = +inf disables the cap.
-  if (!(std::isfinite(tau_up) && tau_up >= 0)) {
-    throw std::invalid_argument("tau_up: must be a finite number >= 0");
+  // tau = 0 means "adapt at once"; dt_max = +inf disables the cap (the parameter table's ranges).
+  for (const auto& [id, value] :
+       {std::pair{ParameterId::TauUp, tau_up}, std::pair{ParameterId::TauDown, tau_down},
+        std::pair{ParameterId::DtMax, dt_max}}) {
+    if (const auto problem = check_number(id, value))
+      throw ParameterError(std::string(parameter(id).name) + ": " + *problem);
   }
-  if (!(std::isfinite(tau_down) && tau_down >= 0)) {
-    throw std::invalid_argument("tau_down: must be a finite number >= 0");
-  }
-  if (!(dt_max > 0)) throw std::invalid_argument("dt_max: must be positive (or inf)");
 }
 
 Adaptation::Adaptation(AdaptationParams params) : params_(params) {

@@ -1,33 +1,22 @@
 #include "tonemap/params.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <sstream>
-#include <stdexcept>
+
+#include "tonemap/parameters.hpp"
 
 namespace tonemap {
 
 namespace {
 
-void require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
+// The table's message, named by the parameter: "key: must be finite; expected a number > 0".
+void require(ParameterId id, const std::optional<std::string>& problem) {
+  if (problem) throw ParameterError(std::string(parameter(id).name) + ": " + *problem);
 }
 
 }  // namespace
 
 White White::parse(const std::string& text) {
-  if (text == "inf" || text == "infinity") return White{};
-  if (text == "max") return White{Mode::Max, 0.0};
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  require(!text.empty() && end == text.c_str() + text.size() && errno == 0,
-          "white: expected 'inf', 'max' or a positive number, got '" + text + "'");
-  require(std::isfinite(value) || value > 0, "white: '" + text + "' is not a number");
-  if (std::isinf(value)) return White{};
-  require(value > 0, "white: must be positive, got '" + text + "'");
-  return White{Mode::Value, value};
+  return parse_white(text);
 }
 
 std::string White::to_string() const {
@@ -46,31 +35,21 @@ std::string White::to_string() const {
 }
 
 void ToneMapParams::validate() const {
-  auto finite_positive = [](double v) { return std::isfinite(v) && v > 0; };
-  require(finite_positive(key), "key: must be a positive number");
-  require(zones >= 0 && zones <= kMaxZones, "zones: must be in 0..8");
-  require(!auto_zones || zones >= 1, "zones: auto needs at most 1..8 scales");
-  require(std::isfinite(zone_tolerance) && zone_tolerance > 0 && zone_tolerance <= 1,
-          "zone tolerance: must be in (0, 1]");
-  require(std::isfinite(phi) && phi >= 0 && phi <= 64, "phi: must be in [0, 64]");
-  require(finite_positive(epsilon), "epsilon: must be a positive number");
-  require(std::isfinite(saturation) && saturation >= 0 && saturation <= 4,
-          "saturation: must be in [0, 4]");
-  require(finite_positive(delta), "delta: must be a positive number");
-  require(white.mode != White::Mode::Value || finite_positive(white.value),
-          "white: must be positive");
+  using Id = ParameterId;
+  require(Id::Key, check_number(Id::Key, key));
+  require(Id::Zones, check_zones(zones, auto_zones));
+  require(Id::ZoneTolerance, check_number(Id::ZoneTolerance, zone_tolerance));
+  require(Id::Phi, check_number(Id::Phi, phi));
+  require(Id::Epsilon, check_number(Id::Epsilon, epsilon));
+  require(Id::Saturation, check_number(Id::Saturation, saturation));
+  require(Id::Delta, check_number(Id::Delta, delta));
+  require(Id::White, check_white(white));
 }
 
 void ToneMapParams::set_zones(const std::string& text) {
-  if (text == "auto") {
-    zones = kMaxZones;
-    auto_zones = true;
-    return;
-  }
-  require(text.size() == 1 && text[0] >= '0' && text[0] <= '0' + kMaxZones,
-          "zones: expected 'auto' or 0..8, got '" + text + "'");
-  zones = text[0] - '0';
-  auto_zones = false;
+  const ZoneCount count = parse_zones(text);
+  zones = count.zones;
+  auto_zones = count.automatic;
 }
 
 std::string ToneMapParams::zones_text() const {

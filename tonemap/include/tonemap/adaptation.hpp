@@ -11,7 +11,7 @@ struct AdaptationParams {
   // Largest time step taken (Goodnight et al. section 6.2); +inf disables the cap.
   double dt_max = 0.1;
 
-  // Throws std::invalid_argument naming the first parameter out of range.
+  // Throws ParameterError (a std::invalid_argument) naming the first parameter out of range.
   void validate() const;
 };
 

@@ -14,7 +14,7 @@ struct White {
   Mode mode = Mode::Infinite;
   double value = 0.0;  // in scaled-luminance units, used when mode == Value
 
-  // Parses "inf", "max" or a positive number; throws std::invalid_argument otherwise.
+  // Parses "inf", "max" or a number > 0 (tonemap::parse_white); throws ParameterError.
   static White parse(const std::string& text);
   std::string to_string() const;
 };
@@ -32,10 +32,12 @@ struct ToneMapParams {
   White white;              // burn-out, global operator only
   double delta = 1e-5;      // guard against log(0), Eq. 1
 
-  // Throws std::invalid_argument naming the first parameter out of its range.
+  // Throws ParameterError (a std::invalid_argument) naming the first parameter out of its
+  // range, with the message of the parameter table (parameters.hpp).
   void validate() const;
 
-  // Sets zones from "auto" (up to 8, adaptive) or "0".."8"; throws std::invalid_argument.
+  // Sets zones from "auto" (up to 8, adaptive) or 0..8 (tonemap::parse_zones); throws
+  // ParameterError.
   void set_zones(const std::string& text);
   // "auto" or the number.
   std::string zones_text() const;

@@ -1,0 +1,124 @@
+// Every parameter of the tone mapper and of the shim in one table: its name, HDRSHIM_
+// variable, launcher option, hdrtm option, tm* setter, type, range, default and one line of
+// documentation. The shim's settings, the launcher, hdrtm and the tm* API all read values
+// through it, so a value is accepted by all of them or refused by all with the same message.
+// docs/parameters.md is the table as `hdrtm parameters --markdown` prints it.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tonemap/frame_set.hpp"
+#include "tonemap/params.hpp"
+#include "tonemap/text_values.hpp"
+
+namespace tonemap {
+
+enum class ParameterId {
+  Key,
+  Zones,
+  ZoneTolerance,
+  Phi,
+  Epsilon,
+  Saturation,
+  White,
+  Delta,
+  TauUp,
+  TauDown,
+  DtMax,
+  Dt,
+  Precision,
+  Blur,
+  Enabled,
+  Input,
+  Dither,
+  CaptureDir,
+  CaptureFrames,
+  Stats,
+  Log,
+  Exclude,
+  MinSize,
+  WindowTitle,
+  OsmesaFrame,
+  Fault,
+};
+
+enum class ParameterType {
+  Number,    // a real number within `bounds`
+  Seconds,   // the same, in seconds
+  Zones,     // 0..8 or auto
+  White,     // inf, max or a number > 0
+  Word,      // one of `words`
+  WordList,  // comma-separated `words`, at least one
+  Switch,    // 0 or 1 (also off/on, no/yes, false/true)
+  Text,      // any non-empty text (a path, a pattern)
+  NameList,  // comma-separated names, at least one
+  Frames,    // a FrameSet
+  Size,      // WxH with sides within `bounds`
+  Log,       // a level, optionally :FILE
+};
+
+struct Parameter {
+  ParameterId id{};
+  std::string_view name{};      // snake_case, as JSON reports name it
+  std::string_view variable{};  // "HDRSHIM_KEY", or "" when the shim has none
+  std::string_view launcher{};  // the launcher's option, or ""
+  // When not "": the launcher's option is a flag that sets the variable to this value.
+  std::string_view launcher_flag_value{};
+  std::string_view hdrtm{};   // hdrtm's option (map, and bench/report/accuracy where they take it)
+  std::string_view setter{};  // the tm* C function, or ""
+  ParameterType type{};
+  Bounds bounds{};           // Number, Seconds, Zones (the count), Size (each side)
+  std::string_view words{};  // Word, WordList: separated by spaces
+  std::string_view what{};   // Text, NameList: what the value is, "a folder"
+  std::string_view default_text{};
+  std::string_view hdrtm_default{};  // hdrtm's default where it differs, else ""
+  // A bad HDRSHIM_ variable falls back to this value (it must parse), where not the default.
+  std::string_view fallback{};
+  std::string_view doc{};
+};
+
+std::span<const Parameter> parameters();
+const Parameter& parameter(ParameterId id);
+
+std::string_view type_name(ParameterType type);
+// What a value must be, as messages end: "a number > 0", "0..8 or auto", "fp16 or fp32".
+std::string expected(const Parameter& p);
+// The range column of the docs: "> 0", "[0, 64]", "0..8, auto", "fp16, fp32".
+std::string range_text(const Parameter& p);
+std::string_view hdrtm_default(const Parameter& p);
+
+// Whether `text` is a valid value of `id`: nothing, or the message ParameterError would carry.
+std::optional<std::string> check(ParameterId id, std::string_view text);
+
+// The parsers, one per type; each throws ParameterError for a value `check` refuses.
+double parse_number(ParameterId id, std::string_view text);  // Number, Seconds
+struct ZoneCount {
+  int zones = 0;
+  bool automatic = false;  // "auto": zones = kMaxZones
+};
+ZoneCount parse_zones(std::string_view text);
+White parse_white(std::string_view text);
+std::string parse_word(ParameterId id, std::string_view text);                // Word
+std::vector<std::string> parse_words(ParameterId id, std::string_view text);  // WordList
+bool parse_switch(ParameterId id, std::string_view text);
+std::string parse_text(ParameterId id, std::string_view text);                // Text
+std::vector<std::string> parse_names(ParameterId id, std::string_view text);  // NameList
+FrameSet parse_frames(std::string_view text);
+FrameSize parse_size(ParameterId id, std::string_view text);
+struct LogSetting {
+  std::string level;  // off, error, warn, info, debug ("none" and "warning" read as off, warn)
+  std::string file;   // "" for stderr
+};
+LogSetting parse_log(std::string_view text);
+
+// The ranges of values given as numbers (tm* setters, ToneMapParams::validate()): nothing,
+// or the message, as for text.
+std::optional<std::string> check_number(ParameterId id, double value);
+std::optional<std::string> check_zones(int zones, bool automatic);
+std::optional<std::string> check_white(const White& white);
+
+}  // namespace tonemap
