@@ -10,11 +10,18 @@ set_target_properties(hdrshim PROPERTIES C_VISIBILITY_PRESET hidden LIBRARY_OUTP
 target_compile_options(hdrshim PRIVATE -O2)  # the dlsym jump and forwarders stay tiny
 target_link_options(hdrshim PRIVATE -Wl,--no-undefined -Wl,-z,now)
 
+# The environment's settings and the log, apart so that a unit test links them
+# (tests/parameters); inside the implementation they stay hidden like the rest.
+add_library(hdrshim_settings STATIC impl/settings.cpp impl/log.cpp)
+target_include_directories(hdrshim_settings PUBLIC impl)
+target_link_libraries(hdrshim_settings PUBLIC tonemap)
+set_target_properties(hdrshim_settings PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                  CXX_VISIBILITY_PRESET hidden
+                                                  VISIBILITY_INLINES_HIDDEN ON)
+
 add_library(hdrshim_impl SHARED
   impl/entry.cpp
   impl/real.cpp
-  impl/log.cpp
-  impl/settings.cpp
   impl/context.cpp
   impl/redirect.cpp
   impl/frame_output.cpp
@@ -25,7 +32,7 @@ add_library(hdrshim_impl SHARED
   impl/window_reads.cpp
 )
 target_include_directories(hdrshim_impl PRIVATE . impl)
-target_link_libraries(hdrshim_impl PRIVATE tonemap glad_mx nlohmann_json::nlohmann_json)
+target_link_libraries(hdrshim_impl PRIVATE hdrshim_settings tonemap glad_mx nlohmann_json::nlohmann_json)
 set_target_properties(hdrshim_impl PROPERTIES CXX_VISIBILITY_PRESET hidden
                                               VISIBILITY_INLINES_HIDDEN ON
                                               LIBRARY_OUTPUT_DIRECTORY "${HDRSHIM_LIBRARY_DIR}")

@@ -1,317 +1,172 @@
 #include "settings.hpp"
 
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
-#include <limits>
-#include <sstream>
-#include <stdexcept>
 
-#include "log.hpp"
+#include "tonemap/parameters.hpp"
 
 namespace hdrshim {
 
 namespace {
 
-std::optional<double> parse_number(const std::string& text) {
-  if (text == "inf" || text == "infinity") return std::numeric_limits<double>::infinity();
-  if (text.empty()) return std::nullopt;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (errno != 0 || *end != '\0' || std::isnan(v)) return std::nullopt;
-  return v;
-}
+using tonemap::ParameterId;
 
-std::optional<long long> parse_integer(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  errno = 0;
-  char* end = nullptr;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (errno != 0 || *end != '\0') return std::nullopt;
-  return v;
-}
+// Reads one variable of the table into `settings` with `apply`. A value the table refuses
+// leaves what `apply` would have set (the default) or, where the row has one, applies its
+// fallback; either way one warning says so.
+class Reader {
+ public:
+  Reader(const Environment& environment, std::vector<std::string>& warnings)
+      : environment_(environment), warnings_(warnings) {}
 
-// Quotes a value for a message, with non-printable bytes escaped.
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (unsigned char c : text.substr(0, 80)) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      static const char* digits = "0123456789abcdef";
-      out += "\\x";
-      out += digits[c >> 4];
-      out += digits[c & 15];
-    }
-  }
-  return out + (text.size() > 80 ? "...'" : "'");
-}
-
-// Applies HDRSHIM_<name> with `apply`, which throws std::invalid_argument (with the range) on
-// a bad value; then the default stays and one warning says so.
-void read(const char* name, const std::string& default_text,
-          const std::function<void(const std::string&)>& apply) {
-  const char* value = std::getenv(name);
-  if (!value) return;
-  try {
-    apply(value);
-  } catch (const std::invalid_argument& e) {
-    log(LogLevel::Warn, std::string(name) + "=" + quoted(value) + " is invalid (" + e.what() +
-                            "); using the default " + default_text);
-  }
-}
-
-double number(const std::string& text, const char* range) {
-  const auto v = parse_number(text);
-  if (!v) throw std::invalid_argument(std::string("not a number; expected ") + range);
-  return *v;
-}
-
-template <typename Params>
-void checked(Params& target, const std::function<void(Params&)>& change) {
-  Params candidate = target;
-  change(candidate);
-  candidate.validate();
-  target = candidate;
-}
-
-LogLevel parse_level(const std::string& text) {
-  if (text == "off" || text == "none") return LogLevel::Off;
-  if (text == "error") return LogLevel::Error;
-  if (text == "warn" || text == "warning") return LogLevel::Warn;
-  if (text == "info") return LogLevel::Info;
-  if (text == "debug") return LogLevel::Debug;
-  throw std::invalid_argument("expected off, error, warn, info or debug[:FILE]");
-}
-
-void configure_logging() {
-  const char* value = std::getenv("HDRSHIM_LOG");
-  if (!value) return;
-  const std::string text = value;
-  const size_t colon = text.find(':');
-  try {
-    configure_log(parse_level(text.substr(0, colon)),
-                  colon == std::string::npos ? "" : text.substr(colon + 1));
-  } catch (const std::invalid_argument& e) {
-    log(LogLevel::Warn, "HDRSHIM_LOG=" + quoted(text) + " is invalid (" + e.what() +
-                            "); using the default warn:stderr");
-  }
-}
-
-Settings parse() {
-  configure_logging();
-  Settings s;
-  read("HDRSHIM", "1 (on)", [&](const std::string& v) {
-    if (v == "0" || v == "off" || v == "false" || v == "no") {
-      s.enabled = false;
-    } else if (!(v == "1" || v == "on" || v == "true" || v == "yes")) {
-      throw std::invalid_argument("expected 0 or 1");
-    }
-  });
-  using tonemap::ToneMapParams;
-  read("HDRSHIM_KEY", "0.18", [&](const std::string& v) {
-    checked<ToneMapParams>(s.params, [&](ToneMapParams& p) { p.key = number(v, "> 0"); });
-  });
-  read("HDRSHIM_ZONES", "0", [&](const std::string& v) {
-    if (v == "auto") {
-      s.params.set_zones(v);
-      return;
-    }
-    const auto z = parse_integer(v);
-    if (!z || *z < 0 || *z > tonemap::kMaxZones)
-      throw std::invalid_argument("expected an integer from 0 to 8, or auto");
-    s.params.zones = static_cast<int>(*z);
-  });
-  read("HDRSHIM_ZONE_TOLERANCE", "0.00392 (1/255)", [&](const std::string& v) {
-    checked<ToneMapParams>(s.params,
-                           [&](ToneMapParams& p) { p.zone_tolerance = number(v, "in (0, 1]"); });
-  });
-  read("HDRSHIM_EPSILON", "0.05", [&](const std::string& v) {
-    checked<ToneMapParams>(s.params, [&](ToneMapParams& p) { p.epsilon = number(v, "> 0"); });
-  });
-  read("HDRSHIM_PHI", "8", [&](const std::string& v) {
-    checked<ToneMapParams>(s.params, [&](ToneMapParams& p) { p.phi = number(v, ">= 0"); });
-  });
-  read("HDRSHIM_SATURATION", "0.6", [&](const std::string& v) {
-    checked<ToneMapParams>(s.params, [&](ToneMapParams& p) { p.saturation = number(v, "0 to 1"); });
-  });
-  read("HDRSHIM_WHITE", "inf", [&](const std::string& v) {
-    checked<ToneMapParams>(s.params, [&](ToneMapParams& p) { p.white = tonemap::White::parse(v); });
-  });
-  using tonemap::AdaptationParams;
-  read("HDRSHIM_TAU_UP", "0.1", [&](const std::string& v) {
-    checked<AdaptationParams>(s.adaptation,
-                              [&](AdaptationParams& a) { a.tau_up = number(v, "seconds >= 0"); });
-  });
-  read("HDRSHIM_TAU_DOWN", "0.4", [&](const std::string& v) {
-    checked<AdaptationParams>(s.adaptation,
-                              [&](AdaptationParams& a) { a.tau_down = number(v, "seconds >= 0"); });
-  });
-  read("HDRSHIM_DT_MAX", "0.1", [&](const std::string& v) {
-    checked<AdaptationParams>(
-        s.adaptation, [&](AdaptationParams& a) { a.dt_max = number(v, "seconds > 0 or inf"); });
-  });
-  read("HDRSHIM_DT", "the time between swaps", [&](const std::string& v) {
-    const double dt = number(v, "seconds, finite and >= 0");
-    if (!std::isfinite(dt) || dt < 0) throw std::invalid_argument("expected finite seconds >= 0");
-    s.fixed_dt = dt;
-  });
-  read("HDRSHIM_PRECISION", "fp16", [&](const std::string& v) {
-    if (v == "fp16") {
-      s.precision = tonemap::gpu::Precision::Fp16;
-    } else if (v == "fp32") {
-      s.precision = tonemap::gpu::Precision::Fp32;
-    } else {
-      throw std::invalid_argument("expected fp16 or fp32");
-    }
-  });
-  read("HDRSHIM_BLUR", "exact", [&](const std::string& v) {
-    if (v == "exact") {
-      s.blur = tonemap::gpu::BlurMethod::Exact;
-    } else if (v == "pyramid") {
-      s.blur = tonemap::gpu::BlurMethod::Pyramid;
-    } else {
-      throw std::invalid_argument("expected exact or pyramid");
-    }
-  });
-  read("HDRSHIM_INPUT", "auto", [&](const std::string& v) {
-    if (v == "auto") {
-      s.input = InputEncoding::Auto;
-    } else if (v == "linear") {
-      s.input = InputEncoding::Linear;
-    } else if (v == "srgb") {
-      s.input = InputEncoding::Srgb;
-    } else {
-      throw std::invalid_argument("expected auto, linear or srgb");
-    }
-  });
-  read("HDRSHIM_DITHER", "1", [&](const std::string& v) {
-    if (v != "0" && v != "1") throw std::invalid_argument("expected 0 or 1");
-    s.dither = v == "1";
-  });
-  read("HDRSHIM_CAPTURE_DIR", "none (no capture)", [&](const std::string& v) {
-    if (v.empty()) throw std::invalid_argument("empty");
-    s.capture_dir = v;
-  });
-  read("HDRSHIM_CAPTURE_FRAMES", "all", [&](const std::string& v) {
-    const auto set = FrameSet::parse(v);
-    if (!set) throw std::invalid_argument("expected frame numbers and ranges like 0,5,10-20,100-");
-    s.capture_frames = *set;
-  });
-  read("HDRSHIM_STATS", "none", [&](const std::string& v) {
-    if (v.empty()) throw std::invalid_argument("empty");
-    s.stats_path = v;
-  });
-  read("HDRSHIM_OSMESA_FRAME", "finish", [&](const std::string& v) {
-    OsmesaTriggers t{false, false, false};
-    std::stringstream items(v);
-    std::string item;
-    while (std::getline(items, item, ',')) {
-      if (item == "finish") {
-        t.finish = true;
-      } else if (item == "flush") {
-        t.flush = true;
-      } else if (item == "makecurrent") {
-        t.make_current = true;
-      } else {
-        throw std::invalid_argument("expected a list of finish, flush and makecurrent");
+  template <typename Apply>
+  void read(ParameterId id, Apply&& apply) {
+    const tonemap::Parameter& p = tonemap::parameter(id);
+    const auto found = environment_.find(p.variable);
+    if (found == environment_.end()) return;
+    try {
+      apply(found->second);
+    } catch (const tonemap::ParameterError& e) {
+      std::string used = "the default " + std::string(p.default_text);
+      if (!p.fallback.empty()) {
+        apply(std::string(p.fallback));
+        used = std::string(p.fallback) + " instead";
       }
-    }
-    s.osmesa = t;
-  });
-  read("HDRSHIM_EXCLUDE", "none", [&](const std::string& v) {
-    std::stringstream items(v);
-    std::string item;
-    while (std::getline(items, item, ',')) {
-      if (!item.empty()) s.exclude.push_back(item);
-    }
-    if (s.exclude.empty()) throw std::invalid_argument("expected program names, comma-separated");
-  });
-  read("HDRSHIM_MIN_SIZE", "0x0", [&](const std::string& v) {
-    const size_t x = v.find('x');
-    const auto w = parse_integer(v.substr(0, x));
-    const auto h = x == std::string::npos ? std::nullopt : parse_integer(v.substr(x + 1));
-    if (!w || !h || *w < 0 || *h < 0 || *w > 65536 || *h > 65536)
-      throw std::invalid_argument("expected WxH, for example 64x64");
-    s.min_width = static_cast<int>(*w);
-    s.min_height = static_cast<int>(*h);
-  });
-  read("HDRSHIM_WINDOW_TITLE", "*", [&](const std::string& v) {
-    if (v.empty()) throw std::invalid_argument("expected a title pattern, for example 'Quake*'");
-    s.window_title = v;
-  });
-  read("HDRSHIM_FAULT", "none", [&](const std::string& v) {
-    if (v == "private-context") {
-      s.fault = Fault::PrivateContext;
-    } else if (v == "framebuffer") {
-      s.fault = Fault::Framebuffer;
-    } else if (v == "pipeline") {
-      s.fault = Fault::Pipeline;
-    } else if (v == "present") {
-      s.fault = Fault::Present;
-    } else {
-      throw std::invalid_argument("expected private-context, framebuffer, pipeline or present");
-    }
-  });
-  if (s.enabled && !s.exclude.empty()) {
-    // The program's name as the kernel knows it (its executable's file name, 15 characters).
-    std::string name;
-    if (FILE* f = std::fopen("/proc/self/comm", "r")) {
-      char text[64] = {};
-      if (std::fgets(text, sizeof text, f)) name = text;
-      std::fclose(f);
-      while (!name.empty() && (name.back() == '\n' || name.back() == '\r')) name.pop_back();
-    }
-    for (const std::string& excluded : s.exclude) {
-      if (name == excluded.substr(0, 15)) {
-        s.enabled = false;
-        log(LogLevel::Info, "HDRSHIM_EXCLUDE names " + name + ": passing everything through");
-      }
+      warnings_.push_back(std::string(p.variable) + "=" + tonemap::quoted(found->second) +
+                          " is invalid (" + e.what() + "); using " + used);
     }
   }
-  return s;
+
+ private:
+  const Environment& environment_;
+  std::vector<std::string>& warnings_;
+};
+
+LogLevel level_named(const std::string& level) {
+  if (level == "off") return LogLevel::Off;
+  if (level == "error") return LogLevel::Error;
+  if (level == "info") return LogLevel::Info;
+  if (level == "debug") return LogLevel::Debug;
+  return LogLevel::Warn;
+}
+
+Fault fault_named(const std::string& fault) {
+  if (fault == "private-context") return Fault::PrivateContext;
+  if (fault == "framebuffer") return Fault::Framebuffer;
+  if (fault == "pipeline") return Fault::Pipeline;
+  if (fault == "present") return Fault::Present;
+  return Fault::Off;
+}
+
+InputEncoding input_named(const std::string& input) {
+  if (input == "linear") return InputEncoding::Linear;
+  if (input == "srgb") return InputEncoding::Srgb;
+  return InputEncoding::Auto;
 }
 
 }  // namespace
 
-std::optional<FrameSet> FrameSet::parse(const std::string& text) {
-  if (text == "all") return all();
-  std::vector<std::pair<long long, long long>> ranges;
-  std::stringstream items(text);
-  std::string item;
-  while (std::getline(items, item, ',')) {
-    const size_t dash = item.find('-');
-    const auto first = parse_integer(item.substr(0, dash));
-    if (!first || *first < 0) return std::nullopt;
-    long long last = *first;
-    if (dash != std::string::npos) {
-      const std::string rest = item.substr(dash + 1);
-      if (rest.empty()) {
-        last = -1;
-      } else {
-        const auto l = parse_integer(rest);
-        if (!l || *l < *first) return std::nullopt;
-        last = *l;
-      }
+Settings parse_settings(const Environment& environment, std::vector<std::string>& warnings) {
+  using Id = ParameterId;
+  namespace tm = tonemap;
+  Settings s;
+  Reader r(environment, warnings);
+  r.read(Id::Log, [&](const std::string& v) {
+    const tm::LogSetting log = tm::parse_log(v);
+    s.log_level = level_named(log.level);
+    s.log_path = log.file;
+  });
+  r.read(Id::Enabled, [&](const std::string& v) { s.enabled = tm::parse_switch(Id::Enabled, v); });
+  r.read(Id::Key, [&](const std::string& v) { s.params.key = tm::parse_number(Id::Key, v); });
+  r.read(Id::Zones, [&](const std::string& v) { s.params.set_zones(v); });
+  r.read(Id::ZoneTolerance, [&](const std::string& v) {
+    s.params.zone_tolerance = tm::parse_number(Id::ZoneTolerance, v);
+  });
+  r.read(Id::Epsilon,
+         [&](const std::string& v) { s.params.epsilon = tm::parse_number(Id::Epsilon, v); });
+  r.read(Id::Phi, [&](const std::string& v) { s.params.phi = tm::parse_number(Id::Phi, v); });
+  r.read(Id::Saturation,
+         [&](const std::string& v) { s.params.saturation = tm::parse_number(Id::Saturation, v); });
+  r.read(Id::White, [&](const std::string& v) { s.params.white = tm::parse_white(v); });
+  r.read(Id::TauUp,
+         [&](const std::string& v) { s.adaptation.tau_up = tm::parse_number(Id::TauUp, v); });
+  r.read(Id::TauDown,
+         [&](const std::string& v) { s.adaptation.tau_down = tm::parse_number(Id::TauDown, v); });
+  r.read(Id::DtMax,
+         [&](const std::string& v) { s.adaptation.dt_max = tm::parse_number(Id::DtMax, v); });
+  r.read(Id::Dt, [&](const std::string& v) { s.fixed_dt = tm::parse_number(Id::Dt, v); });
+  r.read(Id::Precision, [&](const std::string& v) {
+    s.precision = tm::parse_word(Id::Precision, v) == "fp32" ? tm::gpu::Precision::Fp32
+                                                             : tm::gpu::Precision::Fp16;
+  });
+  r.read(Id::Blur, [&](const std::string& v) {
+    s.blur = tm::parse_word(Id::Blur, v) == "pyramid" ? tm::gpu::BlurMethod::Pyramid
+                                                      : tm::gpu::BlurMethod::Exact;
+  });
+  r.read(Id::Input,
+         [&](const std::string& v) { s.input = input_named(tm::parse_word(Id::Input, v)); });
+  r.read(Id::Dither, [&](const std::string& v) { s.dither = tm::parse_switch(Id::Dither, v); });
+  r.read(Id::CaptureDir,
+         [&](const std::string& v) { s.capture_dir = tm::parse_text(Id::CaptureDir, v); });
+  r.read(Id::CaptureFrames, [&](const std::string& v) { s.capture_frames = tm::parse_frames(v); });
+  r.read(Id::Stats, [&](const std::string& v) { s.stats_path = tm::parse_text(Id::Stats, v); });
+  r.read(Id::OsmesaFrame, [&](const std::string& v) {
+    OsmesaTriggers t{false, false, false};
+    for (const std::string& word : tm::parse_words(Id::OsmesaFrame, v)) {
+      t.finish = t.finish || word == "finish";
+      t.flush = t.flush || word == "flush";
+      t.make_current = t.make_current || word == "makecurrent";
     }
-    ranges.emplace_back(*first, last);
-  }
-  if (ranges.empty()) return std::nullopt;
-  return FrameSet(std::move(ranges));
+    s.osmesa = t;
+  });
+  r.read(Id::Exclude, [&](const std::string& v) { s.exclude = tm::parse_names(Id::Exclude, v); });
+  r.read(Id::MinSize, [&](const std::string& v) {
+    const tm::FrameSize size = tm::parse_size(Id::MinSize, v);
+    s.min_width = size.width;
+    s.min_height = size.height;
+  });
+  r.read(Id::WindowTitle,
+         [&](const std::string& v) { s.window_title = tm::parse_text(Id::WindowTitle, v); });
+  r.read(Id::Fault,
+         [&](const std::string& v) { s.fault = fault_named(tm::parse_word(Id::Fault, v)); });
+  return s;
 }
 
-bool FrameSet::contains(long long frame) const {
-  for (const auto& [first, last] : ranges_) {
-    if (frame >= first && (last < 0 || frame <= last)) return true;
+bool excluded(const Settings& settings, const std::string& program) {
+  for (const std::string& name : settings.exclude) {
+    if (program == name.substr(0, 15)) return true;
   }
   return false;
 }
 
 const Settings& settings() {
-  static const Settings s = parse();
+  static const Settings s = [] {
+    Environment environment;
+    for (const tonemap::Parameter& p : tonemap::parameters()) {
+      if (p.variable.empty()) continue;
+      const std::string name(p.variable);
+      if (const char* value = std::getenv(name.c_str())) environment[name] = value;
+    }
+    std::vector<std::string> warnings;
+    Settings parsed = parse_settings(environment, warnings);
+    configure_log(parsed.log_level, parsed.log_path);
+    for (const std::string& warning : warnings) log(LogLevel::Warn, warning);
+    if (parsed.enabled && !parsed.exclude.empty()) {
+      // The program's name as the kernel knows it (its executable's file name, 15 characters).
+      std::string name;
+      if (FILE* f = std::fopen("/proc/self/comm", "r")) {
+        char text[64] = {};
+        if (std::fgets(text, sizeof text, f)) name = text;
+        std::fclose(f);
+        while (!name.empty() && (name.back() == '\n' || name.back() == '\r')) name.pop_back();
+      }
+      if (excluded(parsed, name)) {
+        parsed.enabled = false;
+        log(LogLevel::Info, "HDRSHIM_EXCLUDE names " + name + ": passing everything through");
+      }
+    }
+    return parsed;
+  }();
   return s;
 }
 

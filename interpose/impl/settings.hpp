@@ -1,14 +1,18 @@
-// What the environment asks of the shim (docs/shim.md lists every variable). Read once per
-// process; a value that does not parse or is out of range gets one warning naming the
-// variable and the default used instead.
+// What the environment asks of the shim (docs/shim.md lists every variable; the parameter
+// table, tonemap/parameters.hpp, parses them). Read once per process; a value that does not
+// parse or is out of range gets one warning naming the variable and the default used instead
+// (for HDRSHIM_CAPTURE_FRAMES, the cheap choice: frame 0 alone).
 #pragma once
 
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "log.hpp"
 #include "tonemap/adaptation.hpp"
+#include "tonemap/frame_set.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/params.hpp"
 
@@ -16,18 +20,8 @@ namespace hdrshim {
 
 enum class InputEncoding { Auto, Linear, Srgb };
 
-// Frame numbers as "0,5,10-20,100-": closed and open ranges.
-class FrameSet {
- public:
-  static std::optional<FrameSet> parse(const std::string& text);
-  static FrameSet all() { return FrameSet({{0, -1}}); }
-  bool contains(long long frame) const;
-
- private:
-  explicit FrameSet(std::vector<std::pair<long long, long long>> ranges)
-      : ranges_(std::move(ranges)) {}
-  std::vector<std::pair<long long, long long>> ranges_;  // last = -1: open
-};
+// Frame numbers as "0,5,10-20,100-": closed and open ranges (HDRSHIM_CAPTURE_FRAMES).
+using FrameSet = tonemap::FrameSet;
 
 // Failures the tests can force, one class at a time (HDRSHIM_FAULT).
 enum class Fault { Off, PrivateContext, Framebuffer, Pipeline, Present };
@@ -58,9 +52,24 @@ struct Settings {
   std::vector<std::string> exclude;
   int min_width = 0, min_height = 0;
   std::string window_title = "*";  // fnmatch(3) pattern: windows whose title matches
+  LogLevel log_level = LogLevel::Warn;
+  std::string log_path;  // "": stderr
 };
 
-// The process's settings, parsed from the environment at the first call.
+// The variables, by name (only HDRSHIM_* ones matter).
+using Environment = std::map<std::string, std::string, std::less<>>;
+
+// The settings `environment` asks for. Each bad value keeps its default (or its fallback)
+// and adds one line to `warnings`, naming the variable, the value, what is wrong and what is
+// used instead.
+Settings parse_settings(const Environment& environment, std::vector<std::string>& warnings);
+
+// Whether HDRSHIM_EXCLUDE names `program` (a /proc/self/comm name: at most 15 characters, to
+// which longer names in the list are cut).
+bool excluded(const Settings& settings, const std::string& program);
+
+// The process's settings, parsed from the environment at the first call, which logs the
+// warnings (where HDRSHIM_LOG says).
 const Settings& settings();
 
 }  // namespace hdrshim
