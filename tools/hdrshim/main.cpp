@@ -2,19 +2,19 @@
 // shim's settings in its environment (each option sets one HDRSHIM_* variable; see
 // docs/shim.md). The program's exit code is ours; 127 when it cannot be started.
 #include <unistd.h>
-#include <cmath>
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
-#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "tonemap/parameters.hpp"
 #include "validators.hpp"
 
 namespace {
@@ -72,70 +72,37 @@ int main(int argc, char** argv) {
       "Runs a program with HDR tone mapping: libhdrshim.so preloaded, configured by "
       "the options below (each sets the HDRSHIM_* variable named in its help)"};
   app.footer("Example: hdrshim --zones 8 --stats frames.jsonl -- glxgears");
+  // Every variable of the parameter table has its option here, checked as the shim reads it.
   std::map<std::string, std::string> env;
-  auto set = [&](const char* option, const char* variable, const std::string& help,
-                 CLI::Validator check = CLI::Validator()) {
-    auto* o = app.add_option_function<std::string>(
-        option, [&env, variable](const std::string& v) { env[variable] = v; },
-        help + " (" + variable + ")");
-    if (!check.get_description().empty() || check.get_name() != "") o->check(check);
-    return o;
-  };
-  bool off = false;
-  app.add_flag("--off", off, "Load the shim but do no tone mapping (HDRSHIM=0)");
-  set("--key", "HDRSHIM_KEY", "Key value a, default 0.18", hdrtm::positive_number());
-  set("--zones", "HDRSHIM_ZONES",
-      "Local operator scales 0..8, or auto (up to 8, as many as a frame needs), default 0 "
-      "(global)",
-      hdrtm::zones_value());
-  set("--zone-tolerance", "HDRSHIM_ZONE_TOLERANCE",
-      "zones auto: display change below which scales are left out, default 1/255",
-      hdrtm::number_in(std::nextafter(0.0, 1.0), 1, "in (0, 1]"));
-  set("--epsilon", "HDRSHIM_EPSILON", "Activity threshold, default 0.05", hdrtm::positive_number());
-  set("--phi", "HDRSHIM_PHI", "Sharpening, default 8", hdrtm::non_negative_number());
-  set("--saturation", "HDRSHIM_SATURATION", "Colour saturation 0..1, default 0.6",
-      hdrtm::number_in(0, 1, "a number from 0 to 1"));
-  set("--white", "HDRSHIM_WHITE", "Burn-out: inf, max or a positive number, default inf",
-      hdrtm::white_point());
-  set("--tau-up", "HDRSHIM_TAU_UP", "Adaptation to brighter scenes, seconds, default 0.1",
-      hdrtm::non_negative_number());
-  set("--tau-down", "HDRSHIM_TAU_DOWN", "Adaptation to darker scenes, seconds, default 0.4",
-      hdrtm::non_negative_number());
-  set("--dt-max", "HDRSHIM_DT_MAX", "Largest adaptation step, seconds or inf, default 0.1",
-      hdrtm::positive_number());
-  set("--dt", "HDRSHIM_DT", "Fixed time step per frame, seconds (default: the clock)",
-      hdrtm::non_negative_number());
-  set("--precision", "HDRSHIM_PRECISION", "Intermediate buffers fp16 or fp32, default fp16",
-      CLI::IsMember({"fp16", "fp32"}));
-  set("--blur", "HDRSHIM_BLUR", "Local operator blur exact or pyramid, default exact",
-      CLI::IsMember({"exact", "pyramid"}));
-  set("--input", "HDRSHIM_INPUT", "What the program writes: auto, linear or srgb",
-      CLI::IsMember({"auto", "linear", "srgb"}));
-  set("--dither", "HDRSHIM_DITHER", "Dither the 8-bit output: 1 or 0, default 1",
-      CLI::IsMember({"0", "1"}));
-  set("--capture-dir", "HDRSHIM_CAPTURE_DIR", "Write captured frames (EXR, PNG, JSON) here");
-  set("--capture-frames", "HDRSHIM_CAPTURE_FRAMES",
-      "Frames to capture, like 0,5,10-20,100- (default all)");
-  set("--stats", "HDRSHIM_STATS", "Write per-frame statistics as JSON lines to this file");
-  set("--log", "HDRSHIM_LOG", "Log level off|error|warn|info|debug, optionally :FILE");
-  set("--exclude", "HDRSHIM_EXCLUDE", "Programs left alone, by name (comma-separated)");
-  set("--min-size", "HDRSHIM_MIN_SIZE", "Drawables smaller than WxH are left alone");
-  set("--window-title", "HDRSHIM_WINDOW_TITLE",
-      "Only windows whose title matches this pattern (* ? [...]) are tone-mapped, default *");
-  set("--osmesa-frame", "HDRSHIM_OSMESA_FRAME",
-      "Where OSMesa frames end: finish, flush, makecurrent (a list)");
+  for (const tonemap::Parameter& p : tonemap::parameters()) {
+    if (p.launcher.empty() || p.variable.empty()) continue;
+    const std::string variable(p.variable);
+    if (!p.launcher_flag_value.empty()) {
+      const std::string value(p.launcher_flag_value);
+      app.add_flag_callback(
+          std::string(p.launcher), [&env, variable, value] { env[variable] = value; },
+          std::string(p.doc) + " (" + variable + "=" + value + ")");
+      continue;
+    }
+    app.add_option_function<std::string>(
+           std::string(p.launcher), [&env, variable](const std::string& v) { env[variable] = v; },
+           hdrtm::parameter_help(p, p.default_text) + " (" + variable + ")")
+        ->type_name(hdrtm::value_name(p))
+        ->check(hdrtm::parameter_check(p.id));
+  }
   std::string library = default_library();
   app.add_option("--library", library, "The shim to preload (HDRSHIM_LIBRARY)")
+      ->check(hdrtm::non_empty_path())
       ->capture_default_str();
+  app.set_version_flag("--version", HDRSHIM_VERSION);
   std::vector<std::string> command;
   app.add_option("command", command, "The program and its arguments, after --")
       ->required()
       ->take_all();
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::cerr << "hdrshim: usage error: " << e.what() << "\n(see hdrshim --help)\n";
     return 2;
   }
@@ -144,7 +111,6 @@ int main(int argc, char** argv) {
     std::cerr << "hdrshim: " << as_loaded_here(library) << " does not exist (use --library)\n";
     return 2;
   }
-  if (off) env["HDRSHIM"] = "0";
   for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
   const std::string preload = preload_with(library, std::getenv("LD_PRELOAD"));
   setenv("LD_PRELOAD", preload.c_str(), 1);

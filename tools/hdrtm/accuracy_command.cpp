@@ -9,6 +9,7 @@
 #include "output.hpp"
 #include "tonemap/accuracy.hpp"
 #include "tonemap/io.hpp"
+#include "validators.hpp"
 
 namespace hdrtm {
 
@@ -63,14 +64,23 @@ Action add_accuracy_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "accuracy", "Error of the GPU pipeline against the reference, stage by stage");
   cmd->add_option("inputs", args->inputs, "Input images")->required();
-  cmd->add_option("--zones", args->params.zones, "Local-operator scales (1..8; 0 means 8)")
-      ->check(CLI::Range(0, 8));
-  cmd->add_option("--precision", args->precisions, "fp16 and/or fp32")
-      ->check(CLI::IsMember({"fp16", "fp32"}));
-  cmd->add_option("--blur", args->blur, "exact or pyramid")
-      ->check(CLI::IsMember({"exact", "pyramid"}));
+  using Id = tonemap::ParameterId;
+  add_parameter_option(
+      *cmd, Id::Zones,
+      [a = args.get()](const std::string& v) { a->params.zones = tonemap::parse_zones(v).zones; })
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return text == "auto" ? refusal(text, "accuracy compares fixed counts, 0..8; 0 means 8")
+                                  : "";
+          },
+          ""));
+  add_parameter_list(*cmd, Id::Precision, args->precisions, "fp16 and/or fp32");
+  add_parameter_option(*cmd, Id::Blur, [a = args.get()](const std::string& v) {
+    a->blur = tonemap::parse_word(Id::Blur, v);
+  });
   cmd->add_flag("--gles", args->gles, "An OpenGL ES 3.0 context instead of OpenGL 3.3 core");
-  cmd->add_option("--json", args->json, "Write the rows as JSON to this file");
+  cmd->add_option("--json", args->json, "Write the rows as JSON to this file")
+      ->check(non_empty_path());
   return [args] { return run_accuracy(*args); };
 }
 

@@ -190,11 +190,10 @@ Action add_bench_command(CLI::App& app) {
                   "gradient), flat (constant grey), black")
       ->check(CLI::IsMember({"hdr", "sky", "flat", "black"}))
       ->capture_default_str();
-  cmd->add_option("--repeat", args->repeat,
-                  "Run the sweep this many times, interleaved, then print median frame times")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  cmd->add_option("--json", args->json, "Write one object per configuration to this file");
+  add_integer_option(*cmd, "--repeat", args->repeat, 1, 100,
+                     "Run the sweep this many times, interleaved, then print median frame times");
+  cmd->add_option("--json", args->json, "Write one object per configuration to this file")
+      ->check(non_empty_path());
   return [args] { return run_bench(*args); };
 }
 

@@ -1,4 +1,5 @@
 // hdrtm compare: error of a test image against a reference (Goodnight et al. Eq. 7, 8).
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -51,18 +52,16 @@ Action add_compare_command(CLI::App& app) {
       app.add_subcommand("compare", "Error of TEST against REF: RMS %, mean %, max abs, PSNR");
   cmd->add_option("reference", args->reference, "Reference image")->required();
   cmd->add_option("test", args->test, "Test image of the same size")->required();
-  cmd->add_option("--json", args->json, "Write the metrics as JSON to this file");
+  cmd->add_option("--json", args->json, "Write the metrics as JSON to this file")
+      ->check(non_empty_path());
   cmd->add_flag("--luminance", args->options.luminance,
                 "Compare Rec. 709 luminance instead of R, G and B");
   cmd->add_flag("--clip", args->options.clip,
                 "Clamp both images to [0, 1] first (compare display values)");
-  cmd->add_option("--border", args->options.border, "Leave out pixels this close to an edge")
-      ->check(non_negative_number())
-      ->capture_default_str();
-  cmd->add_option("--floor", args->options.floor,
-                  "Smallest |reference| a relative error divides by")
-      ->check(positive_number())
-      ->capture_default_str();
+  add_integer_option(*cmd, "--border", args->options.border, 0, 32768,
+                     "Leave out pixels this close to an edge");
+  add_number_option(*cmd, "--floor", args->options.floor, {0, HUGE_VAL, true, true},
+                    "Smallest |reference| a relative error divides by");
   return [args] { return run_compare(*args); };
 }
 

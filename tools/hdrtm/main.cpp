@@ -22,19 +22,23 @@ int main(int argc, char** argv) {
   add(hdrtm::add_accuracy_command);
   add(hdrtm::add_bench_command);
   add(hdrtm::add_report_command);
+  add(hdrtm::add_parameters_command);
 
+  const auto usage_error = [](const std::string& message) {
+    std::cerr << "hdrtm: usage error: " << message << "\n(see hdrtm --help)\n";
+    return 2;
+  };
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "hdrtm: usage error: " << e.what() << "\n(see hdrtm --help)\n";
-    return 2;
+    // --help and --version are "errors" of exit code 0 to CLI11: it prints them.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    return usage_error(e.what());
   }
   try {
     for (const CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
+  } catch (const hdrtm::UsageError& e) {
+    return usage_error(e.what());
   } catch (const std::exception& e) {
     std::cerr << "hdrtm: error: " << e.what() << '\n';
     return 1;

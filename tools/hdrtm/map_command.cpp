@@ -24,7 +24,6 @@ namespace {
 struct MapOptions {
   std::vector<std::string> inputs;
   std::string output;
-  std::string white = "inf";
   std::string json;
   bool dither = false;
   double dt = 1.0 / 30.0;
@@ -49,27 +48,36 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
       .count();
 }
 
+// What the command line asks that the options alone cannot check: an output that names
+// every frame, frame numbers that fit. Throws UsageError.
+void check_outputs(const MapOptions& options) {
+  try {
+    const FramePattern pattern(options.output);
+    const long long frames = static_cast<long long>(options.inputs.size());
+    if (frames > 1 && !pattern.numbered()) {
+      throw UsageError(
+          "several inputs need an output pattern with a frame number, e.g. out_%04d.png");
+    }
+    const long long last = std::numeric_limits<long long>::max() - frames;
+    if (options.first_frame > last) {
+      throw UsageError("--first-frame: " + std::to_string(frames) +
+                       " frames from there pass the largest frame number; at most " +
+                       std::to_string(last));
+    }
+    tonemap::format_from_extension(pattern.name(options.first_frame));
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::exception& e) {  // the pattern's or the extension's
+    throw UsageError(std::string("-o: ") + e.what());
+  }
+}
+
 int run_map(const MapOptions& options) {
-  tonemap::ToneMapParams params = options.params;
-  params.white = tonemap::White::parse(options.white);
+  check_outputs(options);
+  const tonemap::ToneMapParams& params = options.params;
   params.validate();
   const bool sequence = options.inputs.size() > 1;
   const FramePattern pattern(options.output);
-  if (sequence && !pattern.numbered()) {
-    throw std::invalid_argument(
-        "several inputs need an output pattern with a frame number, e.g. out_%04d.png");
-  }
-  if (options.first_frame < 0 ||
-      options.first_frame >
-          std::numeric_limits<long long>::max() - static_cast<long long>(options.inputs.size())) {
-    throw std::invalid_argument("--first-frame: must be between 0 and " +
-                                std::to_string(std::numeric_limits<long long>::max() -
-                                               static_cast<long long>(options.inputs.size())));
-  }
-  if (sequence && !(options.dt > 0 && std::isfinite(options.dt))) {
-    throw std::invalid_argument("--dt: must be a positive number of seconds");
-  }
-  tonemap::format_from_extension(pattern.name(options.first_frame));  // fail before any work
   if (params.zones > 0 && params.white.mode != tonemap::White::Mode::Infinite) {
     std::cerr << "hdrtm: note: --white applies to the global operator only (--zones 0); ignored\n";
   }
@@ -228,66 +236,64 @@ Action add_map_command(CLI::App& app) {
   cmd->add_option("-o,--output", options->output,
                   "Output file (.png: 8-bit sRGB; .exr/.pfm/.hdr: linear float); for a sequence a "
                   "pattern such as out_%04d.png")
-      ->required();
+      ->required()
+      ->check(non_empty_path());
+  using Id = tonemap::ParameterId;
   tonemap::ToneMapParams& p = options->params;
-  add_zones_options(*cmd, p);
-  cmd->add_option("--key", p.key, "Key value a (Eq. 2)")
-      ->check(positive_number())
-      ->capture_default_str();
-  cmd->add_option("--phi", p.phi, "Sharpening phi of the local operator (Eq. 4)")
-      ->check(number_in(0.0, 64.0, "in [0, 64]"))
-      ->capture_default_str();
-  cmd->add_option("--epsilon", p.epsilon, "Activity threshold of the local operator (Eq. 5)")
-      ->check(positive_number())
-      ->capture_default_str();
-  cmd->add_option("--saturation", p.saturation, "Colour saturation alpha (Eq. 6)")
-      ->check(number_in(0.0, 4.0, "in [0, 4]"))
-      ->capture_default_str();
-  cmd->add_option("--white", options->white,
-                  "Burn-out white point of the global operator: inf, max or a scaled luminance")
-      ->check(white_point())
-      ->capture_default_str();
-  cmd->add_option("--delta", p.delta, "Guard against log(0) in the log-average (Eq. 1)")
-      ->check(positive_number())
-      ->capture_default_str();
+  add_parameter_option(*cmd, Id::Zones, [&p](const std::string& v) { p.set_zones(v); });
+  add_parameter_option(*cmd, Id::ZoneTolerance, [&p](const std::string& v) {
+    p.zone_tolerance = tonemap::parse_number(Id::ZoneTolerance, v);
+  });
+  add_parameter_option(*cmd, Id::Key,
+                       [&p](const std::string& v) { p.key = tonemap::parse_number(Id::Key, v); });
+  add_parameter_option(*cmd, Id::Phi,
+                       [&p](const std::string& v) { p.phi = tonemap::parse_number(Id::Phi, v); });
+  add_parameter_option(*cmd, Id::Epsilon, [&p](const std::string& v) {
+    p.epsilon = tonemap::parse_number(Id::Epsilon, v);
+  });
+  add_parameter_option(*cmd, Id::Saturation, [&p](const std::string& v) {
+    p.saturation = tonemap::parse_number(Id::Saturation, v);
+  });
+  add_parameter_option(*cmd, Id::White,
+                       [&p](const std::string& v) { p.white = tonemap::parse_white(v); });
+  add_parameter_option(*cmd, Id::Delta, [&p](const std::string& v) {
+    p.delta = tonemap::parse_number(Id::Delta, v);
+  });
   cmd->add_flag("--dither", options->dither, "Dither the 8-bit output (+-1 LSB triangular noise)");
-  cmd->add_option("--json", options->json, "Write a JSON report to this file");
+  cmd->add_option("--json", options->json, "Write a JSON report to this file")
+      ->check(non_empty_path());
   cmd->add_option("--backend", options->backend,
                   "cpu: the double-precision reference; gpu: the GL pipeline (headless EGL)")
       ->check(CLI::IsMember({"cpu", "gpu"}))
       ->capture_default_str();
-  cmd->add_option("--precision", options->precision,
-                  "With --backend gpu: storage of the local operator's buffers")
-      ->check(CLI::IsMember({"fp16", "fp32"}))
-      ->capture_default_str();
-  cmd->add_option(
-         "--blur", options->blur,
-         "With --backend gpu: the local operator's Gaussians, exact or at reduced resolution")
-      ->check(CLI::IsMember({"exact", "pyramid"}))
-      ->capture_default_str();
+  add_parameter_option(*cmd, Id::Precision, [o = options.get()](const std::string& v) {
+    o->precision = tonemap::parse_word(Id::Precision, v);
+  });
+  add_parameter_option(*cmd, Id::Blur, [o = options.get()](const std::string& v) {
+    o->blur = tonemap::parse_word(Id::Blur, v);
+  });
   cmd->add_option("--gl", options->gl,
                   "With --backend gpu: the headless context, EGL surfaceless or OSMesa")
       ->check(CLI::IsMember({"egl", "osmesa"}))
       ->capture_default_str();
   cmd->add_flag("--gles", options->gles,
                 "With --backend gpu: an OpenGL ES 3 context instead of OpenGL 3.3 core");
-  cmd->add_option("--dt", options->dt, "Sequence: seconds between frames")
-      ->check(positive_number())
-      ->capture_default_str();
-  cmd->add_option("--tau-up", options->adaptation.tau_up,
-                  "Sequence: adaptation time constant towards brighter scenes, seconds")
-      ->check(non_negative_number())
-      ->capture_default_str();
-  cmd->add_option("--tau-down", options->adaptation.tau_down,
-                  "Sequence: adaptation time constant towards darker scenes, seconds")
-      ->check(non_negative_number())
-      ->capture_default_str();
-  cmd->add_option("--dt-max", options->adaptation.dt_max,
-                  "Sequence: largest time step the adaptation takes, seconds (inf: no cap)")
-      ->capture_default_str();
-  cmd->add_option("--first-frame", options->first_frame,
-                  "Sequence: number of the first output frame")
-      ->capture_default_str();
+  tonemap::AdaptationParams& a = options->adaptation;
+  add_parameter_option(*cmd, Id::Dt, [o = options.get()](const std::string& v) {
+    o->dt = tonemap::parse_number(Id::Dt, v);
+  });
+  add_parameter_option(*cmd, Id::TauUp, [&a](const std::string& v) {
+    a.tau_up = tonemap::parse_number(Id::TauUp, v);
+  });
+  add_parameter_option(*cmd, Id::TauDown, [&a](const std::string& v) {
+    a.tau_down = tonemap::parse_number(Id::TauDown, v);
+  });
+  add_parameter_option(*cmd, Id::DtMax, [&a](const std::string& v) {
+    a.dt_max = tonemap::parse_number(Id::DtMax, v);
+  });
+  add_integer_option(*cmd, "--first-frame", options->first_frame, 0,
+                     std::numeric_limits<long long>::max(),
+                     "Sequence: number of the first output frame");
   return [options] { return run_map(*options); };
 }
 

@@ -37,4 +37,8 @@ nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json zones_json(const tonemap::ToneMapParams& params) {
+  return params.auto_zones ? nlohmann::json("auto") : nlohmann::json(params.zones);
+}
+
 }  // namespace hdrtm

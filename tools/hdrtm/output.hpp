@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tonemap/params.hpp"
 #include "tonemap/raster.hpp"
 
 namespace hdrtm {
@@ -18,5 +19,8 @@ void write_json(const std::string& path, const nlohmann::json& report);
 
 // A number for JSON: null when it is not finite.
 nlohmann::json finite_or_null(double value);
+
+// "zones" in JSON: the number, or "auto".
+nlohmann::json zones_json(const tonemap::ToneMapParams& params);
 
 }  // namespace hdrtm

@@ -20,6 +20,7 @@
 #include "tonemap/io.hpp"
 #include "tonemap/metrics.hpp"
 #include "tonemap/pipeline.hpp"
+#include "validators.hpp"
 
 namespace hdrtm {
 
@@ -260,7 +261,9 @@ Action add_report_command(CLI::App& app) {
   cmd->add_option("images", args->images, "HDR images (EXR, HDR, PFM, TIFF)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", args->out, "Folder for report.csv/.json/.md and the plots")->required();
+  cmd->add_option("--out", args->out, "Folder for report.csv/.json/.md and the plots")
+      ->required()
+      ->check(non_empty_path());
   add_sweep_options(*cmd, args->sweep, "Sizes WxH the images are resampled to (repeatable)");
   cmd->add_flag("!--no-plots", args->plots, "Skip the gnuplot PNGs");
   return [args] { return run_report(*args); };

@@ -59,10 +59,11 @@ Action add_stats_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("stats", "Size, luminance range, log-average and bad pixels of an image");
   cmd->add_option("input", args->input, "Input image")->required();
-  cmd->add_option("--json", args->json, "Write the statistics as JSON to this file");
-  cmd->add_option("--delta", args->delta, "Guard against log(0) in the log-average")
-      ->check(positive_number())
-      ->capture_default_str();
+  cmd->add_option("--json", args->json, "Write the statistics as JSON to this file")
+      ->check(non_empty_path());
+  add_parameter_option(*cmd, tonemap::ParameterId::Delta, [a = args.get()](const std::string& v) {
+    a->delta = tonemap::parse_number(tonemap::ParameterId::Delta, v);
+  });
   return [args] { return run_stats(*args); };
 }
 

@@ -4,36 +4,25 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <sstream>
-
-#include <stdexcept>
 #include <vector>
+
 #include "tonemap/encode.hpp"
 
 namespace hdrtm {
 
 std::pair<int, int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0 || w > 16384 || h > 16384 || !in.eof()) {
-    throw std::invalid_argument("--size: expected WxH with sides up to 16384, got '" + text + "'");
-  }
-  return {w, h};
+  const tonemap::FrameSize size = tonemap::parse_frame_size(text, 1, 16384);
+  return {size.width, size.height};
 }
 
 void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_help) {
+  using Id = tonemap::ParameterId;
   command.add_option("--size", sweep.sizes, size_help)->check(frame_size())->capture_default_str();
-  command.add_option("--zones", sweep.zones, "Zone counts 0..8 or auto (repeatable)")
-      ->check(zones_value())
-      ->capture_default_str();
-  command.add_option("--blur", sweep.blurs, "exact and/or pyramid")
-      ->check(CLI::IsMember({"exact", "pyramid"}));
-  command.add_option("--precision", sweep.precisions, "fp16 and/or fp32")
-      ->check(CLI::IsMember({"fp16", "fp32"}));
-  command.add_option("--frames", sweep.frames, "Timed frames per configuration (median)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+  add_parameter_list(command, Id::Zones, sweep.zones, "Zone counts 0..8 or auto (repeatable)");
+  add_parameter_list(command, Id::Blur, sweep.blurs, "exact and/or pyramid");
+  add_parameter_list(command, Id::Precision, sweep.precisions, "fp16 and/or fp32");
+  add_integer_option(command, "--frames", sweep.frames, 1, 1000,
+                     "Timed frames per configuration (median)");
 }
 
 StageTimes time_frames(tonemap::gpu::Pipeline& pipeline, const tonemap::Image& image, int frames) {

@@ -12,7 +12,7 @@
 
 namespace hdrtm {
 
-// "WxH" with sides 1..16384; throws std::invalid_argument naming the text.
+// "WxH" with sides 1..16384; throws tonemap::ParameterError.
 std::pair<int, int> parse_size(const std::string& text);
 
 // The configurations bench and report sweep, and the frames each is timed over.

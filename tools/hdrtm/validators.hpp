@@ -1,102 +1,117 @@
-// Option checks with short messages; CLI11's own number checks accept NaN and print the
-// largest double in full.
+// Options of hdrtm and of the launcher, read through the parameter table and its grammar
+// (tonemap/parameters.hpp, tonemap/text_values.hpp): a value either front end refuses is a
+// usage error with the table's message, "--key: 'inf' is invalid (must be finite; expected a
+// number > 0)", the message the shim gives for the same value of HDRSHIM_KEY. CLI11's own
+// conversions are not used: they take spaces, hex and "nan".
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <cctype>
+#include <functional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-#include "tonemap/params.hpp"
+#include "tonemap/parameters.hpp"
+#include "tonemap/text_values.hpp"
 
 namespace hdrtm {
 
-// A number in [lo, hi] (finite unless hi is infinite).
-inline CLI::Validator number_in(double lo, double hi, const std::string& description) {
+// What CLI11 puts after "OPTION: ".
+inline std::string refusal(const std::string& text, const std::string& message) {
+  return tonemap::quoted(text) + " is invalid (" + message + ")";
+}
+
+// A check from a parser that throws tonemap::ParameterError.
+inline CLI::Validator check_with(std::function<void(const std::string&)> parse) {
   return CLI::Validator(
-      [=](std::string& text) -> std::string {
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || end != text.c_str() + text.size() || std::isnan(v) || v < lo ||
-            v > hi || (std::isinf(v) && !std::isinf(hi))) {
-          return "must be " + description + ", got '" + text + "'";
-        }
-        return {};
-      },
-      description);
-}
-
-// A frame size "WxH", sides 1..16384.
-inline CLI::Validator frame_size() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        int w = 0, h = 0;
-        char x = 0, rest = 0;
-        if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w <= 0 ||
-            h <= 0 || w > 16384 || h > 16384)
-          return "must be WxH with sides from 1 to 16384, got '" + text + "'";
-        return {};
-      },
-      "WxH");
-}
-
-inline CLI::Validator positive_number() {
-  return number_in(std::nextafter(0.0, 1.0), HUGE_VAL, "a positive number").name("POSITIVE");
-}
-
-inline CLI::Validator non_negative_number() {
-  return number_in(0.0, std::numeric_limits<double>::max(), "a number >= 0").name("NON-NEGATIVE");
-}
-
-inline CLI::Validator white_point() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [parse](std::string& text) -> std::string {
         try {
-          tonemap::White::parse(text);
-        } catch (const std::invalid_argument& e) {
-          return e.what();
+          parse(text);
+        } catch (const tonemap::ParameterError& e) {
+          return refusal(text, e.what());
         }
         return {};
       },
-      "inf|max|V");
+      "");
 }
 
-// A zone count as ToneMapParams::set_zones takes it: 0..8 or auto.
-inline CLI::Validator zones_value() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        tonemap::ToneMapParams p;
-        try {
-          p.set_zones(text);
-        } catch (const std::invalid_argument&) {
-          return "expected 'auto' or 0..8, got '" + text + "'";
-        }
-        return {};
-      },
-      "0..8|auto");
+// The table's check of one parameter.
+inline CLI::Validator parameter_check(tonemap::ParameterId id) {
+  return check_with([id](const std::string& text) {
+    if (const auto problem = tonemap::check(id, text)) throw tonemap::ParameterError(*problem);
+  });
 }
 
-// --zones 0..8|auto and --zone-tolerance, into `params`.
-inline void add_zones_options(CLI::App& cmd, tonemap::ToneMapParams& params) {
-  cmd.add_option_function<std::string>(
-         "--zones", [&params](const std::string& text) { params.set_zones(text); },
-         "Local-operator scales: 0 = global operator, 1..8, or auto (up to 8, only those a pixel "
-         "needs)")
-      ->check(zones_value())
-      ->default_str("0");
-  cmd.add_option("--zone-tolerance", params.zone_tolerance,
-                 "zones auto: display-value change (of 1) below which a scale is not computed")
-      ->check(number_in(std::nextafter(0.0, 1.0), 1.0, "in (0, 1]"))
+// CLI11's placeholder for the value in --help: NUMBER, SECONDS, ZONES...
+inline std::string value_name(const tonemap::Parameter& p) {
+  std::string name(tonemap::type_name(p.type));
+  for (char& c : name) c = c == ' ' ? '_' : static_cast<char>(std::toupper(c));
+  return name;
+}
+
+// "doc (range, default D)".
+inline std::string parameter_help(const tonemap::Parameter& p, std::string_view default_text) {
+  return std::string(p.doc) + " (" + tonemap::range_text(p) + "; default " +
+         std::string(default_text) + ")";
+}
+
+// The table's parameter under its hdrtm option; `apply` gets a value the table accepted.
+inline CLI::Option* add_parameter_option(CLI::App& command, tonemap::ParameterId id,
+                                         std::function<void(const std::string&)> apply) {
+  const tonemap::Parameter& p = tonemap::parameter(id);
+  return command
+      .add_option_function<std::string>(std::string(p.hdrtm), std::move(apply),
+                                        parameter_help(p, tonemap::hdrtm_default(p)))
+      ->type_name(value_name(p))
+      ->check(parameter_check(id));
+}
+
+// The same parameter, repeatable, into a list of words (bench's and report's sweeps).
+inline CLI::Option* add_parameter_list(CLI::App& command, tonemap::ParameterId id,
+                                       std::vector<std::string>& values, const std::string& help) {
+  return command.add_option(std::string(tonemap::parameter(id).hdrtm), values, help)
+      ->check(parameter_check(id))
       ->capture_default_str();
 }
 
-// "zones" in JSON: the number, or "auto".
-inline nlohmann::json zones_json(const tonemap::ToneMapParams& params) {
-  return params.auto_zones ? nlohmann::json("auto") : nlohmann::json(params.zones);
+// hdrtm's own options, in the table's grammar.
+template <typename Integer>
+CLI::Option* add_integer_option(CLI::App& command, const std::string& name, Integer& value,
+                                long long lo, long long hi, const std::string& help) {
+  const std::string expected =
+      "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  auto parse = [lo, hi, expected](const std::string& text) {
+    return tonemap::parse_integer(text, lo, hi, expected);
+  };
+  return command
+      .add_option_function<std::string>(
+          name, [&value, parse](const std::string& text) { value = parse(text); }, help)
+      ->check(check_with(parse))
+      ->default_str(std::to_string(value));
+}
+
+inline CLI::Option* add_number_option(CLI::App& command, const std::string& name, double& value,
+                                      const tonemap::Bounds& bounds, const std::string& help) {
+  const std::string expected = "a number " + bounds.text();
+  auto parse = [bounds, expected](const std::string& text) {
+    return tonemap::parse_number(text, bounds, expected);
+  };
+  return command
+      .add_option_function<std::string>(
+          name, [&value, parse](const std::string& text) { value = parse(text); }, help)
+      ->check(check_with(parse))
+      ->default_str(tonemap::shortest(value));
+}
+
+// "WxH" with sides 1..16384 (bench's and report's frame sizes).
+inline CLI::Validator frame_size() {
+  return check_with([](const std::string& text) { tonemap::parse_frame_size(text, 1, 16384); });
+}
+
+// A file or folder name: anything but "".
+inline CLI::Validator non_empty_path() {
+  return check_with([](const std::string& text) {
+    if (text.empty()) throw tonemap::ParameterError("is empty; expected a path");
+  });
 }
 
 }  // namespace hdrtm
