@@ -8,9 +8,11 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <utility>
 
 #include "gpu/gl_loader.hpp"
 #include "tonemap/gpu.hpp"
+#include "tonemap/parameters.hpp"
 
 namespace {
 
@@ -96,6 +98,18 @@ GLuint make_texture(const GladGLContext& gl, GLenum format, int width, int heigh
   gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width, height, 0, GL_RGBA, type,
                 nullptr);
   return t;
+}
+
+// A setter's value checked against its row of the parameter table (tonemap/parameters.hpp),
+// with the message hdrtm and the shim give: "tmSetKey: must be finite; expected a number > 0".
+TMstatus invalid(const char* setter, const std::string& problem) {
+  return fail(TM_ERROR_INVALID_VALUE, std::string(setter) + ": " + problem);
+}
+
+TMstatus set_number(tonemap::ParameterId id, double value, double tonemap::ToneMapParams::*field) {
+  if (const auto problem = tonemap::check_number(id, value))
+    return invalid(std::string(tonemap::parameter(id).setter).c_str(), *problem);
+  return change([&](Settings& s) { s.params.*field = value; });
 }
 
 }  // namespace
@@ -218,36 +232,47 @@ TMstatus tmBind(int unit) {
 }
 
 TMstatus tmSetKey(double key) {
-  return change([&](Settings& s) { s.params.key = key; });
+  return set_number(tonemap::ParameterId::Key, key, &tonemap::ToneMapParams::key);
 }
 TMstatus tmSetZones(int zones) {
+  const bool automatic = zones == TM_ZONES_AUTO;
+  if (const auto problem = tonemap::check_zones(automatic ? tonemap::kMaxZones : zones, automatic))
+    return invalid("tmSetZones", *problem + " (TM_ZONES_AUTO)");
   return change([&](Settings& s) {
-    s.params.auto_zones = zones == TM_ZONES_AUTO;
-    s.params.zones = s.params.auto_zones ? tonemap::kMaxZones : zones;
+    s.params.auto_zones = automatic;
+    s.params.zones = automatic ? tonemap::kMaxZones : zones;
   });
 }
 TMstatus tmSetEpsilon(double epsilon) {
-  return change([&](Settings& s) { s.params.epsilon = epsilon; });
+  return set_number(tonemap::ParameterId::Epsilon, epsilon, &tonemap::ToneMapParams::epsilon);
 }
 TMstatus tmSetPhi(double phi) {
-  return change([&](Settings& s) { s.params.phi = phi; });
+  return set_number(tonemap::ParameterId::Phi, phi, &tonemap::ToneMapParams::phi);
 }
 TMstatus tmSetSaturation(double saturation) {
-  return change([&](Settings& s) { s.params.saturation = saturation; });
+  return set_number(tonemap::ParameterId::Saturation, saturation,
+                    &tonemap::ToneMapParams::saturation);
 }
 TMstatus tmSetTau(double tau_up, double tau_down) {
+  for (const auto& [id, value] : {std::pair{tonemap::ParameterId::TauUp, tau_up},
+                                  std::pair{tonemap::ParameterId::TauDown, tau_down}}) {
+    if (const auto problem = tonemap::check_number(id, value))
+      return invalid("tmSetTau", std::string(tonemap::parameter(id).name) + " " + *problem);
+  }
   return change([&](Settings& s) {
     s.adaptation.tau_up = tau_up;
     s.adaptation.tau_down = tau_down;
   });
 }
 TMstatus tmSetWhite(double white) {
-  return change([&](Settings& s) {
-    if (std::isnan(white)) throw std::invalid_argument("white: not a number");
-    s.params.white = white == 0  ? tonemap::White{}
-                     : white < 0 ? tonemap::White{tonemap::White::Mode::Max}
-                                 : tonemap::White{tonemap::White::Mode::Value, white};
-  });
+  // 0 is Eq. 3's infinite white and a negative value the frame's maximum (tm.h); the rest
+  // must be a white point the table accepts.
+  const tonemap::White w = white == 0  ? tonemap::White{}
+                           : white < 0 ? tonemap::White{tonemap::White::Mode::Max}
+                                       : tonemap::White{tonemap::White::Mode::Value, white};
+  if (std::isnan(white)) return invalid("tmSetWhite", "not a number; expected 0, < 0 or > 0");
+  if (const auto problem = tonemap::check_white(w)) return invalid("tmSetWhite", *problem);
+  return change([&](Settings& s) { s.params.white = w; });
 }
 TMstatus tmSetPrecision(int fp32) {
   return change([&](Settings& s) { s.fp32 = fp32 != 0; });

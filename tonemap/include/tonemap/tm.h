@@ -52,6 +52,8 @@ TMstatus tmCompress(double dt);
 /* Binds the result texture to GL_TEXTURE0 + unit (the active texture unit is kept). */
 TMstatus tmBind(int unit);
 
+/* The ranges are the parameter table's (docs/parameters.md), as hdrtm and the shim take them:
+ * a value outside returns TM_ERROR_INVALID_VALUE and changes nothing. */
 TMstatus tmSetKey(double key);
 /* 0 = global, 1..8 local, TM_ZONES_AUTO: up to 8, only those a frame needs. */
 #define TM_ZONES_AUTO (-1)
