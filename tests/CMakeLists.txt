@@ -41,6 +41,9 @@ target_link_libraries(io_tests PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 
 hdrshim_test(hdrtm_tests tools/hdrtm_test.cpp)
 add_dependencies(hdrtm_tests hdrtm)
+target_compile_definitions(hdrtm_tests PRIVATE HDRSHIM_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(parameters)
 
 # The peers run once (a CTest fixture); the tests read what it measured.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -351,6 +351,27 @@ TEST_F(Osmesa, CaptureFramesSelectsFrames) {
   }
 }
 
+// A typo in the frame set must not capture every frame (issue 12: 391 files in 5 s): the
+// shim warns once and captures frame 0 alone.
+TEST_F(Osmesa, BadCaptureFramesCaptureFrameZeroAlone) {
+  for (const std::string frames : {"garbage", "5-2"}) {
+    const std::string folder = "bad" + std::to_string(frames.size());
+    const auto r = run_with(with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file(folder)},
+                                          {"HDRSHIM_CAPTURE_FRAMES", frames}}),
+                            scene(folder + ".ppm", 4));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("HDRSHIM_CAPTURE_FRAMES='" + frames + "' is invalid"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("using 0 instead"), std::string::npos) << r.output;
+    for (int f = 0; f < 4; ++f) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/ctx0-frame%06d-output.png", f);
+      EXPECT_EQ(std::ifstream(dir.file(folder) + name).good(), f == 0) << frames << name;
+    }
+  }
+}
+
 // --- Windows under Xvfb ---------------------------------------------------------------------
 
 class Window : public ::testing::Test {

@@ -7,6 +7,7 @@
 
 #include "test_support.hpp"
 #include "tonemap/io.hpp"
+#include "tonemap/parameters.hpp"
 #include "tonemap/pipeline.hpp"
 
 namespace {
@@ -211,27 +212,111 @@ TEST(HdrtmMap, BadArgumentsAreUsageErrors) {
     std::string args, message;
   } cases[] = {
       {"map " + in + " -o " + dir.file("o.png") + " --zones 9",
-       "--zones: expected 'auto' or 0..8, got '9'"},
-      {"map " + in + " -o " + dir.file("o.png") + " --key -1", "--key"},
+       "--zones: '9' is invalid (out of range; expected 0..8 or auto)"},
+      {"map " + in + " -o " + dir.file("o.png") + " --key -1", "--key: '-1' is invalid"},
       {"map " + in + " " + in + " -o " + dir.file("o.png"),
        "several inputs need an output pattern with a frame number"},
       {"map " + in + " -o " + dir.file("o_%d_%d.png"), "use exactly one %d"},
       {"map " + in + " -o " + dir.file("o.jpg"), "unknown output format '.jpg'"},
       {"map " + in + " -o " + dir.file("o.png") + " --white bright",
-       "white: expected 'inf', 'max' or a positive number"},
+       "--white: 'bright' is invalid (not a number; expected inf, max or a number > 0)"},
       {"frobnicate", "A subcommand is required"},
       {"map " + in + " -o " + dir.file("o.png") + " --key nan",
-       "--key: must be a positive number, got 'nan'"},
+       "--key: 'nan' is invalid (not a number; expected a number > 0)"},
       {"map " + in + " " + in + " -o " + dir.file("o_%d.png") +
            " --first-frame 9223372036854775807",
-       "--first-frame: must be between 0 and"},
+       "--first-frame: 2 frames from there pass the largest frame number; at most "
+       "9223372036854775805"},
+      {"map " + in + " -o ''", "--output: '' is invalid (is empty; expected a path)"},
   };
   for (const Case& c : cases) {
     const auto r = test::run(hdrtm(c.args));
-    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_EQ(r.output.rfind("hdrtm: usage error: ", 0), 0u) << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find("(see hdrtm --help)"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("o.png")));
   }
+}
+
+TEST(HdrtmCli, VersionPrintsTheVersionAndSucceeds) {
+  const auto r = test::run(hdrtm("--version"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, std::string(HDRSHIM_VERSION) + "\n");
+}
+
+// The defects of issue 12: each was exit 1 (or accepted), each is a usage error now.
+TEST(HdrtmCli, OutOfRangeValuesAreUsageErrors) {
+  const std::string map = "map /nonexistent/in.exr -o /nonexistent/out.png ";
+  const std::pair<std::string, std::string> cases[] = {
+      {"--key inf", "--key: 'inf' is invalid (must be finite; expected a number > 0)"},
+      {"--epsilon inf", "--epsilon: 'inf' is invalid (must be finite; expected a number > 0)"},
+      {"--dt-max 0", "--dt-max: '0' is invalid (out of range; expected seconds > 0, or inf)"},
+      {"--dt-max nan", "--dt-max: 'nan' is invalid (not a number"},
+      {"--first-frame -5",
+       "--first-frame: '-5' is invalid (out of range; expected an integer from 0 to "
+       "9223372036854775807)"},
+      {"--first-frame 99999999999999999999", "--first-frame: '99999999999999999999' is invalid"},
+      {"--first-frame 1.5", "--first-frame: '1.5' is invalid (not an integer"},
+      {"--dt inf", "--dt: 'inf' is invalid (must be finite; expected seconds >= 0)"},
+      {"--key ' 1'", "--key: ' 1' is invalid (contains white space"},
+      {"--key 0x1p3", "--key: '0x1p3' is invalid (not a number"},
+      {"--key 1e999", "--key: '1e999' is invalid (out of the range of a double"},
+      {"--white 1e999", "--white: '1e999' is invalid (out of the range of a double"},
+      {"--json ''", "--json: '' is invalid (is empty"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = test::run(hdrtm(map + args));
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("hdrtm: usage error: " + message), std::string::npos)
+        << args << ": " << r.output;
+  }
+  // A sequence's frame numbers and pattern are the command line's too.
+  const auto sequence = test::run(hdrtm("map /nonexistent/a.exr /nonexistent/b.exr -o out.png"));
+  EXPECT_EQ(sequence.exit_code, 2) << sequence.output;
+}
+
+// Every command's own options, in the same grammar; checked before any work (no GPU, no file).
+TEST(HdrtmCli, EveryCommandsOptionsRefuseBadValues) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"bench --frames 3.0",
+       "--frames: '3.0' is invalid (not an integer; expected an integer "
+       "from 1 to 1000)"},
+      {"bench --frames ' 3'", "--frames: ' 3' is invalid (contains white space"},
+      {"bench --repeat 0",
+       "--repeat: '0' is invalid (out of range; expected an integer from 1 "
+       "to 100)"},
+      {"bench --size ' 5x5'", "--size: ' 5x5' is invalid (contains white space"},
+      {"bench --size 5x+5", "--size: '5x+5' is invalid (not WxH"},
+      {"bench --zones 9", "--zones: '9' is invalid (out of range; expected 0..8 or auto)"},
+      {"bench --precision fp8", "--precision: 'fp8' is invalid (not one of the choices"},
+      {"bench --json ''", "--json: '' is invalid (is empty"},
+      {"report " + image("city") + " --out r --blur box",
+       "--blur: 'box' is invalid (not one of the choices"},
+      {"report " + image("city") + " --out ''", "--out: '' is invalid (is empty"},
+      {"accuracy /n --zones auto",
+       "--zones: 'auto' is invalid (accuracy compares fixed counts, 0..8; 0 means 8)"},
+      {"accuracy /n --zones ' 3'", "--zones: ' 3' is invalid (contains white space"},
+      {"accuracy /n --blur box", "--blur: 'box' is invalid"},
+      {"stats /n --delta inf", "--delta: 'inf' is invalid (must be finite; expected a number > 0)"},
+      {"compare /n /m --border 1e10", "--border: '1e10' is invalid (not an integer"},
+      {"compare /n /m --border -1", "--border: '-1' is invalid (out of range"},
+      {"compare /n /m --floor inf", "--floor: 'inf' is invalid (must be finite"},
+      {"compare /n /m --floor 0x10", "--floor: '0x10' is invalid (not a number"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = test::run(hdrtm(args));
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("hdrtm: usage error: " + message), std::string::npos)
+        << args << ": " << r.output;
+  }
+}
+
+TEST(HdrtmParameters, PrintsEveryRowOfTheTable) {
+  const auto r = test::run(hdrtm("parameters"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const tonemap::Parameter& p : tonemap::parameters())
+    EXPECT_NE(r.output.find("| " + std::string(p.name) + " |"), std::string::npos) << p.name;
 }
 
 TEST(HdrtmMap, EveryBadInputClassNamesTheFileAndExitsWithOne) {
