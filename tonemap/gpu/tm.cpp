@@ -101,14 +101,16 @@ GLuint make_texture(const GladGLContext& gl, GLenum format, int width, int heigh
 }
 
 // A setter's value checked against its row of the parameter table (tonemap/parameters.hpp),
-// with the message hdrtm and the shim give: "tmSetKey: must be finite; expected a number > 0".
-TMstatus invalid(const char* setter, const std::string& problem) {
-  return fail(TM_ERROR_INVALID_VALUE, std::string(setter) + ": " + problem);
+// with the message hdrtm and the shim give, named by setter and parameter:
+// "tmSetKey: key: must be finite; expected a number > 0".
+TMstatus invalid(tonemap::ParameterId id, const std::string& problem) {
+  const tonemap::Parameter& p = tonemap::parameter(id);
+  return fail(TM_ERROR_INVALID_VALUE,
+              std::string(p.setter) + ": " + std::string(p.name) + ": " + problem);
 }
 
 TMstatus set_number(tonemap::ParameterId id, double value, double tonemap::ToneMapParams::*field) {
-  if (const auto problem = tonemap::check_number(id, value))
-    return invalid(std::string(tonemap::parameter(id).setter).c_str(), *problem);
+  if (const auto problem = tonemap::check_number(id, value)) return invalid(id, *problem);
   return change([&](Settings& s) { s.params.*field = value; });
 }
 
@@ -237,7 +239,7 @@ TMstatus tmSetKey(double key) {
 TMstatus tmSetZones(int zones) {
   const bool automatic = zones == TM_ZONES_AUTO;
   if (const auto problem = tonemap::check_zones(automatic ? tonemap::kMaxZones : zones, automatic))
-    return invalid("tmSetZones", *problem + " (TM_ZONES_AUTO)");
+    return invalid(tonemap::ParameterId::Zones, *problem + " (TM_ZONES_AUTO)");
   return change([&](Settings& s) {
     s.params.auto_zones = automatic;
     s.params.zones = automatic ? tonemap::kMaxZones : zones;
@@ -256,8 +258,7 @@ TMstatus tmSetSaturation(double saturation) {
 TMstatus tmSetTau(double tau_up, double tau_down) {
   for (const auto& [id, value] : {std::pair{tonemap::ParameterId::TauUp, tau_up},
                                   std::pair{tonemap::ParameterId::TauDown, tau_down}}) {
-    if (const auto problem = tonemap::check_number(id, value))
-      return invalid("tmSetTau", std::string(tonemap::parameter(id).name) + " " + *problem);
+    if (const auto problem = tonemap::check_number(id, value)) return invalid(id, *problem);
   }
   return change([&](Settings& s) {
     s.adaptation.tau_up = tau_up;
@@ -270,8 +271,10 @@ TMstatus tmSetWhite(double white) {
   const tonemap::White w = white == 0  ? tonemap::White{}
                            : white < 0 ? tonemap::White{tonemap::White::Mode::Max}
                                        : tonemap::White{tonemap::White::Mode::Value, white};
-  if (std::isnan(white)) return invalid("tmSetWhite", "not a number; expected 0, < 0 or > 0");
-  if (const auto problem = tonemap::check_white(w)) return invalid("tmSetWhite", *problem);
+  if (std::isnan(white))
+    return invalid(tonemap::ParameterId::White, "not a number; expected 0, < 0 or > 0");
+  if (const auto problem = tonemap::check_white(w))
+    return invalid(tonemap::ParameterId::White, *problem);
   return change([&](Settings& s) { s.params.white = w; });
 }
 TMstatus tmSetPrecision(int fp32) {
