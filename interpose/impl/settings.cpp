@@ -26,7 +26,9 @@ class Reader {
     if (found == environment_.end()) return;
     try {
       apply(found->second);
-    } catch (const tonemap::ParameterError& e) {
+    } catch (const std::exception& e) {
+      // ParameterError: a bad value. Anything else would be our bug: the program runs on all
+      // the same, with the default, and the warning says what happened.
       std::string used = "the default " + std::string(p.default_text);
       if (!p.fallback.empty()) {
         apply(std::string(p.fallback));

@@ -303,6 +303,8 @@ TEST(HdrtmCli, EveryCommandsOptionsRefuseBadValues) {
       {"compare /n /m --border -1", "--border: '-1' is invalid (out of range"},
       {"compare /n /m --floor inf", "--floor: 'inf' is invalid (must be finite"},
       {"compare /n /m --floor 0x10", "--floor: '0x10' is invalid (not a number"},
+      {"compare /n /m --json ''", "--json: '' is invalid (is empty"},
+      {"convert /n -o ''", "--output: '' is invalid (is empty"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = test::run(hdrtm(args));

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "tonemap/io.hpp"
+#include "validators.hpp"
 
 namespace hdrtm {
 
@@ -41,7 +42,8 @@ Action add_convert_command(CLI::App& app) {
       app.add_subcommand("convert", "Convert between OpenEXR, Radiance .hdr, PFM and PNG");
   cmd->add_option("input", args->input, "Input image")->required();
   cmd->add_option("-o,--output", args->output, "Output file, format from its extension")
-      ->required();
+      ->required()
+      ->check(non_empty_path());
   cmd->add_flag("--clamp-negative", args->clamp_negative, "Set negative samples to 0");
   return [args] { return run_convert(*args); };
 }
