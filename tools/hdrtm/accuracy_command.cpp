@@ -68,6 +68,9 @@ Action add_accuracy_command(CLI::App& app) {
   add_parameter_option(
       *cmd, Id::Zones,
       [a = args.get()](const std::string& v) { a->params.zones = tonemap::parse_zones(v).zones; })
+      ->description(
+          "Local-operator scales 1..8 (0, the default, means 8; not auto: the stages "
+          "are compared at a fixed count)")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
             return text == "auto" ? refusal(text, "accuracy compares fixed counts, 0..8; 0 means 8")
