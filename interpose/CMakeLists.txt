@@ -21,12 +21,19 @@ target_compile_options(hdrshim PRIVATE -O2)  # the dlsym jump and forwarders sta
 target_link_options(hdrshim PRIVATE -Wl,--no-undefined -Wl,-z,now
                     "-Wl,--version-script=${front_map}")
 
+# The environment's settings and the log, apart so that a unit test links them
+# (tests/parameters); inside the implementation they stay hidden like the rest.
+add_library(hdrshim_settings STATIC impl/settings.cpp impl/log.cpp)
+target_include_directories(hdrshim_settings PUBLIC impl)
+target_link_libraries(hdrshim_settings PUBLIC tonemap_gpu)
+set_target_properties(hdrshim_settings PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                  CXX_VISIBILITY_PRESET hidden
+                                                  VISIBILITY_INLINES_HIDDEN ON)
+
 # The implementation's code, a static library: libhdrshim_impl.so is it and its entry point,
 # and the unit tests (tests/interpose/unit) link it without going through the front.
 add_library(hdrshim_impl_code STATIC
   impl/real.cpp
-  impl/log.cpp
-  impl/settings.cpp
   impl/context.cpp
   impl/redirected_framebuffer.cpp
   impl/scissor_off.cpp
@@ -39,7 +46,8 @@ add_library(hdrshim_impl_code STATIC
   impl/window_reads.cpp
 )
 target_include_directories(hdrshim_impl_code PUBLIC . impl)
-target_link_libraries(hdrshim_impl_code PUBLIC tonemap_gpu tonemap_io glad_mx nlohmann_json::nlohmann_json)
+target_link_libraries(hdrshim_impl_code PUBLIC hdrshim_settings tonemap_gpu tonemap_io glad_mx
+                                               nlohmann_json::nlohmann_json)
 set_target_properties(hdrshim_impl_code PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                    VISIBILITY_INLINES_HIDDEN ON)
 

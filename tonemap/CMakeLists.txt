@@ -7,6 +7,9 @@
 # PNG): no libtiff in a game's process, and less to install for the 32-bit build.
 add_library(tonemap_reference STATIC
   reference/params.cpp
+  reference/parameters.cpp
+  reference/text_values.cpp
+  reference/frame_set.cpp
   reference/luminance.cpp
   reference/log_average.cpp
   reference/global_operator.cpp
