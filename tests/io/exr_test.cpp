@@ -232,6 +232,13 @@ TEST(Exr, UnsupportedChannelLayoutIsNamed) {
             path +
                 ": unsupported channel layout (channels: G, R, Z); expected R, G, B or Y, with "
                 "optional A");
+  // A channel name's bytes >= 0x80 and control bytes are escaped: one plain ASCII line.
+  write_with_openexr(path, 4, 4, Imf::FLOAT, Imf::ZIP_COMPRESSION, false,
+                     {"R", "G", "\xc3\x84\x1b"});
+  EXPECT_EQ(test::io_error_of([&] { tonemap::read_image(path); }),
+            path +
+                ": unsupported channel layout (channels: G, R, \\xc3\\x84\\x1b); expected R, G, "
+                "B or Y, with optional A");
 }
 
 TEST(Exr, AbsurdDimensionsAreRefusedBeforeAllocating) {

@@ -52,6 +52,8 @@ TEST(Pfm, BadFilesGetPreciseMessages) {
   // Bytes from the file are escaped: the error stays one plain line.
   EXPECT_EQ(message_for("PF\n\x1b[2J\x07 2\n-1.0\n"),
             p + ": corrupt PFM header: width '\\x1b[2J\\x07' is not an integer");
+  EXPECT_EQ(message_for("PF\n\xc3\xa9\xff 2\n-1.0\n"),
+            p + ": corrupt PFM header: width '\\xc3\\xa9\\xff' is not an integer");
 }
 
 }  // namespace

@@ -7,17 +7,18 @@ namespace tonemap {
 
 namespace {
 
-// Text from a file (channel names, header tokens, decoder messages) can hold newlines and
-// terminal escapes: every error stays one plain line.
-std::string printable(const std::string& text) {
+// Text from a file (channel names, header tokens, decoder messages) can hold newlines,
+// terminal escapes and bytes of any encoding: the problem is escaped whole, so every error
+// stays one plain ASCII line. The path is the user's own argument: only its control bytes.
+std::string escaped(const std::string& text, bool keep_high_bytes) {
   std::string out;
   for (unsigned char c : text) {
-    if (c >= 0x20 && c != 0x7f) {
+    if ((c >= 0x20 && c < 0x7f) || (keep_high_bytes && c >= 0x80)) {
       out += static_cast<char>(c);
     } else {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
-      out += escaped;
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", c);
+      out += code;
     }
   }
   return out;
@@ -26,7 +27,7 @@ std::string printable(const std::string& text) {
 }  // namespace
 
 IoError::IoError(const std::string& path, const std::string& problem)
-    : std::runtime_error(printable(path) + ": " + printable(problem)),
+    : std::runtime_error(escaped(path, true) + ": " + escaped(problem, false)),
       path_(path),
       problem_(problem) {}
 
