@@ -16,7 +16,9 @@ add_library(tonemap
   io/error.cpp
   io/atomic_file.cpp
   io/exr.cpp
+  io/byte_reader.cpp
   io/radiance_hdr.cpp
+  io/radiance_hdr_write.cpp
   io/pfm.cpp
   io/png.cpp
   io/tiff.cpp

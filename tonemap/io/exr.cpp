@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/growing_image.hpp"
 #include "tonemap/io.hpp"
 
 namespace tonemap {
@@ -100,13 +101,11 @@ Image read_flat_part(const std::string& path, Imf::MultiPartInputFile& file) {
   const size_t x_stride = sizeof(float) * out_channels;
   const size_t y_stride = x_stride * win.width;
   Imf::InputPart part(file, 0);
-  // Bands of rows into a buffer that grows as they arrive: a short file that claims a huge
-  // size fails on its first missing rows, not after allocating the whole image.
+  // Bands of rows, appended as they arrive (growing_image.hpp).
   constexpr int kBand = 256;
   for (int y0 = 0; y0 < win.height; y0 += kBand) {
     const int rows = std::min(kBand, win.height - y0);
-    image.data.resize(image.data.size() + static_cast<size_t>(rows) * win.width * out_channels);
-    image.height = y0 + rows;
+    io::append_rows(image, rows, win.height);
     char* base = reinterpret_cast<char*>(image.data.data()) -
                  static_cast<ptrdiff_t>(win.min_x) * x_stride -
                  static_cast<ptrdiff_t>(win.min_y) * y_stride;

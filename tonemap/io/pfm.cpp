@@ -1,15 +1,20 @@
 // Portable float map: "PF" (RGB) or "Pf" (grey), width, height, scale (negative = little
-// endian), one whitespace byte, then float32 rows from the bottom up.
+// endian), one whitespace byte, then float32 rows from the bottom up. Read and written a row
+// at a time: the image is the only copy in memory.
 #include <bit>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/byte_reader.hpp"
 #include "tonemap/io.hpp"
 
 namespace tonemap {
@@ -18,15 +23,14 @@ namespace {
 
 class HeaderParser {
  public:
-  HeaderParser(const std::string& path, const std::vector<unsigned char>& bytes)
-      : path_(path), bytes_(bytes) {}
+  explicit HeaderParser(io::ByteReader& in) : in_(in) {}
 
   std::string token(const char* what) {
-    while (pos_ < bytes_.size() && std::isspace(bytes_[pos_])) ++pos_;
+    while (in_.peek() >= 0 && std::isspace(in_.peek())) in_.get();
     std::string t;
-    while (pos_ < bytes_.size() && !std::isspace(bytes_[pos_]) && t.size() < 64)
-      t += static_cast<char>(bytes_[pos_++]);
-    if (t.empty()) throw IoError(path_, std::string("truncated PFM header (no ") + what + ")");
+    while (in_.peek() >= 0 && !std::isspace(in_.peek()) && t.size() < 64)
+      t += static_cast<char>(in_.get());
+    if (t.empty()) throw IoError(in_.path(), std::string("truncated PFM header (no ") + what + ")");
     return t;
   }
 
@@ -36,24 +40,21 @@ class HeaderParser {
     errno = 0;
     const long long v = std::strtoll(t.c_str(), &end, 10);
     if (end != t.c_str() + t.size() || errno != 0) {
-      throw IoError(path_,
+      throw IoError(in_.path(),
                     std::string("corrupt PFM header: ") + what + " '" + t + "' is not an integer");
     }
     return v;
   }
 
   // The single whitespace byte that ends the header.
-  size_t data_offset() {
-    if (pos_ >= bytes_.size() || !std::isspace(bytes_[pos_])) {
-      throw IoError(path_, "truncated PFM header (no pixel data)");
-    }
-    return pos_ + 1;
+  void end_of_header() {
+    const int c = in_.get();
+    if (c < 0 || !std::isspace(c))
+      throw IoError(in_.path(), "truncated PFM header (no pixel data)");
   }
 
  private:
-  const std::string& path_;
-  const std::vector<unsigned char>& bytes_;
-  size_t pos_ = 0;
+  io::ByteReader& in_;
 };
 
 float read_float(const unsigned char* p, bool little_endian) {
@@ -68,8 +69,8 @@ float read_float(const unsigned char* p, bool little_endian) {
 }  // namespace
 
 Image read_pfm(const std::string& path) {
-  const std::vector<unsigned char> bytes = io::read_bytes(path);
-  HeaderParser header(path, bytes);
+  io::ByteReader in(path);
+  HeaderParser header(in);
   const std::string magic = header.token("signature");
   if (magic != "PF" && magic != "Pf") throw IoError(path, "not a PFM file (no PF or Pf signature)");
   const int file_channels = magic == "PF" ? 3 : 1;
@@ -82,24 +83,25 @@ Image read_pfm(const std::string& path) {
     throw IoError(path, "corrupt PFM header: scale '" + scale_text + "' is not a non-zero number");
   }
   check_dimensions(path, width, height);
-  const size_t offset = header.data_offset();
-  const size_t needed = static_cast<size_t>(width) * height * file_channels * 4;
-  if (bytes.size() < offset + needed) {
-    throw IoError(path, "truncated PFM file: " +
-                            std::to_string(bytes.size() - std::min(bytes.size(), offset)) +
+  header.end_of_header();
+  // The data is uncompressed: a short file is found from its size, before any allocation.
+  const size_t row_bytes = static_cast<size_t>(width) * file_channels * 4;
+  const size_t needed = row_bytes * height;
+  const size_t available = in.size() - std::min(in.size(), in.offset());
+  if (available < needed) {
+    throw IoError(path, "truncated PFM file: " + std::to_string(available) +
                             " bytes of pixel data, " + std::to_string(needed) + " expected");
   }
 
   Image image(static_cast<int>(width), static_cast<int>(height), 3);
   const bool little_endian = scale < 0;
-  for (int y = 0; y < image.height; ++y) {
-    const unsigned char* row =
-        bytes.data() + offset +
-        static_cast<size_t>(image.height - 1 - y) * image.width * file_channels * 4;
+  std::vector<unsigned char> row(row_bytes);
+  for (int y = image.height - 1; y >= 0; --y) {
+    if (!in.read(row.data(), row.size())) throw IoError(path, "truncated PFM file");
     for (int x = 0; x < image.width; ++x) {
       for (int c = 0; c < 3; ++c) {
         image.at(x, y, c) = read_float(
-            row + (static_cast<size_t>(x) * file_channels + (file_channels == 3 ? c : 0)) * 4,
+            &row[(static_cast<size_t>(x) * file_channels + (file_channels == 3 ? c : 0)) * 4],
             little_endian);
       }
     }
@@ -109,18 +111,26 @@ Image read_pfm(const std::string& path) {
 
 void write_pfm(const std::string& path, const Image& image) {
   check_dimensions(path, image.width, image.height);
-  const std::string header = "PF\n" + std::to_string(image.width) + " " +
-                             std::to_string(image.height) + "\n" +
-                             (std::endian::native == std::endian::little ? "-1.0" : "1.0") + "\n";
-  std::vector<unsigned char> bytes(header.begin(), header.end());
-  bytes.reserve(header.size() + image.pixels() * 12);
-  for (int y = image.height - 1; y >= 0; --y) {
-    for (int x = 0; x < image.width; ++x) {
-      const unsigned char* p = reinterpret_cast<const unsigned char*>(&image.at(x, y));
-      bytes.insert(bytes.end(), p, p + 12);
+  if (image.channels < 3) throw IoError(path, "PFM output needs an RGB image");
+  io::write_atomically(path, [&](const std::string& temporary) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(temporary.c_str(), "wb"),
+                                                         std::fclose);
+    auto fail = [&] {
+      throw IoError(path, std::string("cannot write the output file: ") + std::strerror(errno));
+    };
+    if (!file) fail();
+    const std::string header = "PF\n" + std::to_string(image.width) + " " +
+                               std::to_string(image.height) + "\n" +
+                               (std::endian::native == std::endian::little ? "-1.0" : "1.0") + "\n";
+    std::vector<float> row(3 * static_cast<size_t>(image.width));
+    if (std::fwrite(header.data(), 1, header.size(), file.get()) != header.size()) fail();
+    for (int y = image.height - 1; y >= 0; --y) {
+      for (int x = 0; x < image.width; ++x) std::memcpy(&row[3 * x], &image.at(x, y), 12);
+      if (std::fwrite(row.data(), sizeof(float), row.size(), file.get()) != row.size()) fail();
     }
-  }
-  io::write_bytes_atomically(path, bytes);
+    if (std::fflush(file.get()) != 0) fail();
+    if (std::fclose(file.release()) != 0) fail();
+  });
 }
 
 }  // namespace tonemap

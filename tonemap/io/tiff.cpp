@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/growing_image.hpp"
 #include "tonemap/io.hpp"
 
 namespace tonemap {
@@ -59,8 +60,7 @@ Image read_tiff(const std::string& path) {
   }
   const bool grey = samples <= 2;
   const bool alpha = samples == 2 || samples == 4;
-  // Rows are appended as they are read: a short file that claims a huge size fails on its
-  // first missing row, not after allocating the whole image.
+  // Rows are appended as they are read (growing_image.hpp).
   Image image(static_cast<int>(width), 0, alpha ? 4 : 3);
   std::vector<float> row(static_cast<size_t>(width) * samples);
   if (TIFFScanlineSize(tif.get()) != static_cast<tmsize_t>(row.size() * sizeof(float))) {
@@ -71,8 +71,7 @@ Image read_tiff(const std::string& path) {
       throw IoError(path,
                     tiff_problem("corrupt or truncated TIFF data at row " + std::to_string(y)));
     }
-    image.data.resize(image.data.size() + static_cast<size_t>(width) * image.channels);
-    image.height = static_cast<int>(y) + 1;
+    io::append_rows(image, 1, static_cast<int>(height));
     for (uint32_t x = 0; x < width; ++x) {
       const float* src = &row[static_cast<size_t>(x) * samples];
       float* dst = &image.at(static_cast<int>(x), static_cast<int>(y));
