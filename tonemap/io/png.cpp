@@ -14,7 +14,7 @@ Image read_png(const std::string& path) {
   if (bytes.size() < 8 || !std::equal(kSignature, kSignature + 8, bytes.begin())) {
     throw IoError(path, "not a PNG file");
   }
-  const io::StbDecoded decoded = io::stb_decode(path, bytes, false, "PNG");
+  const io::StbDecoded decoded = io::stb_decode(path, bytes, "PNG");
   const bool grey = decoded.channels <= 2;
   const bool alpha = decoded.channels == 2 || decoded.channels == 4;
   // Straight to float through a table: one lookup a sample, no double-precision copy.
