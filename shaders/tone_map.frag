@@ -30,7 +30,6 @@ void main() {
   float lw = luminance(c);
   float l = scale * lw;
   float white = u_white_mode == 1 ? scale * state.z : u_white;
-  float inv_white2 = (u_white_mode == 0 || white <= 0.0) ? 0.0 : 1.0 / (white * white);
   // Locally, L is taken as the blurs stored it (clamped to the largest fp16 value in fp16
   // storage), so that a spike beyond it keeps the reference's ratio L / (1 + V).
   bool local = u_local && (!u_blocks || texelFetch(u_unsettled, p / 8, 0).x > 0.5);
@@ -38,7 +37,11 @@ void main() {
   // reference, instead of inf / inf; burn-out is then capped at the largest float.
   bool infinite = !finite(l);
   float ratio = infinite ? 1.0 : l / (1.0 + l);
-  float burn = inv_white2 > 0.0 ? min(1.0 + l * inv_white2, u_largest_finite) : 1.0;
+  // (L / W) / W as in the reference: a white below float's range (1e-300 arrives as 0) burns
+  // out every lit pixel, one above it (1e300 arrives as +Inf) none; 1 / W^2 would overflow
+  // for W < 1e-19. White = max of a black frame (W = 0, L = 0) does not burn, as there.
+  float burn = u_white_mode != 0 && l > 0.0 ? min(1.0 + (l / white) / white, u_largest_finite)
+                                            : 1.0;
   float ld = infinite ? 1.0
              : local  ? min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x)
                       : min(ratio * burn, u_largest_finite);
@@ -47,7 +50,8 @@ void main() {
   // largest float), so that the ratio stays the reference's.
   vec3 ratio_rgb = !finite(lw) ? (c * 5.421010862e-20) / luminance(c * 5.421010862e-20) : c / lw;
   vec3 chroma = u_saturation == 0.0 ? vec3(1.0) : pow(ratio_rgb, vec3(u_saturation));
-  vec3 rgb = lw > 0.0 ? chroma * ld : vec3(0.0);
+  // Each channel stops at the largest float: a burnt-out Ld times a factor above 1 would not.
+  vec3 rgb = lw > 0.0 ? min(chroma * ld, vec3(u_largest_finite)) : vec3(0.0);
   float alpha = sanitize_sample(texel.a, u_largest_finite);
   if (u_encoding == 0) {
     o_color = vec4(rgb, alpha);

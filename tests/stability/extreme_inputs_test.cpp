@@ -4,14 +4,18 @@
 // values in [0, 1], and a global operator whose output luminance stays below 1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "test_support.hpp"
 #include "tonemap/gpu.hpp"
+#include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
 #include "tonemap/reference.hpp"
 
@@ -159,6 +163,63 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
   const tonemap::ImageD nan_out = pipeline_->process_linear(one_nan, 0.0, true);
   for (int c = 0; c < 3; ++c) EXPECT_EQ(nan_out.at(3, 3, c), 0.0);
   EXPECT_EQ(pipeline_->last_statistics().sanitized.nan, 3u);
+}
+
+// White points from 1e-300 to 1e300 on a real image, through the reference and the GPU: every
+// output sample is a finite float (a burnt-out Ld of the largest float times a colour factor
+// above 1 was +Inf, and a white below float's range reached the GPU as 0, no burn-out at
+// all). Smaller whites burn out more (Eq. 4 is decreasing in the white point), whites far
+// below every L burn out every lit pixel, whites far above every L change nothing.
+TEST_F(ExtremeInputs, EveryWhitePointFrom1e300To1e300) {
+  const tonemap::Image image = tonemap::read_image(test::data_path("hdr/studio.exr"));
+  tonemap::ToneMapParams params;
+  const tonemap::FrameResult open = tonemap::tone_map(image, params);  // white = inf
+  pipeline_->set_parameters(params);
+  const tonemap::ImageD gpu_open = pipeline_->process_linear(image, 0.0, true);
+  // The largest and smallest lit L of the frame, for the two limits below.
+  const tonemap::Plane lw = tonemap::luminance(image);
+  double l_min = HUGE_VAL, l_max = 0;
+  for (double v : lw.data) {
+    if (v > 0) l_min = std::min(l_min, v), l_max = std::max(l_max, v);
+  }
+  l_min *= params.key / open.key_luminance;
+  l_max *= params.key / open.key_luminance;
+  std::optional<tonemap::ImageD> previous;  // the result of the last, larger white
+  for (int exponent = 300; exponent >= -300; exponent -= 20) {
+    const double white = std::pow(10.0, exponent);
+    params.white = tonemap::White{tonemap::White::Mode::Value, white};
+    const tonemap::FrameResult ref = tonemap::tone_map(image, params);
+    pipeline_->set_parameters(params);
+    const tonemap::ImageD gpu = pipeline_->process_linear(image, 0.0, true);
+    // Ld = L (1 + L / W^2) / (1 + L) >= L^2 / (W^2 (1 + L)), above 1 for every lit pixel when
+    // W^2 < L_min^2 / (1 + L_min) (the float limit: W < 1e-19 arrives as W^2 = 0); the largest
+    // channel is at least Ld (its C / Lw is at least 1).
+    const bool all_burnt = white * white < l_min * l_min / (1 + l_min) && white < 1e-19;
+    // (L / W) / W below 2^-53 leaves 1 + it = 1: Eq. 3 exactly, in double and in float.
+    const bool none_burnt = l_max / white / white < 0x1p-60 && white > 1e30;
+    for (const auto* out : {&ref.image, &gpu}) {
+      const char* what = out == &gpu ? "GPU" : "reference";
+      size_t bad = 0, dark = 0;
+      for (size_t i = 0; i < out->pixels(); ++i) {
+        const double* p = out->pixel(i);
+        for (int c = 0; c < 3; ++c) bad += !(std::isfinite(static_cast<float>(p[c])) && p[c] >= 0);
+        dark += all_burnt && lw.data[i] > 0 && std::max({p[0], p[1], p[2]}) < 1.0;
+      }
+      EXPECT_EQ(bad, 0u) << what << ", white 1e" << exponent << ": samples beyond float";
+      EXPECT_EQ(dark, 0u) << what << ", white 1e" << exponent << ": lit pixels not burnt out";
+    }
+    if (none_burnt) {
+      EXPECT_EQ(ref.image.data, open.image.data) << "white 1e" << exponent;
+      EXPECT_EQ(gpu.data, gpu_open.data) << "GPU, white 1e" << exponent;
+    }
+    if (previous) {
+      size_t darker = 0;
+      for (size_t i = 0; i < ref.image.data.size(); ++i)
+        darker += ref.image.data[i] < previous->data[i];
+      EXPECT_EQ(darker, 0u) << "white 1e" << exponent << " is darker than 1e" << exponent + 20;
+    }
+    previous = ref.image;
+  }
 }
 
 // A frame as large as 8K (8192 x 4320): the sums stay exact enough and nothing overflows.

@@ -1,6 +1,7 @@
 // hdrtm as a user runs it: exit codes, messages, outputs and JSON reports.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -52,6 +53,32 @@ TEST(HdrtmMap, LinearExrOutputIsTheReference) {
   ASSERT_EQ(got.data.size(), expected.image.data.size());
   for (size_t i = 0; i < got.data.size(); ++i)
     ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
+}
+
+// A white point far below every L (1e-20, the issue's) burns out every lit pixel, and every
+// output format holds it: no +Inf in the float formats, no black pixels in .hdr (whose
+// exponent byte overflowed), on the CPU and the GPU.
+TEST(HdrtmMap, TinyWhiteStaysFiniteInEveryFormat) {
+  test::TempDir dir;
+  const tonemap::Image input = tonemap::read_image(test::data_path("hdr/studio.exr"));
+  for (const char* backend : {"cpu", "gpu"}) {
+    for (const char* format : {"exr", "pfm", "hdr", "png"}) {
+      const std::string out = dir.file(std::string("w.") + format);
+      const auto r = test::run(
+          hdrtm("map " + image("studio") + " -o " + out + " --white 1e-20 --backend " + backend));
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      const tonemap::Image got = tonemap::read_image(out);
+      size_t bad = 0, unlit = 0;
+      for (size_t i = 0; i < got.pixels(); ++i) {
+        const float* p = got.pixel(i);
+        for (int c = 0; c < 3; ++c) bad += !std::isfinite(p[c]);
+        // A lit input pixel's largest channel is at least its burnt-out Ld, far above 1.
+        unlit += tonemap::pixel_luminance(input.pixel(i)) > 0 && std::max({p[0], p[1], p[2]}) < 1;
+      }
+      EXPECT_EQ(bad, 0u) << backend << " " << format;
+      EXPECT_EQ(unlit, 0u) << backend << " " << format;
+    }
+  }
 }
 
 TEST(HdrtmMap, GpuBackendMatchesTheReference) {

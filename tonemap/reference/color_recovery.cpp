@@ -1,9 +1,24 @@
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "tonemap/reference.hpp"
 
 namespace tonemap {
+
+void recover_color(const float* in, int channels, double lw, double ld, double saturation,
+                   double* out) {
+  for (int c = 0; c < 3; ++c) {
+    // A black pixel has no colour to recover: it stays black (Ld is 0 there too). A burnt-out
+    // Ld (the largest float) times a channel's factor (C / Lw)^saturation > 1 would pass the
+    // float range of every output format: each channel stops at the largest float.
+    out[c] = lw > 0 ? std::min(std::pow(sanitize_sample(in[c]) / lw, saturation) * ld,
+                               double{std::numeric_limits<float>::max()})
+                    : 0.0;
+  }
+  if (channels == 4) out[3] = sanitize_sample(in[3]);
+}
 
 ImageD color_recovery(const Image& image, const Plane& world_luminance,
                       const Plane& display_luminance, double saturation) {
@@ -12,15 +27,8 @@ ImageD color_recovery(const Image& image, const Plane& world_luminance,
   }
   ImageD out(image.width, image.height, image.channels);
   for (size_t i = 0; i < image.pixels(); ++i) {
-    const float* in = image.pixel(i);
-    double* dst = out.pixel(i);
-    const double lw = world_luminance.data[i];
-    const double ld = display_luminance.data[i];
-    for (int c = 0; c < 3; ++c) {
-      // A black pixel has no colour to recover: it stays black (Ld is 0 there too).
-      dst[c] = lw > 0 ? std::pow(sanitize_sample(in[c]) / lw, saturation) * ld : 0.0;
-    }
-    if (image.has_alpha()) dst[3] = sanitize_sample(in[3]);
+    recover_color(image.pixel(i), image.channels, world_luminance.data[i],
+                  display_luminance.data[i], saturation, out.pixel(i));
   }
   return out;
 }

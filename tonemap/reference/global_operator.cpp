@@ -21,20 +21,20 @@ double resolve_white(const White& white, const Plane& scaled_luminance) {
   return max_l > 0 ? max_l : std::numeric_limits<double>::infinity();
 }
 
+double global_display(double l, double white) {
+  // Written as (l / (1 + l)) * (1 + (l / w) / w) so that l up to 1e308 and w down to 1e-300
+  // neither overflow nor lose the limit 1 of Eq. 3; an infinite l (an absurd key) takes
+  // that limit.
+  const double ratio = std::isinf(l) ? 1.0 : l / (1.0 + l);
+  if (std::isinf(white)) return ratio;
+  // A white point far below L burns out beyond any representable display value: capped at
+  // the largest float, so that Ld stays finite (and colour recovery caps the channels).
+  return std::min(ratio * (1.0 + (l / white) / white), double{std::numeric_limits<float>::max()});
+}
+
 Plane global_operator(const Plane& scaled_luminance, double white) {
   Plane out = scaled_luminance;
-  const bool burn_out = !std::isinf(white);
-  for (double& l : out.data) {
-    // Written as (l / (1 + l)) * (1 + (l / w) / w) so that l up to 1e308 and w down to 1e-300
-    // neither overflow nor lose the limit 1 of Eq. 3; an infinite l (an absurd key) takes
-    // that limit.
-    const double ratio = std::isinf(l) ? 1.0 : l / (1.0 + l);
-    // A white point far below L burns out beyond any representable display value: cap it at
-    // the largest float so that every output format stays finite.
-    l = burn_out ? std::min(ratio * (1.0 + (l / white) / white),
-                            double{std::numeric_limits<float>::max()})
-                 : ratio;
-  }
+  for (double& l : out.data) l = global_display(l, white);
   return out;
 }
 

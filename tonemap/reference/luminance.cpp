@@ -11,9 +11,7 @@ double sanitize_sample(float value) {
   return value < 0 ? 0.0 : value;
 }
 
-namespace {
-
-void count_sample(float value, SanitizeCounts& counts) {
+void count_sanitized(float value, SanitizeCounts& counts) {
   if (std::isnan(value)) {
     ++counts.nan;
   } else if (std::isinf(value)) {
@@ -23,17 +21,14 @@ void count_sample(float value, SanitizeCounts& counts) {
   }
 }
 
-}  // namespace
-
 Plane luminance(const Image& image, SanitizeCounts* counts) {
   Plane out(image.width, image.height, 1);
   for (size_t i = 0; i < image.pixels(); ++i) {
     const float* p = image.pixel(i);
     if (counts) {
-      for (int c = 0; c < 3; ++c) count_sample(p[c], *counts);
+      for (int c = 0; c < 3; ++c) count_sanitized(p[c], *counts);
     }
-    out.data[i] =
-        rec709_luminance(sanitize_sample(p[0]), sanitize_sample(p[1]), sanitize_sample(p[2]));
+    out.data[i] = pixel_luminance(p);
   }
   return out;
 }

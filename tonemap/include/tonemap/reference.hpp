@@ -2,6 +2,7 @@
 // Each function is one stage; docs/operator.md defines them exactly.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -23,14 +24,35 @@ struct SanitizeCounts {
 // The value the reference uses for one input sample: NaN, -Inf and negatives become 0,
 // +Inf becomes the largest finite float.
 double sanitize_sample(float value);
+// Counts `value` in `counts` if the sanitiser replaces it.
+void count_sanitized(float value, SanitizeCounts& counts);
 
 // Rec. 709 / sRGB luminance of one linear RGB triple.
 inline double rec709_luminance(double r, double g, double b) {
   return 0.2126 * r + 0.7152 * g + 0.0722 * b;
 }
 
+// Rec. 709 / sRGB luminance of one pixel's sanitised RGB channels.
+inline double pixel_luminance(const float* rgb) {
+  return rec709_luminance(sanitize_sample(rgb[0]), sanitize_sample(rgb[1]),
+                          sanitize_sample(rgb[2]));
+}
+
 // Rec. 709 / sRGB luminance of the sanitised RGB channels.
 Plane luminance(const Image& image, SanitizeCounts* counts = nullptr);
+
+// Neumaier's compensated sum: the error stays at a few ulps for any number of terms, where a
+// naive running sum of 10^8 terms would lose about 8 digits.
+struct CompensatedSum {
+  double sum = 0.0;
+  double compensation = 0.0;
+  void add(double term) {
+    const double t = sum + term;
+    compensation += std::abs(sum) >= std::abs(term) ? (sum - t) + term : (term - t) + sum;
+    sum = t;
+  }
+  double total() const { return sum + compensation; }
+};
 
 // Eq. 1: exp(mean(log(delta + Lw))), with compensated summation.
 double log_average(const Plane& world_luminance, double delta);
@@ -43,6 +65,8 @@ double resolve_white(const White& white, const Plane& scaled_luminance);
 
 // Eq. 3 (white = inf) and Eq. 4: Ld = L (1 + L / white^2) / (1 + L).
 Plane global_operator(const Plane& scaled_luminance, double white);
+// The same for one pixel.
+double global_display(double scaled_luminance, double white);
 
 // Scale of zone i: s_i = 1.6^i.
 double zone_scale(int zone);
@@ -98,9 +122,12 @@ LocalOperatorResult local_operator(const Plane& scaled_luminance, double key, do
                                    double epsilon, int zones,
                                    const SettledBlocks* settled = nullptr);
 
-// Eq. 6: C_d = (C_w / L_w)^saturation * L_d per channel; black where L_w = 0.
-// Alpha, if present, is copied.
+// Eq. 6: C_d = (C_w / L_w)^saturation * L_d per channel, at most the largest float; black
+// where L_w = 0. Alpha, if present, is copied (sanitised).
 ImageD color_recovery(const Image& image, const Plane& world_luminance,
                       const Plane& display_luminance, double saturation);
+// The same for one pixel of `channels` samples.
+void recover_color(const float* in, int channels, double world_luminance, double display_luminance,
+                   double saturation, double* out);
 
 }  // namespace tonemap
