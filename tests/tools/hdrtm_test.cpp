@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
+#include "tonemap/encode.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
 
@@ -53,6 +54,34 @@ TEST(HdrtmMap, LinearExrOutputIsTheReference) {
   ASSERT_EQ(got.data.size(), expected.image.data.size());
   for (size_t i = 0; i < got.data.size(); ++i)
     ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
+}
+
+// The global operator, which hdrtm map streams without planes of doubles, writes the
+// reference's result to every format: floats bit for bit, .png its 8-bit encoding, .hdr what
+// the writer makes of those floats.
+TEST(HdrtmMap, StreamedGlobalOperatorWritesTheReference) {
+  test::TempDir dir;
+  tonemap::ToneMapParams params;
+  params.white = tonemap::White::parse("max");
+  params.saturation = 0.8;
+  const tonemap::Image input = tonemap::read_image(test::data_path("hdr/interior.exr"));
+  const tonemap::FrameResult expected = tonemap::tone_map(input, params);
+  const tonemap::Image floats = tonemap::convert_raster<float>(expected.image);
+  tonemap::write_radiance_hdr(dir.file("expected.hdr"), floats);
+  for (const char* format : {"exr", "pfm", "hdr", "png"}) {
+    const std::string out = dir.file(std::string("i.") + format);
+    const auto r = test::run(hdrtm("map " + image("interior") + " -o " + out +
+                                   " --white max --saturation 0.8 --dither"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    if (std::string(format) == "png") {
+      tonemap::write_png(dir.file("expected.png"), tonemap::encode_srgb8(expected.image, true, 0));
+      EXPECT_EQ(test::read_text(out), test::read_text(dir.file("expected.png")));
+    } else if (std::string(format) == "hdr") {
+      EXPECT_EQ(test::read_text(out), test::read_text(dir.file("expected.hdr")));
+    } else {
+      EXPECT_EQ(tonemap::read_image(out).data, floats.data) << format;
+    }
+  }
 }
 
 // A white point far below every L (1e-20, the issue's) burns out every lit pixel, and every

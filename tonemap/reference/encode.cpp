@@ -35,22 +35,28 @@ double uniform01(std::uint32_t h) {
 
 }  // namespace
 
+void encode_srgb8_row(const double* linear, int width, int channels, int y, bool dither,
+                      unsigned seed, std::uint8_t* out) {
+  for (int x = 0; x < width; ++x) {
+    for (int c = 0; c < channels; ++c) {
+      const double v = linear[x * channels + c];
+      double encoded = c < 3 ? srgb_encode(v) : std::clamp(std::isnan(v) ? 0.0 : v, 0.0, 1.0);
+      encoded *= 255.0;
+      if (dither) {
+        const std::uint32_t h = hash32(seed ^ hash32(x ^ hash32(y ^ hash32(c))));
+        // Triangular PDF on (-1, 1): the sum of two uniforms minus 1.
+        encoded += uniform01(h) + uniform01(hash32(h)) - 1.0;
+      }
+      out[x * channels + c] = static_cast<std::uint8_t>(std::clamp(std::lround(encoded), 0L, 255L));
+    }
+  }
+}
+
 Image8 encode_srgb8(const ImageD& linear, bool dither, unsigned seed) {
   Image8 out(linear.width, linear.height, linear.channels);
   for (int y = 0; y < linear.height; ++y) {
-    for (int x = 0; x < linear.width; ++x) {
-      for (int c = 0; c < linear.channels; ++c) {
-        const double v = linear.at(x, y, c);
-        double encoded = c < 3 ? srgb_encode(v) : std::clamp(std::isnan(v) ? 0.0 : v, 0.0, 1.0);
-        encoded *= 255.0;
-        if (dither) {
-          const std::uint32_t h = hash32(seed ^ hash32(x ^ hash32(y ^ hash32(c))));
-          // Triangular PDF on (-1, 1): the sum of two uniforms minus 1.
-          encoded += uniform01(h) + uniform01(hash32(h)) - 1.0;
-        }
-        out.at(x, y, c) = static_cast<std::uint8_t>(std::clamp(std::lround(encoded), 0L, 255L));
-      }
-    }
+    encode_srgb8_row(&linear.at(0, y), linear.width, linear.channels, y, dither, seed,
+                     &out.at(0, y));
   }
   return out;
 }

@@ -1,22 +1,37 @@
 #include "tonemap/pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace tonemap {
 
-FrameResult tone_map(const Image& image, const ToneMapParams& params,
-                     const KeyLuminance& key_luminance) {
+namespace {
+
+void check(const Image& image, const ToneMapParams& params) {
   params.validate();
   if (image.channels < 3) throw std::invalid_argument("tone_map: the image needs RGB channels");
+}
+
+double checked_key_luminance(const KeyLuminance& key_luminance, double log_average) {
+  const double key = key_luminance ? key_luminance(log_average) : log_average;
+  if (!(std::isfinite(key) && key > 0)) {
+    throw std::invalid_argument("tone_map: the key luminance must be finite and positive");
+  }
+  return key;
+}
+
+}  // namespace
+
+FrameResult tone_map(const Image& image, const ToneMapParams& params,
+                     const KeyLuminance& key_luminance) {
+  check(image, params);
   FrameResult result;
   const Plane lw = luminance(image, &result.sanitized);
   result.log_average = log_average(lw, params.delta);
-  result.key_luminance = key_luminance ? key_luminance(result.log_average) : result.log_average;
-  if (!(std::isfinite(result.key_luminance) && result.key_luminance > 0)) {
-    throw std::invalid_argument("tone_map: the key luminance must be finite and positive");
-  }
+  result.key_luminance = checked_key_luminance(key_luminance, result.log_average);
   const Plane scaled = scale_luminance(lw, params.key, result.key_luminance);
   Plane display;
   if (params.zones == 0) {
@@ -39,6 +54,43 @@ FrameResult tone_map(const Image& image, const ToneMapParams& params,
     result.settled_pixels = local.settled_pixels;
   }
   result.image = color_recovery(image, lw, display, params.saturation);
+  return result;
+}
+
+FrameResult tone_map_global_rows(const Image& image, const ToneMapParams& params,
+                                 const KeyLuminance& key_luminance, const RowSink& row) {
+  check(image, params);
+  if (params.zones != 0) throw std::invalid_argument("tone_map_global_rows: zones must be 0");
+  FrameResult result;
+  // The first pass: luminance() (with its counts), log_average() and, for white = max, the
+  // largest L: rounding is monotone, so max(Lw * f) = max(Lw) * f exactly.
+  CompensatedSum sum;
+  double max_lw = 0.0;
+  const size_t n = image.pixels();
+  for (size_t i = 0; i < n; ++i) {
+    const float* p = image.pixel(i);
+    for (int c = 0; c < 3; ++c) count_sanitized(p[c], result.sanitized);
+    const double lw = pixel_luminance(p);
+    sum.add(std::log(params.delta + lw));
+    max_lw = std::max(max_lw, lw);
+  }
+  result.log_average = n == 0 ? 1.0 : std::exp(sum.total() / static_cast<double>(n));
+  result.key_luminance = checked_key_luminance(key_luminance, result.log_average);
+  const double factor = params.key / result.key_luminance;
+  Plane largest(1, 1, 1, max_lw * factor);
+  result.white = resolve_white(params.white, largest);
+
+  std::vector<double> samples(static_cast<size_t>(image.width) * image.channels);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = &image.at(x, y);
+      const double lw = pixel_luminance(p);
+      const double ld = global_display(lw * factor, result.white);
+      recover_color(p, image.channels, lw, ld, params.saturation,
+                    &samples[static_cast<size_t>(x) * image.channels]);
+    }
+    row(y, samples.data());
+  }
   return result;
 }
 

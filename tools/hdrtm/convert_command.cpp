@@ -26,7 +26,7 @@ int run_convert(const ConvertArgs& args) {
       }
     }
   }
-  write_result(args.output, tonemap::convert_raster<double>(image), false);
+  write_image(args.output, image, false);
   std::cout << args.input << " -> " << args.output << ": " << image.width << "x" << image.height;
   if (args.clamp_negative) std::cout << ", " << clamped << " negative samples set to 0";
   std::cout << '\n';

@@ -92,7 +92,7 @@ int run_map(const MapOptions& options) {
   int width = 0, height = 0;
   for (size_t i = 0; i < options.inputs.size(); ++i) {
     const std::string& input = options.inputs[i];
-    const tonemap::Image image = tonemap::read_image(input);
+    tonemap::Image image = tonemap::read_image(input);
     if (i == 0) {
       width = image.width;
       height = image.height;
@@ -105,10 +105,12 @@ int run_map(const MapOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     tonemap::FrameResult result;
     std::optional<tonemap::Image8> encoded;  // the GPU encodes 8-bit output itself
+    bool mapped_in_place = false;            // the streamed global operator's float output
+    const bool png = tonemap::format_from_extension(output) == tonemap::FileFormat::Png;
     if (gpu.pipeline) {
       // The GPU keeps its own adaptation state; a single image starts adapted every time.
       const bool reset = !sequence || i == 0;
-      if (tonemap::format_from_extension(output) == tonemap::FileFormat::Png) {
+      if (png) {
         encoded = gpu.pipeline->process_srgb8(image, options.dt, reset, options.dither,
                                               static_cast<unsigned>(i));
       } else {
@@ -128,12 +130,21 @@ int run_map(const MapOptions& options) {
       tonemap::KeyLuminance key;
       if (sequence)
         key = [&](double log_average) { return adaptation.update(log_average, options.dt); };
-      result = tonemap::tone_map(image, params, key);
+      if (params.zones == 0) {
+        // Streamed, without planes of doubles (docs/hdrtm.md, memory); the same result.
+        result = map_global(image, params, key, png ? &encoded : nullptr, options.dither,
+                            static_cast<unsigned>(i));
+        mapped_in_place = !png;
+      } else {
+        result = tonemap::tone_map(image, params, key);
+      }
     }
     const double ms = elapsed_ms(start);
     total_ms += ms;
     if (encoded) {
       tonemap::write_png(output, *encoded);
+    } else if (mapped_in_place) {
+      write_image(output, image, options.dither, static_cast<unsigned>(i));
     } else {
       write_result(output, result.image, options.dither, static_cast<unsigned>(i));
     }

@@ -1,6 +1,8 @@
 // Display encoding of the reference's linear results.
 #pragma once
 
+#include <cstdint>
+
 #include "tonemap/raster.hpp"
 
 namespace tonemap {
@@ -13,6 +15,9 @@ double srgb_decode(double encoded);
 // `dither`, triangular noise of +-1 LSB from a hash of (x, y, channel, seed) is added before
 // rounding, so the result is reproducible.
 Image8 encode_srgb8(const ImageD& linear, bool dither = false, unsigned seed = 0);
+// One row y of encode_srgb8: `width` pixels of `channels` samples from `linear` to `out`.
+void encode_srgb8_row(const double* linear, int width, int channels, int y, bool dither,
+                      unsigned seed, std::uint8_t* out);
 
 // Inverse of encode_srgb8 without dither: 8-bit sRGB to linear [0, 1].
 ImageD decode_srgb8(const Image8& encoded);

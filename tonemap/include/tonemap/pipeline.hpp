@@ -28,4 +28,13 @@ using KeyLuminance = std::function<double(double frame_log_average)>;
 FrameResult tone_map(const Image& image, const ToneMapParams& params,
                      const KeyLuminance& key_luminance = {});
 
+// The global operator (params.zones = 0) of tone_map without its planes of doubles: a first
+// pass over the image for the log-average (and the largest luminance, for white = max), then
+// each row on its own with the same arithmetic, so that the rows handed to `row` (y, then
+// width * channels samples) are tone_map's result exactly. `row` may overwrite row y of
+// `image`: no row is read after it was handed. The result has every field but `image`.
+using RowSink = std::function<void(int y, const double* samples)>;
+FrameResult tone_map_global_rows(const Image& image, const ToneMapParams& params,
+                                 const KeyLuminance& key_luminance, const RowSink& row);
+
 }  // namespace tonemap
