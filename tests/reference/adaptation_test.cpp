@@ -89,6 +89,14 @@ TEST(Adaptation, ZeroTauAdaptsAtOnceAndResetSnaps) {
 // The same wall-clock history at 10, 30, 60 and 240 frames per second gives the same
 // adapted luminance (the dt cap off): each frame's target is held while it is on screen.
 // With the cap on, low frame rates adapt slower (Goodnight et al. section 6.2).
+//
+// The scene changes at 0.5, 2.0 and 2.7 s, on a frame at every rate (k / fps is the same
+// double), so every rate follows the same exact solution and differs only by rounding. An
+// update rounds the log state by at most 2.5 ulps of the largest |log| here (log 0.01: the
+// difference, the product and the sum, each half an ulp of at most twice that), and forgets
+// an earlier error by the factor e^(-dt/tau) per frame, so a run carries at most
+// 2.5 ulp / (1 - e^(-dt/tau)) of error: 96 frames' worth at 240 fps with tau_down = 0.4 s.
+// Two runs, and exp's half ulp each: the bound below, 4e-13 relative. (Measured: 2.7e-15.)
 TEST(Adaptation, IndependentOfTheFrameRate) {
   auto scene = [](double t) { return t < 0.5 ? 0.01 : t < 2.0 ? 100.0 : t < 2.7 ? 3.0 : 0.01; };
   auto run = [&](int fps, double dt_max, double at) {
@@ -98,10 +106,13 @@ TEST(Adaptation, IndependentOfTheFrameRate) {
       l = a.update(scene(static_cast<double>(k) / fps), k == 0 ? 0.0 : 1.0 / fps);
     return l;
   };
-  for (double at : {0.6, 1.0, 2.0, 2.2, 3.0}) {
+  const double log_ulp = std::nextafter(-std::log(0.01), 10.0) + std::log(0.01);
+  const double memory = 1.0 / -std::expm1(-(1.0 / 240) / 0.4);
+  const double bound = 2 * 2.5 * log_ulp * memory + 0x1p-53;
+  for (double at : {0.6, 1.0, 2.0, 2.2, 2.7, 3.0}) {
     const double reference = run(240, kInf, at);
     for (int fps : {10, 30, 60})
-      EXPECT_NEAR(run(fps, kInf, at), reference, 0.01 * reference) << fps << " fps, t = " << at;
+      EXPECT_NEAR(run(fps, kInf, at), reference, bound * reference) << fps << " fps, t = " << at;
   }
   // With the default cap of 0.1 s, 5 fps adapts visibly slower than 60 fps.
   const double slow = run(5, 0.1, 1.0), fast = run(60, 0.1, 1.0);

@@ -37,9 +37,27 @@ TEST(GlobalOperator, BurnOutMapsWhiteToOne) {
   EXPECT_EQ(tonemap::resolve_white(tonemap::White::parse("inf"), l), kInf);
 }
 
+// An all-black frame has no white to burn out: white = max falls back to +inf (Eq. 3), and
+// the frame, tone-mapped whole or streamed, stays black: log-average exp(log(delta)) = delta.
 TEST(GlobalOperator, BlackImageWithMaxWhiteStaysBlack) {
   tonemap::Plane l(8, 8, 1, 0.0);
   EXPECT_EQ(tonemap::resolve_white(tonemap::White{tonemap::White::Mode::Max}, l), kInf);
+  const tonemap::Image black(8, 8, 3, 0.0f);
+  tonemap::ToneMapParams params;
+  params.white = tonemap::White{tonemap::White::Mode::Max};
+  const tonemap::FrameResult r = tonemap::tone_map(black, params);
+  EXPECT_EQ(r.white, kInf);
+  // exp(log(delta)): half an ulp of |log delta| = 11.5 becomes a relative error, 8.9e-16.
+  EXPECT_NEAR(r.log_average, params.delta, 1e-15 * params.delta);
+  for (double v : r.image.data) EXPECT_EQ(v, 0.0);
+  size_t rows = 0;
+  const tonemap::FrameResult streamed =
+      tonemap::tone_map_global_rows(black, params, {}, [&](int, const double* row) {
+        for (int i = 0; i < 8 * 3; ++i) EXPECT_EQ(row[i], 0.0);
+        ++rows;
+      });
+  EXPECT_EQ(rows, 8u);
+  EXPECT_EQ(streamed.white, kInf);
 }
 
 // The streamed global operator (what hdrtm map runs with zones = 0) is tone_map's result to

@@ -5,15 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "test_support.hpp"
+#include "tonemap/encode.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
@@ -150,19 +154,213 @@ TEST_F(ExtremeInputs, ReferenceAndGpuOutputsAreDefinedForEveryCase) {
   }
 }
 
-// The all-black frame maps to black; a NaN pixel becomes 0 (black), +Inf the largest float.
+// The first table of docs/stability.md, "input | what it becomes": its rows' first cells.
+std::vector<std::string> documented_inputs() {
+  std::ifstream doc(test::data_path("../../docs/stability.md"));
+  std::vector<std::string> inputs;
+  std::string line;
+  bool in_table = false;
+  while (std::getline(doc, line)) {
+    if (line == "| input | what it becomes |") {
+      in_table = true;
+    } else if (in_table && line.rfind("| ---", 0) == 0) {
+      continue;
+    } else if (in_table && line.rfind("| ", 0) == 0) {
+      inputs.push_back(line.substr(2, line.find(" |", 2) - 2));
+    } else if (in_table) {
+      break;
+    }
+  }
+  return inputs;
+}
+
+// Every row of docs/stability.md's table, asserted as it says, on the reference and on the GPU
+// (fp16 and fp32, global and 8 zones); a row without a check here, or a check without its
+// row, fails: the table and the test cannot drift apart.
 TEST_F(ExtremeInputs, DocumentedMappings) {
-  const tonemap::Image black = filled(8, 8, [](int, int, int) { return 0.0f; });
-  pipeline_->set_parameters({});
-  const tonemap::ImageD out = pipeline_->process_linear(black, 0.0, true);
-  for (double v : out.data) EXPECT_EQ(v, 0.0);
-  EXPECT_NEAR(pipeline_->last_statistics().log_average, 1e-5, 1e-9);  // exp(log(delta + 0))
-  tonemap::Image one_nan = filled(8, 8, [](int, int, int) { return 1.0f; });
-  one_nan.at(3, 3, 0) = one_nan.at(3, 3, 1) = one_nan.at(3, 3, 2) =
-      std::numeric_limits<float>::quiet_NaN();
-  const tonemap::ImageD nan_out = pipeline_->process_linear(one_nan, 0.0, true);
-  for (int c = 0; c < 3; ++c) EXPECT_EQ(nan_out.at(3, 3, c), 0.0);
-  EXPECT_EQ(pipeline_->last_statistics().sanitized.nan, 3u);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const float largest = std::numeric_limits<float>::max();
+  const double delta = tonemap::ToneMapParams{}.delta;
+  // The reference and the GPU configurations, on one frame.
+  auto every_path = [&](const tonemap::Image& image,
+                        const std::function<void(const tonemap::ImageD&, const char*)>& check) {
+    check(tonemap::tone_map(image, {}).image, "reference");
+    for (const Config& config : kConfigs) {
+      tonemap::ToneMapParams params;
+      params.zones = config.zones;
+      pipeline_->set_parameters(params, {}, config.precision, config.blur);
+      check(pipeline_->process_linear(image, 0.0, true), config.name);
+    }
+  };
+  auto encoded = [](const tonemap::ImageD& out, int x, int y) {
+    return std::array<int, 3>{
+        static_cast<int>(std::lround(255 * tonemap::srgb_encode(out.at(x, y, 0)))),
+        static_cast<int>(std::lround(255 * tonemap::srgb_encode(out.at(x, y, 1)))),
+        static_cast<int>(std::lround(255 * tonemap::srgb_encode(out.at(x, y, 2))))};
+  };
+  const std::map<std::string, std::function<void()>> checks = {
+      {"all black",
+       [&] {
+         const tonemap::Image black = filled(8, 8, [](int, int, int) { return 0.0f; });
+         EXPECT_NEAR(tonemap::tone_map(black, {}).log_average, delta, 1e-15 * delta);  // exp(log)
+         pipeline_->set_parameters({});
+         pipeline_->process_linear(black, 0.0, true);
+         // fp32 log and exp (GLSL: 3 ulps for log, 3 + 2 |x| ulps for exp, here of
+         // |log delta| = 11.5, 2^-20 an ulp) through the reduction and the adaptation state:
+         // 8.3e-6 relative measured on llvmpipe.
+         EXPECT_NEAR(pipeline_->last_statistics().log_average, delta, 2e-5 * delta);
+         every_path(black, [](const tonemap::ImageD& out, const char* what) {
+           for (double v : out.data) ASSERT_EQ(v, 0.0) << what;
+         });
+       }},
+      {"NaN sample",
+       [&] {
+         EXPECT_EQ(tonemap::sanitize_sample(nan), 0.0);
+         tonemap::Image image = filled(8, 8, [](int, int, int) { return 1.0f; });
+         image.at(3, 3, 0) = image.at(3, 3, 1) = image.at(3, 3, 2) = nan;  // a NaN pixel
+         image.at(5, 2, 0) = nan;                                          // a NaN red
+         EXPECT_EQ(tonemap::tone_map(image, {}).sanitized.nan, 4u);
+         pipeline_->set_parameters({});
+         pipeline_->process_linear(image, 0.0, true);
+         EXPECT_EQ(pipeline_->last_statistics().sanitized.nan, 4u);
+         every_path(image, [](const tonemap::ImageD& out, const char* what) {
+           for (int c = 0; c < 3; ++c) EXPECT_EQ(out.at(3, 3, c), 0.0) << what;
+           EXPECT_EQ(out.at(5, 2, 0), 0.0) << what;
+           EXPECT_GT(out.at(5, 2, 1), 0.0) << what;
+         });
+       }},
+      {"+Inf sample",
+       [&] {
+         EXPECT_EQ(tonemap::sanitize_sample(inf), largest);
+         tonemap::Image image = filled(8, 8, [](int, int, int) { return 0.5f; });
+         image.at(2, 6, 0) = image.at(2, 6, 1) = image.at(2, 6, 2) = inf;
+         EXPECT_EQ(tonemap::tone_map(image, {}).sanitized.positive_infinity, 3u);
+         every_path(image, [&](const tonemap::ImageD& out, const char* what) {
+           EXPECT_EQ(encoded(out, 2, 6), (std::array<int, 3>{255, 255, 255})) << what;
+         });
+       }},
+      {"−Inf, negative sample",
+       [&] {
+         EXPECT_EQ(tonemap::sanitize_sample(-inf), 0.0);
+         EXPECT_EQ(tonemap::sanitize_sample(-3.0f), 0.0);
+         tonemap::Image image = filled(8, 8, [](int, int, int) { return 0.5f; });
+         image.at(1, 1, 0) = -inf;
+         image.at(4, 4, 2) = -3.0f;
+         const tonemap::FrameResult ref = tonemap::tone_map(image, {});
+         EXPECT_EQ(ref.sanitized.negative_infinity, 1u);
+         EXPECT_EQ(ref.sanitized.negative, 1u);
+         every_path(image, [](const tonemap::ImageD& out, const char* what) {
+           EXPECT_EQ(out.at(1, 1, 0), 0.0) << what;
+           EXPECT_EQ(out.at(4, 4, 2), 0.0) << what;
+         });
+       }},
+      {"denormals",
+       [&] {
+         const float denormal = std::numeric_limits<float>::denorm_min() * 1000.0f;
+         EXPECT_EQ(tonemap::sanitize_sample(denormal), static_cast<double>(denormal));
+         const tonemap::Image image =
+             filled(8, 8, [=](int x, int, int) { return x % 2 ? denormal : 0.1f; });
+         const tonemap::ImageD out = tonemap::tone_map(image, {}).image;
+         EXPECT_GT(out.at(1, 0, 0), 0.0);  // tiny, not flushed
+         EXPECT_LT(out.at(1, 0, 0), 1e-30);
+       }},
+      {"one 1e30 pixel in a dim image",
+       [&] {
+         const tonemap::Image dim = filled(64, 48, [](int, int, int) { return 0.01f; });
+         tonemap::Image spike = dim;
+         for (int c = 0; c < 3; ++c) spike.at(20, 30, c) = 1e30f;
+         // One pixel of 3072 moves the mean of the logs by log((Lspike + d) / (Ldim + d)) / 3072;
+         // each compensated average is good to an ulp or two.
+         const double l_spike = tonemap::rec709_luminance(1e30f, 1e30f, 1e30f);
+         const double l_dim = tonemap::rec709_luminance(0.01f, 0.01f, 0.01f);
+         const double moved =
+             tonemap::tone_map(spike, {}).log_average / tonemap::tone_map(dim, {}).log_average;
+         EXPECT_NEAR(moved, std::exp(std::log((l_spike + delta) / (l_dim + delta)) / 3072), 1e-14);
+         every_path(spike, [&](const tonemap::ImageD& out, const char* what) {
+           EXPECT_EQ(encoded(out, 20, 30), (std::array<int, 3>{255, 255, 255})) << what;
+         });
+       }},
+      {"values above fp16's 65504",
+       [&] {
+         // A spike beyond fp16 in a frame of ones: fp16 storage clamps L to 65504 for the
+         // blurs and the final ratio alike, so the fp16 local operator stays within its own
+         // rounding of fp32's instead of running away (1e26 before the fix).
+         tonemap::Image image = filled(64, 48, [](int, int, int) { return 1.0f; });
+         for (int c = 0; c < 3; ++c) image.at(30, 20, c) = 1e9f;
+         tonemap::ToneMapParams params;
+         params.zones = 8;
+         pipeline_->set_parameters(params, {}, tonemap::gpu::Precision::Fp32);
+         const tonemap::ImageD fp32 = pipeline_->process_linear(image, 0.0, true);
+         pipeline_->set_parameters(params, {}, tonemap::gpu::Precision::Fp16);
+         const tonemap::ImageD fp16 = pipeline_->process_linear(image, 0.0, true);
+         for (size_t i = 0; i < fp16.data.size(); ++i) {
+           ASSERT_TRUE(std::isfinite(fp16.data[i])) << i;
+           ASSERT_LE(fp16.data[i], 100.0) << i;
+         }
+         EXPECT_EQ(encoded(fp16, 30, 20), encoded(fp32, 30, 20));
+       }},
+      {"1×1, 1×N, N×1",
+       [&] {
+         for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 257}, std::pair{257, 1}}) {
+           const tonemap::Image image = filled(w, h, [](int, int, int) { return 3.0f; });
+           // Constant c: L = a c / (c + delta), Ld = L / (1 + L) everywhere; the GPU's fp16
+           // storage rounds L and V by 2^-11 each at most.
+           const double l = 0.18 * 3.0 / (3.0 + delta), ld = l / (1 + l);
+           every_path(image, [&](const tonemap::ImageD& out, const char* what) {
+             const double tolerance = (std::string(what) == "reference" ? 1e-15 : 0x1p-10) * ld;
+             for (double v : out.data)
+               ASSERT_NEAR(v, ld, tolerance) << what << " " << w << "x" << h;
+           });
+         }
+       }},
+      {"8192×4320",
+       [&] {
+         const tonemap::Image image = filled(8192, 4320, [](int x, int y, int) {
+           return 0.001f * static_cast<float>(1 + (x ^ y) % 1000);
+         });
+         const tonemap::FrameResult ref = tonemap::tone_map(image, {});
+         pipeline_->set_parameters({});
+         const tonemap::ImageD gpu = pipeline_->process_linear(image, 0.0, true);
+         expect_defined(gpu, "8K GPU", true);
+         EXPECT_NEAR(pipeline_->last_statistics().log_average, ref.log_average,
+                     1e-4 * ref.log_average);
+       }},
+      {"constant image",
+       [&] {
+         const tonemap::Image image = filled(64, 48, [](int, int, int) { return 5.0f; });
+         EXPECT_NEAR(tonemap::tone_map(image, {}).log_average, 5.0 + delta, 1e-14);
+         every_path(image, [](const tonemap::ImageD& out, const char* what) {
+           for (double v : out.data) ASSERT_EQ(v, out.data[0]) << what;
+         });
+       }},
+      {"ramp over 12 orders of magnitude, 1e-6/1e6 checkerboard",
+       [&] {
+         tonemap::ToneMapParams params;
+         params.zones = 8;
+         for (const Case& k : cases()) {
+           if (k.name != "ramp_over_12_orders" && k.name != "checkerboard_1e-6_1e6") continue;
+           const tonemap::Image image = k.make();
+           const tonemap::FrameResult ref = tonemap::tone_map(image, params);
+           expect_defined(ref.image, k.name, false);
+           // The ramp grows 2.3 % a pixel: a blur of it is L times 1 + (k sigma)^2 / 2 at
+           // most 1.2 % for the largest scale, below epsilon = 5 % at every scale, so every
+           // pixel takes the largest; the checkerboard's first two scales already differ.
+           const int zone = k.name == "ramp_over_12_orders" ? 7 : 0;
+           EXPECT_EQ(ref.zone_counts[zone], image.pixels()) << k.name;
+         }
+       }},
+  };
+  const std::vector<std::string> rows = documented_inputs();
+  EXPECT_EQ(rows.size(), checks.size());
+  for (const std::string& row : rows) {
+    SCOPED_TRACE("docs/stability.md row '" + row + "'");
+    const auto check = checks.find(row);
+    ASSERT_NE(check, checks.end()) << "a documented row without its check";
+    check->second();
+  }
+  for (const auto& [row, check] : checks)
+    EXPECT_NE(std::find(rows.begin(), rows.end(), row), rows.end()) << row << ": not in the doc";
 }
 
 // White points from 1e-300 to 1e300 on a real image, through the reference and the GPU: every
@@ -220,18 +418,6 @@ TEST_F(ExtremeInputs, EveryWhitePointFrom1e300To1e300) {
     }
     previous = ref.image;
   }
-}
-
-// A frame as large as 8K (8192 x 4320): the sums stay exact enough and nothing overflows.
-TEST_F(ExtremeInputs, An8kFrame) {
-  const tonemap::Image image = filled(8192, 4320, [](int x, int y, int) {
-    return 0.001f * static_cast<float>(1 + (x ^ y) % 1000);
-  });
-  const tonemap::FrameResult ref = tonemap::tone_map(image, {});
-  pipeline_->set_parameters({});
-  const tonemap::ImageD gpu = pipeline_->process_linear(image, 0.0, true);
-  expect_defined(gpu, "8K GPU", true);
-  EXPECT_NEAR(pipeline_->last_statistics().log_average, ref.log_average, 1e-4 * ref.log_average);
 }
 
 // Alternating black and 1e6 frames, every frame: the adaptation state and the output stay
