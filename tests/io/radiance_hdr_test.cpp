@@ -270,6 +270,11 @@ TEST(RadianceHdr, BadFilesGetPreciseMessages) {
     return s;
   };
   // The header and the resolution line.
+  EXPECT_EQ(test::io_error_of([&] {
+              test::write_text(p, "#!RADIANCE\n\n-Y 1 +X 1\n");
+              tonemap::read_radiance_hdr(p);
+            }),
+            p + ": not a Radiance .hdr file (no #? signature such as #?RADIANCE)");
   EXPECT_EQ(message_for("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n"),
             p + ": truncated Radiance .hdr header (no empty line ends it)");
   EXPECT_EQ(message_for(kStandard), p + ": missing resolution line after the Radiance .hdr header");
@@ -295,7 +300,18 @@ TEST(RadianceHdr, BadFilesGetPreciseMessages) {
   EXPECT_EQ(message_for(kStandard + "+X 99999999999999 -Y 10\n"),
             p + ": image size 1099511627776x10 exceeds the limit of 32768 pixels a side");
   EXPECT_EQ(message_for("#?RADIANCE\n" + std::string(2 << 20, 'a')),
-            p + ": Radiance .hdr header longer than 1048576 bytes (no empty line ends it)");
+            p + ": a Radiance .hdr header line longer than 1048576 bytes (no empty line ends "
+                "the header?)");
+  // Data right after the header, without a resolution line: the line is cut, not a header.
+  EXPECT_EQ(
+      message_for(kStandard + std::string(300, '\x80')),
+      p + ": bad Radiance .hdr resolution line '" +
+          [] {
+            std::string escaped;
+            for (int i = 0; i < 80; ++i) escaped += "\\x80";
+            return escaped;
+          }() +
+          "...' (expected two axes such as '-Y 512 +X 768')");
 
   // Flat and old-style data.
   EXPECT_EQ(message_for(kStandard + "-Y 2 +X 3\n" + pixels(5)),

@@ -19,7 +19,7 @@ namespace tonemap {
 
 namespace {
 
-constexpr size_t kMaxHeaderBytes = size_t{1} << 20;
+constexpr size_t kMaxHeaderLine = size_t{1} << 20;
 constexpr int kMinRunLengthScanline = 8;       // shorter and longer scanlines are never
 constexpr int kMaxRunLengthScanline = 0x7fff;  // run-length encoded (color.c's MINELEN, MAXELEN)
 
@@ -35,7 +35,8 @@ std::string quoted(const std::string& text) {
   return "'" + (text.size() > 80 ? text.substr(0, 80) + "..." : text) + "'";
 }
 
-// The line from here to its '\n' (not included); nullopt at the end of the file.
+// The line from here to its '\n' (not included), or its first `limit` bytes when it is
+// longer; nullopt at the end of the file.
 std::optional<std::string> read_line(io::ByteReader& in, size_t limit) {
   std::string line;
   for (;;) {
@@ -44,11 +45,7 @@ std::optional<std::string> read_line(io::ByteReader& in, size_t limit) {
       if (line.empty()) return std::nullopt;
       return line;
     }
-    if (c == '\n') return line;
-    if (line.size() >= limit) {
-      throw IoError(in.path(), "Radiance .hdr header longer than " + std::to_string(limit) +
-                                   " bytes (no empty line ends it)");
-    }
+    if (c == '\n' || line.size() == limit) return line;
     line += static_cast<char>(c);
   }
 }
@@ -110,13 +107,18 @@ struct Header {
 
 Header read_header(io::ByteReader& in) {
   const std::string& path = in.path();
-  const std::optional<std::string> signature = read_line(in, kMaxHeaderBytes);
+  const std::optional<std::string> signature = read_line(in, kMaxHeaderLine);
   if (!signature || signature->compare(0, 2, "#?") != 0)
-    throw IoError(path, "not a Radiance .hdr file (no #?RADIANCE or #?RGBE signature)");
+    throw IoError(path, "not a Radiance .hdr file (no #? signature such as #?RADIANCE)");
   Header header;
   for (;;) {
-    const std::optional<std::string> line = read_line(in, kMaxHeaderBytes);
+    const std::optional<std::string> line = read_line(in, kMaxHeaderLine);
     if (!line) throw IoError(path, "truncated Radiance .hdr header (no empty line ends it)");
+    if (line->size() == kMaxHeaderLine) {
+      throw IoError(path, "a Radiance .hdr header line longer than " +
+                              std::to_string(kMaxHeaderLine) +
+                              " bytes (no empty line ends the header?)");
+    }
     if (line->empty() || *line == "\r") break;
     if (parse_resolution(*line)) {
       throw IoError(path, "the Radiance .hdr header has no empty line before its resolution line " +
