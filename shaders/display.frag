@@ -31,14 +31,13 @@ void main() {
   float lw = luminance(c);
   float l = scale * lw;
   float white = u_white_mode == 1 ? scale * state.z : u_white;
-  float inv_white2 = (u_white_mode == 0 || white <= 0.0) ? 0.0 : 1.0 / (white * white);
   // Locally, L is taken as the blurs stored it (clamped to the largest fp16 value in fp16
   // storage), so that a spike beyond it keeps the reference's ratio L / (1 + V).
   bool local = u_local && (!u_blocks || texelFetch(u_unsettled, p / 8, 0).x > 0.5);
   float ld = local && finite(l)
                  ? min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x)
-                 : global_operator(l, inv_white2, u_largest_finite);
-  vec3 rgb = color_recovery(c, lw, ld, u_saturation);
+                 : global_operator(l, u_white_mode != 0, white, u_largest_finite);
+  vec3 rgb = color_recovery(c, lw, ld, u_saturation, u_largest_finite);
   float alpha = sanitize_sample(texel.a, u_largest_finite);
   if (u_encoding == 0) {
     o_color = vec4(rgb, alpha);

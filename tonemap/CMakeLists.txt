@@ -29,7 +29,9 @@ add_library(tonemap_io STATIC
   io/error.cpp
   io/atomic_file.cpp
   io/exr.cpp
+  io/byte_reader.cpp
   io/radiance_hdr.cpp
+  io/radiance_hdr_write.cpp
   io/pfm.cpp
   io/png.cpp
   io/stb_codec.cpp

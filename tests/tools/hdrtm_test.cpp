@@ -1,11 +1,13 @@
 // hdrtm as a user runs it: exit codes, messages, outputs and JSON reports.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
+#include "tonemap/encode.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/parameters.hpp"
 #include "tonemap/pipeline.hpp"
@@ -53,6 +55,60 @@ TEST(HdrtmMap, LinearExrOutputIsTheReference) {
   ASSERT_EQ(got.data.size(), expected.image.data.size());
   for (size_t i = 0; i < got.data.size(); ++i)
     ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
+}
+
+// The global operator, which hdrtm map streams without planes of doubles, writes the
+// reference's result to every format: floats bit for bit, .png its 8-bit encoding, .hdr what
+// the writer makes of those floats.
+TEST(HdrtmMap, StreamedGlobalOperatorWritesTheReference) {
+  test::TempDir dir;
+  tonemap::ToneMapParams params;
+  params.white = tonemap::White::parse("max");
+  params.saturation = 0.8;
+  const tonemap::Image input = tonemap::read_image(test::data_path("hdr/interior.exr"));
+  const tonemap::FrameResult expected = tonemap::tone_map(input, params);
+  const tonemap::Image floats = tonemap::convert_raster<float>(expected.image);
+  tonemap::write_radiance_hdr(dir.file("expected.hdr"), floats);
+  for (const char* format : {"exr", "pfm", "hdr", "png"}) {
+    const std::string out = dir.file(std::string("i.") + format);
+    const auto r = test::run(hdrtm("map " + image("interior") + " -o " + out +
+                                   " --white max --saturation 0.8 --dither"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    if (std::string(format) == "png") {
+      tonemap::write_png(dir.file("expected.png"), tonemap::encode_srgb8(expected.image, true, 0));
+      EXPECT_EQ(test::read_text(out), test::read_text(dir.file("expected.png")));
+    } else if (std::string(format) == "hdr") {
+      EXPECT_EQ(test::read_text(out), test::read_text(dir.file("expected.hdr")));
+    } else {
+      EXPECT_EQ(tonemap::read_image(out).data, floats.data) << format;
+    }
+  }
+}
+
+// A white point far below every L (1e-20, the issue's) burns out every lit pixel, and every
+// output format holds it: no +Inf in the float formats, no black pixels in .hdr (whose
+// exponent byte overflowed), on the CPU and the GPU.
+TEST(HdrtmMap, TinyWhiteStaysFiniteInEveryFormat) {
+  test::TempDir dir;
+  const tonemap::Image input = tonemap::read_image(test::data_path("hdr/studio.exr"));
+  for (const char* backend : {"cpu", "gpu"}) {
+    for (const char* format : {"exr", "pfm", "hdr", "png"}) {
+      const std::string out = dir.file(std::string("w.") + format);
+      const auto r = test::run(
+          hdrtm("map " + image("studio") + " -o " + out + " --white 1e-20 --backend " + backend));
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      const tonemap::Image got = tonemap::read_image(out);
+      size_t bad = 0, unlit = 0;
+      for (size_t i = 0; i < got.pixels(); ++i) {
+        const float* p = got.pixel(i);
+        for (int c = 0; c < 3; ++c) bad += !std::isfinite(p[c]);
+        // A lit input pixel's largest channel is at least its burnt-out Ld, far above 1.
+        unlit += tonemap::pixel_luminance(input.pixel(i)) > 0 && std::max({p[0], p[1], p[2]}) < 1;
+      }
+      EXPECT_EQ(bad, 0u) << backend << " " << format;
+      EXPECT_EQ(unlit, 0u) << backend << " " << format;
+    }
+  }
 }
 
 TEST(HdrtmMap, GpuBackendMatchesTheReference) {
