@@ -58,6 +58,8 @@ set_target_properties(hdrshim_impl PROPERTIES CXX_VISIBILITY_PRESET hidden
                                               VISIBILITY_INLINES_HIDDEN ON
                                               LIBRARY_OUTPUT_DIRECTORY "${HDRSHIM_LIBRARY_DIR}"
                                               LINK_DEPENDS "${impl_map}")
-# Our own symbols bind to ourselves, whatever else the process defines.
-target_link_options(hdrshim_impl PRIVATE -Wl,-Bsymbolic -Wl,-z,now
+# Our own symbols bind to ourselves, whatever else the process defines; and every one is
+# resolved at link time (a symbol missing from a static library would otherwise make the
+# front's dlopen fail in the program, which then runs without tone mapping).
+target_link_options(hdrshim_impl PRIVATE -Wl,-Bsymbolic -Wl,-z,now -Wl,--no-undefined
                     "-Wl,--version-script=${impl_map}")

@@ -30,7 +30,8 @@ hdrshim_test(reference_tests
   reference/encode_test.cpp
   reference/metrics_test.cpp
   reference/statistics_test.cpp
-  reference/params_test.cpp)
+  reference/params_test.cpp
+  reference/pipeline_test.cpp)
 
 hdrshim_test(io_tests
   io/exr_test.cpp

@@ -37,7 +37,7 @@ add_library(tonemap_io STATIC
   io/stb_codec.cpp
 )
 target_include_directories(tonemap_io PUBLIC include PRIVATE .)
-target_link_libraries(tonemap_io PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+target_link_libraries(tonemap_io PUBLIC tonemap_reference PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 
 add_library(tonemap_gpu STATIC
   gpu/headless_context.cpp

@@ -18,8 +18,9 @@ tonemap::Image ten_orders_ramp(int width, int height, bool bad) {
   tonemap::Image image(width, height, 3);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      const float v = static_cast<float>(std::pow(10.0, 10.0 * x / (width - 1) - 5.0) *
-                                         (1.0 + 0.5 * std::sin(y * 0.4)));
+      const double along = width > 1 ? static_cast<double>(x) / (width - 1) : 0.5;
+      const float v =
+          static_cast<float>(std::pow(10.0, 10.0 * along - 5.0) * (1.0 + 0.5 * std::sin(y * 0.4)));
       image.at(x, y, 0) = v;
       image.at(x, y, 1) = 0.6f * v;
       image.at(x, y, 2) = 0.3f * v * static_cast<float>(1 + y % 3);
@@ -53,41 +54,70 @@ namespace gpu_test {
 double log_average_bound(const tonemap::Image& image, double delta) {
   const tonemap::Plane lw = tonemap::luminance(image);
   const int block = 8;
-  // Level by level as the GPU sums: each texel adds its block's values in row order; every
-  // addition rounds its partial sum P by at most u |P|, so the sum's error has variance at
-  // most u^2 sum P^2 / 3 (a uniform rounding), level by level.
-  std::vector<double> level(lw.pixels());
+  // The GPU's sum, emulated in float in the orders it adds in: row by row within each 8x8
+  // block, level by level (the fragment passes), and pairwise within a block (the compute
+  // pass). Additions of similar values round alike, so their errors add up rather than
+  // cancel (a black frame: every term log(1e-5)); the emulation gives that part of the error
+  // itself. Three standard deviations of independent roundings cover what differs from the
+  // GPU's own terms (log's error moves each partial sum a little).
+  std::vector<double> exact(lw.pixels());
+  std::vector<float> sequential(lw.pixels()), pairwise(lw.pixels());
   double terms_abs = 0;
   for (size_t i = 0; i < lw.pixels(); ++i) {
-    level[i] = std::log(delta + lw.data[i]);
-    terms_abs += std::abs(level[i]);
+    exact[i] = std::log(delta + lw.data[i]);
+    sequential[i] = pairwise[i] = static_cast<float>(exact[i]);
+    terms_abs += std::abs(exact[i]);
   }
   int w = lw.width, h = lw.height;
   double variance = 0;
+  bool first = true;
   while (w > 1 || h > 1) {
     const int nw = (w + block - 1) / block, nh = (h + block - 1) / block;
-    std::vector<double> next(static_cast<size_t>(nw) * nh);
+    std::vector<double> next_exact(static_cast<size_t>(nw) * nh);
+    std::vector<float> next_sequential(next_exact.size()), next_pairwise(next_exact.size());
     for (int by = 0; by < nh; ++by) {
       for (int bx = 0; bx < nw; ++bx) {
         double partial = 0;
+        float sum = 0;
+        std::vector<float> values;
         for (int y = by * block; y < std::min(h, by * block + block); ++y) {
           for (int x = bx * block; x < std::min(w, bx * block + block); ++x) {
-            partial += level[static_cast<size_t>(y) * w + x];
+            const size_t i = static_cast<size_t>(y) * w + x;
+            partial += exact[i];
+            sum += sequential[i];
+            values.push_back(pairwise[i]);
             variance += partial * partial / 3;
           }
         }
-        next[static_cast<size_t>(by) * nw + bx] = partial;
+        // The compute pass adds halves of the 64 invocations' values (first level only).
+        values.resize(64, 0.0f);
+        for (size_t stride = 32; stride > 0 && first; stride /= 2) {
+          for (size_t k = 0; k < stride; ++k) values[k] += values[k + stride];
+        }
+        float pair = first ? values[0] : 0.0f;
+        if (!first) {
+          for (float v : values) pair += v;
+        }
+        const size_t o = static_cast<size_t>(by) * nw + bx;
+        next_exact[o] = partial;
+        next_sequential[o] = sum;
+        next_pairwise[o] = pair;
       }
     }
-    level = std::move(next);
+    exact = std::move(next_exact);
+    sequential = std::move(next_sequential);
+    pairwise = std::move(next_pairwise);
     w = nw;
     h = nh;
+    first = false;
   }
   const double n = static_cast<double>(lw.pixels());
+  const double emulated =
+      std::max(std::abs(sequential[0] - exact[0]), std::abs(pairwise[0] - exact[0])) / n;
   const double mean_abs = terms_abs / n;
   const double per_term = kLogAbsolute + 8 * kFloatRounding + 6 * kFloatRounding * mean_abs;
-  const double summation = 3 * kFloatRounding * std::sqrt(variance) / n;
-  const double mean = std::abs(level[0]) / n;  // times 1 / N: two more roundings
+  const double summation = emulated + 3 * kFloatRounding * std::sqrt(variance) / n;
+  const double mean = std::abs(exact[0]) / n;  // times 1 / N: two more roundings
   return per_term + summation + 2 * kFloatRounding * mean;
 }
 

@@ -85,8 +85,8 @@ namespace gpu_test {
 
 // A bound on |ln(GPU log-average) - ln(reference)| for `image` (derived in
 // log_average_test.cpp): each term log(delta + Lw) at its worst (log's absolute 2^-21 or
-// 3 ULP, the rounding of Lw and of the sum), the additions of the 8x8 block sums as
-// independent roundings, three standard deviations.
+// 3 ULP, the rounding of Lw and of the sum), and the sum's own rounding as float emulation of
+// the GPU's orders gives it, with three standard deviations of independent roundings besides.
 double log_average_bound(const tonemap::Image& image, double delta = 1e-5);
 
 }  // namespace gpu_test

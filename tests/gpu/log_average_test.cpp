@@ -16,9 +16,10 @@ using Path = tonemap::gpu::Pipeline::ComputePath;
 // Why the bound (gpu_test::log_average_bound) is what it is: the GPU sums log(delta + Lw) in
 // float, 8x8 blocks at a time, level by level, then takes the mean. Each term is off by
 // log's own error (2^-21 absolute on [0.5, 2], 3 ULP elsewhere: at most 6 u |t|), by the
-// rounding of Lw and delta + Lw (7 u relative: 7 u absolute in the log); each addition rounds
-// its partial sum P by at most u |P|, roundings taken as independent (three standard
-// deviations of their sum), and the mean costs two more roundings.
+// rounding of Lw and delta + Lw (7 u relative: 7 u absolute in the log); the sum's rounding is
+// taken from a float emulation of the GPU's order of additions (similar terms round alike, so
+// it need not be small: a black frame), with three standard deviations of independent
+// roundings besides; the mean costs two more roundings.
 class GpuLogAverage : public gpu_test::PipelineTest {
  protected:
   void expect_matches_reference(const tonemap::Image& image, const std::string& what) {

@@ -85,23 +85,4 @@ TEST(LocalOperator, ZoneCountsAddUpAndEdgesPickSmallScales) {
   EXPECT_EQ(r.zone.at(0, 4), 7);  // far from the edge nothing changes
 }
 
-TEST(ToneMap, ZoneZeroIsTheGlobalOperatorAndZonesChangeTheResult) {
-  tonemap::Image image(32, 16, 3);
-  for (size_t i = 0; i < image.pixels(); ++i) {
-    for (int c = 0; c < 3; ++c)
-      image.pixel(i)[c] = static_cast<float>(std::pow(10.0, (i % 32) / 8.0 - 2.0));
-  }
-  tonemap::ToneMapParams global;
-  tonemap::ToneMapParams local;
-  local.zones = 8;
-  const auto g = tonemap::tone_map(image, global);
-  const auto l = tonemap::tone_map(image, local);
-  EXPECT_TRUE(g.zone_counts.empty());
-  EXPECT_EQ(l.zone_counts.size(), 8u);
-  double max_diff = 0.0;
-  for (size_t i = 0; i < g.image.data.size(); ++i)
-    max_diff = std::max(max_diff, std::abs(g.image.data[i] - l.image.data[i]));
-  EXPECT_GT(max_diff, 1e-3);
-}
-
 }  // namespace

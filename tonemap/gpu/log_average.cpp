@@ -95,31 +95,28 @@ bool LogAverageStage::set_path(Pipeline::ComputePath path) {
   return path != Pipeline::ComputePath::Compute || compute_ != 0;
 }
 
-void LogAverageStage::first_level_by_fragments(const FrameInput& input, float delta) {
-  passes_.use(first_);
+// What both first passes read (the fragment pass also its block side).
+void LogAverageStage::use_first(GLuint program, const FrameInput& input, float delta) {
+  passes_.use(program);
   passes_.bind_texture(0, input.texture);
-  gl_.Uniform1i(passes_.uniform(first_, "u_input"), 0);
-  gl_.Uniform2i(passes_.uniform(first_, "u_size"), width_, height_);
-  gl_.Uniform1i(passes_.uniform(first_, "u_block"), kBlock);
-  gl_.Uniform1f(passes_.uniform(first_, "u_delta"), delta);
-  gl_.Uniform1f(passes_.uniform(first_, "u_largest_finite"), FLT_MAX);
-  gl_.Uniform1i(passes_.uniform(first_, "u_input_srgb"), input.srgb);
-  gl_.Uniform1i(passes_.uniform(first_, "u_step"), steps_ != 0);
+  gl_.Uniform1i(passes_.uniform(program, "u_input"), 0);
+  gl_.Uniform2i(passes_.uniform(program, "u_size"), width_, height_);
+  gl_.Uniform1i(passes_.uniform(program, "u_block"), kBlock);
+  gl_.Uniform1f(passes_.uniform(program, "u_delta"), delta);
+  gl_.Uniform1f(passes_.uniform(program, "u_largest_finite"), FLT_MAX);
+  gl_.Uniform1i(passes_.uniform(program, "u_input_srgb"), input.srgb);
+  gl_.Uniform1i(passes_.uniform(program, "u_step"), steps_ != 0);
+}
+
+void LogAverageStage::first_level_by_fragments(const FrameInput& input, float delta) {
+  use_first(first_, input, delta);
   passes_.draw_into(blocks());
 }
 
 // One work group of 8x8 invocations per block.
 void LogAverageStage::first_level_by_compute(const FrameInput& input, float delta) {
   const ImageUnitsKept kept(gl_);
-  const GLuint p = compute_;
-  passes_.use(p);
-  passes_.bind_texture(0, input.texture);
-  gl_.Uniform1i(passes_.uniform(p, "u_input"), 0);
-  gl_.Uniform2i(passes_.uniform(p, "u_size"), width_, height_);
-  gl_.Uniform1f(passes_.uniform(p, "u_delta"), delta);
-  gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);
-  gl_.Uniform1i(passes_.uniform(p, "u_input_srgb"), input.srgb);
-  gl_.Uniform1i(passes_.uniform(p, "u_step"), steps_ != 0);
+  use_first(compute_, input, delta);
   gl_.BindImageTexture(0, blocks().texture, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   gl_.BindImageTexture(1, levels_.front().counts, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
   if (steps_) gl_.BindImageTexture(2, steps_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);

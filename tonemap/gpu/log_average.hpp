@@ -51,6 +51,7 @@ class LogAverageStage {
   };
   Level make_level(int width, int height);
   void release_levels();
+  void use_first(GLuint program, const FrameInput& input, float delta);
   void first_level_by_fragments(const FrameInput& input, float delta);
   void first_level_by_compute(const FrameInput& input, float delta);
 

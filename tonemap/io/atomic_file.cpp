@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 
 #include "tonemap/io.hpp"
 
@@ -55,14 +56,26 @@ void write_atomically(const std::string& path,
   temporary.keep = true;
 }
 
-void write_bytes_atomically(const std::string& path, const std::vector<unsigned char>& bytes) {
+void OutputStream::write(const void* data, size_t bytes) {
+  if (std::fwrite(data, 1, bytes, file_) != bytes)
+    throw IoError(path_, "cannot write the output file: " + errno_text());
+}
+
+void write_stream_atomically(const std::string& path,
+                             const std::function<void(OutputStream& out)>& contents) {
   write_atomically(path, [&](const std::string& temporary) {
-    std::FILE* f = std::fopen(temporary.c_str(), "wb");
-    if (!f) throw IoError(path, "cannot write the output file: " + errno_text());
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    const bool closed = std::fclose(f) == 0;
-    if (!ok || !closed) throw IoError(path, "cannot write the output file: " + errno_text());
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(temporary.c_str(), "wb"),
+                                                         std::fclose);
+    if (!file) throw IoError(path, "cannot write the output file: " + errno_text());
+    OutputStream out(file.get(), path);
+    contents(out);
+    if (std::fflush(file.get()) != 0 || std::fclose(file.release()) != 0)
+      throw IoError(path, "cannot write the output file: " + errno_text());
   });
+}
+
+void write_bytes_atomically(const std::string& path, const std::vector<unsigned char>& bytes) {
+  write_stream_atomically(path, [&](OutputStream& out) { out.write(bytes.data(), bytes.size()); });
 }
 
 std::vector<unsigned char> read_bytes(const std::string& path) {

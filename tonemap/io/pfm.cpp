@@ -112,24 +112,16 @@ Image read_pfm(const std::string& path) {
 void write_pfm(const std::string& path, const Image& image) {
   check_dimensions(path, image.width, image.height);
   if (image.channels < 3) throw IoError(path, "PFM output needs an RGB image");
-  io::write_atomically(path, [&](const std::string& temporary) {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(temporary.c_str(), "wb"),
-                                                         std::fclose);
-    auto fail = [&] {
-      throw IoError(path, std::string("cannot write the output file: ") + std::strerror(errno));
-    };
-    if (!file) fail();
+  io::write_stream_atomically(path, [&](io::OutputStream& out) {
     const std::string header = "PF\n" + std::to_string(image.width) + " " +
                                std::to_string(image.height) + "\n" +
                                (std::endian::native == std::endian::little ? "-1.0" : "1.0") + "\n";
+    out.write(header.data(), header.size());
     std::vector<float> row(3 * static_cast<size_t>(image.width));
-    if (std::fwrite(header.data(), 1, header.size(), file.get()) != header.size()) fail();
     for (int y = image.height - 1; y >= 0; --y) {
       for (int x = 0; x < image.width; ++x) std::memcpy(&row[3 * x], &image.at(x, y), 12);
-      if (std::fwrite(row.data(), sizeof(float), row.size(), file.get()) != row.size()) fail();
+      out.write(row.data(), row.size() * sizeof(float));
     }
-    if (std::fflush(file.get()) != 0) fail();
-    if (std::fclose(file.release()) != 0) fail();
   });
 }
 

@@ -71,13 +71,7 @@ void encode_component(const unsigned char* v, size_t n, std::vector<unsigned cha
 void write_radiance_hdr(const std::string& path, const Image& image) {
   check_dimensions(path, image.width, image.height);
   if (image.channels < 3) throw IoError(path, "Radiance .hdr output needs an RGB image");
-  io::write_atomically(path, [&](const std::string& temporary) {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(temporary.c_str(), "wb"),
-                                                         std::fclose);
-    auto fail = [&] {
-      throw IoError(path, std::string("cannot write the output file: ") + std::strerror(errno));
-    };
-    if (!file) fail();
+  io::write_stream_atomically(path, [&](io::OutputStream& stream) {
     const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y " +
                                std::to_string(image.height) + " +X " + std::to_string(image.width) +
                                "\n";
@@ -98,11 +92,9 @@ void write_radiance_hdr(const std::string& path, const Image& image) {
           encode_component(&planes[c * w], w, out);
         }
       }
-      if (std::fwrite(out.data(), 1, out.size(), file.get()) != out.size()) fail();
+      stream.write(out.data(), out.size());
       out.clear();
     }
-    if (std::fflush(file.get()) != 0) fail();
-    if (std::fclose(file.release()) != 0) fail();
   });
 }
 
