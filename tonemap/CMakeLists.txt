@@ -58,6 +58,7 @@ add_library(tonemap_gpu STATIC
   gpu/accuracy.cpp
   gpu/state_guard.cpp
   gpu/tm.cpp
+  gpu/frame_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
 )
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" "${PROJECT_SOURCE_DIR}/shaders/*.frag"

@@ -225,16 +225,41 @@ TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {
   const nlohmann::json rows = json_file(dir.file("b.json"));
   ASSERT_EQ(rows.size(), 1u + 2 * 2);  // zones 0 once; zones 2 for both blurs and precisions
   for (const auto& row : rows) {
-    for (const char* key : {"width", "height", "zones", "blur", "precision", "stage_ms", "total_ms",
-                            "copy_ms", "copies"}) {
+    for (const char* key : {"width", "height", "zones", "blur", "precision", "stage_ms", "frame_ms",
+                            "copy_ms", "copies", "scene", "input"}) {
       EXPECT_TRUE(row.contains(key)) << key;
     }
-    EXPECT_GT(row["total_ms"].get<double>(), 0.0);
+    EXPECT_GT(row["frame_ms"].get<double>(), 0.0);
     EXPECT_NEAR(row["copies"].get<double>(),
-                row["total_ms"].get<double>() / row["copy_ms"].get<double>(), 1e-9);
+                row["frame_ms"].get<double>() / row["copy_ms"].get<double>(), 1e-9);
+    EXPECT_TRUE(row["stage_ms"].contains("display"));
   }
   EXPECT_TRUE(rows[1]["stage_ms"].contains("gaussian"));
   EXPECT_FALSE(rows[0]["stage_ms"].contains("gaussian"));  // the global operator runs no blur
+}
+
+// Real images at their own size, beside the synthetic scene where sizes are given too.
+TEST(HdrtmBench, RealImagesAtTheirOwnSize) {
+  test::TempDir dir;
+  const std::string studio = test::data_path("hdr/studio.exr");
+  const auto r =
+      test::run(hdrtm("bench --image " + test::quote(studio) +
+                      " --zones 0 --frames 1 --input srgb --json " + dir.file("b.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json rows = json_file(dir.file("b.json"));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0]["scene"], "studio.exr");
+  EXPECT_EQ(rows[0]["width"], 1024);
+  EXPECT_EQ(rows[0]["input"], "srgb");
+  const auto both =
+      test::run(hdrtm("bench --image " + test::quote(studio) +
+                      " --size 32x16 --zones 0 --frames 1 --json " + dir.file("c.json")));
+  ASSERT_EQ(both.exit_code, 0) << both.output;
+  rows = json_file(dir.file("c.json"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["scene"], "hdr");
+  EXPECT_EQ(rows[0]["width"], 32);
+  EXPECT_EQ(test::run(hdrtm("bench --image /nonexistent.exr --frames 1")).exit_code, 2);
 }
 
 TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {

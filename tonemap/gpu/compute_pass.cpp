@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "gpu/stage_timer.hpp"
+
 namespace tonemap::gpu {
 
 ImageUnitsKept::ImageUnitsKept(const GladGLContext& gl) : gl_(gl) {
@@ -23,30 +25,15 @@ ImageUnitsKept::~ImageUnitsKept() {
   }
 }
 
-bool compute_is_faster(const GladGLContext& gl, bool gles, const std::function<void()>& fragment,
+bool compute_is_faster(const GladGLContext& gl, const std::function<void()>& fragment,
                        const std::function<void()>& compute) {
-  const bool timers = !gles || (gl.EXT_disjoint_timer_query && gl.GetQueryObjectui64vEXT);
-  if (!timers) return false;
-  GLuint query = 0;
-  gl.GenQueries(1, &query);
   double best[2] = {1e300, 1e300};
-  for (int round = 0; round < 2; ++round) {
+  for (int round = 0; round < 3; ++round) {
     for (int path = 0; path < 2; ++path) {
-      gl.Finish();
-      gl.BeginQuery(GL_TIME_ELAPSED, query);
-      (path == 1 ? compute : fragment)();
-      gl.Finish();
-      gl.EndQuery(GL_TIME_ELAPSED);
-      GLuint64 ns = 0;
-      if (gles) {
-        gl.GetQueryObjectui64vEXT(query, GL_QUERY_RESULT, &ns);
-      } else {
-        gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
-      }
-      if (round > 0) best[path] = std::min(best[path], static_cast<double>(ns));
+      const double ms = finished_ms(gl, path == 1 ? compute : fragment);
+      if (round > 0) best[path] = std::min(best[path], ms);
     }
   }
-  gl.DeleteQueries(1, &query);
   return best[1] < best[0];
 }
 

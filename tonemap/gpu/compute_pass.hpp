@@ -25,10 +25,10 @@ class ImageUnitsKept {
   Binding saved_[3];
 };
 
-// Times `fragment` and `compute` (two rounds each, the first also compiles; the best of the
-// rest counts) with GL_TIME_ELAPSED queries and says whether `compute` was faster. False
-// without timer queries. No other time query may be open.
-bool compute_is_faster(const GladGLContext& gl, bool gles, const std::function<void()>& fragment,
+// Times `fragment` and `compute` by the wall clock, each bounded by glFinish (three rounds
+// each, interleaved; the first also compiles; the best of the rest counts) and says whether
+// `compute` was faster.
+bool compute_is_faster(const GladGLContext& gl, const std::function<void()>& fragment,
                        const std::function<void()>& compute);
 
 }  // namespace tonemap::gpu

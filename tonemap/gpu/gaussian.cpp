@@ -157,9 +157,9 @@ void GaussianStage::choose_path(int zone, const Target& scaled, const Target& in
   use_compute_ = false;
   if (!compute_) return;
   const std::vector<float> weights = weights_of(zone_scale(zone));
-  passes_.timer.pause(true);  // the trial's own query times it
+  passes_.timer.pause(true);  // the trial times itself
   use_compute_ = compute_is_faster(
-      gl_, passes_.gles,
+      gl_,
       [&] {
         by_fragments(weights, scaled, tmp_, into);
         reader();

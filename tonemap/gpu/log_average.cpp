@@ -131,7 +131,7 @@ void LogAverageStage::choose_path(const FrameInput& input, float delta) {
   if (path_ != Pipeline::ComputePath::Auto || measured_) return;
   measured_ = true;
   use_compute_ = compute_ && compute_is_faster(
-                                 gl_, passes_.gles, [&] { first_level_by_fragments(input, delta); },
+                                 gl_, [&] { first_level_by_fragments(input, delta); },
                                  [&] { first_level_by_compute(input, delta); });
 }
 

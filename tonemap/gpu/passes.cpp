@@ -32,7 +32,7 @@ Passes::Passes(const GladGLContext& gl_in, bool gles_in)
                        : gl.BeginConditionalRender != nullptr),
       inverted(!gles && gl.VERSION_4_5),
       compute(has_compute(gl, gles)),
-      timer(gl, gles) {
+      timer(gl) {
   gl.GenVertexArrays(1, &vao_);
 }
 

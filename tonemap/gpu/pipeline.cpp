@@ -54,7 +54,6 @@ struct Pipeline::Impl {
   bool last_frame_uploaded = false;  // the newest frame read `input` (not a caller's texture)
   Target output;                     // ours, for process_linear / process_srgb8
   GLenum output_format = 0;
-  GLuint copy = 0;  // copy_ms's program
 
   explicit Impl(ProcLoader loader) : gles(load_gl(gl, loader)) {
     passes.emplace(gl, gles);
@@ -70,7 +69,6 @@ struct Pipeline::Impl {
     if (!gl.DeleteProgram) return;
     release(gl, output);
     gl.DeleteTextures(1, &input);
-    gl.DeleteProgram(copy);
   }
 
   // Sizes every stage for a width x height frame; nothing is reallocated while size, zones,
@@ -307,58 +305,12 @@ FrameStatistics Pipeline::last_statistics() const {
 }
 
 bool Pipeline::set_timing(bool enabled, bool per_stage) {
-  Impl& p = *impl_;
-  const bool was = p.passes->timer.enabled();
-  const bool on = p.passes->timer.enable(enabled, per_stage);
-  if (on && !was) {
-    // llvmpipe times the first draw of a context from time 0 (hours): spend it on a 1x1
-    // draw of our own, outside any frame.
-    const StateGuard guard(p.gl, p.gles);
-    Target scratch = make_float_target(p.gl, 1, 1);
-    if (!p.copy) p.copy = build_program(p.gl, version_header(p.gles), "copy.frag");
-    p.passes->bind_vertex_array();
-    p.passes->use(p.copy);
-    p.passes->timer.begin("warm-up");
-    p.passes->draw_into(scratch);
-    p.passes->timer.collect();
-    p.passes->timer.clear();
-    release(p.gl, scratch);
-  }
-  return on;
+  impl_->passes->timer.enable(enabled, per_stage);
+  return enabled;
 }
 
 std::map<std::string, double> Pipeline::last_stage_ms() const {
   return impl_->passes->timer.last_ms();
-}
-
-double Pipeline::copy_ms(int width, int height, int repeats) {
-  Impl& p = *impl_;
-  const StateGuard guard(p.gl, p.gles);
-  GladGLContext& gl = p.gl;
-  if (!p.copy) p.copy = build_program(gl, version_header(p.gles), "copy.frag");
-  Target source = make_target(gl, width, height, GL_RGBA16F, GL_RGBA, GL_FLOAT);
-  Target target = make_target(gl, width, height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
-  p.passes->bind_vertex_array();
-  p.passes->use(p.copy);
-  gl.Uniform1i(p.passes->uniform(p.copy, "u_source"), 0);
-  p.passes->bind_texture(0, source.texture);
-  GLuint query = 0;
-  gl.GenQueries(1, &query);
-  std::vector<double> ms;
-  for (int i = 0; i < std::max(1, repeats) + 1; ++i) {  // the first run warms up
-    gl.BeginQuery(GL_TIME_ELAPSED, query);
-    p.passes->draw_into(target);
-    gl.Finish();
-    gl.EndQuery(GL_TIME_ELAPSED);
-    GLuint64 ns = 0;
-    gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
-    if (i > 0) ms.push_back(static_cast<double>(ns) * 1e-6);
-  }
-  gl.DeleteQueries(1, &query);
-  release(gl, source);
-  release(gl, target);
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
 }
 
 bool Pipeline::set_log_average_path(ComputePath path) {

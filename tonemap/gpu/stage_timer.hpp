@@ -1,33 +1,35 @@
-// GPU time per stage with GL timer queries (OpenGL 3.3; ES with EXT_disjoint_timer_query),
-// for benchmarks: while on, every frame waits for its queries.
+// Time per stage by the wall clock, for benchmarks: each stage's passes are bounded by a
+// glFinish before and after, so what is measured is the work done, on any driver. (llvmpipe's
+// GL_TIME_ELAPSED queries report a fraction of a full-screen pass's time, and a deferred
+// renderer runs batched passes only when flushed; docs/gpu.md, "Measuring".) While on, every
+// stage waits for the GPU: not for interactive use.
 #pragma once
 
 #include <glad/gl.h>
 
+#include <chrono>
+#include <functional>
 #include <map>
 #include <string>
-#include <utility>
-#include <vector>
 
 namespace tonemap::gpu {
 
 class StageTimer {
  public:
-  StageTimer(const GladGLContext& gl, bool gles) : gl_(gl), gles_(gles) {}
-  ~StageTimer();
-  StageTimer(const StageTimer&) = delete;
-  StageTimer& operator=(const StageTimer&) = delete;
+  explicit StageTimer(const GladGLContext& gl) : gl_(gl) {}
 
-  // Returns whether timing is on (false where the context has no timer queries). `per_stage`
-  // false times the whole frame with one query instead (stage "frame").
-  bool enable(bool on, bool per_stage);
+  // `per_stage` false times the whole frame as one interval instead (stage "frame").
+  void enable(bool on, bool per_stage) {
+    on_ = on;
+    per_stage_ = per_stage;
+  }
   bool enabled() const { return on_ && !paused_; }
   bool per_stage() const { return per_stage_; }
-  // Trials that time themselves (compute_is_faster) pause the stage queries.
+  // Trials that time themselves (compute_is_faster) pause the stage timing.
   void pause(bool paused) { paused_ = paused; }
 
-  // Starts timing `stage`; consecutive passes of one stage share a query (each query ends with
-  // a glFinish: a deferred renderer such as llvmpipe runs passes only when flushed).
+  // Starts timing `stage` (finishing what came before); consecutive passes of one stage share
+  // an interval.
   void begin(const char* stage);
   void end();
   // After a frame: milliseconds per stage that ran.
@@ -37,12 +39,13 @@ class StageTimer {
 
  private:
   const GladGLContext& gl_;
-  bool gles_;
   bool on_ = false, per_stage_ = true, paused_ = false;
-  std::vector<GLuint> pool_;
-  std::vector<std::pair<std::string, GLuint>> queries_;
-  std::map<std::string, double> ms_;
-  bool open_ = false;
+  std::string open_;  // the stage being timed, "" when none
+  std::chrono::steady_clock::time_point start_;
+  std::map<std::string, double> frame_ms_, ms_;
 };
+
+// Milliseconds of the wall clock that `work` takes, bounded by glFinish on both sides.
+double finished_ms(const GladGLContext& gl, const std::function<void()>& work);
 
 }  // namespace tonemap::gpu

@@ -1,8 +1,10 @@
-// hdrtm bench: GPU milliseconds per stage for sizes x zones x blur x precision, each also in
-// "copies" of a plain full-screen RGBA16F -> RGBA8 copy measured in the same run.
+// hdrtm bench: milliseconds per frame, and per stage, for sizes (or real images) x zones x blur
+// x precision, by the wall clock as the shim runs a frame, each also in "copies" of a plain
+// full-screen RGBA16F -> RGBA8 copy measured interleaved with it (tonemap/frame_bench.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -13,7 +15,9 @@
 #include "gpu_choices.hpp"
 #include "output.hpp"
 #include "timing.hpp"
+#include "tonemap/frame_bench.hpp"
 #include "tonemap/gpu.hpp"
+#include "tonemap/io.hpp"
 #include "validators.hpp"
 
 namespace hdrtm {
@@ -26,6 +30,9 @@ struct BenchArgs {
   std::string log_average_pass = "auto";  // the log-average's first pass: auto, fragment, compute
   std::string gaussian_pass = "auto";     // the local operator's blurs: the same choice
   std::string scene = "hdr";
+  std::vector<std::string> images;  // real images, each at its own size
+  bool sizes_given = false;         // --size with --image: both
+  std::string input = "linear";     // what the frame holds: linear radiance or sRGB values
   int repeat = 1;  // the sweep this many times, interleaved; then medians of frame ms
 };
 
@@ -58,34 +65,40 @@ tonemap::Image bench_image(int width, int height, const std::string& scene) {
   return image;
 }
 
-// After --repeat: per size and configuration, the median frame ms over the rounds and its
-// ratio to the global operator's (timings on a shared machine vary from run to run).
+// After --repeat: per frame and configuration, the median frame ms and copies over the rounds
+// and the frame's ratio to the global operator's (timings on a shared machine vary from run to
+// run).
 void print_medians(const nlohmann::json& rows) {
-  std::map<std::string, std::vector<double>> frame_ms;
+  std::map<std::string, std::vector<double>> frame_ms, copies;
   std::vector<std::string> order;
   for (const nlohmann::json& r : rows) {
+    const std::string frame = r["scene"].get<std::string>() + " | " +
+                              std::to_string(r["width"].get<int>()) + "x" +
+                              std::to_string(r["height"].get<int>());
     const std::string key =
-        std::to_string(r["width"].get<int>()) + "x" + std::to_string(r["height"].get<int>()) +
-        " | " + (r["zones"].is_string() ? r["zones"].get<std::string>() : r["zones"].dump()) +
+        frame + " | " +
+        (r["zones"].is_string() ? r["zones"].get<std::string>() : r["zones"].dump()) +
         (r["zones"] == 0
              ? " | - | -"
              : " | " + r["blur"].get<std::string>() + " | " + r["precision"].get<std::string>());
     if (!frame_ms.count(key)) order.push_back(key);
     frame_ms[key].push_back(r["frame_ms"].get<double>());
+    copies[key].push_back(r["copies"].get<double>());
   }
   auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  std::cout << "\n| size | zones | blur | precision | median frame ms | range | × global |\n"
-               "| --- | --- | --- | --- | --- | --- | --- |\n";
+  std::cout << "\n| scene | size | zones | blur | precision | median frame ms | range | median "
+               "copies | x global |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const std::string& key : order) {
     const std::vector<double>& v = frame_ms[key];
-    const std::string size = key.substr(0, key.find(' '));
-    const auto global = frame_ms.find(size + " | 0 | - | -");
-    char line[256];
-    std::snprintf(line, sizeof line, "| %s | %.2f | %.2f–%.2f | %s |\n", key.c_str(), median(v),
-                  *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
+    const std::string frame = key.substr(0, key.find(" | ", key.find(" | ") + 3));
+    const auto global = frame_ms.find(frame + " | 0 | - | -");
+    char line[320];
+    std::snprintf(line, sizeof line, "| %s | %.2f | %.2f-%.2f | %.2f | %s |\n", key.c_str(),
+                  median(v), *std::min_element(v.begin(), v.end()),
+                  *std::max_element(v.begin(), v.end()), median(copies[key]),
                   global == frame_ms.end()
                       ? "-"
                       : (std::to_string(median(v) / median(global->second))).substr(0, 4).c_str());
@@ -93,22 +106,40 @@ void print_medians(const nlohmann::json& rows) {
   }
 }
 
+// A frame to time: a synthetic scene at a size, or a real image at its own.
+struct BenchFrame {
+  std::string scene;
+  tonemap::Image image;
+};
+
+std::vector<BenchFrame> bench_frames(const BenchArgs& args) {
+  std::vector<BenchFrame> frames;
+  if (args.images.empty() || !args.sizes_given) {
+    for (const std::string& size : args.sweep.sizes) {
+      const auto [w, h] = parse_size(size);
+      frames.push_back({args.scene, bench_image(w, h, args.scene)});
+    }
+  }
+  for (const std::string& path : args.images)
+    frames.push_back({std::filesystem::path(path).filename().string(), tonemap::read_image(path)});
+  return frames;
+}
+
 int run_bench(const BenchArgs& args) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
-  if (!pipeline->set_timing(true)) throw std::runtime_error("GL timer queries are not available");
   if (!pipeline->set_log_average_path(compute_path_named(args.log_average_pass)))
     throw std::runtime_error("--log-average-pass compute: this context has no compute shaders");
   if (!pipeline->set_gaussian_path(compute_path_named(args.gaussian_pass)))
     throw std::runtime_error("--gaussian-pass compute: this context has no compute shaders");
+  pipeline->set_input_encoding(args.input == "srgb");
   nlohmann::json rows = nlohmann::json::array();
-  std::cout << "| size | zones | blur | precision | total ms | copies | copy ms | frame ms | "
-               "stages (ms) |\n"
+  std::cout << "| scene | size | zones | blur | precision | frame ms | copy ms | copies | "
+               "stages (ms, each bounded by a finish) |\n"
                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const std::string& size : args.sweep.sizes) {
-    const auto [w, h] = parse_size(size);
-    const tonemap::Image image = bench_image(w, h, args.scene);
-    const double copy = pipeline->copy_ms(w, h);
+  for (const BenchFrame& frame : bench_frames(args)) {
+    const int w = frame.image.width, h = frame.image.height;
+    tonemap::gpu::FrameBench bench(context->loader(), frame.image);
     for (int round = 0; round < args.repeat; ++round) {
       for (const std::string& zones_text : args.sweep.zones) {
         tonemap::ToneMapParams params;
@@ -121,42 +152,36 @@ int run_bench(const BenchArgs& args) {
                 (blur != args.sweep.blurs.front() || precision != args.sweep.precisions.front()))
               continue;
             pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
-            const StageTimes times = time_frames(*pipeline, image, args.sweep.frames);
-            // The whole frame under one query: no glFinish per stage.
-            pipeline->set_timing(true, false);
-            const double frame_ms = time_frames(*pipeline, image, args.sweep.frames).total_ms;
-            pipeline->set_timing(true, true);
-            const std::map<std::string, double>& stages = times.stage_ms;
-            const double total = times.total_ms;
+            const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
             std::string detail;
-            for (const auto& [stage, ms] : stages) {
+            for (const auto& [stage, ms] : t.stage_ms) {
               char item[64];
               std::snprintf(item, sizeof item, "%s%s %.2f", detail.empty() ? "" : ", ",
                             stage.c_str(), ms);
               detail += item;
             }
             std::string zones_label = zones_text;
-            if (params.auto_zones) zones_label += " (" + std::to_string(times.zones_run) + " run)";
-            char row[512];
+            if (params.auto_zones) zones_label += " (" + std::to_string(t.zones_run) + " run)";
+            char row[640];
             std::snprintf(row, sizeof row,
-                          "| %dx%d | %s | %s | %s | %.2f | %.1f | %.2f | %.2f | %s |\n", w, h,
-                          zones_label.c_str(), zones == 0 ? "-" : blur.c_str(),
-                          zones == 0 ? "-" : precision.c_str(), total, total / copy, copy, frame_ms,
-                          detail.c_str());
+                          "| %s | %dx%d | %s | %s | %s | %.2f | %.3f | %.2f | %s |\n",
+                          frame.scene.c_str(), w, h, zones_label.c_str(),
+                          zones == 0 ? "-" : blur.c_str(), zones == 0 ? "-" : precision.c_str(),
+                          t.frame_ms, t.copy_ms, t.copies(), detail.c_str());
             std::cout << row << std::flush;
             rows.push_back(
                 {{"width", w},
                  {"height", h},
                  {"zones", zones_json(params)},
-                 {"zones_run", times.zones_run},
-                 {"scene", args.scene},
+                 {"zones_run", t.zones_run},
+                 {"scene", frame.scene},
+                 {"input", args.input},
                  {"blur", blur},
                  {"precision", precision},
-                 {"stage_ms", stages},
-                 {"total_ms", total},
-                 {"frame_ms", frame_ms},
-                 {"copy_ms", copy},
-                 {"copies", total / copy},
+                 {"stage_ms", t.stage_ms},
+                 {"frame_ms", t.frame_ms},
+                 {"copy_ms", t.copy_ms},
+                 {"copies", t.copies()},
                  {"log_average_pass", pipeline->compute_log_average() ? "compute" : "fragment"},
                  {"gaussian_pass", zones == 0                     ? "-"
                                    : pipeline->compute_gaussian() ? "compute"
@@ -191,10 +216,20 @@ Action add_bench_command(CLI::App& app) {
                   "gradient), flat (constant grey), black")
       ->check(CLI::IsMember({"hdr", "sky", "flat", "black"}))
       ->capture_default_str();
+  cmd->add_option("--image", args->images,
+                  "A real image to time at its own size (repeatable); with --size, the synthetic "
+                  "scene at those sizes too")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--input", args->input,
+                  "What the frame holds: linear radiance, or srgb-encoded display values (a "
+                  "program that never enabled GL_FRAMEBUFFER_SRGB, decoded first)")
+      ->check(CLI::IsMember({"linear", "srgb"}))
+      ->capture_default_str();
   add_integer_option(*cmd, "--repeat", args->repeat, 1, 100,
                      "Run the sweep this many times, interleaved, then print median frame times");
   cmd->add_option("--json", args->json, "Write one object per configuration to this file")
       ->check(non_empty_path());
+  cmd->callback([args, cmd] { args->sizes_given = cmd->count("--size") > 0; });
   return [args] { return run_bench(*args); };
 }
 

@@ -25,20 +25,26 @@ void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_
                      "Timed frames per configuration (median)");
 }
 
-StageTimes time_frames(tonemap::gpu::Pipeline& pipeline, const tonemap::Image& image, int frames) {
-  StageTimes out;
+FrameTiming time_frames(tonemap::gpu::Pipeline& pipeline, tonemap::gpu::FrameBench& bench,
+                        int frames) {
+  FrameTiming out;
+  pipeline.set_timing(false);
+  const tonemap::gpu::FrameBench::Times t = bench.measure(pipeline, frames);
+  out.frame_ms = t.frame_ms;
+  out.copy_ms = t.copy_ms;
+  pipeline.set_timing(true);
   std::vector<std::map<std::string, double>> runs;
-  for (int f = 0; f < frames + 1; ++f) {  // the first frame warms up
-    out.last = pipeline.process_linear(image, 1.0 / 60, f == 0);
-    if (f > 0) runs.push_back(pipeline.last_stage_ms());
+  for (int f = 0; f < frames; ++f) {
+    bench.frame_ms(pipeline, 1.0 / 60, false);
+    runs.push_back(pipeline.last_stage_ms());
   }
+  pipeline.set_timing(false);
   out.zones_run = pipeline.last_statistics().zones_run;
   for (const auto& [stage, unused] : runs.front()) {
     std::vector<double> v;
     for (const auto& r : runs) v.push_back(r.count(stage) ? r.at(stage) : 0.0);
     std::sort(v.begin(), v.end());
     out.stage_ms[stage] = v[v.size() / 2];
-    out.total_ms += v[v.size() / 2];
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "tonemap/frame_bench.hpp"
 #include "tonemap/gpu.hpp"
 
 namespace hdrtm {
@@ -27,16 +28,20 @@ struct Sweep {
 // --size, --zones, --blur, --precision and --frames for `sweep`.
 void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_help);
 
-struct StageTimes {
-  std::map<std::string, double> stage_ms;  // per stage, the median over the frames
-  double total_ms = 0;
-  tonemap::ImageD last;  // the last frame's linear result
-  int zones_run = 0;     // the last frame's scales computed
+// What a configuration costs on one frame, by the wall clock (tonemap/frame_bench.hpp): the
+// whole frame and the copy unit (medians of interleaved runs), and the stages one by one
+// (each bounded by a glFinish, so they add up to more than the frame).
+struct FrameTiming {
+  double frame_ms = 0, copy_ms = 0;
+  std::map<std::string, double> stage_ms;  // medians over the frames
+  int zones_run = 0;                       // the last frame's scales computed
+  double copies() const { return frame_ms / copy_ms; }
 };
 
-// Runs `frames` timed frames of `image` (after one warm-up) through `pipeline`, whose
-// timing must be on.
-StageTimes time_frames(tonemap::gpu::Pipeline& pipeline, const tonemap::Image& image, int frames);
+// Times `pipeline` (parameters set) on `bench`'s frame: `frames` frames and copies
+// alternating after a warm-up, then as many frames with the stages timed.
+FrameTiming time_frames(tonemap::gpu::Pipeline& pipeline, tonemap::gpu::FrameBench& bench,
+                        int frames);
 
 // The fraction of pixels whose 8-bit sRGB encodings (each channel) differ by at most one code.
 double display_match(const tonemap::ImageD& a, const tonemap::ImageD& b);

@@ -168,19 +168,16 @@ class Pipeline {
   // gone or about to go (its destruction frees them): the destructor then makes no GL call.
   void abandon();
 
-  // GPU time per stage with GL timer queries (OpenGL 3.3; ES with EXT_disjoint_timer_query;
-  // false without). While on, every frame waits for its queries: for benchmarks, not for
-  // interactive use. Each stage's query ends with a glFinish (a deferred renderer such as
-  // llvmpipe runs passes only when flushed), which costs a little per stage; `per_stage`
-  // false times the whole frame with one query instead (stage "frame").
+  // Time per stage by the wall clock, each stage bounded by a glFinish before and after (so
+  // that a deferred renderer such as llvmpipe is measured doing the work; its GL_TIME_ELAPSED
+  // queries under-report a full-screen pass 10-20 times). While on, every stage waits for the
+  // GPU: for benchmarks, not for interactive use. `per_stage` false times the whole frame as
+  // one interval instead (stage "frame"). Returns `enabled`.
   bool set_timing(bool enabled, bool per_stage = true);
   // Milliseconds per stage of the last frame, by the stages' names ("log_average",
   // "adaptation", "settled_blocks", "local_operator", "gaussian", "display"; docs/
   // architecture.md), stages that ran only.
   std::map<std::string, double> last_stage_ms() const;
-  // The median GPU time of `repeats` full-screen copies of a width x height RGBA16F texture
-  // into an RGBA8 framebuffer, the unit `hdrtm bench` reports costs in.
-  double copy_ms(int width, int height, int repeats = 5);
 
   struct Impl;
 
