@@ -229,8 +229,11 @@ Action add_bench_command(CLI::App& app) {
                      "Run the sweep this many times, interleaved, then print median frame times");
   cmd->add_option("--json", args->json, "Write one object per configuration to this file")
       ->check(non_empty_path());
-  cmd->callback([args, cmd] { args->sizes_given = cmd->count("--size") > 0; });
-  return [args] { return run_bench(*args); };
+  const CLI::Option* sizes = cmd->get_option("--size");
+  return [args, sizes] {
+    args->sizes_given = sizes->count() > 0;
+    return run_bench(*args);
+  };
 }
 
 }  // namespace hdrtm
