@@ -114,7 +114,7 @@ struct BenchFrame {
 
 std::vector<BenchFrame> bench_frames(const BenchArgs& args) {
   std::vector<BenchFrame> frames;
-  if (args.images.empty() || !args.sizes_given) {
+  if (args.images.empty() || args.sizes_given) {
     for (const std::string& size : args.sweep.sizes) {
       const auto [w, h] = parse_size(size);
       frames.push_back({args.scene, bench_image(w, h, args.scene)});
