@@ -9,3 +9,9 @@ vec3 color_recovery(vec3 c, float lw, float ld, float saturation, float largest_
   vec3 chroma = saturation == 0.0 ? vec3(1.0) : pow(ratio, vec3(saturation));
   return lw > 0.0 ? min(chroma * ld, vec3(largest_finite)) : vec3(0.0);
 }
+
+// Saturation 1: the chromaticity kept, C / Lw Ld (no power).
+vec3 color_recovery_linear(vec3 c, float lw, float ld, float largest_finite) {
+  vec3 ratio = !finite(lw) ? (c * 5.421010862e-20) / luminance(c * 5.421010862e-20) : c / lw;
+  return lw > 0.0 ? min(ratio * ld, vec3(largest_finite)) : vec3(0.0);
+}

@@ -17,16 +17,20 @@ float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 bool finite(float v) { return (floatBitsToUint(v) & 0x7fffffffu) < 0x7f800000u; }
 
-// What the frame's pixels hold: linear radiance, or display values in sRGB encoding (programs
-// that never enabled GL_FRAMEBUFFER_SRGB), decoded here along the curve's extension past 1.
-uniform bool u_input_srgb;
-
-vec3 linear_input(vec3 c, float largest_finite) {
+// Display values in sRGB encoding (programs that never enabled GL_FRAMEBUFFER_SRGB), decoded
+// along the curve's extension past 1, sanitised first.
+vec3 srgb_decoded_input(vec3 c, float largest_finite) {
   c = sanitize_rgb(c, largest_finite);
-  if (!u_input_srgb) return c;
   vec3 lo = c / 12.92;
   vec3 hi = pow((c + 0.055) / 1.055, vec3(2.4));
   return min(mix(hi, lo, vec3(lessThanEqual(c, vec3(0.04045)))), vec3(largest_finite));
+}
+
+// What the frame's pixels hold: linear radiance, or sRGB-encoded display values.
+uniform bool u_input_srgb;
+
+vec3 linear_input(vec3 c, float largest_finite) {
+  return u_input_srgb ? srgb_decoded_input(c, largest_finite) : sanitize_rgb(c, largest_finite);
 }
 
 // Which of (NaN, +Inf, -Inf, negative) a raw sample is, as the reference counts it.

@@ -6,19 +6,31 @@
 
 namespace tonemap::gpu {
 
-DisplayStage::DisplayStage(Passes& passes) : passes_(passes), gl_(passes.gl) {
-  program_ = build_program(gl_, version_header(passes.gles), "display.frag");
-}
-
-DisplayStage::~DisplayStage() {
-  if (gl_.DeleteProgram) gl_.DeleteProgram(program_);
+DisplayStage::DisplayStage(Passes& passes)
+    : passes_(passes),
+      gl_(passes.gl),
+      programs_(passes.gl, version_header(passes.gles), "display.frag") {
+  // The global operator into dithered sRGB, the shim's default: a shader that does not build
+  // fails here.
+  programs_.get(
+      "#define LOCAL 0\n#define BLOCKS 0\n#define WHITE_MODE 0\n#define SATURATION 2\n"
+      "#define OUTPUT 2\n#define INPUT_SRGB 0\n");
 }
 
 void DisplayStage::draw(const FrameInput& input, const Target& state, const Local* local,
                         const ToneMapParams& params, Output output, unsigned seed,
                         const Target& destination) {
   passes_.timer.begin(kName);
-  const GLuint p = program_;
+  // Burn-out is the global operator's alone (zones = 0).
+  const int white_mode = params.zones > 0 ? 0 : static_cast<int>(params.white.mode);
+  const int saturation = params.saturation == 0 ? 0 : params.saturation == 1 ? 1 : 2;
+  const std::string defines = "#define LOCAL " + std::to_string(local != nullptr) +
+                              "\n#define BLOCKS " + std::to_string(local && local->unsettled) +
+                              "\n#define WHITE_MODE " + std::to_string(white_mode) +
+                              "\n#define SATURATION " + std::to_string(saturation) +
+                              "\n#define OUTPUT " + std::to_string(static_cast<int>(output)) +
+                              "\n#define INPUT_SRGB " + std::to_string(input.srgb) + "\n";
+  const GLuint p = programs_.get(defines);
   passes_.use(p);
   passes_.bind_texture(0, input.texture);
   passes_.bind_texture(1, state.texture);
@@ -28,18 +40,11 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
   gl_.Uniform1i(passes_.uniform(p, "u_state"), 1);
   gl_.Uniform1i(passes_.uniform(p, "u_selection"), 2);
   gl_.Uniform1i(passes_.uniform(p, "u_unsettled"), 3);
-  gl_.Uniform1i(passes_.uniform(p, "u_local"), local != nullptr);
-  gl_.Uniform1i(passes_.uniform(p, "u_blocks"), local && local->unsettled);
   gl_.Uniform1f(passes_.uniform(p, "u_key"), static_cast<float>(params.key));
-  // Burn-out is the global operator's alone (zones = 0).
-  gl_.Uniform1i(passes_.uniform(p, "u_white_mode"),
-                params.zones > 0 ? 0 : static_cast<int>(params.white.mode));
   gl_.Uniform1f(passes_.uniform(p, "u_white"), static_cast<float>(params.white.value));
   gl_.Uniform1f(passes_.uniform(p, "u_saturation"), static_cast<float>(params.saturation));
   gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);
   gl_.Uniform1f(passes_.uniform(p, "u_storage_max"), local ? local->storage_max : FLT_MAX);
-  gl_.Uniform1i(passes_.uniform(p, "u_input_srgb"), input.srgb);
-  gl_.Uniform1i(passes_.uniform(p, "u_encoding"), static_cast<int>(output));
   gl_.Uniform1ui(passes_.uniform(p, "u_seed"), seed);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
   gl_.Viewport(0, 0, destination.width, destination.height);

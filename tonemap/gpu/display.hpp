@@ -7,7 +7,11 @@
 
 #include <glad/gl.h>
 
+#include <map>
+#include <string>
+
 #include "gpu/passes.hpp"
+#include "gpu/program.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/params.hpp"
 
@@ -18,7 +22,6 @@ class DisplayStage {
   static constexpr const char* kName = "display";
 
   explicit DisplayStage(Passes& passes);
-  ~DisplayStage();
   DisplayStage(const DisplayStage&) = delete;
   DisplayStage& operator=(const DisplayStage&) = delete;
 
@@ -35,14 +38,19 @@ class DisplayStage {
   };
 
   // Writes the frame into `destination` (its size) from the input and the adapted `state`.
-  // `local` null: the global operator (with burn-out).
+  // `local` null: the global operator (with burn-out). The pass is compiled for the
+  // configuration the first time a frame uses it (display.frag's defines), so that no pixel
+  // branches on a parameter.
   void draw(const FrameInput& input, const Target& state, const Local* local,
             const ToneMapParams& params, Output output, unsigned seed, const Target& destination);
+
+  // The frame ends: programs of configurations it did not draw go.
+  void end_frame() { programs_.end_frame(); }
 
  private:
   Passes& passes_;
   const GladGLContext& gl_;
-  GLuint program_ = 0;
+  ProgramVariants programs_;  // display.frag, by its defines
 };
 
 }  // namespace tonemap::gpu

@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -30,6 +32,12 @@ struct FrameBench::Impl {
 };
 
 namespace {
+
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -92,10 +100,17 @@ FrameBench::Times FrameBench::measure(Pipeline& pipeline, int n, int warm_up, En
   for (int i = 0; i < warm_up; ++i) frame_ms(pipeline, 1.0 / 60, i == 0, encoding);
   copy_ms();
   Times t;
+  std::vector<double> frame_cpu, copy_cpu;
   for (int i = 0; i < n; ++i) {
+    double start = cpu_ms();
     t.frames.push_back(frame_ms(pipeline, 1.0 / 60, false, encoding));
+    frame_cpu.push_back(cpu_ms() - start);
+    start = cpu_ms();
     t.copies.push_back(copy_ms());
+    copy_cpu.push_back(cpu_ms() - start);
   }
+  t.frame_cpu_ms = median(frame_cpu);
+  t.copy_cpu_ms = median(copy_cpu);
   t.frame_ms = median(t.frames);
   t.copy_ms = median(t.copies);
   return t;

@@ -1,6 +1,7 @@
 #include "gpu/log_average.hpp"
 
 #include <cfloat>
+#include <stdexcept>
 #include <string>
 
 #include "gpu/compute_pass.hpp"
@@ -8,8 +9,12 @@
 
 namespace tonemap::gpu {
 
-LogAverageStage::LogAverageStage(Passes& passes) : passes_(passes), gl_(passes.gl) {
-  first_ = build_program(gl_, version_header(passes.gles), "log_average.frag");
+LogAverageStage::LogAverageStage(Passes& passes)
+    : passes_(passes),
+      gl_(passes.gl),
+      first_(passes.gl, version_header(passes.gles), "log_average.frag") {
+  first_program(false,
+                false);  // every pixel, linear input: a shader that does not build fails here
   levels_program_ = build_program(gl_, version_header(passes.gles), "log_average_levels.frag");
   if (passes.compute) {
     try {
@@ -24,7 +29,20 @@ LogAverageStage::~LogAverageStage() {
   if (!gl_.DeleteProgram) return;
   set_steps(false);
   release_levels();
-  for (GLuint p : {first_, levels_program_, compute_}) gl_.DeleteProgram(p);
+  for (GLuint p : {levels_program_, compute_}) gl_.DeleteProgram(p);
+}
+
+GLuint LogAverageStage::first_program(bool sampled, bool srgb) {
+  const std::string defines = "#define SAMPLES " + std::to_string(sampled ? samples_ : 0) +
+                              "\n#define STEPS " + std::to_string(steps_ != 0) +
+                              "\n#define INPUT_SRGB " + std::to_string(srgb) + "\n";
+  return first_.get(defines);
+}
+
+void LogAverageStage::set_sampling(int samples) {
+  if (samples < 0 || samples > 2 || kBlock % (samples ? samples : 1) != 0)
+    throw std::invalid_argument("log-average sampling: 0 (every pixel), 1 or 2 a block side");
+  samples_ = samples;
 }
 
 LogAverageStage::Level LogAverageStage::make_level(int width, int height) {
@@ -108,8 +126,10 @@ void LogAverageStage::use_first(GLuint program, const FrameInput& input, float d
   gl_.Uniform1i(passes_.uniform(program, "u_step"), steps_ != 0);
 }
 
-void LogAverageStage::first_level_by_fragments(const FrameInput& input, float delta) {
-  use_first(first_, input, delta);
+void LogAverageStage::first_level_by_fragments(const FrameInput& input, float delta, bool sampled) {
+  const GLuint program = first_program(sampled, input.srgb);
+  use_first(program, input, delta);
+  gl_.Uniform1ui(passes_.uniform(program, "u_frame"), frame_);
   passes_.draw_into(blocks());
 }
 
@@ -131,17 +151,23 @@ void LogAverageStage::choose_path(const FrameInput& input, float delta) {
   if (path_ != Pipeline::ComputePath::Auto || measured_) return;
   measured_ = true;
   use_compute_ = compute_ && compute_is_faster(
-                                 gl_, [&] { first_level_by_fragments(input, delta); },
+                                 gl_, [&] { first_level_by_fragments(input, delta, false); },
                                  [&] { first_level_by_compute(input, delta); });
 }
 
-void LogAverageStage::run(const FrameInput& input, float delta) {
+void LogAverageStage::run(const FrameInput& input, float delta, bool exact) {
   passes_.timer.begin(kName);
-  if (use_compute_) {
+  ++frame_;
+  // Steps (zones = auto) need every pixel; so does whatever the caller needs exactly.
+  const bool sampled = samples_ > 0 && !exact && steps_ == 0;
+  if (sampled) {
+    first_level_by_fragments(input, delta, true);
+  } else if (use_compute_) {
     first_level_by_compute(input, delta);
   } else {
-    first_level_by_fragments(input, delta);
+    first_level_by_fragments(input, delta, false);
   }
+  sampled_ = sampled;
   passes_.use(levels_program_);
   gl_.Uniform1i(passes_.uniform(levels_program_, "u_stats"), 0);
   gl_.Uniform1i(passes_.uniform(levels_program_, "u_counts"), 1);

@@ -5,9 +5,12 @@
 
 #include <glad/gl.h>
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "gpu/passes.hpp"
+#include "gpu/program.hpp"
 #include "tonemap/gpu.hpp"
 
 namespace tonemap::gpu {
@@ -34,8 +37,17 @@ class LogAverageStage {
   // Auto: times both first passes on `input` once per frame size and keeps the faster
   // (before the frame's passes: no timer query may be open).
   void choose_path(const FrameInput& input, float delta);
-  // Reduces the frame.
-  void run(const FrameInput& input, float delta);
+  // Reads `samples` x `samples` pixels of each 8x8 block instead of all 64 (0: every pixel;
+  // 1 or 2), where nothing needs every pixel: the log-average alone (log_average.frag).
+  void set_sampling(int samples);
+  int sampling() const { return samples_; }
+  // Reduces the frame; `exact` reads every pixel whatever the sampling (the frame's largest
+  // luminance for white = max, the counts for a caller that reports them).
+  void run(const FrameInput& input, float delta, bool exact);
+  // Whether the last frame's statistics came from samples.
+  bool sampled() const { return sampled_; }
+  // The frame ends: first passes it did not use go.
+  void end_frame() { first_.end_frame(); }
 
   // The first level (kBlock x kBlock sums) and its steps; the 1x1 result and its counts.
   const Target& blocks() const { return levels_.front().stats; }
@@ -52,12 +64,17 @@ class LogAverageStage {
   Level make_level(int width, int height);
   void release_levels();
   void use_first(GLuint program, const FrameInput& input, float delta);
-  void first_level_by_fragments(const FrameInput& input, float delta);
+  GLuint first_program(bool sampled, bool srgb);
+  void first_level_by_fragments(const FrameInput& input, float delta, bool sampled);
   void first_level_by_compute(const FrameInput& input, float delta);
 
   Passes& passes_;
   const GladGLContext& gl_;
-  GLuint first_ = 0, levels_program_ = 0, compute_ = 0;
+  ProgramVariants first_;  // the first pass (log_average.frag), by its defines
+  GLuint levels_program_ = 0, compute_ = 0;
+  int samples_ = 0;
+  bool sampled_ = false;
+  unsigned frame_ = 0;  // moves the samples from frame to frame
   Pipeline::ComputePath path_ = Pipeline::ComputePath::Auto;
   bool use_compute_ = false;
   bool measured_ = false;  // Auto: both paths timed for this frame size

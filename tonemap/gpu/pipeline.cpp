@@ -133,7 +133,9 @@ struct Pipeline::Impl {
     p.forget_passes();
     if (!p.timer.per_stage()) p.timer.begin("frame");
 
-    log_average->run(frame, static_cast<float>(params.delta));
+    // Burn-out to the frame's largest luminance needs every pixel's.
+    const bool exact = params.zones == 0 && params.white.mode == White::Mode::Max;
+    log_average->run(frame, static_cast<float>(params.delta), exact);
     adaptation->run(log_average->result(), log_average->pixels(), dt, reset, adaptation_params);
     const Target& state = adaptation->state();
 
@@ -162,6 +164,8 @@ struct Pipeline::Impl {
                     destination);
     }
     p.count_unconditional();  // one display pass a frame (two where the local overwrites)
+    display->end_frame();
+    log_average->end_frame();
     if (p.timer.enabled()) p.timer.collect();
 
     readback->queue(
@@ -311,6 +315,14 @@ bool Pipeline::set_timing(bool enabled, bool per_stage) {
 
 std::map<std::string, double> Pipeline::last_stage_ms() const {
   return impl_->passes->timer.last_ms();
+}
+
+void Pipeline::set_statistics_sampling(int samples) {
+  impl_->log_average->set_sampling(samples);
+}
+
+bool Pipeline::statistics_sampled() const {
+  return impl_->log_average->sampled();
 }
 
 bool Pipeline::set_log_average_path(ComputePath path) {

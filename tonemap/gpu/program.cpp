@@ -143,4 +143,31 @@ GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_vie
   return link(gl, program, {shader}, compute);
 }
 
+ProgramVariants::~ProgramVariants() {
+  if (!gl_.DeleteProgram) return;
+  for (const auto& [defines, variant] : variants_) gl_.DeleteProgram(variant.program);
+}
+
+GLuint ProgramVariants::get(const std::string& defines) {
+  auto found = variants_.find(defines);
+  if (found == variants_.end()) {
+    const GLuint program = build_program(gl_, header_ + defines, shader_);
+    found = variants_.emplace(defines, Variant{program, frame_}).first;
+  }
+  found->second.frame = frame_;
+  return found->second.program;
+}
+
+void ProgramVariants::end_frame() {
+  for (auto it = variants_.begin(); it != variants_.end();) {
+    if (it->second.frame != frame_) {
+      gl_.DeleteProgram(it->second.program);
+      it = variants_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  ++frame_;
+}
+
 }  // namespace tonemap::gpu

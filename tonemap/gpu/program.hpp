@@ -3,6 +3,7 @@
 
 #include <glad/gl.h>
 
+#include <map>
 #include <string>
 #include <string_view>
 
@@ -26,5 +27,37 @@ std::string compute_header(bool gles);
 // GpuError with the log.
 GLuint build_compute_program(const GladGLContext& gl, bool gles, std::string_view compute,
                              std::string_view defines = {});
+
+}  // namespace tonemap::gpu
+
+namespace tonemap::gpu {
+
+// The variants of one shader a stage compiles for the configurations frames use (by their
+// defines), kept while frames use them: a variant the frame just ended did not use goes, so
+// that what a configuration no longer needs does not stay (a program is cheap to build again
+// when it comes back).
+class ProgramVariants {
+ public:
+  ProgramVariants(const GladGLContext& gl, std::string header, std::string shader)
+      : gl_(gl), header_(std::move(header)), shader_(std::move(shader)) {}
+  ~ProgramVariants();
+  ProgramVariants(const ProgramVariants&) = delete;
+  ProgramVariants& operator=(const ProgramVariants&) = delete;
+
+  // The program for `defines`, built the first time; throws GpuError as build_program does.
+  GLuint get(const std::string& defines);
+  // The frame ends: the variants it did not use are deleted.
+  void end_frame();
+
+ private:
+  struct Variant {
+    GLuint program = 0;
+    unsigned frame = 0;  // the last frame that used it
+  };
+  const GladGLContext& gl_;
+  std::string header_, shader_;
+  std::map<std::string, Variant> variants_;
+  unsigned frame_ = 0;
+};
 
 }  // namespace tonemap::gpu

@@ -29,19 +29,14 @@ std::uint32_t hash32(std::uint32_t x) {
   return x;
 }
 
-double uniform01(std::uint32_t h) {
-  return (h >> 8) * (1.0 / 16777216.0);
-}
-
 }  // namespace
 
 double dither_noise(int x, int y, int channel, unsigned seed) {
-  const std::uint32_t h = hash32(
-      seed ^
-      hash32(static_cast<std::uint32_t>(x) ^
-             hash32(static_cast<std::uint32_t>(y) ^ hash32(static_cast<std::uint32_t>(channel)))));
-  // Triangular PDF on (-1, 1): the sum of two uniforms minus 1.
-  return uniform01(h) + uniform01(hash32(h)) - 1.0;
+  const std::uint32_t pixel = hash32(static_cast<std::uint32_t>(x) ^
+                                     hash32(static_cast<std::uint32_t>(y) ^ seed));
+  const std::uint32_t h = hash32(pixel + static_cast<std::uint32_t>(channel));
+  // Triangular PDF on (-1, 1): the sum of two uniforms, h's 16-bit halves, centred.
+  return ((h & 0xffffU) + (h >> 16) + 1.0) / 65536.0 - 1.0;
 }
 
 void encode_srgb8_row(const double* linear, int width, int channels, int y, bool dither,

@@ -2,6 +2,7 @@
 // x precision, by the wall clock as the shim runs a frame, each also in "copies" of a plain
 // full-screen RGBA16F -> RGBA8 copy measured interleaved with it (tonemap/frame_bench.hpp).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,9 +31,10 @@ struct BenchArgs {
   std::string log_average_pass = "auto";  // the log-average's first pass: auto, fragment, compute
   std::string gaussian_pass = "auto";     // the local operator's blurs: the same choice
   std::string scene = "hdr";
-  std::vector<std::string> images;  // real images, each at its own size
-  bool sizes_given = false;         // --size with --image: both
-  std::string input = "linear";     // what the frame holds: linear radiance or sRGB values
+  std::vector<std::string> images;         // real images, each at its own size
+  bool sizes_given = false;                // --size with --image: both
+  std::string input = "linear";            // what the frame holds: linear radiance or sRGB values
+  std::vector<int> statistics_samples{0};  // the log-average's samples a block side, 0: all
   int repeat = 1;  // the sweep this many times, interleaved; then medians of frame ms
 };
 
@@ -69,19 +71,28 @@ tonemap::Image bench_image(int width, int height, const std::string& scene) {
 // and the frame's ratio to the global operator's (timings on a shared machine vary from run to
 // run).
 void print_medians(const nlohmann::json& rows) {
-  std::map<std::string, std::vector<double>> frame_ms, copies;
-  std::vector<std::string> order;
-  for (const nlohmann::json& r : rows) {
+  // "scene | size", "zones | blur | precision", "statistics"
+  auto parts = [](const nlohmann::json& r) {
     const std::string frame = r["scene"].get<std::string>() + " | " +
                               std::to_string(r["width"].get<int>()) + "x" +
                               std::to_string(r["height"].get<int>());
-    const std::string key =
-        frame + " | " +
+    const std::string zones =
         (r["zones"].is_string() ? r["zones"].get<std::string>() : r["zones"].dump()) +
         (r["zones"] == 0
              ? " | - | -"
              : " | " + r["blur"].get<std::string>() + " | " + r["precision"].get<std::string>());
-    if (!frame_ms.count(key)) order.push_back(key);
+    const std::string options = r["statistics"].get<std::string>();
+    return std::array<std::string, 3>{frame, zones, options};
+  };
+  std::map<std::string, std::vector<double>> frame_ms, copies;
+  std::vector<std::array<std::string, 3>> order;
+  auto key_of = [](const std::array<std::string, 3>& p) {
+    return p[0] + " | " + p[1] + " | " + p[2];
+  };
+  for (const nlohmann::json& r : rows) {
+    const auto p = parts(r);
+    const std::string key = key_of(p);
+    if (!frame_ms.count(key)) order.push_back(p);
     frame_ms[key].push_back(r["frame_ms"].get<double>());
     copies[key].push_back(r["copies"].get<double>());
   }
@@ -89,13 +100,14 @@ void print_medians(const nlohmann::json& rows) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  std::cout << "\n| scene | size | zones | blur | precision | median frame ms | range | median "
-               "copies | x global |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const std::string& key : order) {
+  std::cout << "\n| scene | size | zones | blur | precision | statistics | median frame ms | "
+               "range | median copies | x global |\n| --- | --- | --- | --- | --- | --- | --- | "
+               "--- | --- | --- |\n";
+  for (const auto& p : order) {
+    const std::string key = key_of(p);
     const std::vector<double>& v = frame_ms[key];
-    const std::string frame = key.substr(0, key.find(" | ", key.find(" | ") + 3));
-    const auto global = frame_ms.find(frame + " | 0 | - | -");
-    char line[320];
+    const auto global = frame_ms.find(key_of({p[0], "0 | - | -", p[2]}));
+    char line[400];
     std::snprintf(line, sizeof line, "| %s | %.2f | %.2f-%.2f | %.2f | %s |\n", key.c_str(),
                   median(v), *std::min_element(v.begin(), v.end()),
                   *std::max_element(v.begin(), v.end()), median(copies[key]),
@@ -125,6 +137,37 @@ std::vector<BenchFrame> bench_frames(const BenchArgs& args) {
   return frames;
 }
 
+// One configuration of the sweep.
+struct BenchConfig {
+  tonemap::ToneMapParams params;
+  std::string blur, precision;
+  int statistics_samples = 0;
+};
+
+std::string statistics_label(int samples) {
+  return samples == 0 ? "exact" : std::to_string(samples * samples) + "/64";
+}
+
+// zones x blur x precision x statistics; the global operator has no blur and no intermediate
+// precision: it is measured once per statistics.
+std::vector<BenchConfig> configurations(const BenchArgs& args) {
+  std::vector<BenchConfig> out;
+  for (const std::string& zones_text : args.sweep.zones) {
+    tonemap::ToneMapParams params;
+    params.set_zones(zones_text);
+    for (const std::string& blur : args.sweep.blurs) {
+      for (const std::string& precision : args.sweep.precisions) {
+        if (params.zones == 0 &&
+            (blur != args.sweep.blurs.front() || precision != args.sweep.precisions.front()))
+          continue;
+        for (int samples : args.statistics_samples)
+          out.push_back({params, blur, precision, samples});
+      }
+    }
+  }
+  return out;
+}
+
 int run_bench(const BenchArgs& args) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
@@ -134,60 +177,56 @@ int run_bench(const BenchArgs& args) {
     throw std::runtime_error("--gaussian-pass compute: this context has no compute shaders");
   pipeline->set_input_encoding(args.input == "srgb");
   nlohmann::json rows = nlohmann::json::array();
-  std::cout << "| scene | size | zones | blur | precision | frame ms | copy ms | copies | "
-               "stages (ms, each bounded by a finish) |\n"
-               "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::cout << "| scene | size | zones | blur | precision | statistics | frame ms | copy ms "
+               "| copies | stages (ms, each bounded by a finish) |\n"
+               "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const BenchFrame& frame : bench_frames(args)) {
     const int w = frame.image.width, h = frame.image.height;
     tonemap::gpu::FrameBench bench(context->loader(), frame.image);
     for (int round = 0; round < args.repeat; ++round) {
-      for (const std::string& zones_text : args.sweep.zones) {
-        tonemap::ToneMapParams params;
-        params.set_zones(zones_text);
-        const int zones = params.zones;
-        for (const std::string& blur : args.sweep.blurs) {
-          for (const std::string& precision : args.sweep.precisions) {
-            // The global operator has no blur and no intermediate precision: measured once.
-            if (zones == 0 &&
-                (blur != args.sweep.blurs.front() || precision != args.sweep.precisions.front()))
-              continue;
-            pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
-            const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
-            std::string detail;
-            for (const auto& [stage, ms] : t.stage_ms) {
-              char item[64];
-              std::snprintf(item, sizeof item, "%s%s %.2f", detail.empty() ? "" : ", ",
-                            stage.c_str(), ms);
-              detail += item;
-            }
-            std::string zones_label = zones_text;
-            if (params.auto_zones) zones_label += " (" + std::to_string(t.zones_run) + " run)";
-            char row[640];
-            std::snprintf(row, sizeof row,
-                          "| %s | %dx%d | %s | %s | %s | %.2f | %.3f | %.2f | %s |\n",
-                          frame.scene.c_str(), w, h, zones_label.c_str(),
-                          zones == 0 ? "-" : blur.c_str(), zones == 0 ? "-" : precision.c_str(),
-                          t.frame_ms, t.copy_ms, t.copies(), detail.c_str());
-            std::cout << row << std::flush;
-            rows.push_back(
-                {{"width", w},
-                 {"height", h},
-                 {"zones", zones_json(params)},
-                 {"zones_run", t.zones_run},
-                 {"scene", frame.scene},
-                 {"input", args.input},
-                 {"blur", blur},
-                 {"precision", precision},
-                 {"stage_ms", t.stage_ms},
-                 {"frame_ms", t.frame_ms},
-                 {"copy_ms", t.copy_ms},
-                 {"copies", t.copies()},
-                 {"log_average_pass", pipeline->compute_log_average() ? "compute" : "fragment"},
-                 {"gaussian_pass", zones == 0                     ? "-"
-                                   : pipeline->compute_gaussian() ? "compute"
-                                                                  : "fragment"}});
-          }
+      for (const BenchConfig& config : configurations(args)) {
+        pipeline->set_parameters(config.params, {}, precision_named(config.precision),
+                                 blur_named(config.blur));
+        pipeline->set_statistics_sampling(config.statistics_samples);
+        const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
+        std::string detail;
+        for (const auto& [stage, ms] : t.stage_ms) {
+          char item[64];
+          std::snprintf(item, sizeof item, "%s%s %.2f", detail.empty() ? "" : ", ", stage.c_str(),
+                        ms);
+          detail += item;
         }
+        const bool global = config.params.zones == 0;
+        std::string zones_label = config.params.zones_text();
+        if (config.params.auto_zones) zones_label += " (" + std::to_string(t.zones_run) + " run)";
+        char row[640];
+        std::snprintf(row, sizeof row,
+                      "| %s | %dx%d | %s | %s | %s | %s | %.2f | %.3f | %.2f | %s |\n",
+                      frame.scene.c_str(), w, h, zones_label.c_str(),
+                      global ? "-" : config.blur.c_str(), global ? "-" : config.precision.c_str(),
+                      statistics_label(config.statistics_samples).c_str(), t.frame_ms, t.copy_ms,
+                      t.copies(), detail.c_str());
+        std::cout << row << std::flush;
+        rows.push_back(
+            {{"width", w},
+             {"height", h},
+             {"zones", zones_json(config.params)},
+             {"zones_run", t.zones_run},
+             {"scene", frame.scene},
+             {"input", args.input},
+             {"blur", config.blur},
+             {"precision", config.precision},
+             {"statistics", statistics_label(config.statistics_samples)},
+             {"statistics_sampled", pipeline->statistics_sampled()},
+             {"stage_ms", t.stage_ms},
+             {"frame_ms", t.frame_ms},
+             {"copy_ms", t.copy_ms},
+             {"copies", t.copies()},
+             {"cpu_copies", t.frame_cpu_ms / t.copy_cpu_ms},
+             {"log_average_pass", pipeline->compute_log_average() ? "compute" : "fragment"},
+             {"gaussian_pass", global                         ? "-"
+                               : pipeline->compute_gaussian() ? "compute"
+                                                              : "fragment"}});
       }
     }
   }
@@ -224,6 +263,11 @@ Action add_bench_command(CLI::App& app) {
                   "What the frame holds: linear radiance, or srgb-encoded display values (a "
                   "program that never enabled GL_FRAMEBUFFER_SRGB, decoded first)")
       ->check(CLI::IsMember({"linear", "srgb"}))
+      ->capture_default_str();
+  cmd->add_option("--statistics-samples", args->statistics_samples,
+                  "The frame's statistics from N x N pixels of each 8x8 block, 0 (every pixel), 1 "
+                  "or 2 (repeatable)")
+      ->check(CLI::Range(0, 2))
       ->capture_default_str();
   add_integer_option(*cmd, "--repeat", args->repeat, 1, 100,
                      "Run the sweep this many times, interleaved, then print median frame times");

@@ -32,6 +32,8 @@ FrameTiming time_frames(tonemap::gpu::Pipeline& pipeline, tonemap::gpu::FrameBen
   const tonemap::gpu::FrameBench::Times t = bench.measure(pipeline, frames);
   out.frame_ms = t.frame_ms;
   out.copy_ms = t.copy_ms;
+  out.frame_cpu_ms = t.frame_cpu_ms;
+  out.copy_cpu_ms = t.copy_cpu_ms;
   pipeline.set_timing(true);
   std::vector<std::map<std::string, double>> runs;
   for (int f = 0; f < frames; ++f) {

@@ -33,7 +33,8 @@ void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_
 // (each bounded by a glFinish, so they add up to more than the frame).
 struct FrameTiming {
   double frame_ms = 0, copy_ms = 0;
-  std::map<std::string, double> stage_ms;  // medians over the frames
+  double frame_cpu_ms = 0, copy_cpu_ms = 0;  // the process's CPU time (FrameBench::Times)
+  std::map<std::string, double> stage_ms;    // medians over the frames
   int zones_run = 0;                       // the last frame's scales computed
   double copies() const { return frame_ms / copy_ms; }
 };

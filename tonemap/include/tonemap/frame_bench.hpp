@@ -27,17 +27,22 @@ class FrameBench {
   // One copy pass, milliseconds.
   double copy_ms();
   // One frame of `pipeline` (parameters set by the caller) from the texture into the
-  // framebuffer, milliseconds.
-  double frame_ms(Pipeline& pipeline, double dt, bool reset, Encoding encoding = Encoding::Srgb);
+  // framebuffer, milliseconds; dithered 8-bit sRGB by default, as the shim writes it.
+  double frame_ms(Pipeline& pipeline, double dt, bool reset,
+                  Encoding encoding = Encoding::SrgbDither);
 
   struct Times {
     double frame_ms = 0, copy_ms = 0;  // medians
     std::vector<double> frames, copies;
     double copies_per_frame() const { return frame_ms / copy_ms; }
+    // The same in the process's CPU time (the driver's threads included, on a CPU
+    // rasteriser), which other processes on the machine disturb less than the wall clock.
+    double frame_cpu_ms = 0, copy_cpu_ms = 0;
   };
   // `warm_up` untimed frames (the first compiles, Auto paths time themselves), then `n` frames
   // and `n` copies, alternating.
-  Times measure(Pipeline& pipeline, int n, int warm_up = 2, Encoding encoding = Encoding::Srgb);
+  Times measure(Pipeline& pipeline, int n, int warm_up = 2,
+                Encoding encoding = Encoding::SrgbDither);
 
   int width() const;
   int height() const;

@@ -146,6 +146,16 @@ class Pipeline {
   // those of the frame before.
   FrameStatistics last_statistics() const;
 
+  // The frame's statistics (the log-average, and what last_statistics() reports) from
+  // samples x samples pixels of every 8x8 block (1 or 2) instead of all 64 (0, the default):
+  // a jittered stratified sample that moves from frame to frame, whose error the adaptation
+  // smooths over frames (docs/gpu.md, "Sampled statistics"). Frames that need every pixel
+  // read every pixel still: burn-out to the largest luminance (white = max) and zones = auto.
+  // Throws std::invalid_argument for other counts.
+  void set_statistics_sampling(int samples);
+  // Whether the last frame's statistics came from samples.
+  bool statistics_sampled() const;
+
   // Passes with a compute-shader twin, for contexts that have them (OpenGL 4.3, OpenGL ES
   // 3.1): the log-average stage's first pass (one per input pixel, the frame's heaviest) and
   // the gaussian stage's blurs (shared-memory runs instead of 2r + 1 fetches a pixel).
