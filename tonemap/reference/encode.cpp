@@ -32,8 +32,8 @@ std::uint32_t hash32(std::uint32_t x) {
 }  // namespace
 
 double dither_noise(int x, int y, int channel, unsigned seed) {
-  const std::uint32_t pixel = hash32(static_cast<std::uint32_t>(x) ^
-                                     hash32(static_cast<std::uint32_t>(y) ^ seed));
+  const std::uint32_t pixel =
+      hash32(static_cast<std::uint32_t>(x) ^ hash32(static_cast<std::uint32_t>(y) ^ seed));
   const std::uint32_t h = hash32(pixel + static_cast<std::uint32_t>(channel));
   // Triangular PDF on (-1, 1): the sum of two uniforms, h's 16-bit halves, centred.
   return ((h & 0xffffU) + (h >> 16) + 1.0) / 65536.0 - 1.0;

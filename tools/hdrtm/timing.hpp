@@ -35,7 +35,7 @@ struct FrameTiming {
   double frame_ms = 0, copy_ms = 0;
   double frame_cpu_ms = 0, copy_cpu_ms = 0;  // the process's CPU time (FrameBench::Times)
   std::map<std::string, double> stage_ms;    // medians over the frames
-  int zones_run = 0;                       // the last frame's scales computed
+  int zones_run = 0;                         // the last frame's scales computed
   double copies() const { return frame_ms / copy_ms; }
 };
 
