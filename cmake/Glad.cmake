@@ -5,7 +5,7 @@ set(GLAD_OUT "${CMAKE_BINARY_DIR}/generated/glad")
 add_custom_command(
   OUTPUT "${GLAD_OUT}/src/gl.c" "${GLAD_OUT}/include/glad/gl.h"
   COMMAND "${GLAD_EXECUTABLE}" --quiet --reproducible --api "gl:core=4.5,gles2=3.2" --merge
-          --extensions "GL_EXT_color_buffer_float,GL_EXT_disjoint_timer_query,GL_KHR_debug,GL_NV_conditional_render"
+          --extensions "GL_EXT_color_buffer_float,GL_EXT_disjoint_timer_query,GL_KHR_debug,GL_NV_conditional_render,GL_OES_texture_float_linear"
           --out-path "${GLAD_OUT}" c --mx
   COMMENT "Generating the glad GL/GLES loader"
   VERBATIM)

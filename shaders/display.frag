@@ -3,7 +3,9 @@
 // that the frame is read and written once; each is a function of its own file. Compiled for
 // each configuration a frame uses (gpu/display.cpp defines these), with no branch on
 // parameters left at run time (a CPU rasteriser pays for those on every pixel):
-//   LOCAL       1: V_m from the local operator; 0: the global operator
+//   LOCAL       1: V_m from the local operator; 2: selected here from the multiscale blurs
+//               (ZONES of them; MANUAL_BILINEAR where their format is not filterable);
+//               0: the global operator
 //   BLOCKS      1 (zones = auto): only unsettled 8x8 blocks take V_m, the others V = L
 //   WHITE_MODE  0: no burn-out; 1: white = the frame's max (scaled); 2: u_white
 //   SATURATION  0: grey Ld; 1: chromaticity kept (C / Lw Ld); 2: (C / Lw)^u_saturation Ld
@@ -17,9 +19,17 @@ uniform sampler2D u_input;
 uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
 uniform float u_key;
 uniform float u_largest_finite;
-#if LOCAL
+#if LOCAL == 1
 uniform sampler2D u_selection;  // (V_m, 1)
-uniform float u_storage_max;    // the local buffers' largest value: L as the blurs saw it
+#elif LOCAL == 2
+uniform sampler2D u_level0;  // the small scales' V at full resolution (gpu/gaussian_packed.cpp)
+uniform sampler2D u_level1;  // the middle ones' at half resolution
+uniform sampler2D u_level2;  // the large ones' at a quarter
+uniform float u_sharpening[ZONES];  // 2^phi a / s_i^2
+uniform float u_epsilon;
+#endif
+#if LOCAL
+uniform float u_storage_max;  // the local buffers' largest value: L as the blurs saw it
 #if BLOCKS
 uniform sampler2D u_unsettled;  // one texel per 8x8 block, 1 where V_m holds
 #endif
@@ -34,6 +44,48 @@ uniform float u_saturation;
 uniform uint u_seed;
 #endif
 layout(location = 0) out vec4 o_color;
+
+#if LOCAL == 2
+// Level k's texel under pixel p, bilinearly (the pyramid's way back: texel centres aligned).
+vec4 level_at(sampler2D level, ivec2 p, float factor) {
+#if MANUAL_BILINEAR
+  vec2 u = (vec2(p) + 0.5) / factor - 0.5;
+  ivec2 last = textureSize(level, 0) - 1;
+  ivec2 i0 = ivec2(floor(u));
+  vec2 f = u - vec2(i0);
+  ivec2 a = clamp(i0, ivec2(0), last), b = clamp(i0 + 1, ivec2(0), last);
+  vec4 top = mix(texelFetch(level, a, 0), texelFetch(level, ivec2(b.x, a.y), 0), f.x);
+  vec4 bottom = mix(texelFetch(level, ivec2(a.x, b.y), 0), texelFetch(level, b, 0), f.x);
+  return mix(top, bottom, f.y);
+#else
+  return texture(level, ((vec2(p) + 0.5) / factor) / vec2(textureSize(level, 0)));
+#endif
+}
+
+// Eq. 4, 5 over the ZONES blurs at p: V_m of the first scale whose activity exceeds epsilon
+// (else the largest), and the largest scale's V.
+void select_zone(ivec2 p, out float vm, out float largest) {
+  // Each zone's level and channel (gpu/gaussian_packed.cpp).
+  const int kLevel[ZONES] = int[ZONES](ZONE_LEVELS);
+  const int kChannel[ZONES] = int[ZONES](ZONE_CHANNELS);
+  vec4 levels[LEVELS];
+  levels[0] = texelFetch(u_level0, p, 0);
+#if LEVELS > 1
+  levels[1] = level_at(u_level1, p, 2.0);
+#endif
+#if LEVELS > 2
+  levels[2] = level_at(u_level2, p, 4.0);
+#endif
+  float v[ZONES];
+  for (int i = 0; i < ZONES; ++i) v[i] = levels[kLevel[i]][kChannel[i]];
+  vm = v[ZONES - 1];
+  for (int i = ZONES - 2; i >= 0; --i) {
+    float activity = (v[i] - v[i + 1]) / (u_sharpening[i] + v[i]);
+    if (abs(activity) > u_epsilon) vm = v[i];
+  }
+  largest = v[ZONES - 1];
+}
+#endif
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
@@ -62,7 +114,13 @@ void main() {
 #else
   const bool local = true;
 #endif
-  if (local && finite(l)) ld = min(l, u_storage_max) / (1.0 + texelFetch(u_selection, p, 0).x);
+#if LOCAL == 2
+  float vm, largest;
+  select_zone(p, vm, largest);
+#else
+  float vm = texelFetch(u_selection, p, 0).x;
+#endif
+  if (local && finite(l)) ld = min(l, u_storage_max) / (1.0 + vm);
 #endif
 #if SATURATION == 0
   vec3 rgb = lw > 0.0 ? vec3(min(ld, u_largest_finite)) : vec3(0.0);
@@ -74,6 +132,8 @@ void main() {
   float alpha = sanitize_sample(texel.a, u_largest_finite);
 #if OUTPUT == 0
   o_color = vec4(rgb, alpha);
+#elif OUTPUT == 3 && LOCAL == 2
+  o_color = vec4(ld, lw, vm, largest);
 #elif OUTPUT == 3
   o_color = vec4(ld, lw, 0.0, 1.0);
 #elif OUTPUT == 2

@@ -1,6 +1,7 @@
 // The local operator's first pass, Eq. 2 for its blurs: L = key / L̄w * Lw, in the storage precision.
 // L is clamped to u_storage_max (fp16: the largest half, 65504; fp32: 2^120, so that sums in
-// the blurs stay finite) instead of becoming +Inf.
+// the blurs stay finite) instead of becoming +Inf. Compiled per input encoding (INPUT_SRGB) and
+// storage (ROUND_TO_HALF).
 #include "luminance.glsl"
 #include "storage.glsl"
 uniform sampler2D u_input;
@@ -11,7 +12,12 @@ uniform float u_storage_max;
 layout(location = 0) out vec4 o_scaled;
 
 void main() {
-  vec3 c = linear_input(texelFetch(u_input, ivec2(gl_FragCoord.xy), 0).rgb, u_largest_finite);
+  vec3 raw = texelFetch(u_input, ivec2(gl_FragCoord.xy), 0).rgb;
+#if INPUT_SRGB
+  vec3 c = srgb_decoded_input(raw, u_largest_finite);
+#else
+  vec3 c = sanitize_rgb(raw, u_largest_finite);
+#endif
   float l = u_key / texelFetch(u_state, ivec2(0), 0).y * luminance(c);
   o_scaled = vec4(storage_round(min(l, u_storage_max)), 0.0, 0.0, 0.0);
 }

@@ -2,15 +2,17 @@
 // reads the frame does first, sanitising each sample and taking its Rec. 709 luminance. Bit
 // tests instead of isnan/isinf, which optimisers may fold away.
 float sanitize_sample(float v, float largest_finite) {
-  uint bits = floatBitsToUint(v) & 0x7fffffffu;
-  if (bits > 0x7f800000u) return 0.0;                                   // NaN
-  if (bits == 0x7f800000u) return v > 0.0 ? largest_finite : 0.0;     // +-Inf
-  return max(v, 0.0);
+  uint bits = floatBitsToUint(v);
+  float kept = (bits & 0x7fffffffu) >= 0x7f800000u ? 0.0 : max(v, 0.0);  // NaN, -Inf: 0
+  return bits == 0x7f800000u ? largest_finite : kept;                     // +Inf
 }
 
 vec3 sanitize_rgb(vec3 c, float largest_finite) {
-  return vec3(sanitize_sample(c.r, largest_finite), sanitize_sample(c.g, largest_finite),
-              sanitize_sample(c.b, largest_finite));
+  // Selects, not branches: a CPU rasteriser runs both sides of a branch and pays for its masks.
+  uvec3 bits = floatBitsToUint(c);
+  bvec3 nonfinite = greaterThanEqual(bits & 0x7fffffffu, uvec3(0x7f800000u));
+  vec3 kept = mix(max(c, vec3(0.0)), vec3(0.0), nonfinite);
+  return mix(kept, vec3(largest_finite), equal(bits, uvec3(0x7f800000u)));
 }
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }

@@ -49,6 +49,7 @@ add_library(tonemap_gpu STATIC
   gpu/log_average.cpp
   gpu/adaptation.cpp
   gpu/gaussian.cpp
+  gpu/gaussian_packed.cpp
   gpu/settled_blocks.cpp
   gpu/local_operator.cpp
   gpu/display.cpp

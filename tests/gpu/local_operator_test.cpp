@@ -200,6 +200,22 @@ TEST_P(GpuLocalOperator, PyramidFrameWithinOnePercentOfTheExactReference) {
   }
 }
 
+// The multiscale blurs approximate every scale from zone 4 up at reduced resolution; the frame
+// stays within 1 % RMS of the exact reference on the real images (forest, the worst, 0.98 %).
+TEST_P(GpuLocalOperator, MultiscaleFrameWithinOnePercentOfTheExactReference) {
+  tonemap::ToneMapParams params;
+  params.zones = 8;
+  for (const char* name : gpu_test::kRealImages) {
+    for (Precision precision : {Precision::Fp32, Precision::Fp16}) {
+      const auto errors = tonemap::gpu::stage_errors(*pipeline_, gpu_test::real_image(name), params,
+                                                     precision, BlurMethod::Multiscale);
+      ASSERT_EQ(errors.size(), 5u);
+      EXPECT_LE(errors.back().error.rms_percent, 1.0) << name;
+      EXPECT_EQ(errors.back().error.skipped, 0u);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Contexts, GpuLocalOperator, ::testing::ValuesIn(gpu_test::kBackends),
                          gpu_test::backend_name);
 

@@ -3,7 +3,9 @@
 // real images and on sizes that are no power of two.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "gpu_test_support.hpp"
 #include "tonemap/reference.hpp"
@@ -108,6 +110,85 @@ TEST_P(GpuLogAverage, ComputeAndAutoEqualTheFragmentPath) {
           << i;
     }
   }
+}
+
+// Sampled statistics (Pipeline::set_statistics_sampling: 1 or 2 pixels a side of each 8x8
+// block, placed by a hash of the block and the frame) estimate the mean of t = log(delta + Lw)
+// from a stratified sample: one pixel of each block weighed by the block's pixels n_b, whose
+// variance is sum n_b^2 var_b / N^2 with var_b the block's own variance of t (four pixels a
+// block, one in each quarter, vary less). Each frame stays within five standard deviations
+// of that, the mean of 16 frames within five of the mean's (the hash moves the samples from
+// frame to frame, and no position is favoured), both besides the float bound.
+double stratified_sigma(const tonemap::Image& image, double delta = 1e-5) {
+  const tonemap::Plane lw = tonemap::luminance(image);
+  double sum = 0, pixels = 0;
+  for (int by = 0; by < lw.height; by += 8) {
+    for (int bx = 0; bx < lw.width; bx += 8) {
+      double s1 = 0, s2 = 0, n = 0;
+      for (int y = by; y < std::min(by + 8, lw.height); ++y) {
+        for (int x = bx; x < std::min(bx + 8, lw.width); ++x) {
+          const double t = std::log(delta + lw.at(x, y));
+          s1 += t;
+          s2 += t * t;
+          ++n;
+        }
+      }
+      sum += n * n * std::max(0.0, s2 / n - (s1 / n) * (s1 / n));
+      pixels += n;
+    }
+  }
+  return std::sqrt(sum) / pixels;
+}
+
+TEST_P(GpuLogAverage, SampledStatisticsWithinTheirStratifiedSamplingError) {
+  for (const char* name : gpu_test::kRealImages) {
+    const tonemap::Image image = gpu_test::real_image(name);
+    const double reference = tonemap::log_average(tonemap::luminance(image), 1e-5);
+    const double sigma = stratified_sigma(image), bound = gpu_test::log_average_bound(image);
+    ASSERT_GT(sigma, 0.0) << name;
+    for (int samples : {1, 2}) {
+      const std::string what = std::string(name) + " " + std::to_string(samples);
+      pipeline_->set_parameters({});
+      pipeline_->set_statistics_sampling(samples);
+      double mean_log = 0, distinct = 0, previous = 0;
+      constexpr int kFrames = 16;
+      for (int f = 0; f < kFrames; ++f) {
+        pipeline_->process_linear(image, 0.0, true);
+        EXPECT_TRUE(pipeline_->statistics_sampled()) << what;
+        const double l = pipeline_->last_statistics().log_average;
+        EXPECT_LE(std::abs(std::log(l / reference)), 5 * sigma + bound) << what << " frame " << f;
+        mean_log += std::log(l / reference) / kFrames;
+        distinct += f > 0 && l != previous;
+        previous = l;
+      }
+      EXPECT_LE(std::abs(mean_log), 5 * sigma / std::sqrt(kFrames) + bound) << what;
+      EXPECT_GE(distinct, kFrames / 2) << what << ": the samples do not move";
+    }
+    pipeline_->set_statistics_sampling(0);
+  }
+}
+
+// White = max and zones = auto need every pixel (the frame's maximum, the blocks' steps): the
+// sampling request is set aside there, and the statistics are exact.
+TEST_P(GpuLogAverage, SampledStatisticsStepAsideWhereEveryPixelIsNeeded) {
+  const tonemap::Image image = gpu_test::real_image("interior");
+  const tonemap::Plane lw = tonemap::luminance(image);
+  const double reference = tonemap::log_average(lw, 1e-5);
+  const double hi = *std::max_element(lw.data.begin(), lw.data.end());
+  tonemap::ToneMapParams white_max;
+  white_max.white.mode = tonemap::White::Mode::Max;
+  tonemap::ToneMapParams automatic;
+  automatic.set_zones("auto");
+  for (const tonemap::ToneMapParams& params : {white_max, automatic}) {
+    pipeline_->set_parameters(params);
+    pipeline_->set_statistics_sampling(1);
+    pipeline_->process_linear(image, 0.0, true);
+    EXPECT_FALSE(pipeline_->statistics_sampled());
+    const tonemap::gpu::FrameStatistics s = pipeline_->last_statistics();
+    EXPECT_LE(std::abs(std::log(s.log_average / reference)), gpu_test::log_average_bound(image));
+    EXPECT_NEAR(s.max_luminance, hi, 6 * kFloatRounding * hi);
+  }
+  pipeline_->set_statistics_sampling(0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Contexts, GpuLogAverage, ::testing::ValuesIn(gpu_test::kBackends),

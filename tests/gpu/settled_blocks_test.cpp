@@ -16,6 +16,7 @@
 
 namespace {
 
+using tonemap::gpu::blur_method_name;
 using tonemap::gpu::BlurMethod;
 using tonemap::gpu::GlApi;
 using tonemap::gpu::HeadlessBackend;
@@ -67,35 +68,41 @@ class GpuAuto : public ::testing::TestWithParam<Context> {
   std::unique_ptr<tonemap::gpu::Pipeline> automatic_, fixed_;
 };
 
-// Required: on the real images auto matches full 8 zones within 1/255 on >= 99.9 % of pixels.
+// Required: on the real images auto matches full 8 zones within 1/255 on >= 99.9 % of pixels,
+// with either of the fast blurs.
 TEST_P(GpuAuto, RealImagesMatchEightZones) {
-  configure(BlurMethod::Pyramid);
-  for (const char* name : {"city", "forest", "interior", "studio", "sunrise"}) {
-    const tonemap::Image image = real(name);
-    const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
-    EXPECT_EQ(automatic_->last_statistics().zones_run, 8) << name;
-    const tonemap::Image8 b = fixed_->process_srgb8(image, 0, true);
-    EXPECT_GE(within_one_code(a, b), 0.999) << name;
+  for (const BlurMethod blur : {BlurMethod::Pyramid, BlurMethod::Multiscale}) {
+    configure(blur);
+    for (const char* name : {"city", "forest", "interior", "studio", "sunrise"}) {
+      const tonemap::Image image = real(name);
+      const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
+      EXPECT_EQ(automatic_->last_statistics().zones_run, 8) << name;
+      const tonemap::Image8 b = fixed_->process_srgb8(image, 0, true);
+      EXPECT_GE(within_one_code(a, b), 0.999) << name << " " << blur_method_name(blur);
+    }
   }
 }
 
 // Low-range frames: no scale runs and the result is the global operator's, byte for byte.
 TEST_P(GpuAuto, LowRangeScenesRunTheGlobalOperatorOnly) {
-  configure(BlurMethod::Pyramid);
   auto global = tonemap::gpu::Pipeline::create(context_->loader());
   global->set_parameters(with_zones("0"));
-  for (const auto& [name, image] : test::low_range_scenes(1024, 512)) {
-    const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
-    const tonemap::gpu::FrameStatistics s = automatic_->last_statistics();
-    const tonemap::Image8 g = global->process_srgb8(image, 0, true);
-    if (automatic_->conditional_rendering()) {
-      EXPECT_EQ(s.zones_run, 0) << name;
-      const int global_passes = global->last_statistics().passes;
-      EXPECT_EQ(s.passes, global_passes + 2) << name << ": the block window and settle passes";
+  for (const BlurMethod blur : {BlurMethod::Pyramid, BlurMethod::Multiscale}) {
+    configure(blur);
+    for (const auto& [name, image] : test::low_range_scenes(1024, 512)) {
+      const std::string what = name + " " + blur_method_name(blur);
+      const tonemap::Image8 a = automatic_->process_srgb8(image, 0, true);
+      const tonemap::gpu::FrameStatistics s = automatic_->last_statistics();
+      const tonemap::Image8 g = global->process_srgb8(image, 0, true);
+      if (automatic_->conditional_rendering()) {
+        EXPECT_EQ(s.zones_run, 0) << what;
+        const int global_passes = global->last_statistics().passes;
+        EXPECT_EQ(s.passes, global_passes + 2) << what << ": the block window and settle passes";
+      }
+      EXPECT_EQ(s.blocks, 128 * 64) << what;
+      EXPECT_EQ(s.unsettled_blocks, es() ? -1 : 0) << what;
+      EXPECT_EQ(a.data, g.data) << what;
     }
-    EXPECT_EQ(s.blocks, 128 * 64) << name;
-    EXPECT_EQ(s.unsettled_blocks, es() ? -1 : 0) << name;
-    EXPECT_EQ(a.data, g.data) << name;
   }
 }
 

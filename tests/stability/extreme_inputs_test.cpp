@@ -114,6 +114,10 @@ constexpr Config kConfigs[] = {
     {"fp16 8 zones", 8, tonemap::gpu::Precision::Fp16, tonemap::gpu::BlurMethod::Exact},
     {"fp32 8 zones", 8, tonemap::gpu::Precision::Fp32, tonemap::gpu::BlurMethod::Exact},
     {"fp16 8 zones pyramid", 8, tonemap::gpu::Precision::Fp16, tonemap::gpu::BlurMethod::Pyramid},
+    {"fp16 8 zones multiscale", 8, tonemap::gpu::Precision::Fp16,
+     tonemap::gpu::BlurMethod::Multiscale},
+    {"fp32 8 zones multiscale", 8, tonemap::gpu::Precision::Fp32,
+     tonemap::gpu::BlurMethod::Multiscale},
 };
 
 class ExtremeInputs : public ::testing::Test {

@@ -1,6 +1,9 @@
 #include "gpu/display.hpp"
 
 #include <cfloat>
+#include <cmath>
+
+#include "tonemap/reference.hpp"
 
 #include "gpu/program.hpp"
 
@@ -24,12 +27,23 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
   // Burn-out is the global operator's alone (zones = 0).
   const int white_mode = params.zones > 0 ? 0 : static_cast<int>(params.white.mode);
   const int saturation = params.saturation == 0 ? 0 : params.saturation == 1 ? 1 : 2;
-  const std::string defines = "#define LOCAL " + std::to_string(local != nullptr) +
-                              "\n#define BLOCKS " + std::to_string(local && local->unsettled) +
-                              "\n#define WHITE_MODE " + std::to_string(white_mode) +
-                              "\n#define SATURATION " + std::to_string(saturation) +
-                              "\n#define OUTPUT " + std::to_string(static_cast<int>(output)) +
-                              "\n#define INPUT_SRGB " + std::to_string(input.srgb) + "\n";
+  const PackedGaussians* packed = local ? local->packed : nullptr;
+  std::string defines;
+  if (packed) {
+    defines = "#define ZONES " + std::to_string(packed->zones()) + "\n" +
+              packed_layout_defines(packed->zones());
+    // ES filters fp32 textures only with OES_texture_float_linear.
+    if (passes_.gles && local->storage_max > 65504.0f && !gl_.OES_texture_float_linear)
+      defines += "#define MANUAL_BILINEAR 1\n";
+    else
+      defines += "#define MANUAL_BILINEAR 0\n";
+  }
+  defines += "#define LOCAL " + std::to_string(packed ? 2 : local != nullptr) +
+             "\n#define BLOCKS " + std::to_string(local && local->unsettled) +
+             "\n#define WHITE_MODE " + std::to_string(white_mode) + "\n#define SATURATION " +
+             std::to_string(saturation) + "\n#define OUTPUT " +
+             std::to_string(static_cast<int>(output)) + "\n#define INPUT_SRGB " +
+             std::to_string(input.srgb) + "\n";
   const GLuint p = programs_.get(defines);
   passes_.use(p);
   passes_.bind_texture(0, input.texture);
@@ -46,6 +60,19 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
   gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);
   gl_.Uniform1f(passes_.uniform(p, "u_storage_max"), local ? local->storage_max : FLT_MAX);
   gl_.Uniform1ui(passes_.uniform(p, "u_seed"), seed);
+  if (packed) {
+    for (int k = 0; k < PackedGaussians::kLevels; ++k) {
+      passes_.bind_texture(4 + k, packed->level(k));
+      gl_.Uniform1i(passes_.uniform(p, ("u_level" + std::to_string(k)).c_str()), 4 + k);
+    }
+    float sharpening[kMaxZones];
+    for (int i = 0; i < packed->zones(); ++i) {
+      const double s = zone_scale(i);
+      sharpening[i] = static_cast<float>(std::exp2(params.phi) * params.key / (s * s));
+    }
+    gl_.Uniform1fv(passes_.uniform(p, "u_sharpening"), packed->zones(), sharpening);
+    gl_.Uniform1f(passes_.uniform(p, "u_epsilon"), static_cast<float>(params.epsilon));
+  }
   gl_.BindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
   gl_.Viewport(0, 0, destination.width, destination.height);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);  // counted by the pipeline: once a frame

@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 
+#include "gpu/gaussian_packed.hpp"
 #include "gpu/passes.hpp"
 #include "gpu/program.hpp"
 #include "tonemap/gpu.hpp"
@@ -32,7 +33,8 @@ class DisplayStage {
   // The local operator's results, where it ran: (V_m, 1) and, for zones = auto, one texel
   // per block, 1 where V_m holds (the others take V = L).
   struct Local {
-    GLuint selection = 0;
+    GLuint selection = 0;  // or, with the multiscale blurs:
+    const PackedGaussians* packed = nullptr;
     GLuint unsettled = 0;
     float storage_max = 0;
   };

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gpu/compute_pass.hpp"
+#include "gpu/gaussian_packed.hpp"
 #include "gpu/program.hpp"
 #include "tonemap/reference.hpp"
 
@@ -36,8 +37,18 @@ double pyramid_scale(int zone, int level) {
 
 // At pyramid level k: the low-resolution radius r plus the box and the bilinear tap, within
 // 2^k (r + 1.5).
+namespace {
+
+// The level the pyramid or the exact blurs (0) blur `zone` at.
+int level_of(int zone, BlurMethod method) {
+  return method == BlurMethod::Pyramid ? pyramid_level(zone) : 0;
+}
+
+}  // namespace
+
 int blur_reach(int zone, BlurMethod method) {
-  const int k = method == BlurMethod::Pyramid ? pyramid_level(zone) : 0;
+  if (method == BlurMethod::Multiscale) return packed_reach(zone);
+  const int k = level_of(zone, method);
   if (k == 0) return gaussian_radius(zone_scale(zone));
   return (gaussian_radius(pyramid_scale(zone, k)) + 2) << k;
 }
@@ -45,7 +56,8 @@ int blur_reach(int zone, BlurMethod method) {
 // For the pyramid: the box, the low-resolution kernel and the bilinear taps, followed in 1-D
 // at every phase of p.
 double blur_mean_offset(int zone, BlurMethod method) {
-  const int k = method == BlurMethod::Pyramid ? pyramid_level(zone) : 0;
+  if (method == BlurMethod::Multiscale) return packed_mean_offset(zone);
+  const int k = level_of(zone, method);
   const std::vector<double> w = gaussian_kernel(k == 0 ? zone_scale(zone) : pyramid_scale(zone, k));
   const int r = static_cast<int>(w.size() / 2);
   if (k == 0) {

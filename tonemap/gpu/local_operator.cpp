@@ -10,7 +10,7 @@
 namespace tonemap::gpu {
 
 LocalOperatorStage::LocalOperatorStage(Passes& passes)
-    : passes_(passes), gl_(passes.gl), gaussian_(passes) {}
+    : passes_(passes), gl_(passes.gl), gaussian_(passes), packed_(passes) {}
 
 LocalOperatorStage::~LocalOperatorStage() {
   if (gl_.DeleteProgram) release_all();
@@ -20,12 +20,14 @@ void LocalOperatorStage::release_all() {
   for (Target* t : {&scaled_, &blurred_[0], &blurred_[1], &selection_}) release(gl_, *t);
   gl_.DeleteRenderbuffers(1, &stencil_);
   stencil_ = 0;
-  for (GLuint* p : {&scale_, &select_}) {
+  for (GLuint* p : {&scale_[0], &scale_[1], &select_}) {
     gl_.DeleteProgram(*p);
     *p = 0;
   }
   gaussian_.configure(0, 0, 0, BlurMethod::Exact, 0);
+  packed_.configure(0, 0, 0, 0);
   storage_ = 0;
+  multiscale_ = false;
 }
 
 void LocalOperatorStage::configure(int width, int height, const ToneMapParams& params,
@@ -33,38 +35,53 @@ void LocalOperatorStage::configure(int width, int height, const ToneMapParams& p
   params_ = params;
   precision_ = precision;
   const GLenum storage = params.zones == 0 ? 0 : precision == Precision::Fp16 ? GL_R16F : GL_R32F;
-  if (storage != storage_ || width != scaled_.width || height != scaled_.height) {
+  const bool multiscale = blur == BlurMethod::Multiscale;
+  if (storage != storage_ || width != scaled_.width || height != scaled_.height ||
+      multiscale != multiscale_) {
     release_all();
     if (!storage) return;
-    const std::string header = version_header(passes_.gles);
-    scale_ = build_program(gl_, header, "local_operator_scale.frag");
-    select_ = build_program(gl_, header, "local_operator.frag");
-    for (Target* t : {&scaled_, &blurred_[0], &blurred_[1]})
-      *t = make_target(gl_, width, height, storage, GL_RED, GL_FLOAT);
-    selection_ =
-        make_target(gl_, width, height, storage == GL_R16F ? GL_RG16F : GL_RG32F, GL_RG, GL_FLOAT);
-    gl_.GenRenderbuffers(1, &stencil_);
-    gl_.BindRenderbuffer(GL_RENDERBUFFER, stencil_);
-    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-    gl_.BindRenderbuffer(GL_RENDERBUFFER, 0);
-    for (Target* t : {&blurred_[0], &blurred_[1], &selection_}) {
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, t->framebuffer);
-      gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                                  stencil_);
-      try {
-        check_complete(gl_, "the local operator's stencil buffer");
-      } catch (...) {
-        release_all();
-        throw;
-      }
-    }
+    scaled_ = make_target(gl_, width, height, storage, GL_RED, GL_FLOAT);
+    // The multiscale blurs keep their own levels and the display pass selects V_m: no V
+    // buffers, selection or stencil at full resolution.
+    if (!multiscale) allocate_selection(width, height, storage);
     storage_ = storage;
+    multiscale_ = multiscale;
   }
   blur_ = blur;
-  gaussian_.configure(width, height, storage, blur, params.zones);
+  if (multiscale) {
+    gaussian_.configure(0, 0, 0, BlurMethod::Exact, 0);
+    packed_.configure(width, height, storage, params.zones);
+  } else {
+    packed_.configure(0, 0, 0, 0);
+    gaussian_.configure(width, height, storage, blur, params.zones);
+  }
+}
+
+void LocalOperatorStage::allocate_selection(int width, int height, GLenum storage) {
+  select_ = build_program(gl_, version_header(passes_.gles), "local_operator.frag");
+  for (Target* t : {&blurred_[0], &blurred_[1]})
+    *t = make_target(gl_, width, height, storage, GL_RED, GL_FLOAT);
+  selection_ =
+      make_target(gl_, width, height, storage == GL_R16F ? GL_RG16F : GL_RG32F, GL_RG, GL_FLOAT);
+  gl_.GenRenderbuffers(1, &stencil_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, stencil_);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, 0);
+  for (Target* t : {&blurred_[0], &blurred_[1], &selection_}) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t->framebuffer);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                stencil_);
+    try {
+      check_complete(gl_, "the local operator's stencil buffer");
+    } catch (...) {
+      release_all();
+      throw;
+    }
+  }
 }
 
 void LocalOperatorStage::choose_blur_path() {
+  if (multiscale_) return;  // no fragment-or-compute choice there
   // The largest blur at full resolution, with the selection step that reads it.
   int zone = params_.zones - 1;
   while (zone > 0 && blur_ == BlurMethod::Pyramid && pyramid_level(zone) > 0) --zone;
@@ -92,10 +109,41 @@ void LocalOperatorStage::select(int zone, bool last) {
   gl_.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
 }
 
+// L = key / L̄w * Lw into the storage precision.
+void LocalOperatorStage::scale(const FrameInput& input, const Target& state) {
+  passes_.timer.begin(kName);
+  GLuint& p = scale_[input.srgb];
+  if (!p) {
+    p = build_program(gl_,
+                      version_header(passes_.gles) + "#define INPUT_SRGB " +
+                          std::to_string(input.srgb) + "\n#define ROUND_TO_HALF " +
+                          std::to_string(storage_ == GL_R16F) + "\n",
+                      "local_operator_scale.frag");
+  }
+  passes_.use(p);
+  passes_.bind_texture(0, input.texture);
+  passes_.bind_texture(1, state.texture);
+  gl_.Uniform1i(passes_.uniform(p, "u_input"), 0);
+  gl_.Uniform1i(passes_.uniform(p, "u_state"), 1);
+  gl_.Uniform1f(passes_.uniform(p, "u_key"), static_cast<float>(params_.key));
+  gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);
+  gl_.Uniform1f(passes_.uniform(p, "u_storage_max"), storage_max());
+  passes_.draw_into(scaled_);
+}
+
 void LocalOperatorStage::run(const FrameInput& input, const Target& state,
                              SettledBlocksStage* settled, GLuint settled_query) {
   const int zones = params_.zones;
   const bool adaptive = settled != nullptr;
+  if (multiscale_) {
+    // Every scale, once: where every block is settled (zones = auto) nothing runs.
+    stepwise_ = false;
+    if (adaptive) passes_.begin_region(settled_query);
+    scale(input, state);
+    packed_.run(scaled_);
+    passes_.end_region();
+    return;
+  }
   const GLint zero_stencil = 0;
   gl_.Enable(GL_STENCIL_TEST);
   gl_.StencilMask(0xff);
@@ -113,19 +161,7 @@ void LocalOperatorStage::run(const FrameInput& input, const Target& state,
   gl_.ClearBufferiv(GL_STENCIL, 0, &zero_stencil);
   if (adaptive) settled->mark_settled(selection_);
 
-  passes_.timer.begin(kName);
-  const GLuint p = scale_;
-  passes_.use(p);
-  gl_.Uniform1i(passes_.uniform(p, "u_round_to_half"), storage_ == GL_R16F);
-  passes_.bind_texture(0, input.texture);
-  passes_.bind_texture(1, state.texture);
-  gl_.Uniform1i(passes_.uniform(p, "u_input"), 0);
-  gl_.Uniform1i(passes_.uniform(p, "u_state"), 1);
-  gl_.Uniform1f(passes_.uniform(p, "u_key"), static_cast<float>(params_.key));
-  gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);
-  gl_.Uniform1i(passes_.uniform(p, "u_input_srgb"), input.srgb);
-  gl_.Uniform1f(passes_.uniform(p, "u_storage_max"), storage_max());
-  passes_.draw_into(scaled_);
+  scale(input, state);
 
   gaussian_.start_frame();
   current_ = 0;

@@ -9,6 +9,7 @@
 #include <glad/gl.h>
 
 #include "gpu/gaussian.hpp"
+#include "gpu/gaussian_packed.hpp"
 #include "gpu/passes.hpp"
 #include "gpu/settled_blocks.hpp"
 #include "tonemap/gpu.hpp"
@@ -30,6 +31,9 @@ class LocalOperatorStage {
                  BlurMethod blur);
   bool configured() const { return storage_ != 0; }
   GaussianStage& gaussian() { return gaussian_; }
+  // The multiscale blurs, where BlurMethod::Multiscale is configured (else null): the display
+  // pass selects V_m from them.
+  const PackedGaussians* packed() const { return multiscale_ ? &packed_ : nullptr; }
 
   // Auto blur path: times the blurs before the frame's passes (no timer query open).
   void choose_blur_path();
@@ -53,12 +57,17 @@ class LocalOperatorStage {
 
  private:
   void release_all();
+  void allocate_selection(int width, int height, GLenum storage);
+  void scale(const FrameInput& input, const Target& state);
   void select(int zone, bool last);
 
   Passes& passes_;
   const GladGLContext& gl_;
   GaussianStage gaussian_;
-  GLuint scale_ = 0, select_ = 0;
+  PackedGaussians packed_;
+  bool multiscale_ = false;
+  GLuint scale_[2] = {0, 0};  // local_operator_scale.frag for linear and sRGB input, when used
+  GLuint select_ = 0;
   GLenum storage_ = 0;  // GL_R16F or GL_R32F; 0 while there are no buffers
   Precision precision_ = Precision::Fp16;
   BlurMethod blur_ = BlurMethod::Exact;

@@ -30,6 +30,25 @@ static_assert(static_cast<int>(Encoding::SrgbDither) ==
                   static_cast<int>(DisplayStage::Output::SrgbDither),
               "process_texture passes its encoding to the display pass as it is");
 
+BlurMethod blur_method_named(const std::string& name) {
+  if (name == "exact") return BlurMethod::Exact;
+  if (name == "pyramid") return BlurMethod::Pyramid;
+  if (name == "multiscale") return BlurMethod::Multiscale;
+  throw std::invalid_argument("blur: expected exact, pyramid or multiscale, got '" + name + "'");
+}
+
+const char* blur_method_name(BlurMethod method) {
+  switch (method) {
+    case BlurMethod::Exact:
+      return "exact";
+    case BlurMethod::Pyramid:
+      return "pyramid";
+    case BlurMethod::Multiscale:
+      break;
+  }
+  return "multiscale";
+}
+
 struct Pipeline::Impl {
   // Declared first, destroyed last: the stages free their objects through it (and make no
   // GL call once abandon() has emptied it).
@@ -117,7 +136,7 @@ struct Pipeline::Impl {
 
   // The local operator's results for the display pass, where it ran.
   DisplayStage::Local local_results() const {
-    return {local_operator->selection().texture,
+    return {local_operator->selection().texture, local_operator->packed(),
             params.auto_zones ? settled_blocks->unsettled() : 0, local_operator->storage_max()};
   }
 
@@ -216,7 +235,13 @@ void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParam
 Plane Pipeline::read_stage(Stage stage) {
   Impl& p = *impl_;
   const StateGuard guard(p.gl, p.gles);
-  if (stage == Stage::WorldLuminance || stage == Stage::DisplayLuminance) {
+  // The multiscale blurs keep no full-resolution V_m or V_{Z-1}: the display pass selects and
+  // writes them beside Ld and Lw (display.frag, OUTPUT 3).
+  const bool multiscale = p.local_operator->packed() != nullptr;
+  const bool from_display =
+      stage == Stage::WorldLuminance || stage == Stage::DisplayLuminance ||
+      (multiscale && (stage == Stage::LocalLuminance || stage == Stage::LargestConvolution));
+  if (from_display) {
     if (!p.output.texture)
       throw GpuError("read_stage: no process_linear or process_srgb8 frame has run");
     // The display pass again, writing (Ld, Lw): it depends on nothing the frame changed since.
@@ -227,7 +252,11 @@ Plane Pipeline::read_stage(Stage stage) {
     const bool local = p.params.zones > 0 && p.local_operator->configured();
     p.display->draw(frame, p.adaptation->state(), local ? &results : nullptr, p.params,
                     DisplayStage::Output::DisplayLuminance, 0, scratch);
-    Plane out = p.read_plane(scratch, stage == Stage::WorldLuminance ? 1 : 0);
+    const int channel = stage == Stage::WorldLuminance       ? 1
+                        : stage == Stage::LocalLuminance     ? 2
+                        : stage == Stage::LargestConvolution ? 3
+                                                             : 0;
+    Plane out = p.read_plane(scratch, channel);
     release(p.gl, scratch);
     return out;
   }

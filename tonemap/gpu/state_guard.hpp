@@ -16,7 +16,7 @@ class StateGuard {
   StateGuard(const StateGuard&) = delete;
   StateGuard& operator=(const StateGuard&) = delete;
 
-  static constexpr int kUnits = 4;  // texture units the passes use
+  static constexpr int kUnits = 8;  // texture units the passes use
 
  private:
   const GladGLContext& gl_;

@@ -80,10 +80,17 @@ enum class Encoding { Linear, Srgb, SrgbDither };
 // pixels and a state integrated over thousands of frames.
 enum class Precision { Fp16, Fp32 };
 
-// How the local operator's large Gaussians are computed: `Exact` with the reference's weights
-// at full resolution; `Pyramid` at 2^k times lower resolution for scales whose sigma is at
-// least 3 px (box-downsampled, blurred with the remaining variance, bilinearly upsampled).
-enum class BlurMethod { Exact, Pyramid };
+// How the local operator's Gaussians are computed: `Exact` with the reference's weights at full
+// resolution, a pass pair per scale; `Pyramid` the same but at 2^k times lower resolution for
+// scales whose sigma is at least 3 px (box-downsampled, blurred with the remaining variance,
+// bilinearly upsampled); `Multiscale` every scale in three pass pairs, four scales to a pass,
+// zones 0-3 at full resolution, 4-5 at half and 6-7 at a quarter, V_m selected in the display
+// pass (gpu/gaussian_packed.cpp; docs/gpu.md, "The multiscale blur").
+enum class BlurMethod { Exact, Pyramid, Multiscale };
+// "exact", "pyramid", "multiscale" (the parameter table's words) and back; throws
+// std::invalid_argument for another word.
+BlurMethod blur_method_named(const std::string& name);
+const char* blur_method_name(BlurMethod method);
 
 // Intermediate results that tests compare stage by stage with the reference: the local
 // operator's L, its largest blur V_{Z-1} and V_m; and for either operator the frame's
