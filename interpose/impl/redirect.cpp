@@ -158,6 +158,7 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
       throw tonemap::gpu::GpuError("forced failure (HDRSHIM_FAULT=pipeline)");
     c.pipeline = tonemap::gpu::Pipeline::create(c.system->loader());
     c.pipeline->set_parameters(s.params, s.adaptation, s.precision, s.blur);
+    c.pipeline->set_statistics_sampling(s.statistics_samples);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
     log(LogLevel::Info,
         context_label(c) + ": tone mapping " + std::to_string(c.framebuffer.width()) + "x" +

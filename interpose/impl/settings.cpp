@@ -102,8 +102,11 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
                                                              : tm::gpu::Precision::Fp16;
   });
   r.read(Id::Blur, [&](const std::string& v) {
-    s.blur = tm::parse_word(Id::Blur, v) == "pyramid" ? tm::gpu::BlurMethod::Pyramid
-                                                      : tm::gpu::BlurMethod::Exact;
+    s.blur = tm::gpu::blur_method_named(tm::parse_word(Id::Blur, v));
+  });
+  r.read(Id::Statistics, [&](const std::string& v) {
+    const std::string word = tm::parse_word(Id::Statistics, v);
+    s.statistics_samples = word == "all" ? 0 : word == "4" ? 2 : 1;
   });
   r.read(Id::Input,
          [&](const std::string& v) { s.input = input_named(tm::parse_word(Id::Input, v)); });

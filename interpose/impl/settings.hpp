@@ -40,6 +40,7 @@ struct Settings {
   std::optional<double> fixed_dt;  // HDRSHIM_DT
   tonemap::gpu::Precision precision = tonemap::gpu::Precision::Fp16;
   tonemap::gpu::BlurMethod blur = tonemap::gpu::BlurMethod::Exact;
+  int statistics_samples = 1;  // pixels a side of each 8x8 block, 0: all (HDRSHIM_STATISTICS)
   InputEncoding input = InputEncoding::Auto;
   bool dither = true;
   std::string capture_dir;

@@ -345,7 +345,7 @@ TEST(ParameterText, RangesAndQuotes) {
   EXPECT_EQ(tonemap::range_text(parameter(Id::Phi)), "[0, 64]");
   EXPECT_EQ(tonemap::range_text(parameter(Id::ZoneTolerance)), "(0, 1]");
   EXPECT_EQ(tonemap::range_text(parameter(Id::Zones)), "0..8, auto");
-  EXPECT_EQ(tonemap::range_text(parameter(Id::Blur)), "exact, pyramid");
+  EXPECT_EQ(tonemap::range_text(parameter(Id::Blur)), "exact, pyramid, multiscale");
   EXPECT_EQ(tonemap::hdrtm_default(parameter(Id::Dt)), "1/30");
   EXPECT_EQ(tonemap::hdrtm_default(parameter(Id::Key)), "0.18");
   EXPECT_EQ(tonemap::quoted("a\x01\xff"), "'a\\x01\\xff'");

@@ -39,8 +39,8 @@ std::string describe(const Settings& s) {
       << s.adaptation.tau_down << ' ' << s.adaptation.dt_max << ' '
       << (s.fixed_dt ? std::to_string(*s.fixed_dt) : "clock") << ' '
       << static_cast<int>(s.precision) << ' ' << static_cast<int>(s.blur) << ' '
-      << static_cast<int>(s.input) << ' ' << s.dither << ' ' << s.capture_dir << '|'
-      << s.capture_frames.contains(0) << s.capture_frames.contains(1)
+      << s.statistics_samples << ' ' << static_cast<int>(s.input) << ' ' << s.dither << ' '
+      << s.capture_dir << '|' << s.capture_frames.contains(0) << s.capture_frames.contains(1)
       << s.capture_frames.contains(1LL << 50) << ' ' << s.stats_path << '|' << s.osmesa.finish
       << s.osmesa.flush << s.osmesa.make_current << ' ' << static_cast<int>(s.fault) << ' ';
   for (const std::string& e : s.exclude) out << e << ',';
@@ -61,6 +61,7 @@ TEST(Settings, NoVariablesAreTheDefaults) {
   EXPECT_TRUE(s.dither);
   EXPECT_EQ(s.precision, tonemap::gpu::Precision::Fp16);
   EXPECT_EQ(s.blur, tonemap::gpu::BlurMethod::Exact);
+  EXPECT_EQ(s.statistics_samples, 1);
   EXPECT_EQ(s.input, hdrshim::InputEncoding::Auto);
   EXPECT_EQ(s.log_level, hdrshim::LogLevel::Warn);
   EXPECT_FALSE(s.fixed_dt);
@@ -102,6 +103,10 @@ TEST(Settings, EveryVariableTakesItsValues) {
       {"HDRSHIM_PRECISION", "fp32",
        [](S s) { return s.precision == tonemap::gpu::Precision::Fp32; }},
       {"HDRSHIM_BLUR", "pyramid", [](S s) { return s.blur == tonemap::gpu::BlurMethod::Pyramid; }},
+      {"HDRSHIM_BLUR", "multiscale",
+       [](S s) { return s.blur == tonemap::gpu::BlurMethod::Multiscale; }},
+      {"HDRSHIM_STATISTICS", "all", [](S s) { return s.statistics_samples == 0; }},
+      {"HDRSHIM_STATISTICS", "4", [](S s) { return s.statistics_samples == 2; }},
       {"HDRSHIM_INPUT", "srgb", [](S s) { return s.input == hdrshim::InputEncoding::Srgb; }},
       {"HDRSHIM_INPUT", "linear", [](S s) { return s.input == hdrshim::InputEncoding::Linear; }},
       {"HDRSHIM_DITHER", "0", [](S s) { return !s.dither; }},
@@ -164,6 +169,7 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_DT", "-0.1"},
       {"HDRSHIM_PRECISION", "fp8"},
       {"HDRSHIM_BLUR", "box"},
+      {"HDRSHIM_STATISTICS", "2"},
       {"HDRSHIM_INPUT", "rgb"},
       {"HDRSHIM_DITHER", "2"},
       {"HDRSHIM_CAPTURE_DIR", ""},

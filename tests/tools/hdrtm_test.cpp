@@ -196,12 +196,17 @@ TEST(HdrtmReport, WritesTablesAndPlotsWithAParetoFront) {
                                  " --size 64x32 --zones 0 --zones 4 --zones 8 --frames 1"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json rows = json_file(dir.file("r/report.json"));
-  ASSERT_EQ(rows.size(), 2u * (2 + 4 + 4));  // global: two precisions; 4 and 8 zones: four each
-  int front = 0;
+  // Each of statistics all and 1: the global operator once; 4 and 8 zones for three blurs and
+  // two precisions.
+  ASSERT_EQ(rows.size(), 2u * 2 * (1 + 6 + 6));
+  int front = 0, multiscale = 0, sampled = 0;
   for (const auto& row : rows) {
     front += row["pareto"].get<bool>();
+    multiscale += row["blur"] == "multiscale";
+    sampled += row["statistics"] == "1";
     EXPECT_GT(row["gpu_ms"].get<double>(), 0.0);
-    if (row["zones"] == 8 && row["precision"] == "fp32" && row["blur"] == "exact") {
+    if (row["zones"] == 8 && row["precision"] == "fp32" && row["blur"] == "exact" &&
+        row["statistics"] == "all") {
       EXPECT_LE(row["rms_percent"].get<double>(), 0.01);  // the reference to float rounding
     }
     if (row["zones"] == 0) {
@@ -209,6 +214,8 @@ TEST(HdrtmReport, WritesTablesAndPlotsWithAParetoFront) {
     }
   }
   EXPECT_GE(front, 4);
+  EXPECT_EQ(multiscale, 2 * 2 * 2 * 2);
+  EXPECT_EQ(sampled, 2 * (1 + 6 + 6));
   for (const char* file : {"r/report.csv", "r/report.md", "r/error_vs_time_64x32.png"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(file))) << file;
   EXPECT_EQ(test::run(hdrtm("report " + test::data_path("hdr/interior.exr") + " --out " +
@@ -223,12 +230,13 @@ TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {
       hdrtm("bench --size 64x32 --zones 0 --zones 2 --frames 1 --json " + dir.file("b.json")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json rows = json_file(dir.file("b.json"));
-  ASSERT_EQ(rows.size(), 1u + 2 * 2);  // zones 0 once; zones 2 for both blurs and precisions
+  ASSERT_EQ(rows.size(), 1u + 3 * 2);  // zones 0 once; zones 2 for each blur and precision
   for (const auto& row : rows) {
     for (const char* key : {"width", "height", "zones", "blur", "precision", "stage_ms", "frame_ms",
-                            "copy_ms", "copies", "scene", "input"}) {
+                            "copy_ms", "copies", "scene", "input", "statistics"}) {
       EXPECT_TRUE(row.contains(key)) << key;
     }
+    EXPECT_EQ(row["statistics"], "1/64");  // the shim's default
     EXPECT_GT(row["frame_ms"].get<double>(), 0.0);
     EXPECT_NEAR(row["copies"].get<double>(),
                 row["frame_ms"].get<double>() / row["copy_ms"].get<double>(), 1e-9);
@@ -372,6 +380,7 @@ TEST(HdrtmCli, EveryCommandsOptionsRefuseBadValues) {
       {"bench --zones 9", "--zones: '9' is invalid (out of range; expected 0..8 or auto)"},
       {"bench --precision fp8", "--precision: 'fp8' is invalid (not one of the choices"},
       {"bench --json ''", "--json: '' is invalid (is empty"},
+      {"bench --statistics 2", "--statistics: '2' is invalid (not one of the choices"},
       {"report " + image("city") + " --out r --blur box",
        "--blur: 'box' is invalid (not one of the choices"},
       {"report " + image("city") + " --out ''", "--out: '' is invalid (is empty"},

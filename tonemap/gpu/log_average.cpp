@@ -158,8 +158,11 @@ void LogAverageStage::choose_path(const FrameInput& input, float delta) {
 void LogAverageStage::run(const FrameInput& input, float delta, bool exact) {
   passes_.timer.begin(kName);
   ++frame_;
-  // Steps (zones = auto) need every pixel; so does whatever the caller needs exactly.
-  const bool sampled = samples_ > 0 && !exact && steps_ == 0;
+  // Steps (zones = auto) need every pixel; so does whatever the caller needs exactly. A small
+  // frame is read whole: a sample of few blocks is a poor estimate (a 64x32 frame's 32 blocks
+  // moved the 8-zone result by 4-8 % RMS) and reading it all costs little.
+  const bool sampled = samples_ > 0 && !exact && steps_ == 0 &&
+                       static_cast<long long>(input.width) * input.height >= kMinSampledPixels;
   if (sampled) {
     first_level_by_fragments(input, delta, true);
   } else if (use_compute_) {

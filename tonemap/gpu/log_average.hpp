@@ -40,6 +40,8 @@ class LogAverageStage {
   // Reads `samples` x `samples` pixels of each 8x8 block instead of all 64 (0: every pixel;
   // 1 or 2), where nothing needs every pixel: the log-average alone (log_average.frag).
   void set_sampling(int samples);
+  // Frames below this many pixels (512 x 256: 2048 blocks) are read whole whatever the sampling.
+  static constexpr long long kMinSampledPixels = 512 * 256;
   int sampling() const { return samples_; }
   // Reduces the frame; `exact` reads every pixel whatever the sampling (the frame's largest
   // luminance for white = max, the counts for a caller that reports them).

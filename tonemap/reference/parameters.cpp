@@ -154,10 +154,20 @@ constexpr std::array kTable = {
               .launcher = "--blur",
               .hdrtm = "--blur",
               .type = Type::Word,
-              .words = "exact pyramid",
+              .words = "exact pyramid multiscale",
               .default_text = "exact",
-              .doc = "the GPU local operator's Gaussians: exact, or at reduced resolution "
-                     "(gpu.md)"},
+              .doc = "the GPU local operator's Gaussians: exact, the large ones at reduced "
+                     "resolution, or all scales four to a pass (gpu.md)"},
+    Parameter{.id = Id::Statistics,
+              .name = "statistics",
+              .variable = "HDRSHIM_STATISTICS",
+              .launcher = "--statistics",
+              .type = Type::Word,
+              .words = "all 1 4",
+              .default_text = "1",
+              .doc = "pixels of each 8x8 block the frame's log-average is taken from: all 64, or "
+                     "1 or 4 jittered from frame to frame (white max and zones auto read all; "
+                     "gpu.md)"},
     Parameter{.id = Id::Enabled,
               .name = "enabled",
               .variable = "HDRSHIM",

@@ -26,15 +26,19 @@ namespace hdrtm {
 namespace {
 
 struct BenchArgs {
-  Sweep sweep{{"512x512", "1024x1024", "1920x1080", "3840x2160"}};
+  // The statistics as the shim reads them by default.
+  Sweep sweep = [] {
+    Sweep s{{"512x512", "1024x1024", "1920x1080", "3840x2160"}};
+    s.statistics = {"1"};
+    return s;
+  }();
   std::string json;
   std::string log_average_pass = "auto";  // the log-average's first pass: auto, fragment, compute
   std::string gaussian_pass = "auto";     // the local operator's blurs: the same choice
   std::string scene = "hdr";
-  std::vector<std::string> images;         // real images, each at its own size
-  bool sizes_given = false;                // --size with --image: both
-  std::string input = "linear";            // what the frame holds: linear radiance or sRGB values
-  std::vector<int> statistics_samples{0};  // the log-average's samples a block side, 0: all
+  std::vector<std::string> images;  // real images, each at its own size
+  bool sizes_given = false;         // --size with --image: both
+  std::string input = "linear";     // what the frame holds: linear radiance or sRGB values
   int repeat = 1;  // the sweep this many times, interleaved; then medians of frame ms
 };
 
@@ -141,12 +145,8 @@ std::vector<BenchFrame> bench_frames(const BenchArgs& args) {
 struct BenchConfig {
   tonemap::ToneMapParams params;
   std::string blur, precision;
-  int statistics_samples = 0;
+  std::string statistics;  // all, 1, 4
 };
-
-std::string statistics_label(int samples) {
-  return samples == 0 ? "exact" : std::to_string(samples * samples) + "/64";
-}
 
 // zones x blur x precision x statistics; the global operator has no blur and no intermediate
 // precision: it is measured once per statistics.
@@ -160,8 +160,8 @@ std::vector<BenchConfig> configurations(const BenchArgs& args) {
         if (params.zones == 0 &&
             (blur != args.sweep.blurs.front() || precision != args.sweep.precisions.front()))
           continue;
-        for (int samples : args.statistics_samples)
-          out.push_back({params, blur, precision, samples});
+        for (const std::string& statistics : args.sweep.statistics)
+          out.push_back({params, blur, precision, statistics});
       }
     }
   }
@@ -187,7 +187,7 @@ int run_bench(const BenchArgs& args) {
       for (const BenchConfig& config : configurations(args)) {
         pipeline->set_parameters(config.params, {}, precision_named(config.precision),
                                  blur_named(config.blur));
-        pipeline->set_statistics_sampling(config.statistics_samples);
+        pipeline->set_statistics_sampling(statistics_samples_named(config.statistics));
         const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
         std::string detail;
         for (const auto& [stage, ms] : t.stage_ms) {
@@ -200,12 +200,11 @@ int run_bench(const BenchArgs& args) {
         std::string zones_label = config.params.zones_text();
         if (config.params.auto_zones) zones_label += " (" + std::to_string(t.zones_run) + " run)";
         char row[640];
-        std::snprintf(row, sizeof row,
-                      "| %s | %dx%d | %s | %s | %s | %s | %.2f | %.3f | %.2f | %s |\n",
-                      frame.scene.c_str(), w, h, zones_label.c_str(),
-                      global ? "-" : config.blur.c_str(), global ? "-" : config.precision.c_str(),
-                      statistics_label(config.statistics_samples).c_str(), t.frame_ms, t.copy_ms,
-                      t.copies(), detail.c_str());
+        std::snprintf(
+            row, sizeof row, "| %s | %dx%d | %s | %s | %s | %s | %.2f | %.3f | %.2f | %s |\n",
+            frame.scene.c_str(), w, h, zones_label.c_str(), global ? "-" : config.blur.c_str(),
+            global ? "-" : config.precision.c_str(), statistics_label(config.statistics).c_str(),
+            t.frame_ms, t.copy_ms, t.copies(), detail.c_str());
         std::cout << row << std::flush;
         rows.push_back(
             {{"width", w},
@@ -216,7 +215,7 @@ int run_bench(const BenchArgs& args) {
              {"input", args.input},
              {"blur", config.blur},
              {"precision", config.precision},
-             {"statistics", statistics_label(config.statistics_samples)},
+             {"statistics", statistics_label(config.statistics)},
              {"statistics_sampled", pipeline->statistics_sampled()},
              {"stage_ms", t.stage_ms},
              {"frame_ms", t.frame_ms},
@@ -263,11 +262,6 @@ Action add_bench_command(CLI::App& app) {
                   "What the frame holds: linear radiance, or srgb-encoded display values (a "
                   "program that never enabled GL_FRAMEBUFFER_SRGB, decoded first)")
       ->check(CLI::IsMember({"linear", "srgb"}))
-      ->capture_default_str();
-  cmd->add_option("--statistics-samples", args->statistics_samples,
-                  "The frame's statistics from N x N pixels of each 8x8 block, 0 (every pixel), 1 "
-                  "or 2 (repeatable)")
-      ->check(CLI::Range(0, 2))
       ->capture_default_str();
   add_integer_option(*cmd, "--repeat", args->repeat, 1, 100,
                      "Run the sweep this many times, interleaved, then print median frame times");

@@ -1,4 +1,5 @@
-// The GPU options' words (--precision fp16|fp32, --blur exact|pyramid, --log-average-pass and
+// The GPU options' words (--precision fp16|fp32, --blur exact|pyramid|multiscale,
+// --log-average-pass and
 // --gaussian-pass auto|fragment|compute) as the pipeline's
 // enums, in one place for every subcommand; the option checks admit only these words.
 #pragma once
@@ -14,12 +15,21 @@ inline tonemap::gpu::Precision precision_named(const std::string& name) {
 }
 
 inline tonemap::gpu::BlurMethod blur_named(const std::string& name) {
-  return name == "pyramid" ? tonemap::gpu::BlurMethod::Pyramid : tonemap::gpu::BlurMethod::Exact;
+  return tonemap::gpu::blur_method_named(name);
 }
 
 inline tonemap::gpu::Pipeline::ComputePath compute_path_named(const std::string& name) {
   using Path = tonemap::gpu::Pipeline::ComputePath;
   return name == "compute" ? Path::Compute : name == "fragment" ? Path::Fragment : Path::Auto;
+}
+
+// HDRSHIM_STATISTICS's words (all, 1, 4) as Pipeline::set_statistics_sampling's pixels a side.
+inline int statistics_samples_named(const std::string& word) {
+  return word == "all" ? 0 : word == "4" ? 2 : 1;
+}
+
+inline std::string statistics_label(const std::string& word) {
+  return word == "all" ? "all" : word + "/64";
 }
 
 }  // namespace hdrtm

@@ -1,9 +1,10 @@
-// hdrtm report: error against run time. Every pipeline configuration (zones 0..8, exact and
-// pyramid blur, fp16 and fp32) on real images at several sizes: GPU milliseconds (timer
-// queries, median of a few frames) and the error of the final image against the
-// double-precision reference with 8 zones (the best the operator does; "own" is against the
-// reference with the same zones, the GPU's own approximation error). Writes report.csv,
-// report.json, report.md with each image's Pareto front, and gnuplot PNGs of error against time.
+// hdrtm report: error against run time. Every pipeline configuration (zones 0..8, exact,
+// pyramid and multiscale blurs, fp16 and fp32, statistics from every pixel or sampled) on real
+// images at several sizes: GPU milliseconds (timer queries, median of a few frames) and the error
+// of the final image against the double-precision reference with 8 zones (the best the operator
+// does; "own" is against the reference with the same zones, the GPU's own approximation error).
+// Writes report.csv, report.json, report.md with each image's Pareto front, and gnuplot PNGs of
+// error against time.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,7 +30,12 @@ namespace {
 struct ReportArgs {
   std::vector<std::string> images;
   std::string out;
-  Sweep sweep{{"512x256", "1024x512"}};
+  // Every approximation beside the exact choice: the fast blurs, and the sampled statistics.
+  Sweep sweep = [] {
+    Sweep s{{"512x256", "1024x512"}};
+    s.statistics = {"all", "1"};
+    return s;
+  }();
   bool plots = true;
 };
 
@@ -40,15 +46,20 @@ struct Row {
   int zones_run = 0;
   double display_match = 0;  // fraction of pixels within one 8-bit code of the 8-zone reference
   std::string blur, precision;
-  double gpu_ms = 0;            // the whole frame by the wall clock (tonemap/frame_bench.hpp)
-  double copies = 0;            // gpu_ms in full-screen copies measured with it
-  tonemap::ErrorMetrics error;  // against the 8-zone reference
-  double own_rms_percent = 0;   // against the reference with the same zones
+  std::string statistics = "all";  // the log-average's pixels of each 8x8 block
+  double gpu_ms = 0;               // the whole frame by the wall clock (tonemap/frame_bench.hpp)
+  double copies = 0;               // gpu_ms in full-screen copies measured with it
+  tonemap::ErrorMetrics error;     // against the 8-zone reference
+  double own_rms_percent = 0;      // against the reference with the same zones
   bool pareto = false;
   std::string label() const {
-    if (zones == "0") return "global " + precision;
+    const std::string sampled = statistics == "all" ? "" : " s" + statistics;
+    if (zones == "0") return "global" + sampled;
     return (zones == "auto" ? std::string("auto ") : zones + "z ") +
-           (blur == "pyramid" ? "pyr " : "") + precision;
+           (blur == "pyramid"      ? "pyr "
+            : blur == "multiscale" ? "ms "
+                                   : "") +
+           precision + sampled;
   }
 };
 
@@ -166,27 +177,33 @@ int run_report(const ReportArgs& args) {
             zones == 8 && !params.auto_zones ? truth : tonemap::tone_map(image, params).image;
         for (const std::string& blur : args.sweep.blurs) {
           for (const std::string& precision : args.sweep.precisions) {
-            if (zones == 0 && blur != args.sweep.blurs.front())
-              continue;  // no blur in the global one
-            pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
-            const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
-            const tonemap::ImageD result = pipeline->process_linear(image, 0.0, true);
-            Row r;
-            r.image = name;
-            r.width = w;
-            r.height = h;
-            r.zones = zones_text;
-            r.zones_run = t.zones_run;
-            r.display_match = display_match(truth, result);
-            r.blur = zones == 0 ? "-" : blur;
-            r.precision = precision;
-            r.gpu_ms = t.frame_ms;
-            r.copies = t.copies();
-            r.error = tonemap::compare(truth, result, {});
-            r.own_rms_percent = tonemap::compare(own, result, {}).rms_percent;
-            rows.push_back(r);
-            std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.gpu_ms, 2)
-                      << " ms, RMS " << fixed(r.error.rms_percent, 4) << " %\n";
+            for (const std::string& statistics : args.sweep.statistics) {
+              // No blur and no intermediate storage in the global one.
+              if (zones == 0 &&
+                  (blur != args.sweep.blurs.front() || precision != args.sweep.precisions.front()))
+                continue;
+              pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
+              pipeline->set_statistics_sampling(statistics_samples_named(statistics));
+              const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
+              const tonemap::ImageD result = pipeline->process_linear(image, 0.0, true);
+              Row r;
+              r.image = name;
+              r.width = w;
+              r.height = h;
+              r.zones = zones_text;
+              r.zones_run = t.zones_run;
+              r.display_match = display_match(truth, result);
+              r.blur = zones == 0 ? "-" : blur;
+              r.precision = zones == 0 ? "-" : precision;
+              r.statistics = statistics;
+              r.gpu_ms = t.frame_ms;
+              r.copies = t.copies();
+              r.error = tonemap::compare(truth, result, {});
+              r.own_rms_percent = tonemap::compare(own, result, {}).rms_percent;
+              rows.push_back(r);
+              std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.gpu_ms, 2)
+                        << " ms, RMS " << fixed(r.error.rms_percent, 4) << " %\n";
+            }
           }
         }
       }
@@ -196,14 +213,14 @@ int run_report(const ReportArgs& args) {
 
   std::ostringstream csv, md;
   csv << "image,width,height,zones,blur,precision,gpu_ms,rms_percent,mean_percent,max_abs,"
-         "psnr_db,own_rms_percent,pareto,zones_run,display_match_percent,copies\n";
+         "psnr_db,own_rms_percent,pareto,zones_run,display_match_percent,copies,statistics\n";
   nlohmann::json json = nlohmann::json::array();
   for (const Row& r : rows) {
     csv << r.image << ',' << r.width << ',' << r.height << ',' << r.zones << ',' << r.blur << ','
         << r.precision << ',' << r.gpu_ms << ',' << r.error.rms_percent << ','
         << r.error.mean_percent << ',' << r.error.max_abs << ',' << r.error.psnr_db << ','
         << r.own_rms_percent << ',' << (r.pareto ? 1 : 0) << ',' << r.zones_run << ','
-        << 100 * r.display_match << ',' << r.copies << '\n';
+        << 100 * r.display_match << ',' << r.copies << ',' << r.statistics << '\n';
     json.push_back(
         {{"image", r.image},
          {"width", r.width},
@@ -211,6 +228,7 @@ int run_report(const ReportArgs& args) {
          {"zones", r.zones == "auto" ? nlohmann::json("auto") : nlohmann::json(std::stoi(r.zones))},
          {"blur", r.blur},
          {"precision", r.precision},
+         {"statistics", r.statistics},
          {"gpu_ms", r.gpu_ms},
          {"copies", r.copies},
          {"rms_percent", r.error.rms_percent},

@@ -19,8 +19,14 @@ void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_
   using Id = tonemap::ParameterId;
   command.add_option("--size", sweep.sizes, size_help)->check(frame_size())->capture_default_str();
   add_parameter_list(command, Id::Zones, sweep.zones, "Zone counts 0..8 or auto (repeatable)");
-  add_parameter_list(command, Id::Blur, sweep.blurs, "exact and/or pyramid");
+  add_parameter_list(command, Id::Blur, sweep.blurs, "exact, pyramid and/or multiscale");
   add_parameter_list(command, Id::Precision, sweep.precisions, "fp16 and/or fp32");
+  // The shim's HDRSHIM_STATISTICS (hdrtm map reads every pixel of a still).
+  command
+      .add_option("--statistics", sweep.statistics,
+                  "The log-average from all, 1 or 4 pixels of each 8x8 block (repeatable)")
+      ->check(parameter_check(Id::Statistics))
+      ->capture_default_str();
   add_integer_option(command, "--frames", sweep.frames, 1, 1000,
                      "Timed frames per configuration (median)");
 }

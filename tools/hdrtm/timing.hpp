@@ -20,12 +20,14 @@ std::pair<int, int> parse_size(const std::string& text);
 struct Sweep {
   std::vector<std::string> sizes;
   std::vector<std::string> zones{"0", "1", "2", "3", "4", "5", "6", "7", "8", "auto"};
-  std::vector<std::string> blurs{"exact", "pyramid"};
+  std::vector<std::string> blurs{"exact", "pyramid", "multiscale"};
   std::vector<std::string> precisions{"fp16", "fp32"};
+  // The log-average's pixels of each 8x8 block (HDRSHIM_STATISTICS): all, 1 or 4.
+  std::vector<std::string> statistics{"all"};
   int frames = 3;
 };
 
-// --size, --zones, --blur, --precision and --frames for `sweep`.
+// --size, --zones, --blur, --precision, --statistics and --frames for `sweep`.
 void add_sweep_options(CLI::App& command, Sweep& sweep, const std::string& size_help);
 
 // What a configuration costs on one frame, by the wall clock (tonemap/frame_bench.hpp): the

@@ -32,6 +32,7 @@ enum class ParameterId {
   Dt,
   Precision,
   Blur,
+  Statistics,
   Enabled,
   Input,
   Dither,
