@@ -40,29 +40,45 @@ double kernel_mean_offset(int zones) {
 
 SettledBlocks settled_blocks(const Image& image, const Plane& world_luminance, double scale,
                              double saturation, double tolerance, int radius, double mean_offset) {
-  SettledBlocks out;
-  out.width = (image.width + kSettleBlock - 1) / kSettleBlock;
-  out.height = (image.height + kSettleBlock - 1) / kSettleBlock;
-  const size_t blocks = static_cast<size_t>(out.width) * out.height;
-  std::vector<double> lo(blocks, std::numeric_limits<double>::infinity()), hi(blocks, 0.0),
-      channel(blocks, 0.0), step(blocks, 0.0);
+  BlockStatistics b;
+  b.width = (image.width + kSettleBlock - 1) / kSettleBlock;
+  b.height = (image.height + kSettleBlock - 1) / kSettleBlock;
+  const size_t blocks = static_cast<size_t>(b.width) * b.height;
+  b.min_luminance.assign(blocks, std::numeric_limits<double>::infinity());
+  b.max_luminance.assign(blocks, 0.0);
+  b.max_channel.assign(blocks, 0.0);
+  b.max_step.assign(blocks, 0.0);
   const std::vector<double>& lw = world_luminance.data;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const size_t b = static_cast<size_t>(y / kSettleBlock) * out.width + x / kSettleBlock;
+      const size_t k = static_cast<size_t>(y / kSettleBlock) * b.width + x / kSettleBlock;
       const size_t i = static_cast<size_t>(y) * image.width + x;
       const float* p = image.pixel(i);
-      lo[b] = std::min(lo[b], lw[i]);
-      hi[b] = std::max(hi[b], lw[i]);
-      for (int c = 0; c < 3; ++c) channel[b] = std::max(channel[b], sanitize_sample(p[c]));
+      b.min_luminance[k] = std::min(b.min_luminance[k], lw[i]);
+      b.max_luminance[k] = std::max(b.max_luminance[k], lw[i]);
+      for (int c = 0; c < 3; ++c)
+        b.max_channel[k] = std::max(b.max_channel[k], sanitize_sample(p[c]));
       // The largest step to a right or upper neighbour: a Lipschitz bound along the axes.
-      if (x + 1 < image.width) step[b] = std::max(step[b], std::abs(lw[i + 1] - lw[i]));
-      if (y + 1 < image.height) step[b] = std::max(step[b], std::abs(lw[i + image.width] - lw[i]));
+      if (x + 1 < image.width) b.max_step[k] = std::max(b.max_step[k], std::abs(lw[i + 1] - lw[i]));
+      if (y + 1 < image.height)
+        b.max_step[k] = std::max(b.max_step[k], std::abs(lw[i + image.width] - lw[i]));
     }
   }
+  return settled_from_statistics(b, scale, saturation, tolerance, radius, mean_offset);
+}
+
+SettledBlocks settled_from_statistics(const BlockStatistics& stats, double scale, double saturation,
+                                      double tolerance, int radius, double mean_offset) {
+  SettledBlocks out;
+  out.width = stats.width;
+  out.height = stats.height;
+  const std::vector<double>& lo = stats.min_luminance;
+  const std::vector<double>& hi = stats.max_luminance;
+  const std::vector<double>& channel = stats.max_channel;
+  const std::vector<double>& step = stats.max_step;
   // Every scale's kernel around a pixel of block b lies within blocks b +- reach.
   const int reach = (radius + kSettleBlock - 1) / kSettleBlock;
-  out.settled.assign(blocks, 0);
+  out.settled.assign(static_cast<size_t>(out.width) * out.height, 0);
   for (int by = 0; by < out.height; ++by) {
     for (int bx = 0; bx < out.width; ++bx) {
       double window_min = std::numeric_limits<double>::infinity(), window_max = 0.0,

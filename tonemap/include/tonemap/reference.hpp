@@ -99,11 +99,23 @@ double zone_numerator(double scale, double max_luminance, double max_channel, do
 // The largest mean L1 offset sum_k w_k (|kx| + |ky|) of the kernels of zones 0..zones-1: V
 // differs from the pixel's own L by at most this times the largest step between neighbours.
 double kernel_mean_offset(int zones);
+// What settled_blocks reads of each block (row-major, blocks_x * blocks_y): the smallest and
+// largest Lw, the largest sanitised channel, and the largest step |Lw(p) - Lw(q)| between a
+// pixel and its right or upper neighbour.
+struct BlockStatistics {
+  int width = 0, height = 0;  // in blocks
+  std::vector<double> min_luminance, max_luminance, max_channel, max_step;
+};
 // `radius`: the reach in pixels of the largest scale's kernel (gaussian_radius for the
 // reference); windows are the blocks within ceil(radius / kSettleBlock) of each block.
 // `mean_offset`: kernel_mean_offset for the reference.
 SettledBlocks settled_blocks(const Image& image, const Plane& world_luminance, double scale,
                              double saturation, double tolerance, int radius, double mean_offset);
+// The decision of settled_blocks from its statistics, for implementations that gather them
+// their own way (the fast CPU path from float luminances).
+SettledBlocks settled_from_statistics(const BlockStatistics& blocks, double scale,
+                                      double saturation, double tolerance, int radius,
+                                      double mean_offset);
 
 struct LocalOperatorResult {
   static constexpr std::uint8_t kSettled = 0xfe;  // zone of a pixel of a settled block
