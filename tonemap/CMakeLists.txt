@@ -2,7 +2,7 @@
 #   tonemap_reference  the double-precision stages and their parameters (no dependency)
 #   tonemap_io         the formats the library reads and writes itself (OpenEXR, stb)
 #   tonemap_files      any image file by its content: tonemap_io plus TIFF (libtiff)
-#   tonemap_gpu        the GPU pipeline and the tm* C API (glad, EGL, OSMesa)
+#   tonemap_gpu        the GPU pipeline and the tm* C API (glad, EGL; OSMesa when asked for)
 # `tonemap` is all four. The shim links tonemap_gpu and tonemap_io alone (captures are EXR and
 # PNG): no libtiff in a game's process, and less to install for the 32-bit build.
 add_library(tonemap_reference STATIC
@@ -65,7 +65,10 @@ file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.vert" 
      "${PROJECT_SOURCE_DIR}/shaders/*.glsl")
 embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp" ${SHADER_FILES})
 target_include_directories(tonemap_gpu PUBLIC include PRIVATE .)
-target_link_libraries(tonemap_gpu PUBLIC tonemap_reference PRIVATE glad_mx OpenGL::EGL PkgConfig::OSMESA)
+# OSMesa's headers only: the library is opened when an OSMesa context is asked for
+# (headless_context.cpp), so that programs that never ask do not load LLVM.
+target_include_directories(tonemap_gpu PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(tonemap_gpu PUBLIC tonemap_reference PRIVATE glad_mx OpenGL::EGL ${CMAKE_DL_LIBS})
 
 if(HDRSHIM_SHIM_ONLY)
   return()

@@ -1,6 +1,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <string>
 
@@ -20,6 +21,47 @@ ProcAddress egl_proc(const char* name) {
   return reinterpret_cast<ProcAddress>(eglGetProcAddress(name));
 }
 
+// OSMesa is opened when a context first asks for it, not linked: it brings LLVM with it, whose
+// loading and relocation took 75 ms of every hdrtm start on the 2-core VM of docs/hdrtm.md,
+// for the one option (--gl osmesa) that uses it.
+struct OsMesa {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&OSMesaGetProcAddress) get_proc_address = nullptr;
+  std::string error;  // why not, when a function is missing
+};
+
+const OsMesa& osmesa() {
+  static const OsMesa api = [] {
+    void* library = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+    if (!library) library = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+    OsMesa found;
+    if (!library) {  // never closed: contexts and their functions outlive calls
+      found.error = dlerror();
+      return found;
+    }
+    found.create_context_attribs = reinterpret_cast<decltype(&OSMesaCreateContextAttribs)>(
+        dlsym(library, "OSMesaCreateContextAttribs"));
+    found.make_current =
+        reinterpret_cast<decltype(&OSMesaMakeCurrent)>(dlsym(library, "OSMesaMakeCurrent"));
+    found.destroy_context =
+        reinterpret_cast<decltype(&OSMesaDestroyContext)>(dlsym(library, "OSMesaDestroyContext"));
+    found.get_proc_address =
+        reinterpret_cast<decltype(&OSMesaGetProcAddress)>(dlsym(library, "OSMesaGetProcAddress"));
+    if (!found.create_context_attribs || !found.make_current || !found.destroy_context ||
+        !found.get_proc_address) {
+      found.error = "a function is missing from libOSMesa";
+    }
+    return found;
+  }();
+  return api;
+}
+
+ProcAddress osmesa_proc(const char* name) {
+  return reinterpret_cast<ProcAddress>(osmesa().get_proc_address(name));
+}
+
 }  // namespace
 
 std::unique_ptr<HeadlessContext> HeadlessContext::create_osmesa() {
@@ -32,7 +74,9 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create_osmesa() {
                          OSMESA_CONTEXT_MINOR_VERSION,
                          3,
                          0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
+  const OsMesa& api = osmesa();
+  if (!api.error.empty()) throw GpuError("OSMesa: cannot load it: " + api.error);
+  OSMesaContext context = api.create_context_attribs(attribs, nullptr);
   if (!context) throw GpuError("OSMesa: cannot create an OpenGL 3.3 core context");
   std::unique_ptr<HeadlessContext> self(new HeadlessContext);
   self->backend_ = HeadlessBackend::OSMesa;
@@ -87,7 +131,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(GlApi api, HeadlessBack
 
 HeadlessContext::~HeadlessContext() {
   if (backend_ == HeadlessBackend::OSMesa) {
-    if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    if (context_) osmesa().destroy_context(static_cast<OSMesaContext>(context_));
     return;
   }
   if (!display_) return;
@@ -99,8 +143,8 @@ HeadlessContext::~HeadlessContext() {
 
 void HeadlessContext::make_current() {
   if (backend_ == HeadlessBackend::OSMesa) {
-    if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), osmesa_buffer_, GL_UNSIGNED_BYTE,
-                           1, 1)) {
+    if (!osmesa().make_current(static_cast<OSMesaContext>(context_), osmesa_buffer_,
+                               GL_UNSIGNED_BYTE, 1, 1)) {
       throw GpuError("OSMesa: OSMesaMakeCurrent failed");
     }
     return;
@@ -111,7 +155,7 @@ void HeadlessContext::make_current() {
 }
 
 ProcLoader HeadlessContext::loader() const {
-  return backend_ == HeadlessBackend::OSMesa ? &OSMesaGetProcAddress : egl_proc;
+  return backend_ == HeadlessBackend::OSMesa ? osmesa_proc : egl_proc;
 }
 
 }  // namespace tonemap::gpu
