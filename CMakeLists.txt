@@ -21,6 +21,7 @@ find_package(OpenEXR 3 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # the PNG writer's zlib stream
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(X11 REQUIRED)  # headers for the GLX hooks; libX11 itself is the program's
 

@@ -1,6 +1,6 @@
 # libtonemap in four static libraries, so that each user links what it needs:
 #   tonemap_reference  the double-precision stages and their parameters (no dependency)
-#   tonemap_io         the formats the library reads and writes itself (OpenEXR, stb)
+#   tonemap_io         the formats the library reads and writes itself (OpenEXR, stb, libdeflate)
 #   tonemap_files      any image file by its content: tonemap_io plus TIFF (libtiff)
 #   tonemap_gpu        the GPU pipeline and the tm* C API (glad, EGL; OSMesa when asked for)
 # `tonemap` is all four. The shim links tonemap_gpu and tonemap_io alone (captures are EXR and
@@ -37,7 +37,8 @@ add_library(tonemap_io STATIC
   io/stb_codec.cpp
 )
 target_include_directories(tonemap_io PUBLIC include PRIVATE .)
-target_link_libraries(tonemap_io PUBLIC tonemap_reference PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+target_link_libraries(tonemap_io PUBLIC tonemap_reference PRIVATE OpenEXR::OpenEXR PkgConfig::STB
+                                                                PkgConfig::DEFLATE)
 
 add_library(tonemap_gpu STATIC
   gpu/headless_context.cpp
