@@ -33,6 +33,17 @@ hdrshim_test(reference_tests
   reference/params_test.cpp
   reference/pipeline_test.cpp)
 
+# The fast CPU path against the reference, by stage (tonemap/cpu/; its internal simd_math.hpp).
+hdrshim_test(cpu_tests
+  cpu/simd_math_test.cpp
+  cpu/luminance_test.cpp
+  cpu/gaussian_test.cpp
+  cpu/local_operator_test.cpp
+  cpu/color_recovery_test.cpp
+  cpu/encode_test.cpp
+  cpu/pipeline_test.cpp)
+target_include_directories(cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tonemap)
+
 hdrshim_test(io_tests
   io/exr_test.cpp
   io/radiance_hdr_test.cpp

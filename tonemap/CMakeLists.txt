@@ -1,9 +1,10 @@
-# libtonemap in four static libraries, so that each user links what it needs:
+# libtonemap in five static libraries, so that each user links what it needs:
 #   tonemap_reference  the double-precision stages and their parameters (no dependency)
 #   tonemap_io         the formats the library reads and writes itself (OpenEXR, stb, libdeflate)
 #   tonemap_files      any image file by its content: tonemap_io plus TIFF (libtiff)
 #   tonemap_gpu        the GPU pipeline and the tm* C API (glad, EGL; OSMesa when asked for)
-# `tonemap` is all four. The shim links tonemap_gpu and tonemap_io alone (captures are EXR and
+#   tonemap_cpu        the fast CPU path: every stage in float, on every core
+# `tonemap` is all five. The shim links tonemap_gpu and tonemap_io alone (captures are EXR and
 # PNG): no libtiff in a game's process, and less to install for the 32-bit build.
 add_library(tonemap_reference STATIC
   reference/params.cpp
@@ -82,5 +83,28 @@ add_library(tonemap_files STATIC
 target_include_directories(tonemap_files PUBLIC include PRIVATE .)
 target_link_libraries(tonemap_files PUBLIC tonemap_io PRIVATE TIFF::TIFF)
 
+# The fast path's loops vectorise at -O3 once comparisons may be if-converted
+# (-fno-trapping-math: nothing reads the FP exception flags).
+find_package(Threads REQUIRED)
+add_library(tonemap_cpu STATIC
+  cpu/options.cpp
+  cpu/parallel.cpp
+  cpu/float_plane.cpp
+  cpu/luminance.cpp
+  cpu/log_average.cpp
+  cpu/global_operator.cpp
+  cpu/gaussian.cpp
+  cpu/settled_blocks.cpp
+  cpu/local_operator.cpp
+  cpu/color_recovery.cpp
+  cpu/encode.cpp
+  cpu/pipeline.cpp
+)
+target_include_directories(tonemap_cpu PUBLIC include PRIVATE .)
+target_link_libraries(tonemap_cpu PUBLIC tonemap_reference PRIVATE Threads::Threads)
+target_compile_options(tonemap_cpu PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-trapping-math
+                                           -fno-math-errno)
+
 add_library(tonemap INTERFACE)
-target_link_libraries(tonemap INTERFACE tonemap_reference tonemap_io tonemap_files tonemap_gpu)
+target_link_libraries(tonemap INTERFACE tonemap_reference tonemap_io tonemap_files tonemap_gpu
+                                        tonemap_cpu)
