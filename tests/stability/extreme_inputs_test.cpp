@@ -1,5 +1,6 @@
 // Stiff and extreme inputs (docs/stability.md): every case through the double-precision
-// reference and the GPU pipeline (fp16 and fp32, global and 8 zones, exact and pyramid blur).
+// reference, the fast CPU path (hdrtm map's default; global, 8 zones and auto) and the GPU
+// pipeline (fp16 and fp32, global and 8 zones, exact and pyramid blur).
 // Whatever comes in, what comes out is defined: finite, non-negative linear values, display
 // values in [0, 1], and a global operator whose output luminance stays below 1.
 #include <gtest/gtest.h>
@@ -17,6 +18,8 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "tonemap/adaptation.hpp"
+#include "tonemap/cpu.hpp"
 #include "tonemap/encode.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/io.hpp"
@@ -101,6 +104,16 @@ void expect_defined(const tonemap::ImageD& out, const std::string& what, bool gl
   EXPECT_EQ(bright, 0u) << what << ": global operator luminance above 1";
 }
 
+// The fast CPU path on a copy of `image` (it maps in place), its output widened to double.
+tonemap::ImageD fast_cpu(const tonemap::Image& image, const tonemap::ToneMapParams& params,
+                         tonemap::FrameResult* result = nullptr,
+                         const tonemap::KeyLuminance& key = {}) {
+  tonemap::Image out = image;
+  const tonemap::FrameResult r = tonemap::cpu::tone_map(out, params, key);
+  if (result) *result = r;
+  return tonemap::convert_raster<double>(out);
+}
+
 struct Config {
   const char* name;
   int zones;
@@ -132,15 +145,19 @@ class ExtremeInputs : public ::testing::Test {
 std::unique_ptr<tonemap::gpu::HeadlessContext> ExtremeInputs::context_;
 std::unique_ptr<tonemap::gpu::Pipeline> ExtremeInputs::pipeline_;
 
-TEST_F(ExtremeInputs, ReferenceAndGpuOutputsAreDefinedForEveryCase) {
+TEST_F(ExtremeInputs, ReferenceFastCpuAndGpuOutputsAreDefinedForEveryCase) {
   for (const Case& k : cases()) {
     const tonemap::Image image = k.make();
-    for (int zones : {0, 8}) {
+    for (const char* zones : {"0", "8", "auto"}) {
       tonemap::ToneMapParams params;
-      params.zones = zones;
+      params.set_zones(zones);
+      const bool global = params.zones == 0;
       const tonemap::FrameResult ref = tonemap::tone_map(image, params);
-      expect_defined(ref.image, k.name + " reference zones " + std::to_string(zones), zones == 0);
+      expect_defined(ref.image, k.name + " reference zones " + zones, global);
       EXPECT_TRUE(std::isfinite(ref.log_average) && ref.log_average > 0) << k.name;
+      tonemap::FrameResult fast;
+      expect_defined(fast_cpu(image, params, &fast), k.name + " fast CPU zones " + zones, global);
+      EXPECT_TRUE(std::isfinite(fast.log_average) && fast.log_average > 0) << k.name;
     }
     for (const Config& config : kConfigs) {
       tonemap::ToneMapParams params;
@@ -174,18 +191,22 @@ std::vector<std::string> documented_inputs() {
   return inputs;
 }
 
-// Every row of docs/stability.md's table, asserted as it says, on the reference and on the GPU
-// (fp16 and fp32, global and 8 zones); a row without a check here, or a check without its
-// row, fails: the table and the test cannot drift apart.
+// Every row of docs/stability.md's table, asserted as it says, on the reference, the fast CPU
+// path (global and 8 zones) and the GPU (fp16 and fp32, global and 8 zones); a row without a
+// check here, or a check without its row, fails: the table and the test cannot drift apart.
 TEST_F(ExtremeInputs, DocumentedMappings) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   const float largest = std::numeric_limits<float>::max();
   const double delta = tonemap::ToneMapParams{}.delta;
-  // The reference and the GPU configurations, on one frame.
+  tonemap::ToneMapParams eight_zones;
+  eight_zones.zones = 8;
+  // The reference, the fast CPU path and the GPU configurations, on one frame.
   auto every_path = [&](const tonemap::Image& image,
                         const std::function<void(const tonemap::ImageD&, const char*)>& check) {
     check(tonemap::tone_map(image, {}).image, "reference");
+    check(fast_cpu(image, {}), "fast CPU global");
+    check(fast_cpu(image, eight_zones), "fast CPU 8 zones");
     for (const Config& config : kConfigs) {
       tonemap::ToneMapParams params;
       params.zones = config.zones;
@@ -221,6 +242,9 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
          image.at(3, 3, 0) = image.at(3, 3, 1) = image.at(3, 3, 2) = nan;  // a NaN pixel
          image.at(5, 2, 0) = nan;                                          // a NaN red
          EXPECT_EQ(tonemap::tone_map(image, {}).sanitized.nan, 4u);
+         tonemap::FrameResult fast;
+         fast_cpu(image, eight_zones, &fast);
+         EXPECT_EQ(fast.sanitized.nan, 4u);
          pipeline_->set_parameters({});
          pipeline_->process_linear(image, 0.0, true);
          EXPECT_EQ(pipeline_->last_statistics().sanitized.nan, 4u);
@@ -236,6 +260,9 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
          tonemap::Image image = filled(8, 8, [](int, int, int) { return 0.5f; });
          image.at(2, 6, 0) = image.at(2, 6, 1) = image.at(2, 6, 2) = inf;
          EXPECT_EQ(tonemap::tone_map(image, {}).sanitized.positive_infinity, 3u);
+         tonemap::FrameResult fast;
+         fast_cpu(image, eight_zones, &fast);
+         EXPECT_EQ(fast.sanitized.positive_infinity, 3u);
          every_path(image, [&](const tonemap::ImageD& out, const char* what) {
            EXPECT_EQ(encoded(out, 2, 6), (std::array<int, 3>{255, 255, 255})) << what;
          });
@@ -250,6 +277,10 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
          const tonemap::FrameResult ref = tonemap::tone_map(image, {});
          EXPECT_EQ(ref.sanitized.negative_infinity, 1u);
          EXPECT_EQ(ref.sanitized.negative, 1u);
+         tonemap::FrameResult fast;
+         fast_cpu(image, eight_zones, &fast);
+         EXPECT_EQ(fast.sanitized.negative_infinity, 1u);
+         EXPECT_EQ(fast.sanitized.negative, 1u);
          every_path(image, [](const tonemap::ImageD& out, const char* what) {
            EXPECT_EQ(out.at(1, 1, 0), 0.0) << what;
            EXPECT_EQ(out.at(4, 4, 2), 0.0) << what;
@@ -261,9 +292,13 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
          EXPECT_EQ(tonemap::sanitize_sample(denormal), static_cast<double>(denormal));
          const tonemap::Image image =
              filled(8, 8, [=](int x, int, int) { return x % 2 ? denormal : 0.1f; });
-         const tonemap::ImageD out = tonemap::tone_map(image, {}).image;
-         EXPECT_GT(out.at(1, 0, 0), 0.0);  // tiny, not flushed
-         EXPECT_LT(out.at(1, 0, 0), 1e-30);
+         for (const auto& [out, what] :
+              {std::pair{tonemap::tone_map(image, {}).image, "reference"},
+               std::pair{fast_cpu(image, {}), "fast CPU global"},
+               std::pair{fast_cpu(image, eight_zones), "fast CPU 8 zones"}}) {
+           EXPECT_GT(out.at(1, 0, 0), 0.0) << what;  // tiny, not flushed
+           EXPECT_LT(out.at(1, 0, 0), 1e-30) << what;
+         }
        }},
       {"one 1e30 pixel in a dim image",
        [&] {
@@ -305,10 +340,15 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
          for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 257}, std::pair{257, 1}}) {
            const tonemap::Image image = filled(w, h, [](int, int, int) { return 3.0f; });
            // Constant c: L = a c / (c + delta), Ld = L / (1 + L) everywhere; the GPU's fp16
-           // storage rounds L and V by 2^-11 each at most.
+           // storage rounds L and V by 2^-11 each at most; the fast path is within its
+           // pipeline bound, 2^-20 + 64 u (tests/cpu/pipeline_test.cpp).
            const double l = 0.18 * 3.0 / (3.0 + delta), ld = l / (1 + l);
            every_path(image, [&](const tonemap::ImageD& out, const char* what) {
-             const double tolerance = (std::string(what) == "reference" ? 1e-15 : 0x1p-10) * ld;
+             const std::string path = what;
+             const double tolerance = (path == "reference"              ? 1e-15
+                                       : path.rfind("fast CPU", 0) == 0 ? 0x1p-20 + 64 * 0x1p-24
+                                                                        : 0x1p-10) *
+                                      ld;
              for (double v : out.data)
                ASSERT_NEAR(v, ld, tolerance) << what << " " << w << "x" << h;
            });
@@ -320,6 +360,10 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
            return 0.001f * static_cast<float>(1 + (x ^ y) % 1000);
          });
          const tonemap::FrameResult ref = tonemap::tone_map(image, {});
+         // The fast path's log-average: within 3e-7 (tests/cpu/luminance_test.cpp).
+         tonemap::FrameResult fast;
+         expect_defined(fast_cpu(image, {}, &fast), "8K fast CPU", true);
+         EXPECT_NEAR(fast.log_average, ref.log_average, 3e-7 * ref.log_average);
          pipeline_->set_parameters({});
          const tonemap::ImageD gpu = pipeline_->process_linear(image, 0.0, true);
          expect_defined(gpu, "8K GPU", true);
@@ -348,6 +392,9 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
            // pixel takes the largest; the checkerboard's first two scales already differ.
            const int zone = k.name == "ramp_over_12_orders" ? 7 : 0;
            EXPECT_EQ(ref.zone_counts[zone], image.pixels()) << k.name;
+           tonemap::FrameResult fast;
+           expect_defined(fast_cpu(image, params, &fast), k.name + " fast CPU", false);
+           EXPECT_EQ(fast.zone_counts[zone], image.pixels()) << k.name << " fast CPU";
          }
        }},
   };
@@ -363,7 +410,8 @@ TEST_F(ExtremeInputs, DocumentedMappings) {
     EXPECT_NE(std::find(rows.begin(), rows.end(), row), rows.end()) << row << ": not in the doc";
 }
 
-// White points from 1e-300 to 1e300 on a real image, through the reference and the GPU: every
+// White points from 1e-300 to 1e300 on a real image, through the reference, the fast CPU path
+// and the GPU: every
 // output sample is a finite float (a burnt-out Ld of the largest float times a colour factor
 // above 1 was +Inf, and a white below float's range reached the GPU as 0, no burn-out at
 // all). Smaller whites burn out more (Eq. 4 is decreasing in the white point), whites far
@@ -372,6 +420,7 @@ TEST_F(ExtremeInputs, EveryWhitePointFrom1e300To1e300) {
   const tonemap::Image image = tonemap::read_image(test::data_path("hdr/studio.exr"));
   tonemap::ToneMapParams params;
   const tonemap::FrameResult open = tonemap::tone_map(image, params);  // white = inf
+  const tonemap::ImageD fast_open = fast_cpu(image, params);
   pipeline_->set_parameters(params);
   const tonemap::ImageD gpu_open = pipeline_->process_linear(image, 0.0, true);
   // The largest and smallest lit L of the frame, for the two limits below.
@@ -389,14 +438,15 @@ TEST_F(ExtremeInputs, EveryWhitePointFrom1e300To1e300) {
     const tonemap::FrameResult ref = tonemap::tone_map(image, params);
     pipeline_->set_parameters(params);
     const tonemap::ImageD gpu = pipeline_->process_linear(image, 0.0, true);
+    const tonemap::ImageD fast = fast_cpu(image, params);
     // Ld = L (1 + L / W^2) / (1 + L) >= L^2 / (W^2 (1 + L)), above 1 for every lit pixel when
     // W^2 < L_min^2 / (1 + L_min) (the float limit: W < 1e-19 arrives as W^2 = 0); the largest
     // channel is at least Ld (its C / Lw is at least 1).
     const bool all_burnt = white * white < l_min * l_min / (1 + l_min) && white < 1e-19;
     // (L / W) / W below 2^-53 leaves 1 + it = 1: Eq. 3 exactly, in double and in float.
     const bool none_burnt = l_max / white / white < 0x1p-60 && white > 1e30;
-    for (const auto* out : {&ref.image, &gpu}) {
-      const char* what = out == &gpu ? "GPU" : "reference";
+    for (const auto* out : {&ref.image, &fast, &gpu}) {
+      const char* what = out == &gpu ? "GPU" : out == &fast ? "fast CPU" : "reference";
       size_t bad = 0, dark = 0;
       for (size_t i = 0; i < out->pixels(); ++i) {
         const double* p = out->pixel(i);
@@ -408,6 +458,7 @@ TEST_F(ExtremeInputs, EveryWhitePointFrom1e300To1e300) {
     }
     if (none_burnt) {
       EXPECT_EQ(ref.image.data, open.image.data) << "white 1e" << exponent;
+      EXPECT_EQ(fast.data, fast_open.data) << "fast CPU, white 1e" << exponent;
       EXPECT_EQ(gpu.data, gpu_open.data) << "GPU, white 1e" << exponent;
     }
     if (previous) {
@@ -420,19 +471,27 @@ TEST_F(ExtremeInputs, EveryWhitePointFrom1e300To1e300) {
   }
 }
 
-// Alternating black and 1e6 frames, every frame: the adaptation state and the output stay
+// Alternating black and 1e6 frames, every frame, on the GPU and the fast CPU path (with
+// tonemap::Adaptation, as hdrtm map runs a sequence): the adaptation state and the output stay
 // defined, and the state never leaves the range of the targets.
 TEST_F(ExtremeInputs, AlternatingBlackAndBrightFrames) {
   const tonemap::Image black = filled(32, 16, [](int, int, int) { return 0.0f; });
   const tonemap::Image bright = filled(32, 16, [](int, int, int) { return 1e6f; });
   pipeline_->set_parameters({});
+  tonemap::Adaptation adaptation;
   for (int f = 0; f < 200; ++f) {
-    const tonemap::ImageD out = pipeline_->process_linear(f % 2 ? bright : black, 1.0 / 60, f == 0);
+    const tonemap::Image& frame = f % 2 ? bright : black;
+    const tonemap::ImageD out = pipeline_->process_linear(frame, 1.0 / 60, f == 0);
     expect_defined(out, "alternating frame " + std::to_string(f), true);
-    const double key = pipeline_->last_statistics().key_luminance;
-    ASSERT_TRUE(std::isfinite(key)) << f;
-    EXPECT_GE(key, 1e-5 * 0.999) << f;
-    EXPECT_LE(key, 1e6 * 1.001) << f;
+    tonemap::FrameResult fast;
+    expect_defined(
+        fast_cpu(frame, {}, &fast, [&](double l) { return adaptation.update(l, 1.0 / 60); }),
+        "fast CPU alternating frame " + std::to_string(f), true);
+    for (double key : {pipeline_->last_statistics().key_luminance, fast.key_luminance}) {
+      ASSERT_TRUE(std::isfinite(key)) << f;
+      EXPECT_GE(key, 1e-5 * 0.999) << f;
+      EXPECT_LE(key, 1e6 * 1.001) << f;
+    }
   }
 }
 

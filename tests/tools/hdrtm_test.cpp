@@ -43,7 +43,8 @@ TEST(HdrtmMap, WritesPngAndJsonWithTheDocumentedKeys) {
 TEST(HdrtmMap, LinearExrOutputIsTheReference) {
   test::TempDir dir;
   const auto r = test::run(hdrtm("map " + image("forest") + " -o " + dir.file("f.exr") +
-                                 " --zones 3 --saturation 0.8 --key 0.3"));
+                                 " --zones 3 --saturation 0.8 --key 0.3 --backend reference" +
+                                 " --json " + dir.file("f.json")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   tonemap::ToneMapParams params;
   params.zones = 3;
@@ -55,6 +56,38 @@ TEST(HdrtmMap, LinearExrOutputIsTheReference) {
   ASSERT_EQ(got.data.size(), expected.image.data.size());
   for (size_t i = 0; i < got.data.size(); ++i)
     ASSERT_EQ(got.data[i], static_cast<float>(expected.image.data[i]));
+  EXPECT_EQ(json_file(dir.file("f.json"))["backend"], "reference");
+}
+
+// The default back end is the fast CPU path (tests/cpu/ bound it by stage): on a real image
+// every linear sample within its bound for pixels whose zone both choose, 2^-20 + 64 u
+// relative (pipeline_test.cpp), which only pixels whose activity lies within rounding of
+// epsilon may miss (1e-3 at most); .png is its own 8-bit encoding of those floats.
+TEST(HdrtmMap, DefaultIsTheFastPathWithinItsBoundOfTheReference) {
+  test::TempDir dir;
+  tonemap::ToneMapParams params;
+  params.zones = 8;
+  const tonemap::Image input = tonemap::read_image(test::data_path("hdr/studio.exr"));
+  const tonemap::FrameResult expected = tonemap::tone_map(input, params);
+  ASSERT_EQ(test::run(hdrtm("map " + image("studio") + " -o " + dir.file("s.exr") +
+                            " --zones 8 --json " + dir.file("s.json")))
+                .exit_code,
+            0);
+  ASSERT_EQ(test::run(hdrtm("map " + image("studio") + " -o " + dir.file("s.png") + " --zones 8"))
+                .exit_code,
+            0);
+  EXPECT_EQ(json_file(dir.file("s.json"))["backend"], "cpu");
+  const tonemap::Image got = tonemap::read_image(dir.file("s.exr"));
+  ASSERT_EQ(got.data.size(), expected.image.data.size());
+  size_t outside = 0;
+  for (size_t i = 0; i < got.data.size(); ++i) {
+    const double want = expected.image.data[i];
+    outside += std::abs(got.data[i] - want) > (0x1p-20 + 64 * 0x1p-24) * want + 1e-30;
+  }
+  EXPECT_LE(outside, got.data.size() / 1000);
+  const tonemap::Image8 png = tonemap::encode_srgb8(
+      tonemap::convert_raster<double>(tonemap::read_image(dir.file("s.png"))));
+  EXPECT_EQ(png.data, tonemap::encode_srgb8(tonemap::convert_raster<double>(got)).data);
 }
 
 // The global operator, which hdrtm map streams without planes of doubles, writes the
@@ -72,7 +105,7 @@ TEST(HdrtmMap, StreamedGlobalOperatorWritesTheReference) {
   for (const char* format : {"exr", "pfm", "hdr", "png"}) {
     const std::string out = dir.file(std::string("i.") + format);
     const auto r = test::run(hdrtm("map " + image("interior") + " -o " + out +
-                                   " --white max --saturation 0.8 --dither"));
+                                   " --white max --saturation 0.8 --dither --backend reference"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     if (std::string(format) == "png") {
       tonemap::write_png(dir.file("expected.png"), tonemap::encode_srgb8(expected.image, true, 0));
@@ -91,7 +124,7 @@ TEST(HdrtmMap, StreamedGlobalOperatorWritesTheReference) {
 TEST(HdrtmMap, TinyWhiteStaysFiniteInEveryFormat) {
   test::TempDir dir;
   const tonemap::Image input = tonemap::read_image(test::data_path("hdr/studio.exr"));
-  for (const char* backend : {"cpu", "gpu"}) {
+  for (const char* backend : {"cpu", "reference", "gpu"}) {
     for (const char* format : {"exr", "pfm", "hdr", "png"}) {
       const std::string out = dir.file(std::string("w.") + format);
       const auto r = test::run(
@@ -120,7 +153,9 @@ TEST(HdrtmMap, GpuBackendMatchesTheReference) {
                         api + " --json " + dir.file("g.json")));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(json_file(dir.file("g.json"))["backend"], "gpu");
-    ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("c.exr") + " --white max")).exit_code,
+    ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("c.exr") +
+                              " --white max --backend reference"))
+                  .exit_code,
               0);
     const auto c = test::run(hdrtm("compare " + dir.file("c.exr") + " " + dir.file("g.exr") +
                                    " --json " + dir.file("e.json")));
@@ -131,8 +166,10 @@ TEST(HdrtmMap, GpuBackendMatchesTheReference) {
   ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("gl.exr") + " --backend gpu --zones 8"))
                 .exit_code,
             0);
-  ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file("cl.exr") + " --zones 8")).exit_code,
-            0);
+  ASSERT_EQ(
+      test::run(hdrtm("map " + in + " -o " + dir.file("cl.exr") + " --zones 8 --backend reference"))
+          .exit_code,
+      0);
   ASSERT_EQ(test::run(hdrtm("compare " + dir.file("cl.exr") + " " + dir.file("gl.exr") +
                             " --json " + dir.file("l.json")))
                 .exit_code,
@@ -154,7 +191,7 @@ TEST(HdrtmMap, GpuBackendMatchesTheReference) {
   EXPECT_GT(pyramid_rms, json_file(dir.file("l.json"))["rms_percent"].get<double>());
 }
 
-// The GPU back end counts sanitised samples itself, as the CPU one does, and reports gpu_ms.
+// The GPU back end counts sanitised samples itself, as both CPU ones do, and reports gpu_ms.
 TEST(HdrtmMap, GpuBackendCountsSanitisedSamplesAndTimesItsStages) {
   test::TempDir dir;
   tonemap::Image image = test::grey_image(40, 30, [](int x, int y) { return 0.1f * (1 + x + y); });
@@ -165,7 +202,7 @@ TEST(HdrtmMap, GpuBackendCountsSanitisedSamplesAndTimesItsStages) {
   image.at(5, 1, 1) = NAN;
   const std::string in = dir.file("bad.exr");
   tonemap::write_exr(in, image);
-  for (const std::string backend : {"cpu", "gpu"}) {
+  for (const std::string backend : {"cpu", "reference", "gpu"}) {
     ASSERT_EQ(test::run(hdrtm("map " + in + " -o " + dir.file(backend + ".exr") + " --backend " +
                               backend + " --json " + dir.file(backend + ".json")))
                   .exit_code,
@@ -173,6 +210,7 @@ TEST(HdrtmMap, GpuBackendCountsSanitisedSamplesAndTimesItsStages) {
   }
   const auto cpu = json_file(dir.file("cpu.json"))["frames"][0];
   const auto gpu = json_file(dir.file("gpu.json"))["frames"][0];
+  EXPECT_EQ(cpu["sanitized"], json_file(dir.file("reference.json"))["frames"][0]["sanitized"]);
   EXPECT_EQ(gpu["sanitized"], cpu["sanitized"]);
   EXPECT_EQ(gpu["sanitized"]["nan"], 2);
   EXPECT_TRUE(gpu["gpu_ms"].contains("log_average"));
@@ -245,20 +283,26 @@ TEST(HdrtmMap, SequenceAdaptsTheKeyLuminanceOverTime) {
   tonemap::write_exr(dir.file("bright.exr"), tonemap::Image(16, 8, 3, 10.0f));
   std::string inputs = dir.file("dark.exr");
   for (int i = 0; i < 4; ++i) inputs += " " + dir.file("bright.exr");
-  const auto r =
-      test::run(hdrtm("map " + inputs + " -o " + dir.file("out_%03d.exr") +
-                      " --dt 0.05 --tau-up 0.1 --dt-max 1 --json " + dir.file("seq.json")));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json j = json_file(dir.file("seq.json"));
-  ASSERT_EQ(j["frames"].size(), 5u);
-  const double dark = std::log(static_cast<double>(0.01f) + 1e-5), bright = std::log(10.0 + 1e-5);
-  for (int k = 0; k < 5; ++k) {
-    const double expected =
-        k == 0 ? dark : bright + (dark - bright) * std::exp(-0.05 * (k - 1) / 0.1);
-    EXPECT_NEAR(std::log(j["frames"][k]["key_luminance"].get<double>()), expected, 1e-12) << k;
-    EXPECT_TRUE(std::filesystem::exists(dir.file("out_00" + std::to_string(k) + ".exr")));
+  // The reference's log-average is exact to a few ulps; the fast path's within 3e-7 relative
+  // (tests/cpu/luminance_test.cpp), which the state carries in its log.
+  for (const auto& [backend, tolerance] : {std::pair{"reference", 1e-12}, std::pair{"cpu", 3e-7}}) {
+    SCOPED_TRACE(backend);
+    const auto r = test::run(hdrtm("map " + inputs + " -o " + dir.file("out_%03d.exr") +
+                                   " --dt 0.05 --tau-up 0.1 --dt-max 1 --backend " + backend +
+                                   " --json " + dir.file("seq.json")));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json j = json_file(dir.file("seq.json"));
+    ASSERT_EQ(j["frames"].size(), 5u);
+    const double dark = std::log(static_cast<double>(0.01f) + 1e-5), bright = std::log(10.0 + 1e-5);
+    for (int k = 0; k < 5; ++k) {
+      const double expected =
+          k == 0 ? dark : bright + (dark - bright) * std::exp(-0.05 * (k - 1) / 0.1);
+      EXPECT_NEAR(std::log(j["frames"][k]["key_luminance"].get<double>()), expected, tolerance)
+          << k;
+      EXPECT_TRUE(std::filesystem::exists(dir.file("out_00" + std::to_string(k) + ".exr")));
+    }
+    EXPECT_EQ(j["adaptation"]["tau_up"], 0.1);
   }
-  EXPECT_EQ(j["adaptation"]["tau_up"], 0.1);
 }
 
 TEST(HdrtmMap, BadArgumentsAreUsageErrors) {

@@ -12,6 +12,7 @@
 #include "gpu_choices.hpp"
 #include "output.hpp"
 #include "tonemap/adaptation.hpp"
+#include "tonemap/cpu.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
@@ -138,7 +139,15 @@ int run_map(const MapOptions& options) {
       tonemap::KeyLuminance key;
       if (sequence)
         key = [&](double log_average) { return adaptation.update(log_average, options.dt); };
-      if (params.zones == 0) {
+      if (options.backend == "cpu") {
+        // The fast path maps the image in place (docs/hdrtm.md, memory).
+        result = tonemap::cpu::tone_map(image, params, key);
+        if (png) {
+          encoded = tonemap::cpu::encode_srgb8(image, options.dither, static_cast<unsigned>(i), {});
+        } else {
+          mapped_in_place = true;
+        }
+      } else if (params.zones == 0) {
         // Streamed, without planes of doubles (docs/hdrtm.md, memory); the same result.
         result = map_global(image, params, key, png ? &encoded : nullptr, options.dither,
                             static_cast<unsigned>(i));
@@ -274,8 +283,9 @@ Action add_map_command(CLI::App& app) {
   cmd->add_option("--json", options->json, "Write a JSON report to this file")
       ->check(non_empty_path());
   cmd->add_option("--backend", options->backend,
-                  "cpu: the double-precision reference; gpu: the GL pipeline (headless EGL)")
-      ->check(CLI::IsMember({"cpu", "gpu"}))
+                  "cpu: the fast float path on every core; reference: the double-precision "
+                  "reference; gpu: the GL pipeline (headless EGL)")
+      ->check(CLI::IsMember({"cpu", "reference", "gpu"}))
       ->capture_default_str();
   add_parameter_option(*cmd, Id::Precision, [o = options.get()](const std::string& v) {
     o->precision = tonemap::parse_word(Id::Precision, v);
