@@ -234,18 +234,30 @@ TEST(HdrtmReport, WritesTablesAndPlotsWithAParetoFront) {
                                  " --size 64x32 --zones 0 --zones 4 --zones 8 --frames 1"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json rows = json_file(dir.file("r/report.json"));
-  ASSERT_EQ(rows.size(), 2u * (2 + 4 + 4));  // global: two precisions; 4 and 8 zones: four each
-  int front = 0;
+  // GPU: the global operator in two precisions, 4 and 8 zones in four configurations each;
+  // the fast CPU path: its default and libm math at every count, recursive blurs at 8 zones.
+  ASSERT_EQ(rows.size(), 2u * (2 + 4 + 4 + 2 + 2 + 3));
+  int front = 0, cpu = 0;
   for (const auto& row : rows) {
     front += row["pareto"].get<bool>();
-    EXPECT_GT(row["gpu_ms"].get<double>(), 0.0);
+    EXPECT_GT(row["ms"].get<double>(), 0.0);
     if (row["zones"] == 8 && row["precision"] == "fp32" && row["blur"] == "exact") {
       EXPECT_LE(row["rms_percent"].get<double>(), 0.01);  // the reference to float rounding
+    }
+    if (row["backend"] == "cpu" && row["blur"] != "recursive") {
+      // Within the fast path's bound of the reference with its zones (2 (2^-20 + 64 u) %,
+      // tests/cpu/pipeline_test.cpp) where every pixel takes the reference's zone, as here.
+      ++cpu;
+      EXPECT_LE(row["own_rms_percent"].get<double>(), 2 * 100 * (0x1p-20 + 64 * 0x1p-24));
+      if (row["zones"] == 8) {
+        EXPECT_EQ(row["display_match_percent"].get<double>(), 100.0);
+      }
     }
     if (row["zones"] == 0) {
       EXPECT_GT(row["rms_percent"].get<double>(), 1.0);
     }
   }
+  EXPECT_EQ(cpu, 2 * 6);
   EXPECT_GE(front, 4);
   for (const char* file : {"r/report.csv", "r/report.md", "r/error_vs_time_64x32.png"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(file))) << file;

@@ -1,10 +1,13 @@
 // hdrtm report: error against run time. Every pipeline configuration (zones 0..8, exact and
-// pyramid blur, fp16 and fp32) on real images at several sizes: GPU milliseconds (timer
-// queries, median of a few frames) and the error of the final image against the
-// double-precision reference with 8 zones (the best the operator does; "own" is against the
-// reference with the same zones, the GPU's own approximation error). Writes report.csv,
-// report.json, report.md with each image's Pareto front, and gnuplot PNGs of error against time.
+// pyramid blur, fp16 and fp32) and every configuration of the fast CPU path (its direct and
+// recursive blurs, polynomial and libm math) on real images at several sizes: milliseconds
+// (GPU: timer queries; CPU: wall clock of cpu::tone_map; the median of a few frames) and the
+// error of the final image against the double-precision reference with 8 zones (the best the
+// operator does; "own" is against the reference with the same zones, the configuration's own
+// approximation error). Writes report.csv, report.json, report.md with each image's Pareto
+// front, and gnuplot PNGs of error against time.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +20,7 @@
 #include "gpu_choices.hpp"
 #include "output.hpp"
 #include "timing.hpp"
+#include "tonemap/cpu.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/metrics.hpp"
 #include "tonemap/pipeline.hpp"
@@ -39,12 +43,20 @@ struct Row {
   std::string zones;  // 0..8 or auto
   int zones_run = 0;
   double display_match = 0;  // fraction of pixels within one 8-bit code of the 8-zone reference
-  std::string blur, precision;
-  double gpu_ms = 0;
+  std::string backend;       // "gpu" or "cpu" (the fast CPU path)
+  std::string blur, precision, math;
+  double ms = 0;                // a frame's time: GPU timer queries, or the CPU's wall clock
   tonemap::ErrorMetrics error;  // against the 8-zone reference
   double own_rms_percent = 0;   // against the reference with the same zones
   bool pareto = false;
   std::string label() const {
+    if (backend == "cpu") {
+      return "cpu " +
+             (zones == "0"      ? std::string("global")
+              : zones == "auto" ? "auto"
+                                : zones + "z") +
+             (blur == "recursive" ? " rec" : "") + (math == "libm" ? " libm" : "");
+    }
     if (zones == "0") return "global " + precision;
     return (zones == "auto" ? std::string("auto ") : zones + "z ") +
            (blur == "pyramid" ? "pyr " : "") + precision;
@@ -75,6 +87,48 @@ tonemap::Image resample(const tonemap::Image& in, int width, int height) {
   return out;
 }
 
+struct CpuTimes {
+  double ms = 0;  // the median over the frames
+  tonemap::ImageD last;
+  int zones_run = 0;
+};
+
+// `frames` timed frames of `image` through the fast CPU path (after one warm-up, which starts
+// its threads), each on a fresh copy made outside the timed part: it maps in place.
+CpuTimes time_cpu_frames(const tonemap::Image& image, const tonemap::ToneMapParams& params,
+                         const tonemap::cpu::Options& options, int frames) {
+  CpuTimes t;
+  std::vector<double> ms;
+  for (int f = 0; f <= frames; ++f) {
+    tonemap::Image frame = image;
+    const auto start = std::chrono::steady_clock::now();
+    const tonemap::FrameResult r = tonemap::cpu::tone_map(frame, params, {}, options);
+    const double elapsed =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (f == 0) continue;
+    ms.push_back(elapsed);
+    if (f == frames) {
+      t.last = tonemap::convert_raster<double>(frame);
+      t.zones_run = r.zones_run;
+    }
+  }
+  std::sort(ms.begin(), ms.end());
+  t.ms = ms[ms.size() / 2];
+  return t;
+}
+
+// The fast path's configurations at `zones`: the default (direct blurs, polynomial math), the
+// recursive blurs where they run (from zone kFirstRecursiveZone on), the C library's math.
+std::vector<tonemap::cpu::Options> cpu_configurations(const tonemap::ToneMapParams& params) {
+  using tonemap::cpu::Blur;
+  using tonemap::cpu::Math;
+  std::vector<tonemap::cpu::Options> out(1);
+  if (params.zones > tonemap::cpu::kFirstRecursiveZone)
+    out.push_back({Blur::Recursive, Math::Polynomial});
+  out.push_back({Blur::Direct, Math::Libm});
+  return out;
+}
+
 // Marks the rows of one image and size that no other row beats in both time and error.
 void mark_pareto(std::vector<Row>& rows, size_t first, size_t last) {
   for (size_t i = first; i < last; ++i) {
@@ -82,8 +136,8 @@ void mark_pareto(std::vector<Row>& rows, size_t first, size_t last) {
     for (size_t j = first; j < last && !dominated; ++j) {
       const Row& a = rows[j];
       const Row& b = rows[i];
-      dominated = j != i && a.gpu_ms <= b.gpu_ms && a.error.rms_percent <= b.error.rms_percent &&
-                  (a.gpu_ms < b.gpu_ms || a.error.rms_percent < b.error.rms_percent);
+      dominated = j != i && a.ms <= b.ms && a.error.rms_percent <= b.error.rms_percent &&
+                  (a.ms < b.ms || a.error.rms_percent < b.error.rms_percent);
     }
     rows[i].pareto = !dominated;
   }
@@ -101,7 +155,7 @@ void write_plots(const std::vector<Row>& rows, const ReportArgs& args) {
   std::ostringstream script;
   script << "set terminal pngcairo size 960,600 font 'sans,10'\n"
             "set logscale xy\nset format y '%g'\nset grid\nset key outside right top\n"
-            "set xlabel 'GPU time per frame (ms, llvmpipe)'\n"
+            "set xlabel 'time per frame (ms; GPU: llvmpipe; cpu: the fast CPU path)'\n"
             "set ylabel 'RMS error against the 8-zone reference (%)'\n";
   for (const std::string& size : args.sweep.sizes) {
     // Names relative to the output folder, where gnuplot runs: the folder can move.
@@ -116,12 +170,12 @@ void write_plots(const std::vector<Row>& rows, const ReportArgs& args) {
         images.push_back(r.image);
       }
       // The global operator against the 8-zone reference is not exactly 0 even at best.
-      std::fprintf(f, "%.6g %.6g \"%s\" %d\n", r.gpu_ms, std::max(r.error.rms_percent, 1e-6),
+      std::fprintf(f, "%.6g %.6g \"%s\" %d\n", r.ms, std::max(r.error.rms_percent, 1e-6),
                    r.label().c_str(), r.pareto ? 1 : 0);
     }
     std::fclose(f);
     script << "set output 'error_vs_time_" << size
-           << ".png'\nset title 'hdrshim pipeline: error against run time, " << size
+           << ".png'\nset title 'hdrshim: error against run time, " << size
            << " (lines: Pareto fronts)'\nplot ";
     for (size_t i = 0; i < images.size(); ++i) {
       script << (i ? ", " : "") << "'" << data << "' index " << i << " using 1:2 with points pt "
@@ -176,15 +230,37 @@ int run_report(const ReportArgs& args) {
             r.zones = zones_text;
             r.zones_run = t.zones_run;
             r.display_match = display_match(truth, t.last);
+            r.backend = "gpu";
             r.blur = zones == 0 ? "-" : blur;
             r.precision = precision;
-            r.gpu_ms = t.total_ms;
+            r.math = "-";
+            r.ms = t.total_ms;
             r.error = tonemap::compare(truth, t.last, {});
             r.own_rms_percent = tonemap::compare(own, t.last, {}).rms_percent;
             rows.push_back(r);
-            std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.gpu_ms, 2)
+            std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.ms, 2)
                       << " ms, RMS " << fixed(r.error.rms_percent, 4) << " %\n";
           }
+        }
+        for (const tonemap::cpu::Options& options : cpu_configurations(params)) {
+          const CpuTimes t = time_cpu_frames(image, params, options, args.sweep.frames);
+          Row r;
+          r.image = name;
+          r.width = w;
+          r.height = h;
+          r.zones = zones_text;
+          r.zones_run = t.zones_run;
+          r.display_match = display_match(truth, t.last);
+          r.backend = "cpu";
+          r.blur = zones == 0 ? "-" : tonemap::cpu::blur_name(options.blur);
+          r.precision = "fp32";
+          r.math = tonemap::cpu::math_name(options.math);
+          r.ms = t.ms;
+          r.error = tonemap::compare(truth, t.last, {});
+          r.own_rms_percent = tonemap::compare(own, t.last, {}).rms_percent;
+          rows.push_back(r);
+          std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.ms, 2)
+                    << " ms, RMS " << fixed(r.error.rms_percent, 4) << " %\n";
         }
       }
       mark_pareto(rows, first, rows.size());
@@ -192,23 +268,25 @@ int run_report(const ReportArgs& args) {
   }
 
   std::ostringstream csv, md;
-  csv << "image,width,height,zones,blur,precision,gpu_ms,rms_percent,mean_percent,max_abs,"
-         "psnr_db,own_rms_percent,pareto,zones_run,display_match_percent\n";
+  csv << "image,width,height,zones,backend,blur,precision,math,ms,rms_percent,mean_percent,"
+         "max_abs,psnr_db,own_rms_percent,pareto,zones_run,display_match_percent\n";
   nlohmann::json json = nlohmann::json::array();
   for (const Row& r : rows) {
-    csv << r.image << ',' << r.width << ',' << r.height << ',' << r.zones << ',' << r.blur << ','
-        << r.precision << ',' << r.gpu_ms << ',' << r.error.rms_percent << ','
-        << r.error.mean_percent << ',' << r.error.max_abs << ',' << r.error.psnr_db << ','
-        << r.own_rms_percent << ',' << (r.pareto ? 1 : 0) << ',' << r.zones_run << ','
-        << 100 * r.display_match << '\n';
+    csv << r.image << ',' << r.width << ',' << r.height << ',' << r.zones << ',' << r.backend << ','
+        << r.blur << ',' << r.precision << ',' << r.math << ',' << r.ms << ','
+        << r.error.rms_percent << ',' << r.error.mean_percent << ',' << r.error.max_abs << ','
+        << r.error.psnr_db << ',' << r.own_rms_percent << ',' << (r.pareto ? 1 : 0) << ','
+        << r.zones_run << ',' << 100 * r.display_match << '\n';
     json.push_back(
         {{"image", r.image},
          {"width", r.width},
          {"height", r.height},
          {"zones", r.zones == "auto" ? nlohmann::json("auto") : nlohmann::json(std::stoi(r.zones))},
+         {"backend", r.backend},
          {"blur", r.blur},
          {"precision", r.precision},
-         {"gpu_ms", r.gpu_ms},
+         {"math", r.math},
+         {"ms", r.ms},
          {"rms_percent", r.error.rms_percent},
          {"mean_percent", r.error.mean_percent},
          {"max_abs", r.error.max_abs},
@@ -221,9 +299,12 @@ int run_report(const ReportArgs& args) {
   md << "# Error against run time\n\nGenerated by `hdrtm report`. Errors are of the final "
         "linear image against the double-precision reference with 8 zones (RMS and mean: Eq. 7 "
         "and 8; PSNR of the 8-bit encodings); *own* is against the reference with the same "
-        "zones (the GPU's own approximation error). GPU time: timer queries, median of "
+        "zones (the configuration's own approximation error). Time: the median of "
      << args.sweep.frames
-     << " frames, of whatever GL implementation ran it (docs/report: llvmpipe, 2 CPU cores). "
+     << " frames; GPU rows by timer queries, of whatever GL implementation ran it (docs/report: "
+        "llvmpipe, 2 CPU cores), *cpu* rows (the fast CPU path, hdrtm map's default; *rec*: "
+        "recursive blurs from zone 5 on, *libm*: the C library's pow and log) by the wall clock "
+        "of the tone mapping alone, on the same 2 cores. "
         "★: on the image's Pareto front (no configuration both faster and more accurate). "
         "*run*: the scales computed (auto: as many as some pixel needed). *≤1 code*: pixels "
         "whose 8-bit display is within one code (1/255) of the reference's in every channel.\n";
@@ -234,11 +315,11 @@ int run_report(const ReportArgs& args) {
     if (key != current) {
       current = key;
       md << "\n## " << key
-         << "\n\n| configuration | run | GPU ms | RMS % | mean % | max abs | PSNR dB | own RMS % | "
+         << "\n\n| configuration | run | ms | RMS % | mean % | max abs | PSNR dB | own RMS % | "
             "≤1 code % | |\n"
             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
     }
-    md << "| " << r.label() << " | " << r.zones_run << " | " << fixed(r.gpu_ms, 2) << " | "
+    md << "| " << r.label() << " | " << r.zones_run << " | " << fixed(r.ms, 2) << " | "
        << fixed(r.error.rms_percent, 4) << " | " << fixed(r.error.mean_percent, 4) << " | "
        << fixed(r.error.max_abs, 4) << " | " << fixed(r.error.psnr_db, 1) << " | "
        << fixed(r.own_rms_percent, 4) << " | " << fixed(100 * r.display_match, 3) << " | "
@@ -257,7 +338,9 @@ int run_report(const ReportArgs& args) {
 Action add_report_command(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "report", "Error against GPU run time for every configuration, with Pareto fronts and plots");
+      "report",
+      "Error against run time for every GPU and fast-CPU configuration, with Pareto fronts and "
+      "plots");
   cmd->add_option("images", args->images, "HDR images (EXR, HDR, PFM, TIFF)")
       ->required()
       ->check(CLI::ExistingFile);
