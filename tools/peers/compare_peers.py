@@ -10,12 +10,18 @@ return an all-NaN image when any pixel's luminance is negative). Agreement is me
   - pfstmo and Luminance HDR local (phi 8, 8 scales 1..43) against `--zones 8 --saturation 1`,
     away from the borders;
   - Luminance HDR's output is clipped to [0, 1], so those comparisons clip both sides.
-Writes OUT/results.json and prints a Markdown table.
+Run time is of whole processes on the cleaned OpenEXR file, as a user runs them: `hdrtm map
+IN.exr -o OUT --zones 8` (its default back end, the fast CPU path, and `--backend
+reference`) against `pfsin IN.exr | pfstmo_reinhard02 --scales ... | pfsout OUT`, for .png,
+.exr and .pfm outputs, and the same for the global operator (.png); every command once per
+round, the rounds interleaved, the median of --repeats rounds.
+Writes OUT/results.json and prints Markdown tables.
 """
 import argparse
 import json
 import os
 import shutil
+import statistics
 import struct
 import subprocess
 import sys
@@ -37,6 +43,41 @@ def run(cmd, env=None, shell=False):
 
 def best_of(repeats, cmd, **kw):
     return min(run(cmd, **kw)[0] for _ in range(repeats)) * 1000.0
+
+
+# The whole-process timings: name -> (command, output extension), {in} the cleaned .exr and
+# {out} the output file without its extension.
+LOCAL_OUTPUTS = ("png", "exr", "pfm")
+GLOBAL_FLAGS = ["--zones", "0", "--white", "max", "--saturation", "1"]
+
+
+def timed_commands(hdrtm, d):
+    src = os.path.join(d, "clamped.exr")
+    out = lambda name, ext: os.path.join(d, f"t_{name}.{ext}")
+    pfs = lambda tmo, dst: {"cmd": sh("pfsin", src) + " | " + sh("pfstmo_reinhard02", *tmo) + " | " + sh("pfsout", dst),
+                            "shell": True}
+    hd = lambda dst, *flags: {"cmd": [hdrtm, "map", src, "-o", dst, *flags], "shell": False}
+    commands = {}
+    for ext in LOCAL_OUTPUTS:
+        commands[f"pfstmo_local_{ext}"] = pfs(PFSTMO_LOCAL, out("pfstmo_local", ext))
+        commands[f"hdrtm_local_{ext}"] = hd(out("hdrtm_local", ext), "--zones", "8")
+        commands[f"reference_local_{ext}"] = hd(out("reference_local", ext), "--zones", "8", "--backend", "reference")
+    commands["pfstmo_global_png"] = pfs([], out("pfstmo_global", "png"))
+    commands["hdrtm_global_png"] = hd(out("hdrtm_global", "png"), *GLOBAL_FLAGS)
+    commands["reference_global_png"] = hd(out("reference_global", "png"), *GLOBAL_FLAGS, "--backend", "reference")
+    return commands
+
+
+def whole_process_times(hdrtm, dirs, repeats):
+    """Median wall time, ms, of every timed command of every image: each round runs every
+    command of every image once, so load that changes over the run touches all alike."""
+    commands = {d: timed_commands(hdrtm, d) for d in dirs}
+    samples = {d: {name: [] for name in c} for d, c in commands.items()}
+    for _ in range(repeats):
+        for d, c in commands.items():
+            for name, spec in c.items():
+                samples[d][name].append(run(spec["cmd"], shell=spec["shell"])[0] * 1000.0)
+    return {d: {name: statistics.median(v) for name, v in s.items()} for d, s in samples.items()}
 
 
 def compare(hdrtm, ref, test, out_json, *flags):
@@ -76,19 +117,24 @@ def peer_image(hdrtm, path, out, repeats, border):
     pfs_local = (sh("pfsin", f("clamped.pfm")) + " | " + sh("pfstmo_reinhard02", *PFSTMO_LOCAL) + " | " +
                  sh("pfsout", f("pfstmo_local.pfm")))
     pfs_io = sh("pfsin", f("clamped.pfm")) + " | " + sh("pfsout", f("pfs_io.pfm"))
-    result["pfstmo_global_ms"] = best_of(repeats, pfs_global, shell=True)
-    result["pfstmo_local_ms"] = best_of(repeats, pfs_local, shell=True)
+    run(pfs_global, shell=True)
+    run(pfs_local, shell=True)
     result["pfs_io_ms"] = best_of(repeats, pfs_io, shell=True)
 
-    # hdrtm, same settings; time_ms is the tone mapping alone, *_wall_ms the whole command.
-    global_flags = ["--zones", "0", "--white", "max", "--saturation", "1"]
+    # hdrtm, same settings (the fast default); time_ms is the tone mapping alone, without file
+    # I/O: the median of the repeats, of the fast path and of the reference.
     local_flags = ["--zones", "8", "--saturation", "1"]
-    g = map_json(hdrtm, f("clamped.pfm"), f("hdrtm_global.pfm"), f("hdrtm_global.json"), *global_flags)
+    g = map_json(hdrtm, f("clamped.pfm"), f("hdrtm_global.pfm"), f("hdrtm_global.json"), *GLOBAL_FLAGS)
     l = map_json(hdrtm, f("clamped.pfm"), f("hdrtm_local.pfm"), f("hdrtm_local.json"), *local_flags)
-    result["hdrtm_global_ms"] = min([g["time_ms"]] + [map_json(hdrtm, f("clamped.pfm"), f("hdrtm_global.pfm"), f("t.json"), *global_flags)["time_ms"] for _ in range(repeats - 1)])
-    result["hdrtm_local_ms"] = min([l["time_ms"]] + [map_json(hdrtm, f("clamped.pfm"), f("hdrtm_local.pfm"), f("t.json"), *local_flags)["time_ms"] for _ in range(repeats - 1)])
-    result["hdrtm_global_wall_ms"] = best_of(repeats, [hdrtm, "map", f("clamped.pfm"), "-o", f("w.pfm"), *global_flags])
-    result["hdrtm_local_wall_ms"] = best_of(repeats, [hdrtm, "map", f("clamped.pfm"), "-o", f("w.pfm"), *local_flags])
+    operator_ms = lambda first, flags: statistics.median(
+        [first] + [map_json(hdrtm, f("clamped.pfm"), f("t.pfm"), f("t.json"), *flags)["time_ms"] for _ in range(repeats - 1)])
+    result["hdrtm_global_ms"] = operator_ms(g["time_ms"], GLOBAL_FLAGS)
+    result["hdrtm_local_ms"] = operator_ms(l["time_ms"], local_flags)
+    ref_flags = lambda flags: [*flags, "--backend", "reference"]
+    result["reference_global_ms"] = operator_ms(
+        map_json(hdrtm, f("clamped.pfm"), f("t.pfm"), f("t.json"), *ref_flags(GLOBAL_FLAGS))["time_ms"], ref_flags(GLOBAL_FLAGS))
+    result["reference_local_ms"] = operator_ms(
+        map_json(hdrtm, f("clamped.pfm"), f("t.pfm"), f("t.json"), *ref_flags(local_flags))["time_ms"], ref_flags(local_flags))
     result["hdrtm_local_zone_counts"] = l["frames"][0].get("zone_counts")
 
     # pfstmo on the raw image (negative pixels present): how much of its output is NaN.
@@ -172,15 +218,28 @@ def table(results):
         for r in results:
             out.append(f"| {r['image']} | {pct(r['lhdr_global'])} | {loc(r['lhdr_local'])} | {loc(r['lhdr_local_vs_global'])} "
                        f"| {loc(r['lhdr_vs_pfstmo_local'])} | {loc(r['lhdr_local_repeat'])} |")
-    out += ["", "Run time, ms (best of the repeats; operator = hdrtm's own time_ms without file I/O, "
-            "command = the whole process with reading and writing):", "",
-            "| image | hdrtm global: operator / command | pfstmo global: command (pfs I/O alone) | "
-            "hdrtm 8 zones: operator / command | pfstmo local: command | Luminance HDR global / local: command |",
-            "| --- | --- | --- | --- | --- | --- |"]
+    w = lambda r, name: r["wall_ms"][name]
+    out += ["", "Whole process, ms (median of the interleaved rounds; fast = `hdrtm map` as it runs by default, "
+            "reference = `--backend reference`; pfstmo = pfsin | pfstmo_reinhard02 | pfsout; all read the cleaned .exr; "
+            "ratio = pfstmo's time / hdrtm's):", "",
+            "| image | output | pfstmo local | hdrtm 8 zones, fast | hdrtm 8 zones, reference | ratio fast | ratio reference |",
+            "| --- | --- | --- | --- | --- | --- | --- |"]
+    for r in results:
+        for ext in LOCAL_OUTPUTS:
+            p, fa, re = w(r, f"pfstmo_local_{ext}"), w(r, f"hdrtm_local_{ext}"), w(r, f"reference_local_{ext}")
+            out.append(f"| {r['image']} | .{ext} | {p:.0f} | {fa:.0f} | {re:.0f} | {p / fa:.1f} | {p / re:.1f} |")
+    out += ["", "| image | pfstmo global .png | hdrtm global .png, fast | reference | ratio fast | ratio reference | "
+            "pfs I/O alone (.pfm in and out) | Luminance HDR global / local |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in results:
         lhdr = f"{r['lhdr_global_ms']:.0f} / {r['lhdr_local_ms']:.0f}" if "lhdr_global_ms" in r else "n/a"
-        out.append(f"| {r['image']} | {r['hdrtm_global_ms']:.0f} / {r['hdrtm_global_wall_ms']:.0f} | {r['pfstmo_global_ms']:.0f} ({r['pfs_io_ms']:.0f}) "
-                   f"| {r['hdrtm_local_ms']:.0f} / {r['hdrtm_local_wall_ms']:.0f} | {r['pfstmo_local_ms']:.0f} | {lhdr} |")
+        p, fa, re = w(r, "pfstmo_global_png"), w(r, "hdrtm_global_png"), w(r, "reference_global_png")
+        out.append(f"| {r['image']} | {p:.0f} | {fa:.0f} | {re:.0f} | {p / fa:.1f} | {p / re:.1f} | {r['pfs_io_ms']:.0f} | {lhdr} |")
+    out += ["", "hdrtm's own time_ms (tone mapping without file I/O, .pfm input, median of the repeats), ms:", "",
+            "| image | global: fast / reference | 8 zones: fast / reference |", "| --- | --- | --- |"]
+    for r in results:
+        out.append(f"| {r['image']} | {r['hdrtm_global_ms']:.0f} / {r['reference_global_ms']:.0f} "
+                   f"| {r['hdrtm_local_ms']:.0f} / {r['reference_local_ms']:.0f} |")
     return "\n".join(out)
 
 
@@ -189,7 +248,7 @@ def main():
     p.add_argument("images", nargs="+")
     p.add_argument("--hdrtm", required=True, help="path of the hdrtm binary")
     p.add_argument("--out", required=True, help="folder for the outputs and results.json")
-    p.add_argument("--repeats", type=int, default=3, help="timing runs; the best is kept")
+    p.add_argument("--repeats", type=int, default=3, help="timing rounds; the median is kept")
     p.add_argument("--border", type=int, default=128,
                    help="pixels left out at each edge for local operators (the peers' pyramid pads to 2^7 px)")
     a = p.parse_args()
@@ -198,6 +257,9 @@ def main():
             sys.exit(f"compare_peers: {tool} not found (Debian packages pfstools, pfstmo)")
     os.makedirs(a.out, exist_ok=True)
     results = [peer_image(a.hdrtm, img, a.out, a.repeats, a.border) for img in a.images]
+    dirs = [os.path.join(a.out, r["image"]) for r in results]
+    for r, times in zip(results, whole_process_times(a.hdrtm, dirs, a.repeats).values()):
+        r["wall_ms"] = times
     probe = constant_probe(a.hdrtm, a.out)
     with open(os.path.join(a.out, "results.json"), "w") as f:
         json.dump(results, f, indent=2)
