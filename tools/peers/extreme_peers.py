@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""The extreme inputs of docs/stability.md through hdrtm (reference and GPU) and two peers:
+"""The extreme inputs of docs/stability.md through hdrtm (its fast CPU default, the reference
+and the GPU) and two peers:
 pfstmo_reinhard02 (pfstools) and OpenCV's Reinhard operator (cv2.createTonemapReinhard, the
 2005 variant). For each input and tool: the linear output's NaN, infinite and negative samples (undefined
 on a display) and its peak (a display clips values above 1).
@@ -21,6 +22,12 @@ try:
     import cv2
 except ImportError:  # pragma: no cover - reported in the table
     cv2 = None
+
+
+# hdrtm's columns: the fast CPU path (the default), global and 8 zones, the reference, the GPU.
+HDRTM_TOOLS = (("hdrtm", ""), ("hdrtm 8 zones", "--zones 8"), ("hdrtm reference", "--backend reference"),
+               ("hdrtm reference 8 zones", "--backend reference --zones 8"), ("hdrtm gpu", "--backend gpu"),
+               ("hdrtm gpu 8 zones", "--backend gpu --zones 8"))
 
 
 def cases():
@@ -113,7 +120,7 @@ def main():
         src = os.path.join(work, slug + ".pfm")
         write_pfm(src, img)
         row = {"input": name}
-        for tool, flags in (("hdrtm", ""), ("hdrtm gpu", "--backend gpu"), ("hdrtm gpu 8 zones", "--backend gpu --zones 8")):
+        for tool, flags in HDRTM_TOOLS:
             dst = os.path.join(work, slug + "_" + tool.replace(" ", "_") + ".pfm")
             r = run(f"{shlex.quote(args.hdrtm)} map {shlex.quote(src)} -o {shlex.quote(dst)} {flags}")
             row[tool] = verdict(read_pfm(dst) if r.returncode == 0 else None)
@@ -130,7 +137,8 @@ def main():
                 row["OpenCV Reinhard"] = {"text": "error: " + str(e).splitlines()[-1][:40],
                                           "defined": False, "nan": None}
         rows.append(row)
-    tools = ["hdrtm", "hdrtm gpu", "hdrtm gpu 8 zones", "pfstmo_reinhard02", "OpenCV Reinhard"]
+    ours = [tool for tool, _ in HDRTM_TOOLS]
+    tools = ours + ["pfstmo_reinhard02", "OpenCV Reinhard"]
     print("| input | " + " | ".join(tools) + " |")
     print("| --- |" + " --- |" * len(tools))
     for row in rows:
@@ -140,7 +148,7 @@ def main():
             json.dump(rows, f, indent=2)
     # Ours must be defined (finite, non-negative) on every input; the peers are reported as
     # they are.
-    bad = [r["input"] for r in rows for t in tools[:3] if not r[t]["defined"]]
+    bad = [r["input"] for r in rows for t in ours if not r[t]["defined"]]
     if bad:
         sys.exit("extreme_peers: hdrtm output not defined for: " + ", ".join(sorted(set(bad))))
 
