@@ -39,3 +39,10 @@ if(HDRSHIM_32BIT_BUILT)  # the same programs and shim, 32-bit (cmake/Multilib.cm
 endif()
 gtest_discover_tests(interpose_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED xvfb)
+
+# frame_loop (tools/shim_bench), the program shim_bench.py times: it runs and prints its
+# numbers with and without the shim, and the shim tone-maps every frame of it.
+add_test(NAME frame_loop_smoke
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame_loop_smoke.py
+                 $<TARGET_FILE:frame_loop> $<TARGET_FILE:hdrshim> ${XVFB_STATE}.display)
+set_tests_properties(frame_loop_smoke PROPERTIES FIXTURES_REQUIRED xvfb TIMEOUT 120)

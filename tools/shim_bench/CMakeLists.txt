@@ -1,3 +1,3 @@
 # frame_loop: the GLX program shim_bench.py times with and without the shim.
 add_executable(frame_loop frame_loop.c)
-target_link_libraries(frame_loop PRIVATE OpenGL::GL X11::X11)
+target_link_libraries(frame_loop PRIVATE OpenGL::GL X11::X11 m)
