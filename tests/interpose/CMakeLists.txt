@@ -46,3 +46,10 @@ add_test(NAME frame_loop_smoke
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame_loop_smoke.py
                  $<TARGET_FILE:frame_loop> $<TARGET_FILE:hdrshim> ${XVFB_STATE}.display)
 set_tests_properties(frame_loop_smoke PROPERTIES FIXTURES_REQUIRED xvfb TIMEOUT 120)
+
+# shim_bench.py itself, every section at small sizes in one round (it starts its own Xvfb):
+# it runs and its JSON holds every row the Cost section of docs/shim.md prints.
+add_test(NAME shim_bench_smoke
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/shim_bench_smoke.py
+                 ${PROJECT_SOURCE_DIR}/tools/shim_bench/shim_bench.py ${PROJECT_BINARY_DIR})
+set_tests_properties(shim_bench_smoke PROPERTIES TIMEOUT 300)

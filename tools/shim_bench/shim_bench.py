@@ -1,136 +1,205 @@
 #!/usr/bin/env python3
-"""The shim's cost per frame, measured: frame_loop (a cheap GLX program) runs on an Xvfb
-window with and without libhdrshim.so, at each size and shim configuration, and glmark2's
-scenes run with and without it. The added milliseconds per frame are also given in copies:
-the median time of one full-screen RGBA16F -> window blit that frame_loop measures in the
-run without the shim. Prints a Markdown table; --json writes the numbers.
+"""What the shim costs a frame, measured honestly on any driver (docs/shim.md, "Cost").
 
-  shim_bench.py --build build [--sizes 1280x720 1920x1080] [--json out.json]
+frame_loop (a GLX program whose frame is one full-screen pass of radiance and a swap) runs on
+an Xvfb window with and without libhdrshim.so; the shim's added milliseconds per frame are
+given in copies, the unit of tonemap/frame_bench.hpp that frame_loop measures interleaved with
+its frames, and beside the pipeline alone (hdrtm bench, in its own copies) on the same pixels.
+Sections (the tables printed, in Markdown):
+
+  cost     --sizes x {global, zones auto on a flat frame, 8 zones pyramid, 8 zones exact} x
+           {the input a GLX program gets (sRGB-encoded), linear; the 8-zone rows sRGB only}
+  where    global: the shim's time beyond the pipeline, taken apart (the program's draw into
+           the float framebuffer, the frame boundary, context switches, the hooks, dither, an
+           MSAA resolve)
+  fps      glmark2 scenes and frame_loop with and without the shim at --fps-sizes: frame-rate
+           ratios
+  scaling  global and 8 pyramid zones at --scaling-sizes: linear in pixels?
+
+All sections run in one loop of --rounds rounds, so that a change of the machine's load falls
+on every row alike; within a round, the runs with and without the shim and the pipeline alone
+are next to each other. Tables give medians over the rounds. The 8-zone configurations (over
+a hundred copies, no target) run in the first --heavy-rounds rounds only: they are most of the
+time. Every frame_loop run under the shim is checked to have been tone-mapped.
+
+  shim_bench.py --build build [--sections cost where fps scaling] [--rounds 3] [--json FILE]
 """
 import argparse
-import glob
 import json
 import os
-import re
-import subprocess
 import sys
-import tempfile
 
-CONFIGS = [  # name, environment, frames
-    ("global (zones 0)", {"HDRSHIM_ZONES": "0"}, 20),
-    # frame_loop's frame is one flat colour: every block settled, the local operator left out.
-    ("zones auto (flat frame)", {"HDRSHIM_ZONES": "auto", "HDRSHIM_BLUR": "pyramid"}, 20),
-    ("8 zones, pyramid", {"HDRSHIM_ZONES": "8", "HDRSHIM_BLUR": "pyramid"}, 6),
-    ("8 zones, exact", {"HDRSHIM_ZONES": "8", "HDRSHIM_BLUR": "exact"}, 4),
-]
-GLMARK2_SCENES = ["build:duration=2", "shading:shading=phong:duration=2", "texture:duration=2"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from runs import Build, frame_loop, glmark2_fps, pipeline_alone, start_xvfb  # noqa: E402
+from tables import (GLMARK2_SCENES, CONFIGS, GLOBAL, INPUTS, PYRAMID, cost_table,  # noqa: E402
+                    fps_table, in_copies, scaling_table, targets, where_table)
+
+PLAIN_FRAMES = 15  # frame_loop's timed frames without the shim
+GLMARK2_SECONDS = 2
 
 
-def start_xvfb():
-    read, write = os.pipe()
-    server = subprocess.Popen(
-        ["Xvfb", "-displayfd", str(write), "-screen", "0", "2048x1200x24", "-nolisten", "tcp"],
-        pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(write)
-    with os.fdopen(read) as f:
-        display = f.readline().strip()
-    if not display:
-        sys.exit("shim_bench: Xvfb did not start")
-    return server, ":" + display
+def progress(message):
+    print(f"shim_bench: {message}", file=sys.stderr, flush=True)
 
 
-def shim_path(build):
-    """build/$LIB/libhdrshim.so where the build has the multiarch layout, else build/lib/
-    (cmake/Multilib.cmake)."""
-    if glob.glob(os.path.join(build, "lib", "*-linux-gnu*", "libhdrshim.so")):
-        return os.path.join(build, "$LIB", "libhdrshim.so")
-    return os.path.join(build, "lib", "libhdrshim.so")
+def cost_pairs(size, args, heavy):
+    """The (configuration, input) pairs timed at `size` in a round: what the sections ask for
+    there, the 8-zone ones only in a heavy round."""
+    pairs = []
+    if "cost" in args.sections and size in args.sizes:
+        pairs += [(c, i) for c in CONFIGS for i in (INPUTS if not c.heavy else INPUTS[:1])]
+    if "fps" in args.sections and size in args.fps_sizes:
+        pairs += [(c, INPUTS[0]) for c in CONFIGS]
+    if "scaling" in args.sections and size in args.scaling_sizes:
+        pairs += [(GLOBAL, INPUTS[0]), (PYRAMID, INPUTS[0])]
+    unique = []
+    for p in pairs:
+        if p not in unique and (heavy or not p[0].heavy):
+            unique.append(p)
+    return unique
 
 
-def run(command, env):
-    result = subprocess.run(command, env=env, capture_output=True, text=True, timeout=1800)
-    if result.returncode != 0:
-        sys.exit(f"shim_bench: {' '.join(command)} failed:\n{result.stdout}{result.stderr}")
-    return result.stdout
+def measure_cost(build, display, size, pairs, samples):
+    """One round at one size: frame_loop without the shim (each scene the pairs need), then each
+    pair with the shim and the pipeline alone. Returns the round's runs by key."""
+    runs = {}
+    for scene in dict.fromkeys(c.scene for c, _ in pairs):
+        runs[("plain", scene)] = frame_loop(build, display, size, PLAIN_FRAMES, scene=scene)
+    for config, (label, input_env, bench_input) in pairs:
+        shim = frame_loop(build, display, size, config.frames, {**config.env_dict, **dict(input_env)},
+                          scene=config.scene)
+        alone = pipeline_alone(build, size, config.bench_frames, config.bench_args, bench_input)
+        plain = runs[("plain", config.scene)]
+        runs[(config.name, label)] = (shim, alone)
+        added, copy, copies = in_copies(plain, shim)
+        samples.setdefault((size, config.name, label), []).append({
+            "without_ms": plain["frame_ms"], "with_ms": shim["frame_ms"], "added_ms": added,
+            "copy_ms": copy, "copies": copies, "fps_ratio": plain["frame_ms"] / shim["frame_ms"],
+            "alone_ms": alone["frame_ms"], "alone_copy_ms": alone["copy_ms"],
+            "alone_copies": alone["copies"], "beyond_ms": added - alone["frame_ms"]})
+    return runs
 
 
-def median(values):
-    values = sorted(values)
-    return values[len(values) // 2] if values else float("nan")
+def measure_where(build, display, size, runs, samples):
+    """The global operator's added time at `size`, taken apart: each part a difference of two
+    runs of this round (the plain and global runs of the cost section where it ran them)."""
+    env, n = GLOBAL.env_dict, GLOBAL.frames
+
+    def run(shim_env=None, **kw):
+        return frame_loop(build, display, size, n, shim_env, **kw)
+
+    plain = runs.get(("plain", "hdr")) or run()
+    shim, alone = runs.get((GLOBAL.name, INPUTS[0][0])) or (
+        run(env), pipeline_alone(build, size, GLOBAL.bench_frames, GLOBAL.bench_args, "srgb"))
+    no_dither = run({**env, "HDRSHIM_DITHER": "0"})
+    off = run({**env, "HDRSHIM": "0"})
+    plain_split, shim_split = run(split=True), run(env, split=True)
+    plain_msaa, shim_msaa = run(samples=4), run(env, samples=4)
+    added, copy, copies = in_copies(plain, shim)
+    samples.setdefault(size, []).append({
+        "added_ms": added, "copy_ms": copy, "copies": copies, "alone_ms": alone["frame_ms"],
+        "beyond_ms": added - alone["frame_ms"],
+        "beyond_copies": (added - alone["frame_ms"]) / copy,
+        "draw_ms": shim_split["draw_ms"] - plain_split["draw_ms"],
+        "boundary_beyond_ms": shim_split["swap_ms"] - plain_split["swap_ms"] - alone["frame_ms"],
+        "hooks_ms": off["frame_ms"] - plain["frame_ms"],
+        "dither_ms": shim["frame_ms"] - no_dither["frame_ms"],
+        "resolve_ms": (shim_msaa["frame_ms"] - plain_msaa["frame_ms"]) - added})
 
 
-def frame_loop(build, display, size, frames, shim_env, statistics=False):
-    """frame_loop's numbers; with `statistics`, the shim's median context-switch cost instead
-    (statistics turn on GPU timer queries, which wait: they are not timed together)."""
-    env = dict(os.environ, DISPLAY=display)
-    with tempfile.TemporaryDirectory() as tmp:
-        stats = os.path.join(tmp, "stats.jsonl")
-        if shim_env is not None:
-            env.update(shim_env, LD_PRELOAD=shim_path(build),
-                       HDRSHIM_DT="0.016")
-            if statistics:
-                env["HDRSHIM_STATS"] = stats
-        w, h = size.split("x")
-        out = run([os.path.join(build, "tools", "shim_bench", "frame_loop"), w, h, str(frames)], env)
-        if statistics:
-            lines = [json.loads(l) for l in open(stats)][2:]  # the first frames compile shaders
-            return median([l["cpu_ms"]["switch_to_private"] + l["cpu_ms"]["switch_back"]
-                           for l in lines])
-        return json.loads(out.strip().splitlines()[-1])
+def context_switch_ms(build, display, size):
+    """The shim's context switches per frame by its own clock (cpu_ms), the median over the
+    frames after the first three (shaders compile, auto paths time trials). Its own run:
+    statistics turn on per-stage timing, which finishes each stage."""
+    stats = frame_loop(build, display, size, 8, GLOBAL.env_dict, stats=True)["stats"]
+    values = sorted(s["cpu_ms"]["switch_to_private"] + s["cpu_ms"]["switch_back"]
+                    for s in stats[3:])
+    return values[len(values) // 2]
 
 
-def glmark2_fps(display, shim, build):
-    env = dict(os.environ, DISPLAY=display)
-    if shim:
-        env["LD_PRELOAD"] = shim_path(build)
-    command = ["glmark2", "-s", "640x360"]
+def measure_fps(build, display, size, samples):
     for scene in GLMARK2_SCENES:
-        command += ["-b", scene]
-    out = run(command, env)
-    return [float(x) for x in re.findall(r"FPS: (\d+)", out)]
+        benchmark = f"{scene}:duration={GLMARK2_SECONDS}"
+        without = glmark2_fps(build, display, size, benchmark)
+        with_shim = glmark2_fps(build, display, size, benchmark, GLOBAL.env_dict)
+        samples.setdefault((f"glmark2 {scene}", size), []).append(
+            {"fps_without": without, "fps_with": with_shim, "ratio": with_shim / without})
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build", default="build", help="the build tree")
+    parser.add_argument("--sections", nargs="+", default=["cost", "where", "fps", "scaling"],
+                        choices=["cost", "where", "fps", "scaling"])
+    parser.add_argument("--sizes", nargs="+", default=["640x360", "1280x720", "1920x1080"],
+                        help="the cost and where sections' window sizes")
+    parser.add_argument("--fps-sizes", nargs="+", default=["640x360", "1920x1080"])
+    parser.add_argument("--scaling-sizes", nargs="+",
+                        default=["1280x720", "1920x1080", "2560x1440", "3840x2160"])
+    parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds (medians)")
+    parser.add_argument("--heavy-rounds", type=int, default=1,
+                        help="the rounds (the first ones) that time the 8-zone configurations")
+    parser.add_argument("--json", help="write every number here")
+    args = parser.parse_args()
+    if args.rounds < 1 or not 0 <= args.heavy_rounds <= args.rounds:
+        parser.error("--rounds must be at least 1, --heavy-rounds 0..--rounds")
+    for size in args.sizes + args.fps_sizes + args.scaling_sizes:
+        w, _, h = size.partition("x")
+        if not (w.isdigit() and h.isdigit() and 0 < int(w) <= 16384 and 0 < int(h) <= 16384):
+            parser.error(f"a size is WxH, sides 1..16384: {size}")
+    if "scaling" in args.sections and len(set(args.scaling_sizes)) < 2:
+        parser.error("the scaling section needs two sizes at least")
+    return args
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--build", default="build")
-    parser.add_argument("--sizes", nargs="+", default=["1280x720", "1920x1080"])
-    parser.add_argument("--json")
-    parser.add_argument("--no-glmark2", action="store_true")
-    args = parser.parse_args()
-    server, display = start_xvfb()
+    args = parse_arguments()
+    build = Build(args.build)
+    sizes = list(dict.fromkeys(args.sizes + args.fps_sizes + args.scaling_sizes))
+    server, display = start_xvfb(max(int(s.split("x")[0]) for s in sizes),
+                                 max(int(s.split("x")[1]) for s in sizes))
+    load_start = os.getloadavg()
+    cost, where, fps = {}, {}, {}
     try:
-        rows = []
-        for size in args.sizes:
-            plain = frame_loop(args.build, display, size, 30, None)
-            for name, env, frames in CONFIGS:
-                shim = frame_loop(args.build, display, size, frames, env)
-                shim["switch_ms"] = frame_loop(args.build, display, size, 6, env, statistics=True)
-                added = shim["frame_ms"] - plain["frame_ms"]
-                rows.append({"size": size, "config": name, "plain_frame_ms": plain["frame_ms"],
-                             "shim_frame_ms": shim["frame_ms"], "added_ms": added,
-                             "copy_ms": plain["copy_ms"], "copies": added / plain["copy_ms"],
-                             "switch_ms": shim["switch_ms"]})
-        glmark2 = []
-        if not args.no_glmark2:
-            without, with_shim = glmark2_fps(display, False, args.build), glmark2_fps(display, True, args.build)
-            for scene, a, b in zip(GLMARK2_SCENES, without, with_shim):
-                glmark2.append({"scene": scene, "fps_without": a, "fps_with": b, "ratio": b / a})
+        for r in range(args.rounds):
+            for size in sizes:
+                progress(f"round {r + 1}/{args.rounds}, {size}")
+                pairs = cost_pairs(size, args, heavy=r < args.heavy_rounds)
+                runs = measure_cost(build, display, size, pairs, cost)
+                if "where" in args.sections and size in args.sizes:
+                    measure_where(build, display, size, runs, where)
+                if "fps" in args.sections and size in args.fps_sizes:
+                    measure_fps(build, display, size, fps)
+        switches = {size: context_switch_ms(build, display, size) for size in args.sizes} \
+            if "where" in args.sections else {}
     finally:
         server.terminate()
-    print("| size | shim | frame without (ms) | frame with (ms) | added (ms) | copy (ms) | added in copies | context switches (ms) |")
-    print("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
-    for r in rows:
-        print(f"| {r['size']} | {r['config']} | {r['plain_frame_ms']:.2f} | {r['shim_frame_ms']:.2f} | "
-              f"{r['added_ms']:.2f} | {r['copy_ms']:.3f} | {r['copies']:.1f} | {r['switch_ms']:.3f} |")
-    if glmark2:
+        server.wait()
+    load_end = os.getloadavg()
+
+    command = " ".join(["python3", "tools/shim_bench/shim_bench.py"] + sys.argv[1:])
+    print(f"`{command}`: "
+          f"{args.rounds} rounds ({args.heavy_rounds} for the 8-zone rows), load average "
+          f"{load_start[0]:.2f} at the start, {load_end[0]:.2f} at the end.")
+    result = {"rounds": args.rounds, "heavy_rounds": args.heavy_rounds,
+              "load_average": [load_start, load_end]}
+    if "cost" in args.sections:
+        print("\n#### Added inside the shim, and the pipeline alone\n")
+        result["cost"] = cost_table(cost, args.sizes)
         print()
-        print("| glmark2 scene (640x360) | FPS without | FPS with | ratio |")
-        print("| --- | ---: | ---: | ---: |")
-        for g in glmark2:
-            print(f"| {g['scene']} | {g['fps_without']:.0f} | {g['fps_with']:.0f} | {g['ratio']:.2f} |")
+        result["targets"] = targets(result["cost"])
+    if "where" in args.sections:
+        print("\n#### Where the global operator's time goes, beyond the pipeline\n")
+        result["where"] = where_table(where, switches)
+    if "fps" in args.sections:
+        print("\n#### Frame rates with and without the shim\n")
+        result["fps"] = fps_table(fps, cost, args.fps_sizes)
+    if "scaling" in args.sections:
+        print("\n#### Cost against size\n")
+        result["scaling"] = scaling_table(cost, args.scaling_sizes)
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"frames": rows, "glmark2": glmark2}, f, indent=2)
+            json.dump(result, f, indent=1)
 
 
 if __name__ == "__main__":
