@@ -66,8 +66,8 @@ def measure_cost(build, display, size, pairs, samples):
     for scene in dict.fromkeys(c.scene for c, _ in pairs):
         runs[("plain", scene)] = frame_loop(build, display, size, PLAIN_FRAMES, scene=scene)
     for config, (label, input_env, bench_input) in pairs:
-        shim = frame_loop(build, display, size, config.frames, {**config.env_dict, **dict(input_env)},
-                          scene=config.scene)
+        shim_env = {**config.env_dict, **dict(input_env)}
+        shim = frame_loop(build, display, size, config.frames, shim_env, scene=config.scene)
         alone = pipeline_alone(build, size, config.bench_frames, config.bench_args, bench_input)
         plain = runs[("plain", config.scene)]
         runs[(config.name, label)] = (shim, alone)

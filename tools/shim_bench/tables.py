@@ -22,7 +22,7 @@ class Config:
 ZONE_ARGS = ("--precision", "fp16")  # the shim's default precision
 GLOBAL = Config("global", (("HDRSHIM_ZONES", "0"),), "hdr", 12, 8, ("--zones", "0"))
 PYRAMID = Config("8 zones, pyramid", (("HDRSHIM_ZONES", "8"), ("HDRSHIM_BLUR", "pyramid")), "hdr",
-                 4, 3, ("--zones", "8", "--blur", "pyramid") + ZONE_ARGS, heavy=True)
+                 3, 2, ("--zones", "8", "--blur", "pyramid") + ZONE_ARGS, heavy=True)
 CONFIGS = [
     GLOBAL,
     # A flat frame settles every block: auto leaves the local operator out.
