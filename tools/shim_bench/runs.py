@@ -5,14 +5,9 @@ mapped its window: a shim that fell back to pass-through would time nothing."""
 import json
 import os
 import re
-import statistics
 import subprocess
 import sys
 import tempfile
-
-
-def median(values):
-    return statistics.median(values) if values else float("nan")
 
 
 def fail(message):
