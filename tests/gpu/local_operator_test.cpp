@@ -184,34 +184,22 @@ TEST_P(GpuLocalOperator, Fp16FrameWithinGoodnightsTable2) {
   }
 }
 
-// The pyramid's large scales are an approximation: the frame stays within 1 % RMS of the
-// exact reference on the real images.
-TEST_P(GpuLocalOperator, PyramidFrameWithinOnePercentOfTheExactReference) {
+// The fast blurs are approximations: the pyramid's large scales and the multiscale blur's
+// every scale from zone 4 up at reduced resolution. The frame stays within 1 % RMS of the exact
+// reference on the real images (the multiscale blur's worst, forest, 0.98 %).
+TEST_P(GpuLocalOperator, FastBlursWithinOnePercentOfTheExactReference) {
   tonemap::ToneMapParams params;
   params.zones = 8;
-  for (const char* name : gpu_test::kRealImages) {
-    for (Precision precision : {Precision::Fp32, Precision::Fp16}) {
-      const auto errors = tonemap::gpu::stage_errors(*pipeline_, gpu_test::real_image(name), params,
-                                                     precision, BlurMethod::Pyramid);
-      ASSERT_EQ(errors.size(), 5u);
-      EXPECT_LE(errors.back().error.rms_percent, 1.0) << name;
-      EXPECT_EQ(errors.back().error.skipped, 0u);
-    }
-  }
-}
-
-// The multiscale blurs approximate every scale from zone 4 up at reduced resolution; the frame
-// stays within 1 % RMS of the exact reference on the real images (forest, the worst, 0.98 %).
-TEST_P(GpuLocalOperator, MultiscaleFrameWithinOnePercentOfTheExactReference) {
-  tonemap::ToneMapParams params;
-  params.zones = 8;
-  for (const char* name : gpu_test::kRealImages) {
-    for (Precision precision : {Precision::Fp32, Precision::Fp16}) {
-      const auto errors = tonemap::gpu::stage_errors(*pipeline_, gpu_test::real_image(name), params,
-                                                     precision, BlurMethod::Multiscale);
-      ASSERT_EQ(errors.size(), 5u);
-      EXPECT_LE(errors.back().error.rms_percent, 1.0) << name;
-      EXPECT_EQ(errors.back().error.skipped, 0u);
+  for (const BlurMethod method : {BlurMethod::Pyramid, BlurMethod::Multiscale}) {
+    for (const char* name : gpu_test::kRealImages) {
+      for (Precision precision : {Precision::Fp32, Precision::Fp16}) {
+        const std::string what = std::string(name) + " " + tonemap::gpu::blur_method_name(method);
+        const auto errors = tonemap::gpu::stage_errors(*pipeline_, gpu_test::real_image(name),
+                                                       params, precision, method);
+        ASSERT_EQ(errors.size(), 5u);
+        EXPECT_LE(errors.back().error.rms_percent, 1.0) << what;
+        EXPECT_EQ(errors.back().error.skipped, 0u);
+      }
     }
   }
 }

@@ -15,7 +15,7 @@ import tempfile
 
 SIZES = ["96x64"]
 SCALING_SIZES = ["96x64", "128x96"]
-CONFIGS = ["global", "zones auto, flat frame", "8 zones, pyramid", "8 zones, exact"]
+CONFIGS = ["global", "zones auto, flat frame", "8 zones, multiscale", "8 zones, pyramid"]
 SRGB, LINEAR = "sRGB-encoded (auto)", "linear"
 GLMARK2 = ["build", "texture", "shading:shading=phong", "bump:bump-render=normals"]
 

@@ -14,14 +14,7 @@ SettledBlocks settled_blocks(const Image& image, const FloatPlane& world_luminan
   if (world_luminance.width() != image.width || world_luminance.height() != image.height) {
     throw std::invalid_argument("cpu::settled_blocks: the plane is not the image's size");
   }
-  BlockStatistics b;
-  b.width = (image.width + kSettleBlock - 1) / kSettleBlock;
-  b.height = (image.height + kSettleBlock - 1) / kSettleBlock;
-  const size_t blocks = static_cast<size_t>(b.width) * b.height;
-  b.min_luminance.assign(blocks, std::numeric_limits<double>::infinity());
-  b.max_luminance.assign(blocks, 0.0);
-  b.max_channel.assign(blocks, 0.0);
-  b.max_step.assign(blocks, 0.0);
+  BlockStatistics b = empty_block_statistics(image.width, image.height);
   // One row of blocks a task: no two threads write the same block.
   parallel_rows(b.height, options, [&](int by) {
     const int y1 = std::min(image.height, (by + 1) * kSettleBlock);

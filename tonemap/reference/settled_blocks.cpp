@@ -38,16 +38,21 @@ double kernel_mean_offset(int zones) {
   return most;
 }
 
-SettledBlocks settled_blocks(const Image& image, const Plane& world_luminance, double scale,
-                             double saturation, double tolerance, int radius, double mean_offset) {
+BlockStatistics empty_block_statistics(int image_width, int image_height) {
   BlockStatistics b;
-  b.width = (image.width + kSettleBlock - 1) / kSettleBlock;
-  b.height = (image.height + kSettleBlock - 1) / kSettleBlock;
+  b.width = (image_width + kSettleBlock - 1) / kSettleBlock;
+  b.height = (image_height + kSettleBlock - 1) / kSettleBlock;
   const size_t blocks = static_cast<size_t>(b.width) * b.height;
   b.min_luminance.assign(blocks, std::numeric_limits<double>::infinity());
   b.max_luminance.assign(blocks, 0.0);
   b.max_channel.assign(blocks, 0.0);
   b.max_step.assign(blocks, 0.0);
+  return b;
+}
+
+SettledBlocks settled_blocks(const Image& image, const Plane& world_luminance, double scale,
+                             double saturation, double tolerance, int radius, double mean_offset) {
+  BlockStatistics b = empty_block_statistics(image.width, image.height);
   const std::vector<double>& lw = world_luminance.data;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {

@@ -143,14 +143,16 @@ std::vector<tonemap::cpu::Options> cpu_configurations(const tonemap::ToneMapPara
   return out;
 }
 
-// Marks the rows of one image and size that no other row beats in both time and error.
+// Marks the rows of one image and size that no other row of the same back end beats in both
+// time and error: the GPU's front is the shim's choice, whatever the CPU path does.
 void mark_pareto(std::vector<Row>& rows, size_t first, size_t last) {
   for (size_t i = first; i < last; ++i) {
     bool dominated = false;
     for (size_t j = first; j < last && !dominated; ++j) {
       const Row& a = rows[j];
       const Row& b = rows[i];
-      dominated = j != i && a.ms <= b.ms && a.error.rms_percent <= b.error.rms_percent &&
+      dominated = j != i && a.backend == b.backend && a.ms <= b.ms &&
+                  a.error.rms_percent <= b.error.rms_percent &&
                   (a.ms < b.ms || a.error.rms_percent < b.error.rms_percent);
     }
     rows[i].pareto = !dominated;
@@ -174,8 +176,14 @@ void write_plots(const std::vector<Row>& rows, const ReportArgs& args) {
   for (const std::string& size : args.sweep.sizes) {
     // Names relative to the output folder, where gnuplot runs: the folder can move.
     const std::string data = "error_vs_time_" + size + ".dat";
+    const std::string fronts = "error_vs_time_" + size + "_fronts.dat";
     FILE* f = std::fopen((fs::path(args.out) / data).c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + data);
+    FILE* g = std::fopen((fs::path(args.out) / fronts).c_str(), "w");
+    if (!f || !g) {
+      if (f) std::fclose(f);
+      if (g) std::fclose(g);
+      throw std::runtime_error("cannot write " + data + " or " + fronts);
+    }
     std::vector<std::string> images;
     for (const Row& r : rows) {
       if (std::to_string(r.width) + "x" + std::to_string(r.height) != size) continue;
@@ -187,15 +195,33 @@ void write_plots(const std::vector<Row>& rows, const ReportArgs& args) {
       std::fprintf(f, "%.6g %.6g \"%s\" %d\n", r.ms, std::max(r.error.rms_percent, 1e-6),
                    r.label().c_str(), r.pareto ? 1 : 0);
     }
+    // The fronts: per image (a gnuplot index) one block per back end (a blank line apart, so
+    // that the lines do not join them), in order of time.
+    for (const std::string& image : images) {
+      for (const char* backend : {"gpu", "cpu"}) {
+        std::vector<const Row*> front;
+        for (const Row& r : rows) {
+          if (r.image == image && r.pareto && r.backend == backend &&
+              std::to_string(r.width) + "x" + std::to_string(r.height) == size)
+            front.push_back(&r);
+        }
+        std::sort(front.begin(), front.end(),
+                  [](const Row* a, const Row* b) { return a->ms < b->ms; });
+        for (const Row* r : front)
+          std::fprintf(g, "%.6g %.6g\n", r->ms, std::max(r->error.rms_percent, 1e-6));
+        std::fprintf(g, "\n");
+      }
+      std::fprintf(g, "\n");
+    }
     std::fclose(f);
+    std::fclose(g);
     script << "set output 'error_vs_time_" << size
            << ".png'\nset title 'hdrshim: error against run time, " << size
-           << " (lines: Pareto fronts)'\nplot ";
+           << " (lines: Pareto fronts of the GPU and of the fast CPU path)'\nplot ";
     for (size_t i = 0; i < images.size(); ++i) {
       script << (i ? ", " : "") << "'" << data << "' index " << i << " using 1:2 with points pt "
-             << 7 + i % 5 << " lc " << i + 1 << " title '" << images[i] << "', '" << data
-             << "' index " << i << " using 1:($4 > 0 ? $2 : 1/0) smooth unique with lines lc "
-             << i + 1 << " notitle";
+             << 7 + i % 5 << " lc " << i + 1 << " title '" << images[i] << "', '" << fronts
+             << "' index " << i << " using 1:2 with lines lc " << i + 1 << " notitle";
     }
     script << "\n";
   }
@@ -206,6 +232,28 @@ void write_plots(const std::vector<Row>& rows, const ReportArgs& args) {
     throw std::runtime_error(
         "gnuplot failed on " + args.out +
         "/error_vs_time.gnuplot (is it installed? --no-plots skips the plots)");
+}
+
+// A row's image, size and errors: against the 8-zone reference (`truth`) and the reference
+// with the row's zones (`own`).
+Row measured_row(const std::string& image, int width, int height, const std::string& zones,
+                 int zones_run, const tonemap::ImageD& truth, const tonemap::ImageD& own,
+                 const tonemap::ImageD& result) {
+  Row r;
+  r.image = image;
+  r.width = width;
+  r.height = height;
+  r.zones = zones;
+  r.zones_run = zones_run;
+  r.display_match = display_match(truth, result);
+  r.error = tonemap::compare(truth, result, {});
+  r.own_rms_percent = tonemap::compare(own, result, {}).rms_percent;
+  return r;
+}
+
+void log_row(const Row& r, const std::string& size) {
+  std::cerr << r.image << " " << size << " " << r.label() << ": " << fixed(r.ms, 2) << " ms, RMS "
+            << fixed(r.error.rms_percent, 4) << " %\n";
 }
 
 int run_report(const ReportArgs& args) {
@@ -242,13 +290,7 @@ int run_report(const ReportArgs& args) {
               pipeline->set_statistics_sampling(statistics_samples_named(statistics));
               const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
               const tonemap::ImageD result = pipeline->process_linear(image, 0.0, true);
-              Row r;
-              r.image = name;
-              r.width = w;
-              r.height = h;
-              r.zones = zones_text;
-              r.zones_run = t.zones_run;
-              r.display_match = display_match(truth, result);
+              Row r = measured_row(name, w, h, zones_text, t.zones_run, truth, own, result);
               r.backend = "gpu";
               r.blur = zones == 0 ? "-" : blur;
               r.precision = zones == 0 ? "-" : precision;
@@ -256,33 +298,21 @@ int run_report(const ReportArgs& args) {
               r.math = "-";
               r.ms = t.frame_ms;
               r.copies = t.copies();
-              r.error = tonemap::compare(truth, result, {});
-              r.own_rms_percent = tonemap::compare(own, result, {}).rms_percent;
               rows.push_back(r);
-              std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.ms, 2)
-                        << " ms, RMS " << fixed(r.error.rms_percent, 4) << " %\n";
+              log_row(r, size);
             }
           }
         }
         for (const tonemap::cpu::Options& options : cpu_configurations(params)) {
           const CpuTimes t = time_cpu_frames(image, params, options, args.sweep.frames);
-          Row r;
-          r.image = name;
-          r.width = w;
-          r.height = h;
-          r.zones = zones_text;
-          r.zones_run = t.zones_run;
-          r.display_match = display_match(truth, t.last);
+          Row r = measured_row(name, w, h, zones_text, t.zones_run, truth, own, t.last);
           r.backend = "cpu";
           r.blur = zones == 0 ? "-" : tonemap::cpu::blur_name(options.blur);
           r.precision = "fp32";
           r.math = tonemap::cpu::math_name(options.math);
           r.ms = t.ms;
-          r.error = tonemap::compare(truth, t.last, {});
-          r.own_rms_percent = tonemap::compare(own, t.last, {}).rms_percent;
           rows.push_back(r);
-          std::cerr << name << " " << size << " " << r.label() << ": " << fixed(r.ms, 2)
-                    << " ms, RMS " << fixed(r.error.rms_percent, 4) << " %\n";
+          log_row(r, size);
         }
       }
       mark_pareto(rows, first, rows.size());
@@ -332,7 +362,9 @@ int run_report(const ReportArgs& args) {
         "blurs, *s1*: statistics from 1 pixel of each 8x8 block. *cpu* rows (the fast CPU path, "
         "hdrtm map's default; *rec*: recursive blurs from zone 5 on, *libm*: the C library's pow "
         "and log): the wall clock of the tone mapping alone, on the same 2 cores. "
-        "★: on the image's Pareto front (no configuration both faster and more accurate). "
+        "★: on the image's Pareto front for its back end (no configuration of the same back end "
+        "both "
+        "faster and more accurate). "
         "*run*: the scales computed (auto: as many as some pixel needed). *≤1 code*: pixels "
         "whose 8-bit display is within one code (1/255) of the reference's in every channel.\n";
   std::string current;

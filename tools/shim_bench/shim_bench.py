@@ -7,7 +7,7 @@ given in copies, the unit of tonemap/frame_bench.hpp that frame_loop measures in
 its frames, and beside the pipeline alone (hdrtm bench, in its own copies) on the same pixels.
 Sections (the tables printed, in Markdown):
 
-  cost     --sizes x {global, zones auto on a flat frame, 8 zones pyramid, 8 zones exact} x
+  cost     --sizes x {global, zones auto on a flat frame, 8 zones multiscale, 8 zones pyramid} x
            {the input a GLX program gets (sRGB-encoded), linear; the 8-zone rows sRGB only}
   where    global: the shim's time beyond the pipeline, taken apart (the program's draw into
            the float framebuffer, the frame boundary, context switches, the hooks, dither, an

@@ -26,11 +26,12 @@ PYRAMID = Config("8 zones, pyramid", (("HDRSHIM_ZONES", "8"), ("HDRSHIM_BLUR", "
 CONFIGS = [
     GLOBAL,
     # A flat frame settles every block: auto leaves the local operator out.
-    Config("zones auto, flat frame", (("HDRSHIM_ZONES", "auto"), ("HDRSHIM_BLUR", "pyramid")),
-           "flat", 12, 8, ("--zones", "auto", "--blur", "pyramid", "--scene", "flat") + ZONE_ARGS),
+    Config("zones auto, flat frame", (("HDRSHIM_ZONES", "auto"), ("HDRSHIM_BLUR", "multiscale")),
+           "flat", 12, 8, ("--zones", "auto", "--blur", "multiscale", "--scene", "flat") + ZONE_ARGS),
+    # The fast 8-zone blur, and the pyramid (exact costs ~7 times the multiscale one: hdrtm bench).
+    Config("8 zones, multiscale", (("HDRSHIM_ZONES", "8"), ("HDRSHIM_BLUR", "multiscale")), "hdr",
+           4, 3, ("--zones", "8", "--blur", "multiscale") + ZONE_ARGS, heavy=True),
     PYRAMID,
-    Config("8 zones, exact", (("HDRSHIM_ZONES", "8"), ("HDRSHIM_BLUR", "exact")), "hdr", 3, 2,
-           ("--zones", "8", "--blur", "exact") + ZONE_ARGS, heavy=True),
 ]
 # (label, the shim's variables, hdrtm bench --input): frame_loop never enables
 # GL_FRAMEBUFFER_SRGB, so HDRSHIM_INPUT=auto reads its output as sRGB-encoded and decodes it.

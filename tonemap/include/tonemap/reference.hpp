@@ -106,6 +106,8 @@ struct BlockStatistics {
   int width = 0, height = 0;  // in blocks
   std::vector<double> min_luminance, max_luminance, max_channel, max_step;
 };
+// The blocks of an image_width x image_height image, before any pixel: min +inf, the rest 0.
+BlockStatistics empty_block_statistics(int image_width, int image_height);
 // `radius`: the reach in pixels of the largest scale's kernel (gaussian_radius for the
 // reference); windows are the blocks within ceil(radius / kSettleBlock) of each block.
 // `mean_offset`: kernel_mean_offset for the reference.
