@@ -29,17 +29,32 @@ def start_xvfb(width, height):
     return server, ":" + display
 
 
+def elf_class(path):
+    """1 for a 32-bit ELF file, 2 for a 64-bit one, None for anything else or a missing file."""
+    try:
+        with open(path, "rb") as f:
+            header = f.read(5)
+    except OSError:
+        return None
+    return header[4] if len(header) == 5 and header[:4] == b"\x7fELF" else None
+
+
 class Build:
     """Where the shim, frame_loop and hdrtm are in a build tree (cmake/Multilib.cmake puts the
     shim under lib/<triplet>/ where there is a multiarch layout, else under lib/)."""
 
     def __init__(self, root):
         self.root = root
-        triplets = [d for d in os.listdir(os.path.join(root, "lib"))
-                    if os.path.exists(os.path.join(root, "lib", d, "libhdrshim.so"))] \
-            if os.path.isdir(os.path.join(root, "lib")) else []
-        self.shim = os.path.join(root, "lib", triplets[0] if triplets else "", "libhdrshim.so")
         self.frame_loop = os.path.join(root, "tools", "shim_bench", "frame_loop")
+        # A build with the 32-bit shim beside has two triplets: the one of frame_loop's ELF class.
+        triplets = sorted(d for d in os.listdir(os.path.join(root, "lib"))
+                          if os.path.exists(os.path.join(root, "lib", d, "libhdrshim.so"))) \
+            if os.path.isdir(os.path.join(root, "lib")) else []
+        same = [d for d in triplets
+                if elf_class(os.path.join(root, "lib", d, "libhdrshim.so"))
+                == elf_class(self.frame_loop)]
+        chosen = (same or triplets or [""])[0]
+        self.shim = os.path.join(root, "lib", chosen, "libhdrshim.so")
         self.hdrtm = os.path.join(root, "tools", "hdrtm", "hdrtm")
         for path in (self.shim, self.frame_loop, self.hdrtm):
             if not os.path.exists(path):
