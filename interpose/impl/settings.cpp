@@ -105,8 +105,7 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
     s.blur = tm::gpu::blur_method_named(tm::parse_word(Id::Blur, v));
   });
   r.read(Id::Statistics, [&](const std::string& v) {
-    const std::string word = tm::parse_word(Id::Statistics, v);
-    s.statistics_samples = word == "all" ? 0 : word == "4" ? 2 : 1;
+    s.statistics_samples = tm::gpu::statistics_sampling_named(tm::parse_word(Id::Statistics, v));
   });
   r.read(Id::Input,
          [&](const std::string& v) { s.input = input_named(tm::parse_word(Id::Input, v)); });

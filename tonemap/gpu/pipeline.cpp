@@ -37,6 +37,13 @@ BlurMethod blur_method_named(const std::string& name) {
   throw std::invalid_argument("blur: expected exact, pyramid or multiscale, got '" + name + "'");
 }
 
+int statistics_sampling_named(const std::string& word) {
+  if (word == "all") return 0;
+  if (word == "1") return 1;
+  if (word == "4") return 2;
+  throw std::invalid_argument("statistics: expected all, 1 or 4, got '" + word + "'");
+}
+
 const char* blur_method_name(BlurMethod method) {
   switch (method) {
     case BlurMethod::Exact:

@@ -187,7 +187,8 @@ int run_bench(const BenchArgs& args) {
       for (const BenchConfig& config : configurations(args)) {
         pipeline->set_parameters(config.params, {}, precision_named(config.precision),
                                  blur_named(config.blur));
-        pipeline->set_statistics_sampling(statistics_samples_named(config.statistics));
+        pipeline->set_statistics_sampling(
+            tonemap::gpu::statistics_sampling_named(config.statistics));
         const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
         std::string detail;
         for (const auto& [stage, ms] : t.stage_ms) {

@@ -23,11 +23,6 @@ inline tonemap::gpu::Pipeline::ComputePath compute_path_named(const std::string&
   return name == "compute" ? Path::Compute : name == "fragment" ? Path::Fragment : Path::Auto;
 }
 
-// HDRSHIM_STATISTICS's words (all, 1, 4) as Pipeline::set_statistics_sampling's pixels a side.
-inline int statistics_samples_named(const std::string& word) {
-  return word == "all" ? 0 : word == "4" ? 2 : 1;
-}
-
 inline std::string statistics_label(const std::string& word) {
   return word == "all" ? "all" : word + "/64";
 }

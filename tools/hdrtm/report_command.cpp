@@ -287,7 +287,8 @@ int run_report(const ReportArgs& args) {
                   (blur != args.sweep.blurs.front() || precision != args.sweep.precisions.front()))
                 continue;
               pipeline->set_parameters(params, {}, precision_named(precision), blur_named(blur));
-              pipeline->set_statistics_sampling(statistics_samples_named(statistics));
+              pipeline->set_statistics_sampling(
+                  tonemap::gpu::statistics_sampling_named(statistics));
               const FrameTiming t = time_frames(*pipeline, bench, args.sweep.frames);
               const tonemap::ImageD result = pipeline->process_linear(image, 0.0, true);
               Row r = measured_row(name, w, h, zones_text, t.zones_run, truth, own, result);

@@ -91,6 +91,10 @@ enum class BlurMethod { Exact, Pyramid, Multiscale };
 // std::invalid_argument for another word.
 BlurMethod blur_method_named(const std::string& name);
 const char* blur_method_name(BlurMethod method);
+// HDRSHIM_STATISTICS's words ("all", "1", "4": pixels of each 8x8 block) as
+// Pipeline::set_statistics_sampling's pixels a side (0, 1, 2); throws std::invalid_argument for
+// another word.
+int statistics_sampling_named(const std::string& word);
 
 // Intermediate results that tests compare stage by stage with the reference: the local
 // operator's L, its largest blur V_{Z-1} and V_m; and for either operator the frame's
