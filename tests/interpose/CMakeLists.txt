@@ -17,13 +17,13 @@ set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
 add_executable(interpose_tests interpose_test.cpp ioquake3_test.cpp hdr_scene_test.cpp
-                               shim_test_support.cpp)
+                               shim_test_support.cpp fixed_function_lighting.cpp)
 target_include_directories(interpose_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpose)
 target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_main PkgConfig::STB
                       nlohmann_json::nlohmann_json)
 add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher hdr_scene other_interposer
                  osmesa_scene glx_scene egl_scene dlopen_scene sdl_scene state_probe fb0_probe
-                 window_reads_probe)
+                 window_reads_probe lit_sphere)
 target_compile_definitions(interpose_tests PRIVATE
   ${HDRSHIM_TEST_DEFINITIONS}
   SHIM_PATH="$<TARGET_FILE:hdrshim>"

@@ -18,6 +18,7 @@
 #include <tuple>
 #include <vector>
 
+#include "fixed_function_lighting.hpp"
 #include "hooks.h"
 #include "shim_test_support.hpp"
 #include "test_support.hpp"
@@ -449,6 +450,35 @@ TEST_F(Window, MultisampledWindowReadsAndClamping) {
   EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 2u) << "glXSwapBuffers and the OML swap";
 }
 
+// Goodnight et al.'s unclamped fixed-function lighting: GL_LIGHTING with lights of diffuse 50
+// and 3 (lit_sphere) reaches the float buffer as the lighting equation gives it, where a real
+// window holds it clamped at 1; the program's own float framebuffer keeps its own clamping
+// (lit_sphere checks that itself, with and without us).
+void expect_lighting_unclamped_under_the_shim_only(
+    const std::function<test::CommandResult(const Env&, const std::string&, bool)>& run) {
+  test::TempDir dir;
+  const auto plain = run({}, "lit_sphere " + test::quote(dir.file("plain.pfm")) + " 2", false);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  expect_clamped_lighting(tonemap::read_image(dir.file("plain.pfm")));
+  const auto shim = run(with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}),
+                        "lit_sphere " + test::quote(dir.file("shim.pfm")) + " 2", true);
+  ASSERT_EQ(shim.exit_code, 0) << shim.output;
+  const std::string base = capture_base(dir.file("capture"), 1);
+  ASSERT_FALSE(base.empty());
+  expect_unclamped_lighting(tonemap::read_image(base + "-input.exr"), 10, "the captured input");
+  expect_unclamped_lighting(tonemap::read_image(dir.file("shim.pfm")), 10,
+                            "what it read back of its window");
+}
+
+TEST_F(Window, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
+  expect_lighting_unclamped_under_the_shim_only(
+      [](const Env& env, const std::string& command, bool shim) {
+        return run_with(
+            env, program(command.substr(0, command.find(' '))) + command.substr(command.find(' ')),
+            shim);
+      });
+}
+
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from
 // what the program drew.
 void expect_real_program_frames(const std::string& dir, int frame) {
@@ -624,6 +654,13 @@ TEST_F(Shim32, WindowProgramsAsTheir64BitBuilds) {
     const auto r = run32({}, command);
     EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
   }
+}
+
+TEST_F(Shim32, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
+  expect_lighting_unclamped_under_the_shim_only(
+      [this](const Env& env, const std::string& command, bool shim) {
+        return shim ? run32(env, command) : run32(env, command, "");
+      });
 }
 
 TEST_F(Shim32, BesideAnotherInterposer) {

@@ -19,6 +19,7 @@ scene_program(dlopen_scene X11::X11 ${DL_LIBRARY})  # not libGL: it loads it its
 glx_window_program(fb0_probe fb0_probe.c)
 glx_window_program(window_reads_probe window_reads_probe.c m)
 glx_window_program(state_probe state_probe.cpp)
+glx_window_program(lit_sphere lit_sphere.c m)
 add_library(other_interposer MODULE other_interposer.c)
 target_link_libraries(other_interposer PRIVATE ${DL_LIBRARY})
 set_target_properties(other_interposer PROPERTIES PREFIX "")
