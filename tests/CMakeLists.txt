@@ -31,7 +31,8 @@ hdrshim_test(reference_tests
   reference/metrics_test.cpp
   reference/statistics_test.cpp
   reference/params_test.cpp
-  reference/pipeline_test.cpp)
+  reference/pipeline_test.cpp
+  reference/gamma_ramp_test.cpp)
 
 # The fast CPU path against the reference, by stage (tonemap/cpu/; its internal simd_math.hpp).
 hdrshim_test(cpu_tests
@@ -86,6 +87,7 @@ hdrshim_test(gpu_tests
   gpu/settled_blocks_test.cpp
   gpu/color_recovery_test.cpp
   gpu/encode_test.cpp
+  gpu/gamma_ramp_test.cpp
   gpu/pipeline_test.cpp
   gpu/state_guard_test.cpp
   gpu/tm_test.cpp)

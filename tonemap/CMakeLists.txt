@@ -12,6 +12,7 @@ add_library(tonemap_reference STATIC
   reference/text_values.cpp
   reference/frame_set.cpp
   reference/luminance.cpp
+  reference/gamma_ramp.cpp
   reference/log_average.cpp
   reference/global_operator.cpp
   reference/gaussian.cpp
@@ -55,6 +56,7 @@ add_library(tonemap_gpu STATIC
   gpu/settled_blocks.cpp
   gpu/local_operator.cpp
   gpu/display.cpp
+  gpu/gamma_ramp.cpp
   gpu/statistics_readback.cpp
   gpu/pipeline.cpp
   gpu/compute_pass.cpp

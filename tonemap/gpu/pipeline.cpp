@@ -13,6 +13,7 @@
 
 #include "gpu/adaptation.hpp"
 #include "gpu/display.hpp"
+#include "gpu/gamma_ramp.hpp"
 #include "gpu/gl_loader.hpp"
 #include "gpu/hex_code.hpp"
 #include "gpu/local_operator.hpp"
@@ -68,6 +69,8 @@ struct Pipeline::Impl {
   std::optional<LocalOperatorStage> local_operator;
   std::optional<DisplayStage> display;
   std::optional<StatisticsReadback> readback;
+  std::optional<GammaRampStage> gamma_ramp;  // made when a program first sets a ramp
+  bool ramp_active = false;
 
   ToneMapParams params;
   AdaptationParams adaptation_params;
@@ -148,16 +151,19 @@ struct Pipeline::Impl {
   }
 
   // One frame into `destination`.
-  void run(const FrameInput& frame, double dt, bool reset, DisplayStage::Output output_kind,
+  void run(const FrameInput& program_frame, double dt, bool reset, DisplayStage::Output output_kind,
            unsigned seed, const Target& destination) {
     Passes& p = *passes;
     p.start_frame(readback->start_frame());
     const bool local = params.zones > 0;
     // Auto paths are timed before the frame's own passes and queries.
-    log_average->choose_path(frame, static_cast<float>(params.delta));
+    log_average->choose_path(program_frame, static_cast<float>(params.delta));
     if (local) local_operator->choose_blur_path();
     p.forget_passes();
     if (!p.timer.per_stage()) p.timer.begin("frame");
+    // Where the program set a gamma ramp, every pass reads its frame through it.
+    const FrameInput frame =
+        ramp_active ? gamma_ramp->apply(program_frame, precision) : program_frame;
 
     // Burn-out to the frame's largest luminance needs every pixel's.
     const bool exact = params.zones == 0 && params.white.mode == White::Mode::Max;
@@ -252,7 +258,9 @@ Plane Pipeline::read_stage(Stage stage) {
     if (!p.output.texture)
       throw GpuError("read_stage: no process_linear or process_srgb8 frame has run");
     // The display pass again, writing (Ld, Lw): it depends on nothing the frame changed since.
-    const FrameInput frame{p.input, p.uploaded_width, p.uploaded_height, p.input_srgb};
+    const FrameInput frame =
+        p.ramp_active ? p.gamma_ramp->last()
+                      : FrameInput{p.input, p.uploaded_width, p.uploaded_height, p.input_srgb};
     Target scratch = make_float_target(p.gl, frame.width, frame.height);
     p.passes->bind_vertex_array();
     const DisplayStage::Local results = p.local_results();
@@ -383,6 +391,15 @@ bool Pipeline::compute_log_average() const {
 
 void Pipeline::abandon() {
   impl_->gl = GladGLContext{};
+}
+
+void Pipeline::set_gamma_ramp(const GammaRamp& ramp) {
+  Impl& p = *impl_;
+  p.ramp_active = !ramp.empty() && !ramp.identity();
+  if (!p.ramp_active) return;
+  const StateGuard guard(p.gl, p.gles);
+  if (!p.gamma_ramp) p.gamma_ramp.emplace(*p.passes);
+  p.gamma_ramp->set_ramp(ramp);
 }
 
 void Pipeline::set_input_encoding(bool srgb) {

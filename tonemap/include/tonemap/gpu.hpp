@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tonemap/adaptation.hpp"
+#include "tonemap/gamma_ramp.hpp"
 #include "tonemap/params.hpp"
 #include "tonemap/raster.hpp"
 #include "tonemap/reference.hpp"
@@ -151,6 +152,11 @@ class Pipeline {
   // The pixels `process_texture` reads hold sRGB-encoded display values rather than linear
   // radiance: they are decoded first (the sRGB curve, extended past 1).
   void set_input_encoding(bool srgb);
+
+  // A gamma ramp the program set for its screen: from the next frame every pass reads the
+  // frame through it first, in its encoding (tonemap::apply_gamma_ramp, one pass more). An
+  // empty or identity ramp: none, and no pass.
+  void set_gamma_ramp(const GammaRamp& ramp);
 
   // After process_linear / process_srgb8: this frame's statistics. After process_texture: the
   // newest that have reached the CPU without a stall (pixel-pack buffers and fences), usually
