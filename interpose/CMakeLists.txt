@@ -38,6 +38,7 @@ add_library(hdrshim_impl_code STATIC
   impl/redirected_framebuffer.cpp
   impl/scissor_off.cpp
   impl/redirect.cpp
+  impl/gamma_ramp.cpp
   impl/frame_output.cpp
   impl/glx.cpp
   impl/egl.cpp

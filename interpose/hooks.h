@@ -15,6 +15,8 @@
 #endif
 #include <GL/glx.h>
 #include <GL/osmesa.h>
+#include <X11/extensions/Xrandr.h>
+#include <X11/extensions/xf86vmode.h>
 #include <stdint.h>
 
 #define HDRSHIM_GLX_HOOKS(HOOK, HOOK_VOID)                                                         \
@@ -66,6 +68,20 @@
   HOOK(GLboolean, OSMesaMakeCurrent, (OSMesaContext c, void* b, GLenum t, GLsizei w, GLsizei h), \
        (c, b, t, w, h))                                                                          \
   HOOK(OSMESAproc, OSMesaGetProcAddress, (const char* n), (n))
+
+/* The screen's gamma ramp, as programs set it to brighten their picture (id Tech 3's r_gamma,
+ * SDL, GLFW): kept off the screen and applied in the shim's own pass (gamma_ramp.cpp). */
+#define HDRSHIM_GAMMA_HOOKS(HOOK, HOOK_VOID)                                                 \
+  HOOK(Bool, XF86VidModeSetGammaRamp,                                                        \
+       (Display * d, int s, int n, unsigned short* r, unsigned short* g, unsigned short* b), \
+       (d, s, n, r, g, b))                                                                   \
+  HOOK(Bool, XF86VidModeGetGammaRamp,                                                        \
+       (Display * d, int s, int n, unsigned short* r, unsigned short* g, unsigned short* b), \
+       (d, s, n, r, g, b))                                                                   \
+  HOOK(Bool, XF86VidModeSetGamma, (Display * d, int s, XF86VidModeGamma* g), (d, s, g))      \
+  HOOK(Bool, XF86VidModeGetGamma, (Display * d, int s, XF86VidModeGamma* g), (d, s, g))      \
+  HOOK_VOID(XRRSetCrtcGamma, (Display * d, RRCrtc c, XRRCrtcGamma * g), (d, c, g))           \
+  HOOK(XRRCrtcGamma*, XRRGetCrtcGamma, (Display * d, RRCrtc c), (d, c))
 
 /* The GL calls that could reveal that the default framebuffer is ours, and the frame
  * boundaries of programs without a swap (OSMesa, front-buffer rendering). */
@@ -228,12 +244,13 @@
              GLsizei w, GLsizei h),                                                                \
             (u, t, l, xo, yo, zo, x, y, w, h))
 
-#define HDRSHIM_HOOKS(HOOK, HOOK_VOID)  \
-  HDRSHIM_GLX_HOOKS(HOOK, HOOK_VOID)    \
-  HDRSHIM_EGL_HOOKS(HOOK, HOOK_VOID)    \
-  HDRSHIM_OSMESA_HOOKS(HOOK, HOOK_VOID) \
-  HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)     \
-  HDRSHIM_WINDOW_READ_HOOKS(HOOK, HOOK_VOID)
+#define HDRSHIM_HOOKS(HOOK, HOOK_VOID)       \
+  HDRSHIM_GLX_HOOKS(HOOK, HOOK_VOID)         \
+  HDRSHIM_EGL_HOOKS(HOOK, HOOK_VOID)         \
+  HDRSHIM_OSMESA_HOOKS(HOOK, HOOK_VOID)      \
+  HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)          \
+  HDRSHIM_WINDOW_READ_HOOKS(HOOK, HOOK_VOID) \
+  HDRSHIM_GAMMA_HOOKS(HOOK, HOOK_VOID)
 
 /* What the front library hands the implementation: how to find the real functions. */
 struct hdrshim_front {

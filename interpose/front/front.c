@@ -34,7 +34,7 @@ void* (*hdrshim_real_dlsym)(void*, const char*)__attribute__((visibility("hidden
 static void* captured[HOOK_COUNT];
 
 static int hook_index(const char* name) {
-  if (!name || (name[0] != 'g' && name[0] != 'e' && name[0] != 'O')) return -1;
+  if (!name || (name[0] != 'g' && name[0] != 'e' && name[0] != 'O' && name[0] != 'X')) return -1;
   for (int i = 0; i < HOOK_COUNT; ++i) {
     if (strcmp(hook_names[i], name) == 0) return i;
   }

@@ -39,6 +39,7 @@ void copy_flipped(const std::vector<Pixel>& rgba, int width, int height, tonemap
 
 nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_input) {
   const tonemap::gpu::FrameStatistics s = c.pipeline->last_statistics();
+  const double scale = settings().input_scale;  // in the units HDRSHIM_INPUT_SCALE gives
   nlohmann::json j = {
       {"context", c.number},
       {"api", api_name(c.api)},
@@ -51,10 +52,10 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
                                              : nlohmann::json(settings().params.zones)},
       {"zones_run", s.zones_run},
       {"passes", s.passes},
-      {"log_average", s.log_average},
-      {"adapted_luminance", s.key_luminance},
-      {"min_luminance", s.min_luminance},
-      {"max_luminance", s.max_luminance},
+      {"log_average", s.log_average * scale},
+      {"adapted_luminance", s.key_luminance * scale},
+      {"min_luminance", s.min_luminance * scale},
+      {"max_luminance", s.max_luminance * scale},
       {"sanitized",
        {{"nan", s.sanitized.nan},
         {"positive_infinity", s.sanitized.positive_infinity},

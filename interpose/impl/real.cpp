@@ -13,7 +13,8 @@ thread_local int real_depth = 0;
 
 void* from_loaded_libraries(const char* name) {
   static const char* const libraries[] = {"libGL.so.1",     "libGLX.so.0",    "libEGL.so.1",
-                                          "libOSMesa.so.8", "libGLESv2.so.2", "libX11.so.6"};
+                                          "libOSMesa.so.8", "libGLESv2.so.2", "libX11.so.6",
+                                          "libXrandr.so.2", "libXxf86vm.so.1"};
   for (const char* library : libraries) {
     void* handle = dlopen(library, RTLD_LAZY | RTLD_NOLOAD);  // only what the program loaded
     if (!handle) continue;

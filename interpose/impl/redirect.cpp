@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "frame_output.hpp"
+#include "gamma_ramp.hpp"
 #include "log.hpp"
 #include "real.hpp"
 #include "scissor_off.hpp"
@@ -142,6 +143,17 @@ bool timed(double& ms, F f) {
   return ok;
 }
 
+// The parameters the pipeline runs on, in the program's units: with Reinhard's operators
+// scaling every input value by HDRSHIM_INPUT_SCALE changes the picture only through the
+// log-average's guard delta, which is absolute: log(delta + s Lw) = log s + log(delta / s + Lw)
+// (the key's normalisation takes the log s away), so the frame is left as it is and delta
+// divided instead; the statistics report luminances times s (frame_output.cpp).
+tonemap::ToneMapParams scaled_params(const Settings& s) {
+  tonemap::ToneMapParams params = s.params;
+  params.delta /= s.input_scale;
+  return params;
+}
+
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
 // then the real swap.
 void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
@@ -157,7 +169,7 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     if (s.fault == Fault::Pipeline)
       throw tonemap::gpu::GpuError("forced failure (HDRSHIM_FAULT=pipeline)");
     c.pipeline = tonemap::gpu::Pipeline::create(c.system->loader());
-    c.pipeline->set_parameters(s.params, s.adaptation, s.precision, s.blur);
+    c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
     c.pipeline->set_statistics_sampling(s.statistics_samples);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
     log(LogLevel::Info,
@@ -165,6 +177,10 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
             std::to_string(c.framebuffer.height()) + ", " + s.params.zones_text() + " zones");
   }
   c.pipeline->set_input_encoding(srgb);
+  if (s.gamma_ramp == GammaRampMode::Input && program_ramp_generation() != c.ramp_generation) {
+    c.ramp_generation = program_ramp_generation();
+    c.pipeline->set_gamma_ramp(program_ramp());
+  }
   if (c.framebuffer.samples() > 1) c.framebuffer.resolve_in_private(c.private_gl);
   const auto now = std::chrono::steady_clock::now();
   const bool first = c.timing.frames == 0;

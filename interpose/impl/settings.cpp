@@ -60,6 +60,12 @@ Fault fault_named(const std::string& fault) {
   return Fault::Off;
 }
 
+GammaRampMode gamma_ramp_named(const std::string& mode) {
+  if (mode == "ignore") return GammaRampMode::Ignore;
+  if (mode == "pass") return GammaRampMode::Pass;
+  return GammaRampMode::Input;
+}
+
 InputEncoding input_named(const std::string& input) {
   if (input == "linear") return InputEncoding::Linear;
   if (input == "srgb") return InputEncoding::Srgb;
@@ -109,6 +115,11 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   });
   r.read(Id::Input,
          [&](const std::string& v) { s.input = input_named(tm::parse_word(Id::Input, v)); });
+  r.read(Id::InputScale,
+         [&](const std::string& v) { s.input_scale = tm::parse_number(Id::InputScale, v); });
+  r.read(Id::GammaRamp, [&](const std::string& v) {
+    s.gamma_ramp = gamma_ramp_named(tm::parse_word(Id::GammaRamp, v));
+  });
   r.read(Id::Dither, [&](const std::string& v) { s.dither = tm::parse_switch(Id::Dither, v); });
   r.read(Id::CaptureDir,
          [&](const std::string& v) { s.capture_dir = tm::parse_text(Id::CaptureDir, v); });

@@ -20,6 +20,9 @@ namespace hdrshim {
 
 enum class InputEncoding { Auto, Linear, Srgb };
 
+// What becomes of a gamma ramp the program sets (gamma_ramp.cpp).
+enum class GammaRampMode { Input, Ignore, Pass };
+
 // Frame numbers as "0,5,10-20,100-": closed and open ranges (HDRSHIM_CAPTURE_FRAMES).
 using FrameSet = tonemap::FrameSet;
 
@@ -42,6 +45,8 @@ struct Settings {
   tonemap::gpu::BlurMethod blur = tonemap::gpu::BlurMethod::Exact;
   int statistics_samples = 1;  // pixels a side of each 8x8 block, 0: all (HDRSHIM_STATISTICS)
   InputEncoding input = InputEncoding::Auto;
+  double input_scale = 1.0;  // the luminance of the program's 1 (HDRSHIM_INPUT_SCALE)
+  GammaRampMode gamma_ramp = GammaRampMode::Input;
   bool dither = true;
   std::string capture_dir;
   FrameSet capture_frames = FrameSet::all();

@@ -23,14 +23,15 @@ target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_
                       nlohmann_json::nlohmann_json)
 add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher hdr_scene other_interposer
                  osmesa_scene glx_scene egl_scene dlopen_scene sdl_scene state_probe fb0_probe
-                 window_reads_probe lit_sphere)
+                 window_reads_probe lit_sphere gamma_ramp_probe)
 target_compile_definitions(interpose_tests PRIVATE
   ${HDRSHIM_TEST_DEFINITIONS}
   SHIM_PATH="$<TARGET_FILE:hdrshim>"
   LAUNCHER_PATH="$<TARGET_FILE:hdrshim_launcher>"
   HDR_SCENE_PATH="$<TARGET_FILE:hdr_scene>"
   PROGRAMS_DIR="${CMAKE_CURRENT_BINARY_DIR}/programs"
-  XVFB_DISPLAY_FILE="${XVFB_STATE}.display")
+  XVFB_DISPLAY_FILE="${XVFB_STATE}.display"
+  XVFB_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh")
 if(HDRSHIM_32BIT_BUILT)  # the same programs and shim, 32-bit (cmake/Multilib.cmake)
   add_dependencies(interpose_tests hdrshim_32bit)
   target_compile_definitions(interpose_tests PRIVATE

@@ -23,6 +23,7 @@
 #include "shim_test_support.hpp"
 #include "test_support.hpp"
 #include "tonemap/encode.hpp"
+#include "tonemap/gamma_ramp.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
 
@@ -117,6 +118,29 @@ TEST_F(Osmesa, OutputIsTheReferenceOfWhatWasDrawn) {
   EXPECT_EQ(max_difference(read_ppm(dir.file("shim.ppm")),
                            read_image8(dir.file("capture/ctx0-frame000002-output.png"))),
             0);
+}
+
+// HDRSHIM_INPUT_SCALE: the frame is tone-mapped as the reference maps it with every value
+// scaled, and the statistics are in the scaled units. At 1e-3 the darkest bands (1e-6 after
+// scaling) fall below the log-average's guard delta, so the picture does change.
+TEST_F(Osmesa, InputScaleIsTheReferenceOfTheScaledFrame) {
+  const double scale = 1e-3;
+  const auto r = run_with(
+      with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")}, {"HDRSHIM_INPUT_SCALE", "1e-3"}}),
+      scene("shim.ppm"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string base = dir.file("capture/ctx0-frame000002");
+  const tonemap::Image input = tonemap::read_image(base + "-input.exr");
+  const auto statistics = nlohmann::json::parse(test::read_text(base + "-stats.json"));
+  ASSERT_EQ(statistics.at("input"), "linear");
+  tonemap::Image scaled = input;
+  for (float& v : scaled.data) v = static_cast<float>(v * scale);
+  const Rgb8 output = read_image8(base + "-output.png");
+  EXPECT_LE(max_difference(reference_of(scaled), output), 1);
+  EXPECT_GE(max_difference(reference_of(input), output), 3) << "the scale changed nothing";
+  const double log_average =
+      tonemap::log_average(tonemap::luminance(scaled), tonemap::ToneMapParams{}.delta);
+  EXPECT_NEAR(statistics.at("log_average").get<double>(), log_average, log_average * 1e-3);
 }
 
 TEST_F(Osmesa, DisabledIsPassThroughAndEnabledDiffers) {
@@ -477,6 +501,56 @@ TEST_F(Window, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
             env, program(command.substr(0, command.find(' '))) + command.substr(command.find(' ')),
             shim);
       });
+}
+
+// A program that brightens its picture with the screen's gamma ramp (gamma_ramp_probe, the
+// ramp of gamma 2, through XRandR and through XF86VidMode): under the shim it reads back the
+// ramp it set, the screen's ramp is the same before, while and after it runs, and its picture
+// is tone-mapped as the reference maps its frame read through the ramp (HDRSHIM_GAMMA_RAMP's
+// input rule). On an X server of its own: Xvfb's ramps read back wrong once really set, which
+// the run without the shim at the end does.
+TEST(GammaRamp, KeptOffTheScreenAndAppliedToThePicture) {
+  test::TempDir dir;
+  const std::string xvfb = test::quote(std::string(XVFB_SCRIPT)), state = dir.file("xvfb");
+  ASSERT_EQ(test::run("sh " + xvfb + " start " + test::quote(state)).exit_code, 0);
+  std::string number = test::read_text(state + ".display");
+  number.erase(number.find_last_not_of(" \n") + 1);
+  const auto on_own_server = [&](const Env& env, const std::string& arguments, bool shim) {
+    std::string line = "env DISPLAY=:" + number;
+    if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);
+    for (const auto& [name, value] : env) line += " " + name + "=" + test::quote(value);
+    return test::run(line + " " + program("gamma_ramp_probe") + " " + arguments);
+  };
+  const auto before = on_own_server({}, "query", false);
+  ASSERT_EQ(before.exit_code, 0) << before.output;
+  tonemap::GammaRamp ramp;
+  for (int i = 0; i < 256; ++i)
+    ramp.red.push_back(static_cast<std::uint16_t>(std::lround(65535 * std::sqrt(i / 255.0))));
+  ramp.green = ramp.blue = ramp.red;
+  for (const std::string api : {"randr", "vidmode"}) {
+    const std::string captures = dir.file("capture-" + api), during = dir.file("during-" + api);
+    const auto r = on_own_server(with(kExact, {{"HDRSHIM_CAPTURE_DIR", captures}}),
+                                 api + " " + test::quote(during), true);
+    ASSERT_EQ(r.exit_code, 0) << api << ": " << r.output;
+    EXPECT_EQ(test::read_text(during), before.output) << api << ": the screen's ramp changed";
+    EXPECT_EQ(on_own_server({}, "query", false).output, before.output) << api << ", after";
+    // The program's display values through its ramp, decoded, tone-mapped as the reference.
+    const std::string base = capture_base(captures, 0);
+    ASSERT_FALSE(base.empty());
+    tonemap::Image input = tonemap::read_image(base + "-input.exr");
+    tonemap::Image through = input;
+    tonemap::apply_gamma_ramp(through, ramp, true);
+    for (tonemap::Image* image : {&input, &through})
+      for (float& v : image->data) v = static_cast<float>(tonemap::srgb_decode(v));
+    const Rgb8 output = read_image8(base + "-output.png");
+    EXPECT_LE(max_difference(reference_of(through), output), 1) << api;
+    EXPECT_GE(max_difference(reference_of(input), output), 10) << api << ": the ramp did nothing";
+  }
+  // Without the shim the program's ramp reaches the screen: the check above can fail.
+  const auto plain = on_own_server({}, "randr " + test::quote(dir.file("plain")), false);
+  EXPECT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_NE(test::read_text(dir.file("plain")), before.output);
+  test::run("sh " + xvfb + " stop " + test::quote(state));
 }
 
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from

@@ -185,6 +185,26 @@ constexpr std::array kTable = {
               .default_text = "auto",
               .doc = "what the program writes: linear radiance, or sRGB display values (decoded "
                      "first); auto: linear if it enabled GL_FRAMEBUFFER_SRGB"},
+    Parameter{.id = Id::InputScale,
+              .name = "input_scale",
+              .variable = "HDRSHIM_INPUT_SCALE",
+              .launcher = "--input-scale",
+              .type = Type::Number,
+              .bounds = kPositive,
+              .default_text = "1",
+              .doc = "the luminance of the program's value 1, in the pipeline's units (a "
+                     "legacy program's 1 is display white): what it writes is read as that "
+                     "many times brighter (docs/shim.md, \"Input scale\")"},
+    Parameter{.id = Id::GammaRamp,
+              .name = "gamma_ramp",
+              .variable = "HDRSHIM_GAMMA_RAMP",
+              .launcher = "--gamma-ramp",
+              .type = Type::Word,
+              .words = "input ignore pass",
+              .default_text = "input",
+              .doc = "a gamma ramp the program sets (XF86VidMode, XRandR): input reads its "
+                     "picture through it before tone mapping, ignore drops it, pass sends it "
+                     "to the screen; the screen's ramp is untouched but with pass"},
     Parameter{.id = Id::Dither,
               .name = "dither",
               .variable = "HDRSHIM_DITHER",

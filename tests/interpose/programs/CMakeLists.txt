@@ -26,4 +26,7 @@ set_target_properties(other_interposer PROPERTIES PREFIX "")
 if(NOT HDRSHIM_SHIM_ONLY)
   pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
   scene_program(sdl_scene PkgConfig::SDL2)
+  # 64-bit only: the i386 XRandR and XF86VidMode libraries are not among the 32-bit packages.
+  pkg_check_modules(GAMMA_LIBS REQUIRED IMPORTED_TARGET xrandr xxf86vm)
+  glx_window_program(gamma_ramp_probe gamma_ramp_probe.c PkgConfig::GAMMA_LIBS m)
 endif()

@@ -35,6 +35,8 @@ enum class ParameterId {
   Statistics,
   Enabled,
   Input,
+  InputScale,
+  GammaRamp,
   Dither,
   CaptureDir,
   CaptureFrames,
