@@ -212,6 +212,8 @@ Snapshot snapshot() {
         {"list base", GL_LIST_BASE, 1},
         {"render mode", GL_RENDER_MODE, 1},
         {"clamp read color", GL_CLAMP_READ_COLOR, 1},
+        {"clamp vertex color", GL_CLAMP_VERTEX_COLOR, 1},
+        {"clamp fragment color", GL_CLAMP_FRAGMENT_COLOR, 1},
     };
     for (const auto& e : fixed) floats(s, e.name, e.e, e.n);
     GLfloat light[4];
@@ -356,6 +358,9 @@ void set_state(GLuint fbo, GLuint read_fbo) {
     glListBase(12);
     glEnable(GL_LINE_STIPPLE);
     glClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);
+    // Not the defaults: the shim turns both off while the program draws into its window.
+    glClampColor(GL_CLAMP_VERTEX_COLOR, GL_FIXED_ONLY);
+    glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
   }
 }
 
