@@ -39,8 +39,9 @@ std::string describe(const Settings& s) {
       << s.adaptation.tau_down << ' ' << s.adaptation.dt_max << ' '
       << (s.fixed_dt ? std::to_string(*s.fixed_dt) : "clock") << ' '
       << static_cast<int>(s.precision) << ' ' << static_cast<int>(s.blur) << ' '
-      << s.statistics_samples << ' ' << static_cast<int>(s.input) << ' ' << s.dither << ' '
-      << s.capture_dir << '|' << s.capture_frames.contains(0) << s.capture_frames.contains(1)
+      << s.statistics_samples << ' ' << static_cast<int>(s.input) << ' ' << s.input_scale << ' '
+      << static_cast<int>(s.gamma_ramp) << ' ' << s.dither << ' ' << s.capture_dir << '|'
+      << s.capture_frames.contains(0) << s.capture_frames.contains(1)
       << s.capture_frames.contains(1LL << 50) << ' ' << s.stats_path << '|' << s.osmesa.finish
       << s.osmesa.flush << s.osmesa.make_current << ' ' << static_cast<int>(s.fault) << ' ';
   for (const std::string& e : s.exclude) out << e << ',';
@@ -63,6 +64,8 @@ TEST(Settings, NoVariablesAreTheDefaults) {
   EXPECT_EQ(s.blur, tonemap::gpu::BlurMethod::Exact);
   EXPECT_EQ(s.statistics_samples, 1);
   EXPECT_EQ(s.input, hdrshim::InputEncoding::Auto);
+  EXPECT_EQ(s.input_scale, 1.0);
+  EXPECT_EQ(s.gamma_ramp, hdrshim::GammaRampMode::Input);
   EXPECT_EQ(s.log_level, hdrshim::LogLevel::Warn);
   EXPECT_FALSE(s.fixed_dt);
   EXPECT_TRUE(s.capture_frames.contains(0) && s.capture_frames.contains(1LL << 50));
@@ -109,6 +112,11 @@ TEST(Settings, EveryVariableTakesItsValues) {
       {"HDRSHIM_STATISTICS", "4", [](S s) { return s.statistics_samples == 2; }},
       {"HDRSHIM_INPUT", "srgb", [](S s) { return s.input == hdrshim::InputEncoding::Srgb; }},
       {"HDRSHIM_INPUT", "linear", [](S s) { return s.input == hdrshim::InputEncoding::Linear; }},
+      {"HDRSHIM_INPUT_SCALE", "250", [](S s) { return s.input_scale == 250; }},
+      {"HDRSHIM_GAMMA_RAMP", "ignore",
+       [](S s) { return s.gamma_ramp == hdrshim::GammaRampMode::Ignore; }},
+      {"HDRSHIM_GAMMA_RAMP", "pass",
+       [](S s) { return s.gamma_ramp == hdrshim::GammaRampMode::Pass; }},
       {"HDRSHIM_DITHER", "0", [](S s) { return !s.dither; }},
       {"HDRSHIM_CAPTURE_DIR", "/tmp/c d", [](S s) { return s.capture_dir == "/tmp/c d"; }},
       {"HDRSHIM_CAPTURE_FRAMES", "1,3-",
@@ -182,6 +190,8 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_OSMESA_FRAME", ""},
       {"HDRSHIM_OSMESA_FRAME", "finish,swap"},
       {"HDRSHIM_FAULT", "gpu"},
+      {"HDRSHIM_INPUT_SCALE", "0"},
+      {"HDRSHIM_GAMMA_RAMP", "screen"},
   };
   std::set<std::string> covered;
   for (const auto& [variable, value] : cases) {
