@@ -23,7 +23,8 @@ target_link_options(hdrshim PRIVATE -Wl,--no-undefined -Wl,-z,now
 
 # The environment's settings and the log, apart so that a unit test links them
 # (tests/parameters); inside the implementation they stay hidden like the rest.
-add_library(hdrshim_settings STATIC impl/settings.cpp impl/log.cpp)
+add_library(hdrshim_settings STATIC impl/settings.cpp impl/config_files.cpp impl/live_settings.cpp
+                                    impl/log.cpp)
 target_include_directories(hdrshim_settings PUBLIC impl)
 target_link_libraries(hdrshim_settings PUBLIC tonemap_gpu)
 set_target_properties(hdrshim_settings PROPERTIES POSITION_INDEPENDENT_CODE ON

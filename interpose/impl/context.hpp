@@ -69,8 +69,9 @@ struct ContextRecord {
   void* private_context = nullptr;  // the window system's context, made by `system`
   GladGLContext private_gl{};
   std::unique_ptr<tonemap::gpu::Pipeline> pipeline;
-  std::uint64_t ramp_generation = 0;  // the program's gamma ramp the pipeline reads through
-  bool pass_through = false;          // after a failure, for good
+  std::uint64_t ramp_generation = 0;      // the program's gamma ramp the pipeline reads through
+  std::uint64_t settings_generation = 0;  // the settings the pipeline runs on (live reload)
+  bool pass_through = false;              // after a failure, for good
 
   // Whether the program's framebuffer 0 is ours now.
   bool redirected = false;

@@ -157,6 +157,7 @@ tonemap::ToneMapParams scaled_params(const Settings& s) {
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
 // then the real swap.
 void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
+  reload_settings_if_changed();
   const Settings& s = settings();
   if (!c.private_gl.Finish) {
     bool gles = false;
@@ -172,9 +173,17 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
     c.pipeline->set_statistics_sampling(s.statistics_samples);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
+    c.settings_generation = settings_generation();
     log(LogLevel::Info,
         context_label(c) + ": tone mapping " + std::to_string(c.framebuffer.width()) + "x" +
             std::to_string(c.framebuffer.height()) + ", " + s.params.zones_text() + " zones");
+  }
+  if (c.settings_generation != settings_generation()) {  // a config file changed
+    c.settings_generation = settings_generation();
+    c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
+    c.pipeline->set_statistics_sampling(s.statistics_samples);
+    c.ramp_generation = 0;  // HDRSHIM_GAMMA_RAMP may have changed
+    if (s.gamma_ramp != GammaRampMode::Input) c.pipeline->set_gamma_ramp({});
   }
   c.pipeline->set_input_encoding(srgb);
   if (s.gamma_ramp == GammaRampMode::Input && program_ramp_generation() != c.ramp_generation) {

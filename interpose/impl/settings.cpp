@@ -154,35 +154,4 @@ bool excluded(const Settings& settings, const std::string& program) {
   return false;
 }
 
-const Settings& settings() {
-  static const Settings s = [] {
-    Environment environment;
-    for (const tonemap::Parameter& p : tonemap::parameters()) {
-      if (p.variable.empty()) continue;
-      const std::string name(p.variable);
-      if (const char* value = std::getenv(name.c_str())) environment[name] = value;
-    }
-    std::vector<std::string> warnings;
-    Settings parsed = parse_settings(environment, warnings);
-    configure_log(parsed.log_level, parsed.log_path);
-    for (const std::string& warning : warnings) log(LogLevel::Warn, warning);
-    if (parsed.enabled && !parsed.exclude.empty()) {
-      // The program's name as the kernel knows it (its executable's file name, 15 characters).
-      std::string name;
-      if (FILE* f = std::fopen("/proc/self/comm", "r")) {
-        char text[64] = {};
-        if (std::fgets(text, sizeof text, f)) name = text;
-        std::fclose(f);
-        while (!name.empty() && (name.back() == '\n' || name.back() == '\r')) name.pop_back();
-      }
-      if (excluded(parsed, name)) {
-        parsed.enabled = false;
-        log(LogLevel::Info, "HDRSHIM_EXCLUDE names " + name + ": passing everything through");
-      }
-    }
-    return parsed;
-  }();
-  return s;
-}
-
 }  // namespace hdrshim

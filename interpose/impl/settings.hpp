@@ -4,6 +4,7 @@
 // (for HDRSHIM_CAPTURE_FRAMES, the cheap choice: frame 0 alone).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -74,8 +75,15 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
 // which longer names in the list are cut).
 bool excluded(const Settings& settings, const std::string& program);
 
-// The process's settings, parsed from the environment at the first call, which logs the
-// warnings (where HDRSHIM_LOG says).
+// The process's settings, parsed from the environment and the config files
+// (config_files.hpp) at the first call, which logs the warnings (where HDRSHIM_LOG says).
+// The reference stays valid for the life of the process, also across reloads.
 const Settings& settings();
+
+// Live reload (live_settings.cpp): when a config file changed since the last call, reads them
+// again and makes the tone-mapping parameters of the new reading current (the rest needs a
+// restart); never blocks. settings_generation() changes with every reload that took effect.
+void reload_settings_if_changed();
+std::uint64_t settings_generation();
 
 }  // namespace hdrshim

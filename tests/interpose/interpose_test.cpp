@@ -143,6 +143,63 @@ TEST_F(Osmesa, InputScaleIsTheReferenceOfTheScaledFrame) {
   EXPECT_NEAR(statistics.at("log_average").get<double>(), log_average, log_average * 1e-3);
 }
 
+// Config files (docs/shim.md, "Config files"): hdrshim.conf < the program's own file < the
+// variables, a bad line reported with its file and line while the rest applies.
+TEST_F(Osmesa, ConfigFilesInTheirOrderUnderTheVariables) {
+  const std::string home = dir.file("config");
+  std::filesystem::create_directories(home + "/hdrshim");
+  std::ofstream(home + "/hdrshim/hdrshim.conf") << "zones=2\nkey=abc\n";
+  const auto zones_of = [&](const Env& env) {
+    const auto r =
+        run_with(with(env, {{"XDG_CONFIG_HOME", home}, {"HDRSHIM_STATS", dir.file("stats.jsonl")}}),
+                 scene("out.ppm", 1));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(home + "/hdrshim/hdrshim.conf:2: key='abc' is invalid"),
+              std::string::npos)
+        << r.output;
+    const auto line = nlohmann::json::parse(lines_of(dir.file("stats.jsonl")).back());
+    std::filesystem::remove(dir.file("stats.jsonl"));
+    return line.at("zones").get<int>();
+  };
+  EXPECT_EQ(zones_of({}), 2);
+  std::ofstream(home + "/hdrshim/osmesa_scene.conf") << "zones=4\n";
+  EXPECT_EQ(zones_of({}), 4);
+  EXPECT_EQ(zones_of({{"HDRSHIM_CONFIG", "zones=5"}}), 5);
+  EXPECT_EQ(zones_of({{"HDRSHIM_CONFIG", "zones=5"}, {"HDRSHIM_ZONES", "6"}}), 6);
+}
+
+// Live reload: the file is rewritten (by renaming a new one over it, as editors do) while the
+// program runs; within a few frames the frames are tone-mapped with the new zones, each as
+// the reference maps it, and they stay so.
+TEST_F(Osmesa, EditingTheConfigFileChangesTheRunningProgram) {
+  const std::string conf = dir.file("live.conf"), stats = dir.file("stats.jsonl");
+  std::ofstream(conf) << "zones=0\n";
+  const std::string script =
+      "env HDRSHIM_CONFIG_FILE=" + test::quote(conf) + " HDRSHIM_STATS=" + test::quote(stats) +
+      " HDRSHIM_DITHER=0 HDRSHIM_DT=0.016 HDRSHIM_CAPTURE_FRAMES=0,299 HDRSHIM_CAPTURE_DIR=" +
+      test::quote(dir.file("capture")) + " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " +
+      scene("out.ppm", 300) + " & pid=$!; while [ ! -s " + test::quote(stats) +
+      " ] || [ $(wc -l < " + test::quote(stats) +
+      ") -lt 5 ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; "
+      "echo zones=2 > " +
+      test::quote(conf + ".new") + " && mv " + test::quote(conf + ".new") + " " +
+      test::quote(conf) + "; wait $pid";
+  const auto r = test::run("sh -c " + test::quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> lines = lines_of(stats);
+  ASSERT_EQ(lines.size(), 300u);
+  int changes = 0, previous = 0;
+  for (const std::string& line : lines) {
+    const int zones = nlohmann::json::parse(line).at("zones").get<int>();
+    changes += zones != previous;
+    previous = zones;
+  }
+  EXPECT_EQ(changes, 1) << "zones went from 0 to 2 once, and stayed";
+  EXPECT_EQ(previous, 2);
+  expect_capture_matches_reference(dir.file("capture"), 0, 0);
+  expect_capture_matches_reference(dir.file("capture"), 299, 2);
+}
+
 TEST_F(Osmesa, DisabledIsPassThroughAndEnabledDiffers) {
   ASSERT_EQ(run_with({}, scene("plain.ppm"), false).exit_code, 0);
   const auto off = run_with({{"HDRSHIM", "0"}}, scene("off.ppm"));

@@ -4,6 +4,7 @@
 add_executable(parameter_tests
   parameters_test.cpp
   settings_test.cpp
+  config_files_test.cpp
   tm_setters_test.cpp
   front_ends_test.cpp
   docs_test.cpp)

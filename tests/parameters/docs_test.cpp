@@ -3,6 +3,8 @@
 // docs/operator.md list every row they should, with the table's option, default and range.
 #include <gtest/gtest.h>
 
+#include "config_files.hpp"
+
 #include <map>
 #include <regex>
 #include <set>
@@ -74,6 +76,32 @@ TEST(Docs, ParametersMdIsWhatHdrtmParametersPrints) {
       << "run: scripts/update-parameters-doc";
 }
 
+// The example config file that ships is what `hdrtm parameters --config` prints, and the shim
+// reads it whole without a warning once its keys are uncommented.
+TEST(Docs, ExampleConfigIsTheTablesAndParsesClean) {
+  const auto printed = test::run(test::quote(test::hdrtm_path()) + " parameters --config");
+  ASSERT_EQ(printed.exit_code, 0) << printed.output;
+  const std::string text = doc("hdrshim.conf");
+  EXPECT_EQ(text, printed.output) << "run: scripts/update-parameters-doc";
+  std::string uncommented;
+  size_t keys = 0;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.size() > 1 && line[0] == '#' && line[1] != ' ' && line.back() != '=') {
+      uncommented += line.substr(1) + "\n";
+      ++keys;
+    }
+  }
+  hdrshim::Environment into;
+  std::vector<std::string> warnings;
+  hdrshim::read_config_text(uncommented, "hdrshim.conf", false, into, warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  EXPECT_EQ(into.size(), keys);
+  size_t shim_rows = 0;
+  for (const Parameter& p : tonemap::parameters()) shim_rows += !p.variable.empty();
+  EXPECT_GE(keys + 3, shim_rows) << "every key, but those unset by default";
+}
+
 TEST(Docs, ShimTableHasEveryVariableWithItsOptionDefaultAndRange) {
   std::map<std::string, const Parameter*> by_variable;
   for (const Parameter& p : tonemap::parameters()) {
@@ -85,6 +113,8 @@ TEST(Docs, ShimTableHasEveryVariableWithItsOptionDefaultAndRange) {
     const std::string variable = without_backticks(cells[0]);
     listed.insert(variable);
     if (variable == "HDRSHIM_IMPL") continue;  // read by the libc-only front, in C
+    // Where settings come from (config_files.hpp), not settings of the table.
+    if (variable == "HDRSHIM_CONFIG" || variable == "HDRSHIM_CONFIG_FILE") continue;
     ASSERT_TRUE(by_variable.count(variable)) << variable << " is not in the parameter table";
     const Parameter& p = *by_variable[variable];
     EXPECT_EQ(without_backticks(cells[1]), p.launcher.empty() ? "—" : std::string(p.launcher))

@@ -1,5 +1,6 @@
 // hdrtm parameters: the parameter table (tonemap/parameters.hpp) as Markdown, every column;
-// docs/parameters.md holds its output (a test compares them).
+// docs/parameters.md holds its output (a test compares them). With --config, the shim's
+// config file with every key commented out at its default: docs/hdrshim.conf.
 #include <iostream>
 #include <string>
 
@@ -33,12 +34,34 @@ int run_parameters() {
   return 0;
 }
 
+int run_config() {
+  std::cout << "# hdrshim's config file: every key of the shim at its default, commented out.\n"
+               "# Copy it to ~/.config/hdrshim/hdrshim.conf (every program), or\n"
+               "# ~/.config/hdrshim/<executable>.conf (one program), or name it with\n"
+               "# HDRSHIM_CONFIG_FILE; the HDRSHIM_* variables override it. Edits apply to\n"
+               "# running programs within a frame or two (the tone mapping's keys; the others\n"
+               "# at the next start). docs/shim.md, \"Config files\"; docs/parameters.md.\n";
+  for (const tonemap::Parameter& p : tonemap::parameters()) {
+    if (p.variable.empty()) continue;
+    std::cout << "\n# " << p.doc << "\n# " << tonemap::type_name(p.type) << ", "
+              << tonemap::range_text(p) << "; the variable " << p.variable << "\n";
+    if (tonemap::check(p.id, p.default_text))  // not a value ("the clock", "none"): unset
+      std::cout << "# unset: " << p.default_text << "\n#" << p.name << "=\n";
+    else
+      std::cout << "#" << p.name << "=" << p.default_text << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 Action add_parameters_command(CLI::App& app) {
-  app.add_subcommand("parameters",
-                     "Print the parameter table: variables, options, setters, ranges, defaults");
-  return [] { return run_parameters(); };
+  auto* command = app.add_subcommand(
+      "parameters", "Print the parameter table: variables, options, setters, ranges, defaults");
+  static bool config = false;
+  command->add_flag("--config", config,
+                    "Print the shim's config file instead, every key commented out at its default");
+  return [] { return config ? run_config() : run_parameters(); };
 }
 
 }  // namespace hdrtm
