@@ -40,6 +40,7 @@ add_library(hdrshim_impl_code STATIC
   impl/scissor_off.cpp
   impl/redirect.cpp
   impl/gamma_ramp.cpp
+  impl/keys.cpp
   impl/frame_output.cpp
   impl/glx.cpp
   impl/egl.cpp

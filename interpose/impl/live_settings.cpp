@@ -165,6 +165,24 @@ void reload_settings_if_changed() {
                           " zones");
 }
 
+void cycle_zones() {
+  settings();
+  Process& p = process();
+  const std::lock_guard lock(p.reload);
+  auto* next = new Settings(*p.current.load(std::memory_order_acquire));
+  tonemap::ToneMapParams& params = next->params;
+  if (params.zones == 0) {
+    params.set_zones("auto");
+  } else if (params.auto_zones) {
+    params.set_zones("8");
+  } else {
+    params.set_zones("0");
+  }
+  p.current.store(next, std::memory_order_release);
+  p.generation.fetch_add(1, std::memory_order_acq_rel);
+  log(LogLevel::Info, "the cycle key: " + params.zones_text() + " zones");
+}
+
 std::uint64_t settings_generation() {
   return process().generation.load(std::memory_order_acquire);
 }

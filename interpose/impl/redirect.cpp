@@ -8,6 +8,7 @@
 
 #include "frame_output.hpp"
 #include "gamma_ramp.hpp"
+#include "keys.hpp"
 #include "log.hpp"
 #include "real.hpp"
 #include "scissor_off.hpp"
@@ -327,6 +328,10 @@ void on_made_current(ContextRecord& c, bool window, std::uintptr_t drawable) {
       return;
     }
   }
+  if (toggled_off()) {
+    c.toggled_off = true;  // the toggle key: the window stays the program's
+    return;
+  }
   if (!c.redirected) redirect(c);
 }
 
@@ -425,9 +430,13 @@ void follow_viewport(ContextRecord& c, int width, int height) {
   resize_or_fall_back(c, w, h);
 }
 
+void follow_keys(ContextRecord& c);  // below, beside fall_back
+
 bool present_if_redirected(ContextRecord* c) {
-  if (RealCall::active() || !c || !c->redirected) return false;
+  if (RealCall::active() || !c || c->pass_through || c->destroyed) return false;
   try {
+    follow_keys(*c);
+    if (!c->redirected) return false;
     return present_frame(*c);
   } catch (...) {
     return false;
@@ -445,33 +454,60 @@ void follow_drawable_at_clear(ContextRecord& c) {
   resize_or_fall_back(c, w, h);
 }
 
+// What the frame holds so far goes to the real framebuffer, so no frame is lost, and the
+// program gets the real framebuffer 0 back wherever it believes it is bound.
+void hand_back_window(ContextRecord& c) {
+  if (!c.redirected) return;
+  GladGLContext& gl = c.app_gl;
+  ErrorStash stash(c);
+  std::optional<ScissorOff> scissor(std::in_place, gl);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer.name());
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  if (c.gles) {
+    gl.DrawBuffers(1, &c.program.draw_buffer);
+  } else {
+    gl.DrawBuffer(c.program.draw_buffer);
+  }
+  gl.BlitFramebuffer(0, 0, c.framebuffer.width(), c.framebuffer.height(), 0, 0,
+                     c.framebuffer.width(), c.framebuffer.height(), GL_COLOR_BUFFER_BIT,
+                     GL_NEAREST);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  gl.ReadBuffer(c.program.read_buffer);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.program.logical_draw);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.program.logical_read);
+  scissor.reset();
+  restore_clamping(c);
+  c.redirected = false;
+}
+
+// The toggle and cycle keys, at a frame boundary of `c`: toggled off, the window goes back to
+// the program (this frame as it drew it) and stays so; toggled on again, the next frame is
+// redirected. Our framebuffer and private context are kept meanwhile, to come back at once.
+void follow_keys(ContextRecord& c) {
+  const KeyPresses presses = poll_keys();
+  if (presses.cycle) cycle_zones();
+  if (toggled_off()) {
+    if (c.redirected) {
+      hand_back_window(c);
+      c.toggled_off = true;
+    }
+    return;
+  }
+  if (!c.toggled_off || c.redirected || c.pass_through || !c.framebuffer.made()) return;
+  c.toggled_off = false;
+  int width = 0, height = 0;
+  if (!c.system->drawable_size(c, width, height) || width <= 0 || height <= 0) return;
+  if ((width != c.framebuffer.width() || height != c.framebuffer.height()) &&
+      !ensure_framebuffer(c, width, height))
+    return fall_back(c, "cannot resize the float framebuffer after the toggle key");
+  redirect(c);
+}
+
 void fall_back(ContextRecord& c, const std::string& why) {
   log_once(LogLevel::Warn, "fallback" + std::to_string(c.number),
            context_label(c) + ": " + why + "; it runs without tone mapping from now on");
   c.pass_through = true;
-  if (c.redirected) {
-    GladGLContext& gl = c.app_gl;
-    ErrorStash stash(c);
-    // What the frame holds so far goes to the real framebuffer, so no frame is lost.
-    std::optional<ScissorOff> scissor(std::in_place, gl);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer.name());
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    if (c.gles) {
-      gl.DrawBuffers(1, &c.program.draw_buffer);
-    } else {
-      gl.DrawBuffer(c.program.draw_buffer);
-    }
-    gl.BlitFramebuffer(0, 0, c.framebuffer.width(), c.framebuffer.height(), 0, 0,
-                       c.framebuffer.width(), c.framebuffer.height(), GL_COLOR_BUFFER_BIT,
-                       GL_NEAREST);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    gl.ReadBuffer(c.program.read_buffer);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.program.logical_draw);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.program.logical_read);
-    scissor.reset();
-    restore_clamping(c);
-    c.redirected = false;
-  }
+  hand_back_window(c);
   if (c.app_gl_loaded && c.framebuffer.holds_objects()) {
     ErrorStash stash(c);
     c.framebuffer.destroy(c.app_gl);

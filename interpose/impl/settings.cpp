@@ -120,6 +120,10 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   r.read(Id::GammaRamp, [&](const std::string& v) {
     s.gamma_ramp = gamma_ramp_named(tm::parse_word(Id::GammaRamp, v));
   });
+  r.read(Id::ToggleKey,
+         [&](const std::string& v) { s.toggle_key = tm::parse_text(Id::ToggleKey, v); });
+  r.read(Id::CycleKey,
+         [&](const std::string& v) { s.cycle_key = tm::parse_text(Id::CycleKey, v); });
   r.read(Id::Dither, [&](const std::string& v) { s.dither = tm::parse_switch(Id::Dither, v); });
   r.read(Id::CaptureDir,
          [&](const std::string& v) { s.capture_dir = tm::parse_text(Id::CaptureDir, v); });

@@ -48,6 +48,8 @@ struct Settings {
   InputEncoding input = InputEncoding::Auto;
   double input_scale = 1.0;  // the luminance of the program's 1 (HDRSHIM_INPUT_SCALE)
   GammaRampMode gamma_ramp = GammaRampMode::Input;
+  // X key names (XStringToKeysym), "none" for no key (keys.cpp).
+  std::string toggle_key = "Home", cycle_key = "End";
   bool dither = true;
   std::string capture_dir;
   FrameSet capture_frames = FrameSet::all();
@@ -85,5 +87,7 @@ const Settings& settings();
 // restart); never blocks. settings_generation() changes with every reload that took effect.
 void reload_settings_if_changed();
 std::uint64_t settings_generation();
+// The cycle key: the zones go 0 -> auto -> 8 -> 0 (from any other value: 0), as a reload.
+void cycle_zones();
 
 }  // namespace hdrshim

@@ -568,12 +568,10 @@ TEST_F(Window, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
 // the run without the shim at the end does.
 TEST(GammaRamp, KeptOffTheScreenAndAppliedToThePicture) {
   test::TempDir dir;
-  const std::string xvfb = test::quote(std::string(XVFB_SCRIPT)), state = dir.file("xvfb");
-  ASSERT_EQ(test::run("sh " + xvfb + " start " + test::quote(state)).exit_code, 0);
-  std::string number = test::read_text(state + ".display");
-  number.erase(number.find_last_not_of(" \n") + 1);
+  const OwnXvfb xvfb;
+  ASSERT_FALSE(xvfb.display().empty());
   const auto on_own_server = [&](const Env& env, const std::string& arguments, bool shim) {
-    std::string line = "env DISPLAY=:" + number;
+    std::string line = "env DISPLAY=" + xvfb.display();
     if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);
     for (const auto& [name, value] : env) line += " " + name + "=" + test::quote(value);
     return test::run(line + " " + program("gamma_ramp_probe") + " " + arguments);
@@ -607,7 +605,47 @@ TEST(GammaRamp, KeptOffTheScreenAndAppliedToThePicture) {
   const auto plain = on_own_server({}, "randr " + test::quote(dir.file("plain")), false);
   EXPECT_EQ(plain.exit_code, 0) << plain.output;
   EXPECT_NE(test::read_text(dir.file("plain")), before.output);
-  test::run("sh " + xvfb + " stop " + test::quote(state));
+}
+
+// The toggle and cycle keys, pressed with xdotool while glx_scene runs (paced at 5 ms a frame):
+// End cycles the zones 0 -> auto, Home switches to pass-through (frames the shim does not
+// see) and back (the first frame after it comes a pause later). On an X server of its own: the
+// keyboard's state is every client's.
+TEST_F(Window, ToggleAndCycleKeysWhileTheProgramRuns) {
+  if (!test::have_program("xdotool")) GTEST_SKIP() << "xdotool missing";
+  const OwnXvfb xvfb;
+  ASSERT_FALSE(xvfb.display().empty());
+  const std::string stats = dir.file("stats.jsonl"), display = test::quote(xvfb.display());
+  const std::string press = "DISPLAY=" + display +
+                            " xdotool keydown KEY; sleep 0.1; DISPLAY=" + display +
+                            " xdotool keyup KEY; ";
+  const auto pressing = [&](const std::string& key) {
+    std::string line = press;
+    for (size_t at; (at = line.find("KEY")) != std::string::npos;) line.replace(at, 3, key);
+    return line;
+  };
+  const std::string wait_for =
+      "w() { while [ ! -s " + test::quote(stats) + " ] || [ $(wc -l < " + test::quote(stats) +
+      ") -lt $1 ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; }; ";
+  const std::string script = "env DISPLAY=" + display + " HDRSHIM_STATS=" + test::quote(stats) +
+                             " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + program("glx_scene") +
+                             " legacy 250 0 1 5 & pid=$!; " + wait_for + "w 5; " + pressing("End") +
+                             "w 20; " + pressing("Home") + "sleep 0.4; " + pressing("Home") +
+                             "wait $pid";
+  const auto r = test::run("sh -c " + test::quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> lines = lines_of(stats);
+  EXPECT_LT(lines.size(), 250u - 30) << "the frames of the pass-through are not the shim's";
+  bool cycled = false;
+  size_t resumed = 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const auto line = nlohmann::json::parse(lines[i]);
+    cycled = cycled || line.at("zones") == "auto";
+    if (i > 0 && line.at("dt").get<double>() > 0.3) resumed = i;
+  }
+  EXPECT_TRUE(cycled) << "End did not cycle the zones";
+  EXPECT_GE(resumed, 20u) << "no frame came back after the pass-through";
+  EXPECT_GT(lines.size(), resumed + 10) << "tone mapping did not go on after the second Home";
 }
 
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from

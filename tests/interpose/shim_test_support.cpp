@@ -28,6 +28,22 @@ std::string x_display() {
   return number.empty() ? "" : ":" + number;
 }
 
+OwnXvfb::OwnXvfb() {
+  const std::string state = dir_.file("xvfb");
+  const auto r = test::run("sh " + test::quote(XVFB_SCRIPT) + " start " + test::quote(state));
+  if (r.exit_code != 0) {
+    ADD_FAILURE() << "cannot start an X server: " << r.output;
+    return;
+  }
+  std::string number = test::read_text(state + ".display");
+  number.erase(number.find_last_not_of(" \n") + 1);
+  display_ = ":" + number;
+}
+
+OwnXvfb::~OwnXvfb() {
+  test::run("sh " + test::quote(XVFB_SCRIPT) + " stop " + test::quote(dir_.file("xvfb")));
+}
+
 test::CommandResult run_with(const Env& env, const std::string& command, bool shim) {
   std::string line = "env DISPLAY=" + test::quote(x_display());
   if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);

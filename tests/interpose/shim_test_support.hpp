@@ -18,6 +18,21 @@ std::string program(const std::string& name);
 // The tests' X display (":N"), or "" when the xvfb_start fixture did not run.
 std::string x_display();
 
+// An X server of a test's own (tests/interpose/xvfb.sh), for tests that change what every
+// client of a server sees: the keyboard's state, the screen's gamma ramp.
+class OwnXvfb {
+ public:
+  OwnXvfb();
+  ~OwnXvfb();
+  OwnXvfb(const OwnXvfb&) = delete;
+  OwnXvfb& operator=(const OwnXvfb&) = delete;
+  const std::string& display() const { return display_; }  // ":N", "" if it did not start
+
+ private:
+  test::TempDir dir_;
+  std::string display_;
+};
+
 // Runs `command` with `env` added (and DISPLAY set to the tests' Xvfb); `shim` preloads us.
 test::CommandResult run_with(const Env& env, const std::string& command, bool shim = true);
 

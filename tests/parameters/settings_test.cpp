@@ -40,10 +40,11 @@ std::string describe(const Settings& s) {
       << (s.fixed_dt ? std::to_string(*s.fixed_dt) : "clock") << ' '
       << static_cast<int>(s.precision) << ' ' << static_cast<int>(s.blur) << ' '
       << s.statistics_samples << ' ' << static_cast<int>(s.input) << ' ' << s.input_scale << ' '
-      << static_cast<int>(s.gamma_ramp) << ' ' << s.dither << ' ' << s.capture_dir << '|'
-      << s.capture_frames.contains(0) << s.capture_frames.contains(1)
-      << s.capture_frames.contains(1LL << 50) << ' ' << s.stats_path << '|' << s.osmesa.finish
-      << s.osmesa.flush << s.osmesa.make_current << ' ' << static_cast<int>(s.fault) << ' ';
+      << static_cast<int>(s.gamma_ramp) << ' ' << s.toggle_key << '|' << s.cycle_key << ' '
+      << s.dither << ' ' << s.capture_dir << '|' << s.capture_frames.contains(0)
+      << s.capture_frames.contains(1) << s.capture_frames.contains(1LL << 50) << ' ' << s.stats_path
+      << '|' << s.osmesa.finish << s.osmesa.flush << s.osmesa.make_current << ' '
+      << static_cast<int>(s.fault) << ' ';
   for (const std::string& e : s.exclude) out << e << ',';
   out << ' ' << s.min_width << 'x' << s.min_height << ' ' << s.window_title << '|'
       << static_cast<int>(s.log_level) << ' ' << s.log_path;
@@ -66,6 +67,8 @@ TEST(Settings, NoVariablesAreTheDefaults) {
   EXPECT_EQ(s.input, hdrshim::InputEncoding::Auto);
   EXPECT_EQ(s.input_scale, 1.0);
   EXPECT_EQ(s.gamma_ramp, hdrshim::GammaRampMode::Input);
+  EXPECT_EQ(s.toggle_key, "Home");
+  EXPECT_EQ(s.cycle_key, "End");
   EXPECT_EQ(s.log_level, hdrshim::LogLevel::Warn);
   EXPECT_FALSE(s.fixed_dt);
   EXPECT_TRUE(s.capture_frames.contains(0) && s.capture_frames.contains(1LL << 50));
@@ -117,6 +120,8 @@ TEST(Settings, EveryVariableTakesItsValues) {
        [](S s) { return s.gamma_ramp == hdrshim::GammaRampMode::Ignore; }},
       {"HDRSHIM_GAMMA_RAMP", "pass",
        [](S s) { return s.gamma_ramp == hdrshim::GammaRampMode::Pass; }},
+      {"HDRSHIM_TOGGLE_KEY", "F10", [](S s) { return s.toggle_key == "F10"; }},
+      {"HDRSHIM_CYCLE_KEY", "none", [](S s) { return s.cycle_key == "none"; }},
       {"HDRSHIM_DITHER", "0", [](S s) { return !s.dither; }},
       {"HDRSHIM_CAPTURE_DIR", "/tmp/c d", [](S s) { return s.capture_dir == "/tmp/c d"; }},
       {"HDRSHIM_CAPTURE_FRAMES", "1,3-",
@@ -192,6 +197,8 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_FAULT", "gpu"},
       {"HDRSHIM_INPUT_SCALE", "0"},
       {"HDRSHIM_GAMMA_RAMP", "screen"},
+      {"HDRSHIM_TOGGLE_KEY", ""},
+      {"HDRSHIM_CYCLE_KEY", ""},
   };
   std::set<std::string> covered;
   for (const auto& [variable, value] : cases) {

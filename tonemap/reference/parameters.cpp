@@ -205,6 +205,23 @@ constexpr std::array kTable = {
               .doc = "a gamma ramp the program sets (XF86VidMode, XRandR): input reads its "
                      "picture through it before tone mapping, ignore drops it, pass sends it "
                      "to the screen; the screen's ramp is untouched but with pass"},
+    Parameter{.id = Id::ToggleKey,
+              .name = "toggle_key",
+              .variable = "HDRSHIM_TOGGLE_KEY",
+              .launcher = "--toggle-key",
+              .type = Type::Text,
+              .what = "an X key name (Home, F10, ...), or none",
+              .default_text = "Home",
+              .doc = "the key that switches between tone-mapped and pass-through, read from the "
+                     "keyboard's state (never from the program's events)"},
+    Parameter{.id = Id::CycleKey,
+              .name = "cycle_key",
+              .variable = "HDRSHIM_CYCLE_KEY",
+              .launcher = "--cycle-key",
+              .type = Type::Text,
+              .what = "an X key name, or none",
+              .default_text = "End",
+              .doc = "the key that cycles the zones: 0, auto, 8"},
     Parameter{.id = Id::Dither,
               .name = "dither",
               .variable = "HDRSHIM_DITHER",

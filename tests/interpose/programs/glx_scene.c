@@ -7,7 +7,8 @@
  * GL_FRAMEBUFFER_SRGB on), swaps, and asserts what a program may assume of its window:
  * framebuffer 0 is bound, GL_DRAW_BUFFER is GL_BACK, GL_DOUBLEBUFFER is true, reading the
  * window back gives what was drawn, no GL error appears. Usage:
- *   glx_scene legacy|msaa|glxwindow|core [frames] [resize-every] [contexts] */
+ *   glx_scene legacy|msaa|glxwindow|core [frames] [resize-every] [contexts] [ms-per-frame]
+ * ms-per-frame: a pause after each swap, as a program paced to a frame rate. */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -17,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "glx_window.h"
 
@@ -61,6 +63,7 @@ int main(int argc, char** argv) {
   const int resize_arg = argc > 3 ? atoi(argv[3]) : 0;
   const int resize_every = abs(resize_arg), viewport_after_clear = resize_arg < 0;
   const int cycles = argc > 4 ? atoi(argv[4]) : 1;
+  const int pause_ms = argc > 5 ? atoi(argv[5]) : 0;
   int w = 96, h = 64;
   /* clang-format off */
   const int visual_attributes[] = {
@@ -156,6 +159,7 @@ int main(int argc, char** argv) {
       }
       glXSwapBuffers(d, drawable);
       if (glGetError() != GL_NO_ERROR) return fail("a GL error appeared");
+      if (pause_ms > 0) usleep((useconds_t)pause_ms * 1000);
     }
     glXMakeCurrent(d, None, NULL);
     if (use_glx_window) glXDestroyWindow(d, drawable);

@@ -37,6 +37,8 @@ enum class ParameterId {
   Input,
   InputScale,
   GammaRamp,
+  ToggleKey,
+  CycleKey,
   Dither,
   CaptureDir,
   CaptureFrames,
