@@ -7,6 +7,8 @@
 #include <optional>
 
 #include "frame_output.hpp"
+#include "gamma_ramp.hpp"
+#include "keys.hpp"
 #include "log.hpp"
 #include "real.hpp"
 #include "scissor_off.hpp"
@@ -142,9 +144,21 @@ bool timed(double& ms, F f) {
   return ok;
 }
 
+// The parameters the pipeline runs on, in the program's units: with Reinhard's operators
+// scaling every input value by HDRSHIM_INPUT_SCALE changes the picture only through the
+// log-average's guard delta, which is absolute: log(delta + s Lw) = log s + log(delta / s + Lw)
+// (the key's normalisation takes the log s away), so the frame is left as it is and delta
+// divided instead; the statistics report luminances times s (frame_output.cpp).
+tonemap::ToneMapParams scaled_params(const Settings& s) {
+  tonemap::ToneMapParams params = s.params;
+  params.delta /= s.input_scale;
+  return params;
+}
+
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
 // then the real swap.
 void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
+  reload_settings_if_changed();
   const Settings& s = settings();
   if (!c.private_gl.Finish) {
     bool gles = false;
@@ -157,14 +171,26 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     if (s.fault == Fault::Pipeline)
       throw tonemap::gpu::GpuError("forced failure (HDRSHIM_FAULT=pipeline)");
     c.pipeline = tonemap::gpu::Pipeline::create(c.system->loader());
-    c.pipeline->set_parameters(s.params, s.adaptation, s.precision, s.blur);
+    c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
     c.pipeline->set_statistics_sampling(s.statistics_samples);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
+    c.settings_generation = settings_generation();
     log(LogLevel::Info,
         context_label(c) + ": tone mapping " + std::to_string(c.framebuffer.width()) + "x" +
             std::to_string(c.framebuffer.height()) + ", " + s.params.zones_text() + " zones");
   }
+  if (c.settings_generation != settings_generation()) {  // a config file changed
+    c.settings_generation = settings_generation();
+    c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
+    c.pipeline->set_statistics_sampling(s.statistics_samples);
+    c.ramp_generation = 0;  // HDRSHIM_GAMMA_RAMP may have changed
+    if (s.gamma_ramp != GammaRampMode::Input) c.pipeline->set_gamma_ramp({});
+  }
   c.pipeline->set_input_encoding(srgb);
+  if (s.gamma_ramp == GammaRampMode::Input && program_ramp_generation() != c.ramp_generation) {
+    c.ramp_generation = program_ramp_generation();
+    c.pipeline->set_gamma_ramp(program_ramp());
+  }
   if (c.framebuffer.samples() > 1) c.framebuffer.resolve_in_private(c.private_gl);
   const auto now = std::chrono::steady_clock::now();
   const bool first = c.timing.frames == 0;
@@ -302,6 +328,10 @@ void on_made_current(ContextRecord& c, bool window, std::uintptr_t drawable) {
       return;
     }
   }
+  if (toggled_off()) {
+    c.toggled_off = true;  // the toggle key: the window stays the program's
+    return;
+  }
   if (!c.redirected) redirect(c);
 }
 
@@ -400,9 +430,13 @@ void follow_viewport(ContextRecord& c, int width, int height) {
   resize_or_fall_back(c, w, h);
 }
 
+void follow_keys(ContextRecord& c);  // below, beside fall_back
+
 bool present_if_redirected(ContextRecord* c) {
-  if (RealCall::active() || !c || !c->redirected) return false;
+  if (RealCall::active() || !c || c->pass_through || c->destroyed) return false;
   try {
+    follow_keys(*c);
+    if (!c->redirected) return false;
     return present_frame(*c);
   } catch (...) {
     return false;
@@ -420,33 +454,60 @@ void follow_drawable_at_clear(ContextRecord& c) {
   resize_or_fall_back(c, w, h);
 }
 
+// What the frame holds so far goes to the real framebuffer, so no frame is lost, and the
+// program gets the real framebuffer 0 back wherever it believes it is bound.
+void hand_back_window(ContextRecord& c) {
+  if (!c.redirected) return;
+  GladGLContext& gl = c.app_gl;
+  ErrorStash stash(c);
+  std::optional<ScissorOff> scissor(std::in_place, gl);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer.name());
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  if (c.gles) {
+    gl.DrawBuffers(1, &c.program.draw_buffer);
+  } else {
+    gl.DrawBuffer(c.program.draw_buffer);
+  }
+  gl.BlitFramebuffer(0, 0, c.framebuffer.width(), c.framebuffer.height(), 0, 0,
+                     c.framebuffer.width(), c.framebuffer.height(), GL_COLOR_BUFFER_BIT,
+                     GL_NEAREST);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  gl.ReadBuffer(c.program.read_buffer);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.program.logical_draw);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.program.logical_read);
+  scissor.reset();
+  restore_clamping(c);
+  c.redirected = false;
+}
+
+// The toggle and cycle keys, at a frame boundary of `c`: toggled off, the window goes back to
+// the program (this frame as it drew it) and stays so; toggled on again, the next frame is
+// redirected. Our framebuffer and private context are kept meanwhile, to come back at once.
+void follow_keys(ContextRecord& c) {
+  const KeyPresses presses = poll_keys();
+  if (presses.cycle) cycle_zones();
+  if (toggled_off()) {
+    if (c.redirected) {
+      hand_back_window(c);
+      c.toggled_off = true;
+    }
+    return;
+  }
+  if (!c.toggled_off || c.redirected || c.pass_through || !c.framebuffer.made()) return;
+  c.toggled_off = false;
+  int width = 0, height = 0;
+  if (!c.system->drawable_size(c, width, height) || width <= 0 || height <= 0) return;
+  if ((width != c.framebuffer.width() || height != c.framebuffer.height()) &&
+      !ensure_framebuffer(c, width, height))
+    return fall_back(c, "cannot resize the float framebuffer after the toggle key");
+  redirect(c);
+}
+
 void fall_back(ContextRecord& c, const std::string& why) {
   log_once(LogLevel::Warn, "fallback" + std::to_string(c.number),
            context_label(c) + ": " + why + "; it runs without tone mapping from now on");
   c.pass_through = true;
-  if (c.redirected) {
-    GladGLContext& gl = c.app_gl;
-    ErrorStash stash(c);
-    // What the frame holds so far goes to the real framebuffer, so no frame is lost.
-    std::optional<ScissorOff> scissor(std::in_place, gl);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer.name());
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    if (c.gles) {
-      gl.DrawBuffers(1, &c.program.draw_buffer);
-    } else {
-      gl.DrawBuffer(c.program.draw_buffer);
-    }
-    gl.BlitFramebuffer(0, 0, c.framebuffer.width(), c.framebuffer.height(), 0, 0,
-                       c.framebuffer.width(), c.framebuffer.height(), GL_COLOR_BUFFER_BIT,
-                       GL_NEAREST);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    gl.ReadBuffer(c.program.read_buffer);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, c.program.logical_draw);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, c.program.logical_read);
-    scissor.reset();
-    restore_clamping(c);
-    c.redirected = false;
-  }
+  hand_back_window(c);
   if (c.app_gl_loaded && c.framebuffer.holds_objects()) {
     ErrorStash stash(c);
     c.framebuffer.destroy(c.app_gl);

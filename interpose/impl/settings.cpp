@@ -60,6 +60,12 @@ Fault fault_named(const std::string& fault) {
   return Fault::Off;
 }
 
+GammaRampMode gamma_ramp_named(const std::string& mode) {
+  if (mode == "ignore") return GammaRampMode::Ignore;
+  if (mode == "pass") return GammaRampMode::Pass;
+  return GammaRampMode::Input;
+}
+
 InputEncoding input_named(const std::string& input) {
   if (input == "linear") return InputEncoding::Linear;
   if (input == "srgb") return InputEncoding::Srgb;
@@ -109,6 +115,15 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   });
   r.read(Id::Input,
          [&](const std::string& v) { s.input = input_named(tm::parse_word(Id::Input, v)); });
+  r.read(Id::InputScale,
+         [&](const std::string& v) { s.input_scale = tm::parse_number(Id::InputScale, v); });
+  r.read(Id::GammaRamp, [&](const std::string& v) {
+    s.gamma_ramp = gamma_ramp_named(tm::parse_word(Id::GammaRamp, v));
+  });
+  r.read(Id::ToggleKey,
+         [&](const std::string& v) { s.toggle_key = tm::parse_text(Id::ToggleKey, v); });
+  r.read(Id::CycleKey,
+         [&](const std::string& v) { s.cycle_key = tm::parse_text(Id::CycleKey, v); });
   r.read(Id::Dither, [&](const std::string& v) { s.dither = tm::parse_switch(Id::Dither, v); });
   r.read(Id::CaptureDir,
          [&](const std::string& v) { s.capture_dir = tm::parse_text(Id::CaptureDir, v); });
@@ -141,37 +156,6 @@ bool excluded(const Settings& settings, const std::string& program) {
     if (program == name.substr(0, 15)) return true;
   }
   return false;
-}
-
-const Settings& settings() {
-  static const Settings s = [] {
-    Environment environment;
-    for (const tonemap::Parameter& p : tonemap::parameters()) {
-      if (p.variable.empty()) continue;
-      const std::string name(p.variable);
-      if (const char* value = std::getenv(name.c_str())) environment[name] = value;
-    }
-    std::vector<std::string> warnings;
-    Settings parsed = parse_settings(environment, warnings);
-    configure_log(parsed.log_level, parsed.log_path);
-    for (const std::string& warning : warnings) log(LogLevel::Warn, warning);
-    if (parsed.enabled && !parsed.exclude.empty()) {
-      // The program's name as the kernel knows it (its executable's file name, 15 characters).
-      std::string name;
-      if (FILE* f = std::fopen("/proc/self/comm", "r")) {
-        char text[64] = {};
-        if (std::fgets(text, sizeof text, f)) name = text;
-        std::fclose(f);
-        while (!name.empty() && (name.back() == '\n' || name.back() == '\r')) name.pop_back();
-      }
-      if (excluded(parsed, name)) {
-        parsed.enabled = false;
-        log(LogLevel::Info, "HDRSHIM_EXCLUDE names " + name + ": passing everything through");
-      }
-    }
-    return parsed;
-  }();
-  return s;
 }
 
 }  // namespace hdrshim

@@ -4,6 +4,7 @@
 // (for HDRSHIM_CAPTURE_FRAMES, the cheap choice: frame 0 alone).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -19,6 +20,9 @@
 namespace hdrshim {
 
 enum class InputEncoding { Auto, Linear, Srgb };
+
+// What becomes of a gamma ramp the program sets (gamma_ramp.cpp).
+enum class GammaRampMode { Input, Ignore, Pass };
 
 // Frame numbers as "0,5,10-20,100-": closed and open ranges (HDRSHIM_CAPTURE_FRAMES).
 using FrameSet = tonemap::FrameSet;
@@ -42,6 +46,10 @@ struct Settings {
   tonemap::gpu::BlurMethod blur = tonemap::gpu::BlurMethod::Exact;
   int statistics_samples = 1;  // pixels a side of each 8x8 block, 0: all (HDRSHIM_STATISTICS)
   InputEncoding input = InputEncoding::Auto;
+  double input_scale = 1.0;  // the luminance of the program's 1 (HDRSHIM_INPUT_SCALE)
+  GammaRampMode gamma_ramp = GammaRampMode::Input;
+  // X key names (XStringToKeysym), "none" for no key (keys.cpp).
+  std::string toggle_key = "Home", cycle_key = "End";
   bool dither = true;
   std::string capture_dir;
   FrameSet capture_frames = FrameSet::all();
@@ -69,8 +77,17 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
 // which longer names in the list are cut).
 bool excluded(const Settings& settings, const std::string& program);
 
-// The process's settings, parsed from the environment at the first call, which logs the
-// warnings (where HDRSHIM_LOG says).
+// The process's settings, parsed from the environment and the config files
+// (config_files.hpp) at the first call, which logs the warnings (where HDRSHIM_LOG says).
+// The reference stays valid for the life of the process, also across reloads.
 const Settings& settings();
+
+// Live reload (live_settings.cpp): when a config file changed since the last call, reads them
+// again and makes the tone-mapping parameters of the new reading current (the rest needs a
+// restart); never blocks. settings_generation() changes with every reload that took effect.
+void reload_settings_if_changed();
+std::uint64_t settings_generation();
+// The cycle key: the zones go 0 -> auto -> 8 -> 0 (from any other value: 0), as a reload.
+void cycle_zones();
 
 }  // namespace hdrshim

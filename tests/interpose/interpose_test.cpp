@@ -18,10 +18,12 @@
 #include <tuple>
 #include <vector>
 
+#include "fixed_function_lighting.hpp"
 #include "hooks.h"
 #include "shim_test_support.hpp"
 #include "test_support.hpp"
 #include "tonemap/encode.hpp"
+#include "tonemap/gamma_ramp.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
 
@@ -116,6 +118,86 @@ TEST_F(Osmesa, OutputIsTheReferenceOfWhatWasDrawn) {
   EXPECT_EQ(max_difference(read_ppm(dir.file("shim.ppm")),
                            read_image8(dir.file("capture/ctx0-frame000002-output.png"))),
             0);
+}
+
+// HDRSHIM_INPUT_SCALE: the frame is tone-mapped as the reference maps it with every value
+// scaled, and the statistics are in the scaled units. At 1e-3 the darkest bands (1e-6 after
+// scaling) fall below the log-average's guard delta, so the picture does change.
+TEST_F(Osmesa, InputScaleIsTheReferenceOfTheScaledFrame) {
+  const double scale = 1e-3;
+  const auto r = run_with(
+      with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")}, {"HDRSHIM_INPUT_SCALE", "1e-3"}}),
+      scene("shim.ppm"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string base = dir.file("capture/ctx0-frame000002");
+  const tonemap::Image input = tonemap::read_image(base + "-input.exr");
+  const auto statistics = nlohmann::json::parse(test::read_text(base + "-stats.json"));
+  ASSERT_EQ(statistics.at("input"), "linear");
+  tonemap::Image scaled = input;
+  for (float& v : scaled.data) v = static_cast<float>(v * scale);
+  const Rgb8 output = read_image8(base + "-output.png");
+  EXPECT_LE(max_difference(reference_of(scaled), output), 1);
+  EXPECT_GE(max_difference(reference_of(input), output), 3) << "the scale changed nothing";
+  const double log_average =
+      tonemap::log_average(tonemap::luminance(scaled), tonemap::ToneMapParams{}.delta);
+  EXPECT_NEAR(statistics.at("log_average").get<double>(), log_average, log_average * 1e-3);
+}
+
+// Config files (docs/shim.md, "Config files"): hdrshim.conf < the program's own file < the
+// variables, a bad line reported with its file and line while the rest applies.
+TEST_F(Osmesa, ConfigFilesInTheirOrderUnderTheVariables) {
+  const std::string home = dir.file("config");
+  std::filesystem::create_directories(home + "/hdrshim");
+  std::ofstream(home + "/hdrshim/hdrshim.conf") << "zones=2\nkey=abc\n";
+  const auto zones_of = [&](const Env& env) {
+    const auto r =
+        run_with(with(env, {{"XDG_CONFIG_HOME", home}, {"HDRSHIM_STATS", dir.file("stats.jsonl")}}),
+                 scene("out.ppm", 1));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(home + "/hdrshim/hdrshim.conf:2: key='abc' is invalid"),
+              std::string::npos)
+        << r.output;
+    const auto line = nlohmann::json::parse(lines_of(dir.file("stats.jsonl")).back());
+    std::filesystem::remove(dir.file("stats.jsonl"));
+    return line.at("zones").get<int>();
+  };
+  EXPECT_EQ(zones_of({}), 2);
+  std::ofstream(home + "/hdrshim/osmesa_scene.conf") << "zones=4\n";
+  EXPECT_EQ(zones_of({}), 4);
+  EXPECT_EQ(zones_of({{"HDRSHIM_CONFIG", "zones=5"}}), 5);
+  EXPECT_EQ(zones_of({{"HDRSHIM_CONFIG", "zones=5"}, {"HDRSHIM_ZONES", "6"}}), 6);
+}
+
+// Live reload: the file is rewritten (by renaming a new one over it, as editors do) while the
+// program runs; within a few frames the frames are tone-mapped with the new zones, each as
+// the reference maps it, and they stay so.
+TEST_F(Osmesa, EditingTheConfigFileChangesTheRunningProgram) {
+  const std::string conf = dir.file("live.conf"), stats = dir.file("stats.jsonl");
+  std::ofstream(conf) << "zones=0\n";
+  const std::string script =
+      "env HDRSHIM_CONFIG_FILE=" + test::quote(conf) + " HDRSHIM_STATS=" + test::quote(stats) +
+      " HDRSHIM_DITHER=0 HDRSHIM_DT=0.016 HDRSHIM_CAPTURE_FRAMES=0,299 HDRSHIM_CAPTURE_DIR=" +
+      test::quote(dir.file("capture")) + " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " +
+      scene("out.ppm", 300) + " & pid=$!; while [ ! -s " + test::quote(stats) +
+      " ] || [ $(wc -l < " + test::quote(stats) +
+      ") -lt 5 ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; "
+      "echo zones=2 > " +
+      test::quote(conf + ".new") + " && mv " + test::quote(conf + ".new") + " " +
+      test::quote(conf) + "; wait $pid";
+  const auto r = test::run("sh -c " + test::quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> lines = lines_of(stats);
+  ASSERT_EQ(lines.size(), 300u);
+  int changes = 0, previous = 0;
+  for (const std::string& line : lines) {
+    const int zones = nlohmann::json::parse(line).at("zones").get<int>();
+    changes += zones != previous;
+    previous = zones;
+  }
+  EXPECT_EQ(changes, 1) << "zones went from 0 to 2 once, and stayed";
+  EXPECT_EQ(previous, 2);
+  expect_capture_matches_reference(dir.file("capture"), 0, 0);
+  expect_capture_matches_reference(dir.file("capture"), 299, 2);
 }
 
 TEST_F(Osmesa, DisabledIsPassThroughAndEnabledDiffers) {
@@ -449,6 +531,123 @@ TEST_F(Window, MultisampledWindowReadsAndClamping) {
   EXPECT_EQ(lines_of(dir.file("stats.jsonl")).size(), 2u) << "glXSwapBuffers and the OML swap";
 }
 
+// Goodnight et al.'s unclamped fixed-function lighting: GL_LIGHTING with lights of diffuse 50
+// and 3 (lit_sphere) reaches the float buffer as the lighting equation gives it, where a real
+// window holds it clamped at 1; the program's own float framebuffer keeps its own clamping
+// (lit_sphere checks that itself, with and without us).
+void expect_lighting_unclamped_under_the_shim_only(
+    const std::function<test::CommandResult(const Env&, const std::string&, bool)>& run) {
+  test::TempDir dir;
+  const auto plain = run({}, "lit_sphere " + test::quote(dir.file("plain.pfm")) + " 2", false);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  expect_clamped_lighting(tonemap::read_image(dir.file("plain.pfm")));
+  const auto shim = run(with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}),
+                        "lit_sphere " + test::quote(dir.file("shim.pfm")) + " 2", true);
+  ASSERT_EQ(shim.exit_code, 0) << shim.output;
+  const std::string base = capture_base(dir.file("capture"), 1);
+  ASSERT_FALSE(base.empty());
+  expect_unclamped_lighting(tonemap::read_image(base + "-input.exr"), 10, "the captured input");
+  expect_unclamped_lighting(tonemap::read_image(dir.file("shim.pfm")), 10,
+                            "what it read back of its window");
+}
+
+TEST_F(Window, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
+  expect_lighting_unclamped_under_the_shim_only(
+      [](const Env& env, const std::string& command, bool shim) {
+        return run_with(
+            env, program(command.substr(0, command.find(' '))) + command.substr(command.find(' ')),
+            shim);
+      });
+}
+
+// A program that brightens its picture with the screen's gamma ramp (gamma_ramp_probe, the
+// ramp of gamma 2, through XRandR and through XF86VidMode): under the shim it reads back the
+// ramp it set, the screen's ramp is the same before, while and after it runs, and its picture
+// is tone-mapped as the reference maps its frame read through the ramp (HDRSHIM_GAMMA_RAMP's
+// input rule). On an X server of its own: Xvfb's ramps read back wrong once really set, which
+// the run without the shim at the end does.
+TEST(GammaRamp, KeptOffTheScreenAndAppliedToThePicture) {
+  test::TempDir dir;
+  const OwnXvfb xvfb;
+  ASSERT_FALSE(xvfb.display().empty());
+  const auto on_own_server = [&](const Env& env, const std::string& arguments, bool shim) {
+    std::string line = "env DISPLAY=" + xvfb.display();
+    if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);
+    for (const auto& [name, value] : env) line += " " + name + "=" + test::quote(value);
+    return test::run(line + " " + program("gamma_ramp_probe") + " " + arguments);
+  };
+  const auto before = on_own_server({}, "query", false);
+  ASSERT_EQ(before.exit_code, 0) << before.output;
+  tonemap::GammaRamp ramp;
+  for (int i = 0; i < 256; ++i)
+    ramp.red.push_back(static_cast<std::uint16_t>(std::lround(65535 * std::sqrt(i / 255.0))));
+  ramp.green = ramp.blue = ramp.red;
+  for (const std::string api : {"randr", "vidmode"}) {
+    const std::string captures = dir.file("capture-" + api), during = dir.file("during-" + api);
+    const auto r = on_own_server(with(kExact, {{"HDRSHIM_CAPTURE_DIR", captures}}),
+                                 api + " " + test::quote(during), true);
+    ASSERT_EQ(r.exit_code, 0) << api << ": " << r.output;
+    EXPECT_EQ(test::read_text(during), before.output) << api << ": the screen's ramp changed";
+    EXPECT_EQ(on_own_server({}, "query", false).output, before.output) << api << ", after";
+    // The program's display values through its ramp, decoded, tone-mapped as the reference.
+    const std::string base = capture_base(captures, 0);
+    ASSERT_FALSE(base.empty());
+    tonemap::Image input = tonemap::read_image(base + "-input.exr");
+    tonemap::Image through = input;
+    tonemap::apply_gamma_ramp(through, ramp, true);
+    for (tonemap::Image* image : {&input, &through})
+      for (float& v : image->data) v = static_cast<float>(tonemap::srgb_decode(v));
+    const Rgb8 output = read_image8(base + "-output.png");
+    EXPECT_LE(max_difference(reference_of(through), output), 1) << api;
+    EXPECT_GE(max_difference(reference_of(input), output), 10) << api << ": the ramp did nothing";
+  }
+  // Without the shim the program's ramp reaches the screen: the check above can fail.
+  const auto plain = on_own_server({}, "randr " + test::quote(dir.file("plain")), false);
+  EXPECT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_NE(test::read_text(dir.file("plain")), before.output);
+}
+
+// The toggle and cycle keys, pressed with xdotool while glx_scene runs (paced at 5 ms a frame):
+// End cycles the zones 0 -> auto, Home switches to pass-through (frames the shim does not
+// see) and back (the first frame after it comes a pause later). On an X server of its own: the
+// keyboard's state is every client's.
+TEST_F(Window, ToggleAndCycleKeysWhileTheProgramRuns) {
+  if (!test::have_program("xdotool")) GTEST_SKIP() << "xdotool missing";
+  const OwnXvfb xvfb;
+  ASSERT_FALSE(xvfb.display().empty());
+  const std::string stats = dir.file("stats.jsonl"), display = test::quote(xvfb.display());
+  const std::string press = "DISPLAY=" + display +
+                            " xdotool keydown KEY; sleep 0.1; DISPLAY=" + display +
+                            " xdotool keyup KEY; ";
+  const auto pressing = [&](const std::string& key) {
+    std::string line = press;
+    for (size_t at; (at = line.find("KEY")) != std::string::npos;) line.replace(at, 3, key);
+    return line;
+  };
+  const std::string wait_for =
+      "w() { while [ ! -s " + test::quote(stats) + " ] || [ $(wc -l < " + test::quote(stats) +
+      ") -lt $1 ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; }; ";
+  const std::string script = "env DISPLAY=" + display + " HDRSHIM_STATS=" + test::quote(stats) +
+                             " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + program("glx_scene") +
+                             " legacy 250 0 1 5 & pid=$!; " + wait_for + "w 5; " + pressing("End") +
+                             "w 20; " + pressing("Home") + "sleep 0.4; " + pressing("Home") +
+                             "wait $pid";
+  const auto r = test::run("sh -c " + test::quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> lines = lines_of(stats);
+  EXPECT_LT(lines.size(), 250u - 30) << "the frames of the pass-through are not the shim's";
+  bool cycled = false;
+  size_t resumed = 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const auto line = nlohmann::json::parse(lines[i]);
+    cycled = cycled || line.at("zones") == "auto";
+    if (i > 0 && line.at("dt").get<double>() > 0.3) resumed = i;
+  }
+  EXPECT_TRUE(cycled) << "End did not cycle the zones";
+  EXPECT_GE(resumed, 20u) << "no frame came back after the pass-through";
+  EXPECT_GT(lines.size(), resumed + 10) << "tone mapping did not go on after the second Home";
+}
+
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from
 // what the program drew.
 void expect_real_program_frames(const std::string& dir, int frame) {
@@ -624,6 +823,13 @@ TEST_F(Shim32, WindowProgramsAsTheir64BitBuilds) {
     const auto r = run32({}, command);
     EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
   }
+}
+
+TEST_F(Shim32, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
+  expect_lighting_unclamped_under_the_shim_only(
+      [this](const Env& env, const std::string& command, bool shim) {
+        return shim ? run32(env, command) : run32(env, command, "");
+      });
 }
 
 TEST_F(Shim32, BesideAnotherInterposer) {
