@@ -113,6 +113,9 @@ set_tests_properties(leak_check_sees_a_deliberate_leak PROPERTIES ENVIRONMENT "$
 # Stiff and extreme inputs through the reference and the GPU pipeline (docs/stability.md).
 hdrshim_test(stability_tests stability/extreme_inputs_test.cpp)
 
+# The global operators beside pfstmo's (docs/operators.md), and their stability.
+hdrshim_test(operator_peer_tests peers/operator_peers_test.cpp)
+
 # The extreme inputs beside pfstmo and OpenCV (docs/stability.md's table): ours must be defined
 # on every one; the peers are reported. Debian's python3, which has python3-opencv.
 find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -23,6 +23,16 @@ add_library(tonemap_reference STATIC
   reference/metrics.cpp
   reference/statistics.cpp
   reference/pipeline.cpp
+  reference/sampling.cpp
+  reference/curve.cpp
+  reference/operator_frame.cpp
+  reference/operators/registry.cpp
+  reference/operators/reinhard02.cpp
+  reference/operators/drago03.cpp
+  reference/operators/reinhard05.cpp
+  reference/operators/ward97.cpp
+  reference/operators/tumblin99.cpp
+  reference/operators/pattanaik00.cpp
 )
 target_include_directories(tonemap_reference PUBLIC include PRIVATE .)
 

@@ -1,0 +1,82 @@
+#include "tonemap/operator_frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "tonemap/encode.hpp"
+#include "tonemap/text_values.hpp"
+
+namespace tonemap {
+
+void OperatorFrameOptions::validate() const {
+  sampling.validate();
+  if (segments < 1 || segments > kMaxSegments) {
+    throw ParameterError("--segments: " + std::to_string(segments) +
+                         " is invalid (out of range; expected an integer from 1 to " +
+                         std::to_string(kMaxSegments) + ")");
+  }
+  if (!(std::isfinite(delta) && delta >= 0)) {
+    throw ParameterError("--delta: " + shortest(delta) + " is invalid (expected a number >= 0)");
+  }
+  if (!(std::isfinite(saturation) && saturation >= 0)) {
+    throw ParameterError("--saturation: " + shortest(saturation) +
+                         " is invalid (expected a number >= 0)");
+  }
+}
+
+DisplayError display_error(const Plane& exact, const Plane& test, double floor) {
+  if (exact.pixels() != test.pixels() || exact.empty()) {
+    throw std::invalid_argument("display_error: the planes differ in size or are empty");
+  }
+  DisplayError e;
+  CompensatedSum sum, squares;
+  size_t within = 0;
+  for (size_t i = 0; i < exact.data.size(); ++i) {
+    const double a = std::clamp(exact.data[i], 0.0, 1.0), b = std::clamp(test.data[i], 0.0, 1.0);
+    const double relative = std::abs(b - a) / std::max(a, floor);
+    sum.add(relative);
+    squares.add(relative * relative);
+    const double codes =
+        std::abs(std::round(255.0 * srgb_encode(a)) - std::round(255.0 * srgb_encode(b)));
+    if (codes <= 1.0) ++within;
+    e.max_codes = std::max(e.max_codes, codes);
+  }
+  const double n = static_cast<double>(exact.data.size());
+  e.mean_percent = 100.0 * sum.total() / n;
+  e.rms_percent = 100.0 * std::sqrt(squares.total() / n);
+  e.within_one_code = static_cast<double>(within) / n;
+  return e;
+}
+
+OperatorFrames::OperatorFrames(std::unique_ptr<operators::GlobalOperator> op,
+                               const OperatorFrameOptions& options)
+    : op_(std::move(op)), options_(options), sampler_((options.validate(), options.sampling)) {}
+
+OperatorFrame OperatorFrames::process(const Image& image, double dt, bool reset) {
+  if (image.channels < 3) throw std::invalid_argument("tone_map: the image needs RGB channels");
+  OperatorFrame frame;
+  const Plane lw = luminance(image, &frame.sanitized);
+  const std::span<const double> samples = sampler_.draw(lw, reset);
+  frame.samples = samples.size();
+  frame.new_samples = sampler_.drawn_last();
+  const operators::FrameStatistics stats = operators::frame_statistics(samples, options_.delta);
+  frame.log_average = stats.log_average;
+  frame.max_luminance = stats.max;
+  op_->prepare(stats, dt, reset);
+
+  Plane display(lw.width, lw.height, 1);
+  if (options_.sampling.strategy == sampling::Strategy::Exact) {
+    for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = op_->display(lw.data[i]);
+  } else {
+    std::vector<double> mapped(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i) mapped[i] = op_->display(samples[i]);
+    frame.curve = fit_curve(samples, mapped, options_.segments, op_->display(0.0));
+    for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = frame.curve.evaluate(lw.data[i]);
+  }
+  if (options_.color) frame.image = color_recovery(image, lw, display, options_.saturation);
+  frame.display = std::move(display);
+  return frame;
+}
+
+}  // namespace tonemap
