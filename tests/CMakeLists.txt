@@ -31,7 +31,9 @@ hdrshim_test(reference_tests
   reference/metrics_test.cpp
   reference/statistics_test.cpp
   reference/params_test.cpp
-  reference/pipeline_test.cpp)
+  reference/pipeline_test.cpp
+  reference/operators_test.cpp
+  reference/sampling_test.cpp)
 
 # The fast CPU path against the reference, by stage (tonemap/cpu/; its internal simd_math.hpp).
 hdrshim_test(cpu_tests

@@ -23,7 +23,7 @@ double ToneCurve::evaluate(double lw) const {
       std::upper_bound(log_luminance.begin(), log_luminance.end(), x) - log_luminance.begin());
   const size_t lo = hi - 1;
   const double t = (x - log_luminance[lo]) / (log_luminance[hi] - log_luminance[lo]);
-  return display[lo] + t * (display[hi] - display[lo]);
+  return between(display[lo], display[hi], t);
 }
 
 std::vector<double> ToneCurve::uniform_table(int size) const {
@@ -47,16 +47,21 @@ struct Segment {
   bool operator<(const Segment& o) const { return error < o.error; }
 };
 
+// The sRGB encoding, continued above 1 with its slope there (1.055 / 2.4 per unit of ln Ld):
+// a burnt-out Ld is clipped by the display, but colour recovery scales it by each channel's
+// (C / Lw)^s, which may bring it back below 1. Clamping instead would leave every burnt sample
+// without error, and the greedy split would spend its knots one by one at the plateau's edge.
 double encoded(double display) {
-  return srgb_encode(std::clamp(display, 0.0, 1.0));
+  return display <= 1.0 ? srgb_encode(std::max(display, 0.0))
+                        : 1.0 + 1.055 / 2.4 * std::log(display);
 }
 
 Segment measure(const std::vector<double>& x, const std::vector<double>& y, size_t a, size_t b) {
   Segment s{a, b, a, 0.0};
-  const double ea = y[a], eb = y[b];
+  const double ea = y[a], eb = y[b];  // interpolated as evaluate() does
   for (size_t i = a + 1; i < b; ++i) {
     const double t = (x[i] - x[a]) / (x[b] - x[a]);
-    const double err = std::abs(encoded(ea + t * (eb - ea)) - encoded(y[i]));
+    const double err = std::abs(encoded(ToneCurve::between(ea, eb, t)) - encoded(y[i]));
     if (err > s.error) {
       s.error = err;
       s.worst = i;

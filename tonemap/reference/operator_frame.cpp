@@ -9,6 +9,10 @@
 
 namespace tonemap {
 
+namespace {
+constexpr int kGridPoints = 64;
+}  // namespace
+
 void OperatorFrameOptions::validate() const {
   sampling.validate();
   if (segments < 1 || segments > kMaxSegments) {
@@ -60,7 +64,11 @@ OperatorFrame OperatorFrames::process(const Image& image, double dt, bool reset)
   const std::span<const double> samples = sampler_.draw(lw, reset);
   frame.samples = samples.size();
   frame.new_samples = sampler_.drawn_last();
-  const operators::FrameStatistics stats = operators::frame_statistics(samples, options_.delta);
+  // The frame's scalars (log-average, mean, extremes) come from every pixel, as the GPU's
+  // reduction gives them; the samples stand in for the frame only where an operator reads its
+  // distribution (ward97's histogram). docs/operators.md, "Sampling", says why.
+  operators::FrameStatistics stats = operators::frame_statistics(lw.data, options_.delta);
+  stats.luminance = samples;
   frame.log_average = stats.log_average;
   frame.max_luminance = stats.max;
   op_->prepare(stats, dt, reset);
@@ -69,9 +77,20 @@ OperatorFrame OperatorFrames::process(const Image& image, double dt, bool reset)
   if (options_.sampling.strategy == sampling::Strategy::Exact) {
     for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = op_->display(lw.data[i]);
   } else {
-    std::vector<double> mapped(samples.size());
-    for (size_t i = 0; i < samples.size(); ++i) mapped[i] = op_->display(samples[i]);
-    frame.curve = fit_curve(samples, mapped, options_.segments, op_->display(0.0));
+    // The operator on the samples and on kGridPoints + 1 luminances log-spaced over the
+    // frame's non-black range (its darkest and brightest included): the curve spans every
+    // pixel, and ranges with few samples (a dark tail that box filtering averages away) still
+    // have points to place knots at.
+    std::vector<double> world(samples.begin(), samples.end());
+    if (stats.min_positive > 0) {
+      const double lo = std::log(stats.min_positive), hi = std::log(stats.max);
+      for (int i = 0; i <= kGridPoints; ++i) {
+        world.push_back(std::exp(lo + (hi - lo) * i / kGridPoints));
+      }
+    }
+    std::vector<double> mapped(world.size());
+    for (size_t i = 0; i < world.size(); ++i) mapped[i] = op_->display(world[i]);
+    frame.curve = fit_curve(world, mapped, options_.segments, op_->display(0.0));
     for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = frame.curve.evaluate(lw.data[i]);
   }
   if (options_.color) frame.image = color_recovery(image, lw, display, options_.saturation);

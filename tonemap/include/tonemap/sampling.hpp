@@ -29,7 +29,9 @@ inline constexpr int kMaxSamples = 65536;
 
 struct SamplingParams {
   Strategy strategy = Strategy::Halton;
-  int samples = 4096;      // N
+  // N: 16384 is the fewest at which ward97's histogram meets the accuracy targets on the real
+  // images (docs/operators.md, "Accuracy"); the other operators meet them from 4096.
+  int samples = 16384;
   double refresh = 0.125;  // fraction of the N drawn anew each frame of a sequence, (0, 1]
                            // (the paper reuses each sample over 8 frames)
   int filter_radius = 1;   // Random: the window is (2 r + 1)^2 pixels (the paper's 3x3)

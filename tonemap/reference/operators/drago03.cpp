@@ -1,6 +1,7 @@
 // Drago, Myszkowski, Annen & Chiba 2003, "Adaptive logarithmic mapping for displaying high
 // contrast scenes", Eq. 4: a logarithm whose base moves from 2 to 10 with luminance, steered
 // by the bias b. World luminance is normalised by the log-average, as in the paper's Sec. 3.
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -30,7 +31,9 @@ class Drago03 final : public GlobalOperator {
 
   double display(double lw) const override {
     if (!(max_ > 0) || !(lw > 0)) return 0.0;
-    const double l = finite_luminance(lw) / adaptation_;
+    // Beyond the frame's largest luminance (a sampled frame's pixels may be) Eq. 4 would bend
+    // back down; it stays at its value there, the display's white.
+    const double l = std::min(finite_luminance(lw) / adaptation_, max_);
     const double base = std::log(2.0 + 8.0 * std::pow(l / max_, exponent_));
     return ld_scale_ / std::log10(max_ + 1.0) * std::log1p(l) / base;
   }
