@@ -57,6 +57,9 @@ TEST(Drago03, ClosedFormPoints) {
   // b = 0.5: exponent 1; at Lw = 3 (l = 1): ln 2 / ln(2 + 8 / 3) / log10(4).
   EXPECT_NEAR(curve_at("drago03", f, 3.0, {{"drago03-bias", 0.5}}),
               0.6931471805599453 / 1.5404450409471488 / 0.6020599913279624, 1e-14);
+  // A range of 1e12: Eq. 4 gives 1.11 at 1e11, more than the display's white; it shows 1.
+  const Frame wide({1.0, 1e12}, 0.0);  // log-average 1e6, M = 1e6
+  EXPECT_LT(curve_at("drago03", wide, 1e11), 1.0 + 1e-15);
   // Ld_max scales the whole curve by Ld_max / 100.
   EXPECT_NEAR(curve_at("drago03", f, 9.0, {{"drago03-ld-max", 80.0}}), 0.8, 1e-15);
 }

@@ -23,6 +23,7 @@
 #include "tonemap/encode.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/io.hpp"
+#include "tonemap/operator_frame.hpp"
 #include "tonemap/pipeline.hpp"
 #include "tonemap/reference.hpp"
 
@@ -495,6 +496,57 @@ TEST_F(ExtremeInputs, AlternatingBlackAndBrightFrames) {
       ASSERT_TRUE(std::isfinite(key)) << f;
       EXPECT_GE(key, 1e-5 * 0.999) << f;
       EXPECT_LE(key, 1e6 * 1.001) << f;
+    }
+  }
+}
+
+// Every extreme input through every global operator of tonemap/operators.hpp, exact and by
+// each sampling strategy: the linear output is finite and non-negative, and the display
+// luminance within [0, 1] for every operator bounded by its definition (tumblin99's power law
+// is not: it burns out without limit, and stays finite).
+TEST(ExtremeInputsOperators, EveryOperatorExactAndSampledIsDefinedForEveryCase) {
+  namespace sp = tonemap::sampling;
+  for (const Case& k : cases()) {
+    const tonemap::Image image = k.make();
+    for (const auto& info : tonemap::operators::operator_list()) {
+      for (sp::Strategy s : {sp::Strategy::Exact, sp::Strategy::Halton, sp::Strategy::Downsample,
+                             sp::Strategy::Random}) {
+        tonemap::OperatorFrameOptions options;
+        options.sampling.strategy = s;
+        options.sampling.samples = 256;
+        tonemap::OperatorFrames frames(tonemap::operators::make_operator(info.name, {}), options);
+        const tonemap::OperatorFrame f = frames.process(image, 1.0 / 30, true);
+        const std::string what =
+            k.name + " " + std::string(info.name) + " " + std::string(sp::strategy_name(s));
+        size_t bad = 0, above = 0;
+        for (double v : f.image.data) bad += !(std::isfinite(v) && v >= 0.0);
+        for (double ld : f.display.data) {
+          bad += !(std::isfinite(ld) && ld >= 0.0);
+          above += info.name != "tumblin99" && ld > 1.0 + 1e-12;
+        }
+        EXPECT_EQ(bad, 0u) << what;
+        EXPECT_EQ(above, 0u) << what;
+      }
+    }
+  }
+}
+
+// pattanaik00 on alternating black and 1e6 frames, sampled with temporal reuse, for time steps
+// from 1e-6 to 1e6 times its fastest constant (80 ms): every frame defined and in [0, 1].
+TEST(ExtremeInputsOperators, TimeDependentOperatorIsStableForEveryStep) {
+  const tonemap::Image black = filled(32, 16, [](int, int, int) { return 0.0f; });
+  const tonemap::Image bright = filled(32, 16, [](int, int, int) { return 1e6f; });
+  for (double ratio = 1e-6; ratio <= 1e6; ratio *= 100.0) {
+    tonemap::OperatorFrameOptions options;
+    options.sampling.samples = 256;
+    tonemap::OperatorFrames frames(tonemap::operators::make_operator("pattanaik00", {}), options);
+    for (int f = 0; f < 40; ++f) {
+      const tonemap::OperatorFrame out =
+          frames.process(f % 2 ? bright : black, 0.080 * ratio, f == 0);
+      for (double ld : out.display.data) {
+        ASSERT_TRUE(std::isfinite(ld) && ld >= 0.0 && ld <= 1.0) << ratio << " frame " << f;
+      }
+      for (double v : out.image.data) ASSERT_TRUE(std::isfinite(v) && v >= 0.0) << ratio;
     }
   }
 }

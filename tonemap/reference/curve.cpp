@@ -23,7 +23,8 @@ double ToneCurve::evaluate(double lw) const {
       std::upper_bound(log_luminance.begin(), log_luminance.end(), x) - log_luminance.begin());
   const size_t lo = hi - 1;
   const double t = (x - log_luminance[lo]) / (log_luminance[hi] - log_luminance[lo]);
-  return between(display[lo], display[hi], t);
+  if (log_display.size() != display.size()) return between(display[lo], display[hi], t);
+  return std::exp(log_display[lo] + t * (log_display[hi] - log_display[lo])) - kLogOffset;
 }
 
 std::vector<double> ToneCurve::uniform_table(int size) const {
@@ -115,6 +116,7 @@ ToneCurve fit_curve(std::span<const double> world, std::span<const double> displ
     if (!knot[i]) continue;
     curve.log_luminance.push_back(x[i]);
     curve.display.push_back(y[i]);
+    curve.log_display.push_back(std::log(y[i] + ToneCurve::kLogOffset));
   }
   return curve;
 }

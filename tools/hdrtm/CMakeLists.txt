@@ -11,6 +11,8 @@ add_executable(hdrtm
   timing.cpp
   output.cpp
   frame_pattern.cpp
+  operator_options.cpp
+  operators_command.cpp
 )
 target_link_libraries(hdrtm PRIVATE tonemap CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hdrtm PRIVATE HDRSHIM_VERSION="${PROJECT_VERSION}")

@@ -25,5 +25,6 @@ Action add_accuracy_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_report_command(CLI::App& app);
 Action add_parameters_command(CLI::App& app);
+Action add_operators_command(CLI::App& app);
 
 }  // namespace hdrtm

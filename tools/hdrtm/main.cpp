@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(hdrtm::add_bench_command);
   add(hdrtm::add_report_command);
   add(hdrtm::add_parameters_command);
+  add(hdrtm::add_operators_command);
 
   const auto usage_error = [](const std::string& message) {
     std::cerr << "hdrtm: usage error: " << message << "\n(see hdrtm --help)\n";

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "frame_pattern.hpp"
 #include "gpu_choices.hpp"
+#include "operator_options.hpp"
 #include "output.hpp"
 #include "tonemap/adaptation.hpp"
 #include "tonemap/cpu.hpp"
@@ -36,6 +37,8 @@ struct MapOptions {
   std::string blur = "exact";
   tonemap::ToneMapParams params;
   tonemap::AdaptationParams adaptation;
+  OperatorOptions op;
+  const CLI::App* command = nullptr;
 };
 
 // The GPU back-end: a headless EGL context and the pipeline in it.
@@ -83,6 +86,14 @@ int run_map(const MapOptions& options) {
     std::cerr << "hdrtm: note: --white applies to the global operator only (--zones 0); ignored\n";
   }
   tonemap::Adaptation adaptation(options.adaptation);
+  // --operator: the global operators' path, in double precision on the CPU.
+  const std::unique_ptr<tonemap::OperatorFrames> operator_frames =
+      make_operator_frames(options.op, params, *options.command);
+  if (operator_frames && options.backend == "gpu") {
+    throw UsageError(
+        "--operator runs on the CPU (the GPU stage is not built yet); leave out "
+        "--backend gpu");
+  }
   GpuBackend gpu;
   if (options.backend == "gpu") {
     gpu.context = tonemap::gpu::HeadlessContext::create(
@@ -116,7 +127,16 @@ int run_map(const MapOptions& options) {
     std::optional<tonemap::Image8> encoded;  // the GPU encodes 8-bit output itself
     bool mapped_in_place = false;            // the streamed global operator's float output
     const bool png = tonemap::format_from_extension(output) == tonemap::FileFormat::Png;
-    if (gpu.pipeline) {
+    tonemap::OperatorFrame operator_frame;
+    if (operator_frames) {
+      // A single image starts adapted; a sequence adapts frame by frame (pattanaik00).
+      operator_frame = operator_frames->process(image, options.dt, !sequence || i == 0);
+      result.image = std::move(operator_frame.image);
+      result.sanitized = operator_frame.sanitized;
+      result.log_average = operator_frame.log_average;
+      result.key_luminance = operator_frame.log_average;
+      result.white = std::numeric_limits<double>::infinity();
+    } else if (gpu.pipeline) {
       // The GPU keeps its own adaptation state; a single image starts adapted every time.
       const bool reset = !sequence || i == 0;
       if (png) {
@@ -168,9 +188,17 @@ int run_map(const MapOptions& options) {
 
     std::cout << input << " -> " << output << ": " << image.width << "x" << image.height
               << ", log-average " << result.log_average;
-    if (sequence) std::cout << ", adapted " << result.key_luminance;
-    std::cout << ", zones " << params.zones_text();
-    if (params.auto_zones) std::cout << " (" << result.zones_run << " run)";
+    if (sequence && !operator_frames) std::cout << ", adapted " << result.key_luminance;
+    if (operator_frames) {
+      std::cout << ", " << options.op.name << " " << options.op.sampling;
+      if (!operator_frame.curve.log_luminance.empty()) {
+        std::cout << " (" << operator_frame.new_samples << " new of " << operator_frame.samples
+                  << " samples, " << operator_frame.curve.segments() << " segments)";
+      }
+    } else {
+      std::cout << ", zones " << params.zones_text();
+      if (params.auto_zones) std::cout << " (" << result.zones_run << " run)";
+    }
     std::cout << ", " << ms << " ms";
     if (result.sanitized.total() > 0)
       std::cout << ", " << result.sanitized.total() << " samples sanitised";
@@ -189,6 +217,12 @@ int run_map(const MapOptions& options) {
           {"negative_infinity", result.sanitized.negative_infinity},
           {"negative", result.sanitized.negative}}},
     };
+    if (operator_frames) {
+      frame["samples"] = operator_frame.samples;
+      frame["new_samples"] = operator_frame.new_samples;
+      frame["curve"] = {{"log_luminance", operator_frame.curve.log_luminance},
+                        {"display", operator_frame.curve.display}};
+    }
     if (!result.zone_counts.empty()) frame["zone_counts"] = result.zone_counts;
     if (params.zones > 0) frame["zones_run"] = result.zones_run;
     if (gpu.pipeline) {
@@ -227,6 +261,14 @@ int run_map(const MapOptions& options) {
           {"dither", options.dither}}},
         {"frames", frames},
     };
+    if (operator_frames) {
+      report["operator"] = {{"name", options.op.name},
+                            {"sampling", options.op.sampling},
+                            {"samples", options.op.frame.sampling.samples},
+                            {"segments", options.op.frame.segments},
+                            {"sample_refresh", options.op.frame.sampling.refresh},
+                            {"parameters", options.op.values}};
+    }
     if (gpu.pipeline) {
       report["gl_api"] = options.gles ? "gles" : "gl";
       report["gl"] = options.gl;
@@ -315,6 +357,8 @@ Action add_map_command(CLI::App& app) {
   add_integer_option(*cmd, "--first-frame", options->first_frame, 0,
                      std::numeric_limits<long long>::max(),
                      "Sequence: number of the first output frame");
+  add_operator_options(*cmd, options->op, true);
+  options->command = cmd;
   return [options] { return run_map(*options); };
 }
 

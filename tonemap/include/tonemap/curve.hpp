@@ -26,6 +26,7 @@ struct ToneCurve {
   std::vector<double> log_luminance;  // knots: natural log of world luminance, ascending
   std::vector<double> display;        // display luminance at each knot
   double display_at_zero = 0.0;       // the operator's value at Lw = 0
+  std::vector<double> log_display;    // log(display + kLogOffset), what evaluate() reads
 
   // between() the knots; below the first knot linear in Lw from (0,
   // display_at_zero); above the last knot its value. Non-decreasing where the knots are.

@@ -35,7 +35,9 @@ class Drago03 final : public GlobalOperator {
     // back down; it stays at its value there, the display's white.
     const double l = std::min(finite_luminance(lw) / adaptation_, max_);
     const double base = std::log(2.0 + 8.0 * std::pow(l / max_, exponent_));
-    return ld_scale_ / std::log10(max_ + 1.0) * std::log1p(l) / base;
+    // Over ranges beyond about 1e9:1 Eq. 4 passes the display's white below L_max and comes
+    // back to it at L_max (1e11 of 1e12 gives 1.11): the display shows at most its white.
+    return std::min(ld_scale_ / std::log10(max_ + 1.0) * std::log1p(l) / base, ld_scale_);
   }
 
  private:
