@@ -125,4 +125,37 @@ INSTANTIATE_TEST_SUITE_P(RealImages, OperatorPeers,
                            return name.substr(0, name.find('.'));
                          });
 
+// Debian's pfstmo_reinhard05 on a three-level grey frame (1, 10, 100 in equal thirds), light
+// adaptation 1, no chromatic adaptation: the paper's equations (k = 1/2, m = 0.3 + 0.7 / 2^1.4)
+// give V(L) = 1 / (1 + L^(m - 1)), normalised to [0, 1] over the frame, 0.607 for L = 10;
+// ours gives that, pfstmo 0.327 (docs/operators.md, "Beside pfstmo": why it is not compared).
+TEST(OperatorPeers3, Reinhard05DiffersFromItsEquations) {
+  if (!test::have_program("pfstmo_reinhard05")) GTEST_SKIP() << "pfstmo missing";
+  test::TempDir dir;
+  tonemap::Image grey(30, 3, 3);
+  std::vector<double> l;
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 30; ++x) {
+      const float v = y == 0 ? 1.0f : y == 1 ? 10.0f : 100.0f;
+      for (int c = 0; c < 3; ++c) grey.at(x, y, c) = v;
+      l.push_back(v);
+    }
+  }
+  tonemap::write_pfm(dir.file("in.pfm"), grey);
+  const test::CommandResult r =
+      test::run("pfsin " + test::quote(dir.file("in.pfm")) +
+                " | pfstmo_reinhard05 -c 0 -l 1 | pfsout " + test::quote(dir.file("out.pfm")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double theirs = tonemap::read_pfm(dir.file("out.pfm")).at(0, 1, 1);
+  const double m = 0.3 + 0.7 * std::pow(0.5, 1.4);
+  const auto v = [m](double x) { return 1.0 / (1.0 + std::pow(x, m - 1.0)); };
+  const double paper = (v(10.0) - v(1.0)) / (v(100.0) - v(1.0));
+  auto op = ops::make_operator("reinhard05", {{"reinhard05-light", 1.0}});
+  op->prepare(ops::frame_statistics(l, 2.3e-5), 0.0, true);
+  EXPECT_NEAR(op->display(10.0), paper, 1e-5);  // delta 2.3e-5 moves k by 1e-6
+  std::printf("reinhard05 at 10: paper %.4f, ours %.4f, pfstmo %.4f\n", paper, op->display(10.0),
+              theirs);
+  EXPECT_GT(std::abs(theirs - paper), 0.1) << "pfstmo now agrees: compare it on the real images";
+}
+
 }  // namespace

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -196,19 +198,24 @@ TEST(Operators, EveryCurveIsMonotoneFiniteAndBlackAtZero) {
   for (int i = 0; i <= 1000; ++i) l.push_back(std::pow(10.0, -4.0 + 8.0 * i / 1000.0));
   l.push_back(0.0);
   const Frame f(l, 1e-5);
-  for (const ops::OperatorInfo& info : ops::operator_list()) {
-    auto op = ops::make_operator(info.name, {});
+  std::vector<std::pair<std::string, ops::OperatorValues>> cases;
+  for (const ops::OperatorInfo& info : ops::operator_list())
+    cases.push_back({std::string(info.name), {}});
+  cases.push_back({"drago03", {{"drago03-bias", 0.5}}});
+  cases.push_back({"drago03", {{"drago03-bias", 1.0}}});
+  for (const auto& [name, values] : cases) {
+    auto op = ops::make_operator(name, values);
     op->prepare(f.stats, 0.0, true);
-    EXPECT_EQ(op->display(0.0), 0.0) << info.name;
+    EXPECT_EQ(op->display(0.0), 0.0) << name;
     double previous = 0.0;
     // Beyond the frame's range too: a sampled frame's pixels may lie outside its samples'.
     for (double x = -8.0; x <= 40.0; x += 0.01) {
       const double d = op->display(std::pow(10.0, x));
-      ASSERT_TRUE(std::isfinite(d) && d >= 0) << info.name << " at 1e" << x;
-      ASSERT_GE(d, previous * (1 - 1e-12)) << info.name << " at 1e" << x;
+      ASSERT_TRUE(std::isfinite(d) && d >= 0) << name << " at 1e" << x;
+      ASSERT_GE(d, previous * (1 - 1e-12)) << name << " at 1e" << x;
       previous = d;
     }
-    EXPECT_TRUE(std::isfinite(op->display(std::numeric_limits<double>::infinity()))) << info.name;
+    EXPECT_TRUE(std::isfinite(op->display(std::numeric_limits<double>::infinity()))) << name;
   }
 }
 
@@ -236,6 +243,34 @@ TEST(Operators, BadValuesAreRefusedPrecisely) {
   EXPECT_EQ(message("mantiuk06", {}),
             "'mantiuk06' is not an operator; expected one of reinhard02, drago03, reinhard05, "
             "ward97, tumblin99, pattanaik00");
+}
+
+// docs/hdrtm.md's table of the operators' options has every parameter with its default and
+// range as the registry has them, and docs/operators.md names every flag.
+TEST(OperatorsDocs, EveryParameterIsDocumentedWithItsDefaultAndRange) {
+  const std::string docs = std::string(TEST_DATA_DIR) + "/../../docs/";
+  const auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  const std::string hdrtm = read(docs + "hdrtm.md"), operators = read(docs + "operators.md");
+  ASSERT_FALSE(hdrtm.empty());
+  for (const ops::OperatorInfo& info : ops::operator_list()) {
+    for (const ops::OperatorParameter& p : info.parameters) {
+      const std::string flag = "--" + std::string(p.key);
+      const size_t row = hdrtm.find("| `" + flag + " ");
+      ASSERT_NE(row, std::string::npos) << flag << " is not in docs/hdrtm.md";
+      const std::string line = hdrtm.substr(row, hdrtm.find('\n', row) - row);
+      std::string range = p.bounds.text();
+      if (range.rfind("in ", 0) == 0) range = range.substr(3);
+      EXPECT_NE(line.find("| " + tonemap::shortest(p.fallback) + " | " + range + " |"),
+                std::string::npos)
+          << line;
+      EXPECT_NE(operators.find("`" + flag + "`"), std::string::npos) << flag;
+    }
+  }
 }
 
 }  // namespace

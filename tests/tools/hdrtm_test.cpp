@@ -9,6 +9,7 @@
 #include "test_support.hpp"
 #include "tonemap/encode.hpp"
 #include "tonemap/io.hpp"
+#include "tonemap/operator_frame.hpp"
 #include "tonemap/parameters.hpp"
 #include "tonemap/pipeline.hpp"
 
@@ -564,6 +565,52 @@ TEST(HdrtmConvert, ClampsNegativesForPeers) {
   EXPECT_NE(r.output.find(std::to_string(clamped) + " negative samples set to 0"),
             std::string::npos)
       << r.output;
+}
+
+// --operator: the written .pfm is the library's OperatorFrames result for the same options,
+// and each refusal is a usage error (exit 2) naming the option.
+TEST(HdrtmMapOperator, WritesTheOperatorFramesResult) {
+  test::TempDir dir;
+  const auto r = test::run(hdrtm("map " + image("studio") + " -o " + dir.file("d.pfm") +
+                                 " --operator drago03 --drago03-bias 0.7 --samples 4096 "
+                                 "--segments 16 --json " +
+                                 dir.file("d.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  tonemap::OperatorFrameOptions options;
+  options.sampling.samples = 4096;
+  options.segments = 16;
+  tonemap::OperatorFrames frames(
+      tonemap::operators::make_operator("drago03", {{"drago03-bias", 0.7}}), options);
+  const tonemap::ImageD expected =
+      frames.process(tonemap::read_image(test::data_path("hdr/studio.exr")), 0.0, true).image;
+  const tonemap::Image written = tonemap::read_image(dir.file("d.pfm"));
+  ASSERT_EQ(written.data.size(), expected.data.size());
+  for (size_t i = 0; i < expected.data.size(); ++i) {
+    ASSERT_EQ(written.data[i], static_cast<float>(expected.data[i])) << i;
+  }
+  const nlohmann::json j = json_file(dir.file("d.json"));
+  EXPECT_EQ(j["operator"]["name"], "drago03");
+  EXPECT_EQ(j["operator"]["samples"], 4096);
+  EXPECT_EQ(j["frames"][0]["curve"]["display"].size(), 17u);
+}
+
+TEST(HdrtmMapOperator, RefusalsAreUsageErrors) {
+  test::TempDir dir;
+  const std::string out = " -o " + dir.file("x.png");
+  const std::pair<std::string, std::string> cases[] = {
+      {" --operator drago03 --drago03-bias 2",
+       "--drago03-bias: '2' is invalid (out of range; expected a number in [0.5, 1])"},
+      {" --operator drago03 --ward97-bins 20", "--ward97-bins is not a parameter of drago03"},
+      {" --sampling exact", "--sampling needs --operator"},
+      {" --operator mantiuk06", "--operator"},
+      {" --operator ward97 --samples 100", "--samples"},
+      {" --operator ward97 --backend gpu", "--operator runs on the CPU"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = test::run(hdrtm("map " + image("studio") + out + args));
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << ": " << r.output;
+  }
 }
 
 }  // namespace
