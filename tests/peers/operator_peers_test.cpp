@@ -69,7 +69,9 @@ class OperatorPeers : public ::testing::TestWithParam<const char*> {
     Agreement a;
     double squares = 0.0;
     for (size_t i = 0; i < luminance_.data.size(); ++i) {
-      const double t = theirs.pixel(i)[1];
+      // As a display shows it: on sunrise (about 1e6:1) Eq. 4 passes 1 by up to 1.8e-4 just
+      // below L_max in pfstmo's output; ours stops at the display's white.
+      const double t = std::min<double>(theirs.pixel(i)[1], 1.0);
       const double ours = op.display(luminance_.data[i]);
       const double relative = std::abs(ours - t) / std::max(t, 1e-3);
       a.max_relative = std::max(a.max_relative, relative);
