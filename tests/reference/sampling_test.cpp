@@ -233,4 +233,40 @@ TEST(OperatorFrame, BoxFilteredSamplesMeetTheTargetsButForHistograms) {
   }
 }
 
+// Temporal reuse on a static frame: with every Halton sample new each frame the curve moves a
+// little (new points); with 1/8 new it moves less; downsampling reads the same cells and the
+// curve does not move at all.
+TEST(OperatorFrame, ReuseCalmsAStaticFrame) {
+  const tonemap::Image full = tonemap::read_image(test::data_path("hdr/city.exr"));
+  tonemap::Image image(256, 128, 3);
+  for (int y = 0; y < 128; ++y) {
+    for (int x = 0; x < 256; ++x) {
+      for (int c = 0; c < 3; ++c) image.at(x, y, c) = full.at(4 * x, 4 * y, c);
+    }
+  }
+  const auto change = [&](sp::Strategy s, double refresh) {
+    tonemap::OperatorFrameOptions options;
+    options.color = false;
+    options.sampling.strategy = s;
+    options.sampling.samples = 1024;
+    options.sampling.refresh = refresh;
+    tonemap::OperatorFrames frames(tonemap::operators::make_operator("ward97", {}), options);
+    double total = 0.0;
+    std::vector<double> previous;
+    for (int f = 0; f < 6; ++f) {
+      frames.process(image, 1.0 / 30, f == 0);
+      std::vector<double> now;
+      for (int i = 0; i < 64; ++i) now.push_back(frames.display(std::pow(10.0, -3.0 + i / 10.0)));
+      for (size_t i = 0; i < previous.size(); ++i) total += std::abs(now[i] - previous[i]);
+      previous = now;
+    }
+    return total;
+  };
+  const double all_new = change(sp::Strategy::Halton, 1.0);
+  const double eighth = change(sp::Strategy::Halton, 0.125);
+  EXPECT_GT(all_new, 0.0);
+  EXPECT_LT(eighth, 0.7 * all_new);
+  EXPECT_EQ(change(sp::Strategy::Downsample, 1.0), 0.0);
+}
+
 }  // namespace

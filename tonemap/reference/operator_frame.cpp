@@ -93,9 +93,15 @@ OperatorFrame OperatorFrames::process(const Image& image, double dt, bool reset)
     frame.curve = fit_curve(world, mapped, options_.segments, op_->display(0.0));
     for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = frame.curve.evaluate(lw.data[i]);
   }
+  curve_ = frame.curve;
   if (options_.color) frame.image = color_recovery(image, lw, display, options_.saturation);
   frame.display = std::move(display);
   return frame;
+}
+
+double OperatorFrames::display(double lw) const {
+  return options_.sampling.strategy == sampling::Strategy::Exact ? op_->display(lw)
+                                                                 : curve_.evaluate(lw);
 }
 
 }  // namespace tonemap

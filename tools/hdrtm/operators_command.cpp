@@ -3,6 +3,7 @@
 // at one frame size (docs/operators.md's tables).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -11,7 +12,9 @@
 #include "commands.hpp"
 #include "operator_options.hpp"
 #include "output.hpp"
+#include "tonemap/encode.hpp"
 #include "tonemap/io.hpp"
+#include "tonemap/reference.hpp"
 #include "validators.hpp"
 
 namespace hdrtm {
@@ -25,6 +28,7 @@ struct OperatorsArgs {
   std::vector<std::string> inputs;
   std::string size = "1920x1080";
   int repeats = 3;
+  int flicker_frames = 16;
   std::string json;
   OperatorOptions op;  // samples, segments, refresh, filter, operator parameters
 };
@@ -73,6 +77,49 @@ double best_ms(const OperatorsArgs& args, std::string_view name, sp::Strategy s,
   return best;
 }
 
+// Flicker: the curve's frame-to-frame change, in 8-bit codes of sRGB-encoded display value,
+// averaged over 64 luminances log-spaced over the first frame's non-black range and over the
+// frames after the first. `pan`: a window of a quarter of the image moving 1/64 of its width a
+// frame (the scene changes); otherwise the whole image every frame (nothing changes).
+double flicker(const OperatorsArgs& args, std::string_view name, sp::Strategy s, double refresh,
+               const tonemap::Image& image, bool pan) {
+  tonemap::OperatorFrameOptions o = frame_options(args, s);
+  o.sampling.refresh = refresh;
+  tonemap::OperatorFrames frames(ops::make_operator(name, args.op.values), o);
+  const int w = image.width / 2, h = image.height / 2;
+  std::vector<double> grid, previous;
+  double sum = 0.0;
+  for (int f = 0; f < args.flicker_frames; ++f) {
+    tonemap::Image window(w, h, 3);
+    const int x0 = pan ? f * image.width / 64 % (image.width - w) : 0;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const float* p = &image.at(x0 + x, y);
+        std::copy(p, p + 3, &window.at(x, y));
+      }
+    }
+    const tonemap::OperatorFrame frame = frames.process(window, 1.0 / 30, f == 0);
+    if (grid.empty()) {
+      const tonemap::Plane l = tonemap::luminance(window);
+      const auto stats = ops::frame_statistics(l.data, o.delta);
+      for (int i = 0; i < 64; ++i) {
+        grid.push_back(stats.min_positive * std::pow(stats.max / stats.min_positive, i / 63.0));
+      }
+    }
+    std::vector<double> now;
+    for (double lw : grid) {
+      now.push_back(255.0 * tonemap::srgb_encode(std::clamp(frames.display(lw), 0.0, 1.0)));
+    }
+    if (!previous.empty()) {
+      double change = 0.0;
+      for (size_t i = 0; i < now.size(); ++i) change += std::abs(now[i] - previous[i]);
+      sum += change / static_cast<double>(now.size());
+    }
+    previous = std::move(now);
+  }
+  return sum / (args.flicker_frames - 1);
+}
+
 int run_operators(const OperatorsArgs& args) {
   args.op.frame.sampling.validate();
   for (const ops::OperatorInfo& info : ops::operator_list()) {
@@ -106,6 +153,34 @@ int run_operators(const OperatorsArgs& args) {
                                     {"rms_percent", e.rms_percent},
                                     {"within_one_code", e.within_one_code}});
       }
+    }
+  }
+  std::printf(
+      "\nFlicker: the curve's mean change a frame, 8-bit codes (%s, a %dx%d window, "
+      "%d frames; pan: 1/64 of the width a frame):\n\n",
+      args.inputs.front().c_str(), images.front().width / 2, images.front().height / 2,
+      args.flicker_frames);
+  std::printf(
+      "| operator | sampling | static, all new | static, 1/8 new | pan, all new | pan, "
+      "1/8 new | pan, exact |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+  report["flicker"] = nlohmann::json::array();
+  for (const ops::OperatorInfo& info : ops::operator_list()) {
+    const double exact = flicker(args, info.name, sp::Strategy::Exact, 1.0, images.front(), true);
+    for (sp::Strategy s : kSampled) {
+      double f[4];
+      for (int i = 0; i < 4; ++i) {
+        f[i] = flicker(args, info.name, s, i % 2 ? 0.125 : 1.0, images.front(), i >= 2);
+      }
+      const std::string strategy(sp::strategy_name(s));
+      std::printf("| %s | %s | %.4f | %.4f | %.4f | %.4f | %.4f |\n",
+                  std::string(info.name).c_str(), strategy.c_str(), f[0], f[1], f[2], f[3], exact);
+      report["flicker"].push_back({{"operator", info.name},
+                                   {"sampling", strategy},
+                                   {"static_all_new", f[0]},
+                                   {"static_eighth_new", f[1]},
+                                   {"pan_all_new", f[2]},
+                                   {"pan_eighth_new", f[3]},
+                                   {"pan_exact", exact}});
     }
   }
   const tonemap::FrameSize size = tonemap::parse_frame_size(args.size, 1, 16384);
@@ -143,6 +218,8 @@ Action add_operators_command(CLI::App& app) {
       ->check(frame_size())
       ->capture_default_str();
   add_integer_option(*cmd, "--repeats", args->repeats, 1, 100, "Timed runs per case (best kept)");
+  add_integer_option(*cmd, "--flicker-frames", args->flicker_frames, 2, 1000,
+                     "Frames of the flicker sequences");
   cmd->add_option("--json", args->json, "Write the tables as JSON to this file")
       ->check(non_empty_path());
   add_operator_options(*cmd, args->op, false);

@@ -50,11 +50,15 @@ class OperatorFrames {
                  const OperatorFrameOptions& options);
   // dt: seconds since the last frame; reset: a single image or a sequence's first frame.
   OperatorFrame process(const Image& image, double dt, bool reset);
+  // The last frame's mapping of world luminance: its curve, or for Strategy::Exact the
+  // operator itself.
+  double display(double world_luminance) const;
 
  private:
   std::unique_ptr<operators::GlobalOperator> op_;
   OperatorFrameOptions options_;
   sampling::Sampler sampler_;
+  ToneCurve curve_;
 };
 
 }  // namespace tonemap
