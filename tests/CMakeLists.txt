@@ -32,7 +32,9 @@ hdrshim_test(reference_tests
   reference/statistics_test.cpp
   reference/params_test.cpp
   reference/pipeline_test.cpp
-  reference/gamma_ramp_test.cpp)
+  reference/gamma_ramp_test.cpp
+  reference/operators_test.cpp
+  reference/sampling_test.cpp)
 
 # The fast CPU path against the reference, by stage (tonemap/cpu/; its internal simd_math.hpp).
 hdrshim_test(cpu_tests
@@ -114,6 +116,9 @@ set_tests_properties(leak_check_sees_a_deliberate_leak PROPERTIES ENVIRONMENT "$
 
 # Stiff and extreme inputs through the reference and the GPU pipeline (docs/stability.md).
 hdrshim_test(stability_tests stability/extreme_inputs_test.cpp)
+
+# The global operators beside pfstmo's (docs/operators.md), and their stability.
+hdrshim_test(operator_peer_tests peers/operator_peers_test.cpp)
 
 # The extreme inputs beside pfstmo and OpenCV (docs/stability.md's table): ours must be defined
 # on every one; the peers are reported. Debian's python3, which has python3-opencv.
