@@ -43,6 +43,7 @@ if(HDRSHIM_SHIM_ONLY)
 endif()
 
 find_package(CLI11 REQUIRED CONFIG)
+add_subdirectory(terrain)
 hdrshim_add_32bit_build()
 add_subdirectory(tools)
 

@@ -1,0 +1,21 @@
+# libterrain: the terrain pre-processor (Schneider & Westermann 2006): DEM input, tiles, the
+# nested L-infinity mesh hierarchy, packed progressive vertex data and the .hdrt file format.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GDAL REQUIRED IMPORTED_TARGET gdal)
+
+add_library(terrain STATIC
+  build/mapped_file.cpp
+  build/dem_pgm.cpp
+  build/dem_raw.cpp
+  build/dem_gdal.cpp
+  build/dem_generate.cpp
+  build/dem_common.cpp
+  build/tiler.cpp
+  build/quadtree_mesh.cpp
+  build/fan_order.cpp
+  build/vertex_packing.cpp
+  build/tile_format.cpp
+  build/build.cpp
+)
+target_include_directories(terrain PUBLIC include PRIVATE build)
+target_link_libraries(terrain PRIVATE PkgConfig::GDAL PkgConfig::DEFLATE Threads::Threads)

@@ -1,0 +1,11 @@
+# The terrain pre-processor's tests: G1 and G2 of terrain-anchors.md §9, input, format, command.
+add_executable(terrain_tests
+  terrain_test_support.cpp
+  mesh_hierarchy_test.cpp
+)
+target_link_libraries(terrain_tests PRIVATE terrain GTest::gtest_main)
+target_compile_definitions(terrain_tests PRIVATE
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")
+add_dependencies(terrain_tests hdrterrain)
+gtest_discover_tests(terrain_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
