@@ -77,7 +77,7 @@ struct Emitter {
       return;
     }
     // A leaf, or a split 2-cell node, which is its full 9-vertex fan.
-    if (!is_split) max_error = std::max(max_error, h.leaf_error[node_index(d, gx, gy)]);
+    if (!is_split) max_error = std::max(max_error, h.error_as_leaf(level, d, gx, gy));
     const int s = static_cast<int>(kTileCells) >> d, x0 = gx * s, y0 = gy * s, x1 = x0 + s,
               y1 = y0 + s, cx = x0 + s / 2, cy = y0 + s / 2;
     const bool west = is_split || split(d, gx - 1, gy), south = is_split || split(d, gx, gy + 1),

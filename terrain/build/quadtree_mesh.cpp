@@ -2,11 +2,10 @@
 //
 // A leaf node of size s is drawn as a fan around its centre: four corners always, an edge's
 // midpoint when the same-size neighbour across that edge is split. Its error is exact: the
-// largest |mesh − sample| over every sample of its four side triangles, for both choices of
-// each edge (with and without the midpoint), since the neighbour decides which one is drawn.
-// Errors are saturated up the tree (a node's is at least its children's), so the nodes that
-// exceed e_i form a tree whose leaves all meet e_i; the restricted (no T-vertex) closure then
-// only splits nodes whose children already meet it. Integer arithmetic in quantisation steps
+// largest |mesh − sample| over every sample of its four side triangles, computed once for both
+// choices of each edge (with and without the midpoint).
+// A leaf's error uses the edges it is drawn with (its neighbours decide them), so refinement
+// repeats until no leaf exceeds e_i (build_hierarchy). Integer arithmetic in quantisation steps
 // throughout, so the bound is exact.
 #include <algorithm>
 #include <cstdlib>
@@ -50,65 +49,93 @@ SideDeviation side_deviation(const int32_t* g, int rc, int cc, int sgn, int hs) 
 Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_spacing) {
   Hierarchy h;
   h.levels = levels;
-  h.leaf_error.assign(kNodes, 0);
-  std::vector<float> saturated(kNodes, 0);
-  for (int d = kDepths - 1; d >= 0; --d) {
+  h.step = tile.step;
+  h.deviation.resize(kNodes);
+  for (int d = 0; d < kDepths; ++d) {
     const int s = static_cast<int>(kTileCells) >> d, hs = s / 2, n = 1 << d;
     for (int gy = 0; gy < n; ++gy)
       for (int gx = 0; gx < n; ++gx) {
         const int cx = gx * s + hs, cy = gy * s + hs;
-        int32_t dev = 0;
-        for (int sgn : {-1, 1}) {
-          const SideDeviation ns = side_deviation(tile.q.data(), cy, cx, sgn, hs);
-          const SideDeviation ew = side_deviation(tile.qt.data(), cx, cy, sgn, hs);
-          dev = std::max({dev, ns.without_mid, ns.with_mid, ew.without_mid, ew.with_mid});
-        }
-        const int id = node_index(d, gx, gy);
-        // dev < 2^23 and s a power of two: the quotient is exact in float.
-        const float err = static_cast<float>(dev) * static_cast<float>(tile.step) / s;
-        h.leaf_error[id] = err;
-        float sat = err;
-        if (d + 1 < kDepths)
-          for (int k = 0; k < 4; ++k)
-            sat = std::max(sat, saturated[node_index(d + 1, 2 * gx + (k & 1), 2 * gy + (k >> 1))]);
-        saturated[id] = sat;
+        std::array<int32_t, 8>& dev = h.deviation[node_index(d, gx, gy)];
+        const SideDeviation w = side_deviation(tile.qt.data(), cx, cy, -1, hs);
+        const SideDeviation so = side_deviation(tile.q.data(), cy, cx, 1, hs);
+        const SideDeviation e = side_deviation(tile.qt.data(), cx, cy, 1, hs);
+        const SideDeviation no = side_deviation(tile.q.data(), cy, cx, -1, hs);
+        dev = {w.without_mid, w.with_mid,   so.without_mid, so.with_mid,
+               e.without_mid, e.with_mid,   no.without_mid, no.with_mid};
       }
   }
-  h.coarsest_split.assign(kNodes, -1);
+  // The spacing rule: at level i, no refinement of a node whose vertex spacing (s/2 samples)
+  // is below e_i.
+  std::array<int, kDepths> spacing_cap{};
   for (int d = 0; d < kDepths; ++d) {
-    const int s = static_cast<int>(kTileCells) >> d, n = 1 << d;
-    // The spacing rule: no refinement of a node whose vertex spacing (s/2 samples) is below e_i.
-    int spacing_cap = levels - 1;
+    spacing_cap[d] = levels - 1;
+    const int s = static_cast<int>(kTileCells) >> d;
     if (antialias_spacing > 0)
-      while (spacing_cap > 0 && (s / 2) * antialias_spacing < (1 << spacing_cap) - 1) --spacing_cap;
-    for (int i = 0; i < n * n; ++i) {
-      const float sat = saturated[node_offset(d) + i];
-      int cs = -1;
-      while (cs + 1 < levels && static_cast<float>((1 << (cs + 1)) - 1) < sat) ++cs;
-      h.coarsest_split[node_offset(d) + i] = static_cast<int8_t>(std::min(cs, spacing_cap));
+      while (spacing_cap[d] > 0 && (s / 2) * antialias_spacing < (1 << spacing_cap[d]) - 1)
+        --spacing_cap[d];
+  }
+  // Coarse to fine, each level starting from the next coarser one's splits (so the levels
+  // nest): split every leaf whose error, with the midpoints its neighbours give it now, exceeds
+  // e_i; close the split set (no T-vertices); repeat until no leaf exceeds e_i. Splits only grow,
+  // so this ends; the bound holds for the edges the leaf is finally drawn with.
+  h.coarsest_split.assign(kNodes, -1);
+  for (int level = levels - 1; level >= 0; --level) {
+    const float bound = static_cast<float>((1 << level) - 1);
+    for (bool changed = true; changed;) {
+      changed = false;
+      // Every leaf of the current split set, top-down.
+      std::vector<std::array<int, 3>> stack = {{0, 0, 0}};
+      while (!stack.empty()) {
+        const auto [d, gx, gy] = stack.back();
+        stack.pop_back();
+        int8_t& cs = h.coarsest_split[node_index(d, gx, gy)];
+        if (cs >= level) {
+          if (d + 1 < kDepths)
+            for (int k = 0; k < 4; ++k) stack.push_back({d + 1, 2 * gx + (k & 1), 2 * gy + (k >> 1)});
+          continue;
+        }
+        if (level <= spacing_cap[d] && h.error_as_leaf(level, d, gx, gy) > bound) {
+          cs = static_cast<int8_t>(level);
+          changed = true;
+        }
+      }
+      if (!changed) break;
+      // Fine to coarse: a split node needs its parent split, and each same-size neighbour to
+      // exist (that neighbour's parent split), which keeps adjacent leaves within one level.
+      for (int d = kDepths - 1; d >= 1; --d) {
+        const int n = 1 << d;
+        for (int gy = 0; gy < n; ++gy)
+          for (int gx = 0; gx < n; ++gx) {
+            if (h.coarsest_split[node_index(d, gx, gy)] < level) continue;
+            auto raise = [&](int x, int y) {
+              if (x < 0 || y < 0 || x >= n || y >= n) return;
+              int8_t& p = h.coarsest_split[node_index(d - 1, x / 2, y / 2)];
+              p = std::max(p, static_cast<int8_t>(level));
+            };
+            raise(gx, gy);
+            raise(gx - 1, gy);
+            raise(gx + 1, gy);
+            raise(gx, gy - 1);
+            raise(gx, gy + 1);
+          }
+      }
     }
   }
-  // Fine to coarse: a split node needs its parent split, and each same-size neighbour to exist
-  // (that neighbour's parent split), which keeps adjacent leaves within one level.
-  for (int d = kDepths - 1; d >= 1; --d) {
-    const int n = 1 << d;
-    for (int gy = 0; gy < n; ++gy)
-      for (int gx = 0; gx < n; ++gx) {
-        const int8_t cs = h.coarsest_split[node_index(d, gx, gy)];
-        if (cs < 0) continue;
-        auto raise = [&](int x, int y) {
-          if (x < 0 || y < 0 || x >= n || y >= n) return;
-          int8_t& p = h.coarsest_split[node_index(d - 1, x / 2, y / 2)];
-          p = std::max(p, cs);
-        };
-        raise(gx, gy);
-        raise(gx - 1, gy);
-        raise(gx + 1, gy);
-        raise(gx, gy - 1);
-        raise(gx, gy + 1);
-      }
-  }
   return h;
+}
+
+float Hierarchy::error_as_leaf(int level, int d, int gx, int gy) const {
+  const int n = 1 << d;
+  auto split = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < n && y < n && coarsest_split[node_index(d, x, y)] >= level;
+  };
+  const std::array<int32_t, 8>& dev = deviation[node_index(d, gx, gy)];
+  const int32_t worst = std::max({dev[0 + split(gx - 1, gy)], dev[2 + split(gx, gy + 1)],
+                                  dev[4 + split(gx + 1, gy)], dev[6 + split(gx, gy - 1)]});
+  // worst < 2^23 and the cell size a power of two: exact in float.
+  return static_cast<float>(worst) * static_cast<float>(step) /
+         static_cast<float>(static_cast<int>(kTileCells) >> d);
 }
 
 }  // namespace terrain::detail

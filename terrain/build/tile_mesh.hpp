@@ -45,8 +45,14 @@ TileSamples read_tile(const DemSource& source, const SampleRule& rule, int tile_
 // split at level i <=> i <= coarsest_split, so the levels nest by construction.
 struct Hierarchy {
   int levels = 0;
+  uint32_t step = 1;
   std::vector<int8_t> coarsest_split;
-  std::vector<float> leaf_error;  // height units: the node's error as a leaf, either edge choice
+  // Per node, per side (west, south, east, north), the largest |s·q − s·mesh| over the side's
+  // samples without and with the edge's midpoint (steps × the node's cell size s).
+  std::vector<std::array<int32_t, 8>> deviation;
+  // The node's L-infinity error at `level` drawn as a leaf with the midpoints its neighbours give
+  // it there, in height units.
+  float error_as_leaf(int level, int depth, int gx, int gy) const;
 };
 // antialias_spacing: the sample spacing in height units for the spacing rule, 0 for none.
 Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_spacing);

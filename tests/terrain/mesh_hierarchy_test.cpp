@@ -111,26 +111,26 @@ TEST(MeshHierarchy, RangeBeyond14BitsGetsACoarserStep) {
   check_dataset(set, *dem, 20.0);
 }
 
-// The anti-aliasing rule (off by default): with it, a level does not refine nodes whose vertex
-// spacing is below e_i, so coarse levels have fewer triangles and may exceed e_i; the finer
-// levels, whose e_i is below the spacing, are unchanged.
-TEST(MeshHierarchy, AntialiasSpacingRuleOnlyCapsCoarseLevels) {
+// The anti-aliasing rule (off by default): a level does not refine nodes whose vertex spacing is
+// below e_i, so the coarse levels get fewer triangles and may exceed e_i; levels whose e_i is at
+// most the sample spacing still meet their bound everywhere.
+TEST(MeshHierarchy, AntialiasSpacingRuleCapsCoarseLevels) {
   const auto dem = terrain::open_pgm(jacksboro_path());
   terrain::BuildOptions o;
   o.spacing_x = o.spacing_y = 5;  // 5 units between samples
   const terrain::Dataset plain = build(*dem, o, "plain");
   o.antialias = true;
   const terrain::Dataset aa = build(*dem, o, "aa");
+  EXPECT_EQ(aa.header().flags & 1, 1u);
   const terrain::TileView a = plain.tile(0), b = aa.tile(0);
-  for (uint32_t l = 0; l < 9; ++l) {
-    // e_i <= 5 (levels 0..2): no node has a spacing below 5 units.
-    if ((1 << l) - 1 <= 5) {
-      EXPECT_EQ(a.levels[l].triangle_count, b.levels[l].triangle_count) << l;
-    } else {
-      EXPECT_LE(b.levels[l].triangle_count, a.levels[l].triangle_count) << l;
-    }
+  const std::vector<double> units = expected_units(*dem, 0, 0, 1.0);
+  for (uint32_t l = 0; l < 3; ++l) {  // e_i = 0, 1, 3 <= 5
+    const LevelCheck c = check_level(b, l, units);
+    EXPECT_TRUE(c.failures.empty());
+    EXPECT_LE(c.max_error_quantised, (1 << l) - 1) << l;
   }
-  EXPECT_LT(b.levels[8].triangle_count, a.levels[8].triangle_count);
+  for (uint32_t l = 6; l < 9; ++l) EXPECT_LT(b.levels[l].triangle_count, a.levels[l].triangle_count) << l;
+  EXPECT_GT(b.levels[8].max_error, 255);  // the rule's price, stated in the level table
 }
 
 // Triangle counts on the Jacksboro 257² crops of terrain-anchors.md §7, beside its exact-L∞
