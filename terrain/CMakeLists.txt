@@ -1,7 +1,7 @@
 # libterrain: the terrain pre-processor (Schneider & Westermann 2006): DEM input, tiles, the
 # nested L-infinity mesh hierarchy, packed progressive vertex data and the .hdrt file format.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GDAL REQUIRED IMPORTED_TARGET gdal)
+pkg_check_modules(GDAL REQUIRED IMPORTED_TARGET GLOBAL gdal)
 
 add_library(terrain STATIC
   build/mapped_file.cpp

@@ -2,8 +2,11 @@
 add_executable(terrain_tests
   terrain_test_support.cpp
   mesh_hierarchy_test.cpp
+  dem_input_test.cpp
+  tile_format_test.cpp
+  hdrterrain_cli_test.cpp
 )
-target_link_libraries(terrain_tests PRIVATE terrain GTest::gtest_main)
+target_link_libraries(terrain_tests PRIVATE terrain PkgConfig::GDAL GTest::gtest_main)
 target_compile_definitions(terrain_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")

@@ -1,0 +1,76 @@
+// hdrterrain as a user runs it: exit codes (usage 2, other errors 1) and messages.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include "terrain_test_support.hpp"
+
+namespace {
+
+using namespace terrain_test;
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string(HDRTERRAIN_PATH) + " " + args + " 2>&1";
+  FILE* p = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(HdrterrainCli, UsageErrorsExit2) {
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("build " + jacksboro_path()).code, 2);  // no -o
+  const std::string dir = temp_dir("usage");
+  Result r = run("build " + jacksboro_path() + " -o " + dir + " --tiles 3:1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--tiles 3:1"), std::string::npos);
+  r = run("build x.raw --raw-size 12by4 -o " + dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("expected WxH"), std::string::npos);
+  EXPECT_EQ(run("build -o " + dir).code, 2);  // no DEM
+  EXPECT_EQ(run("build --generate 257 " + jacksboro_path() + " -o " + dir).code, 2);
+  EXPECT_EQ(run("build --generate 257 --levels 15 -o " + dir).code, 2);
+}
+
+TEST(HdrterrainCli, BadInputExits1WithTheReason) {
+  const std::string dir = temp_dir("bad");
+  Result r = run("build " + dir + "/missing.pgm -o " + dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("missing.pgm"), std::string::npos);
+  r = run("build --generate 1000 -o " + dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("2^k + 1"), std::string::npos);
+  r = run("build " + jacksboro_path() + " --raw-size 100x100 -o " + dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("wrong size"), std::string::npos);
+  r = run("info " + jacksboro_path());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("not a valid hdrterrain data set"), std::string::npos);
+}
+
+TEST(HdrterrainCli, BuildRangesMergeInfo) {
+  const std::string dir = temp_dir("ok");
+  Result r = run("build --generate 513 --seed 5 -o " + dir + "/whole");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 x 2 tiles"), std::string::npos);
+  ASSERT_EQ(run("build --generate 513 --seed 5 --tiles 0:3 -o " + dir + "/parts").code, 0);
+  ASSERT_EQ(run("build --generate 513 --seed 5 --tiles 3:4 -o " + dir + "/parts").code, 0);
+  r = run("merge " + dir + "/parts/terrain.tiles-0-3.hdrt " + dir + "/parts/terrain.tiles-3-4.hdrt -o " +
+          dir + "/merged");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(file_bytes(dir + "/merged/terrain.hdrt"), file_bytes(dir + "/whole/terrain.hdrt"));
+  r = run("info " + dir + "/merged/terrain.hdrt");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("every tile's checksum and sections valid"), std::string::npos);
+}
+
+}  // namespace
