@@ -66,7 +66,8 @@ Plan plan_build(const DemSource& source, const BuildOptions& o) {
 // Builds every tile of the plan on `threads` threads and hands the bytes to `sink` in order.
 template <typename Sink>
 void run_tiles(const DemSource& source, const BuildOptions& o, Plan& p, Sink&& sink) {
-  const unsigned threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads =
+      o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   const uint32_t window = 4 * threads;  // tiles built ahead of the writer, at most
   std::mutex mutex;
   std::condition_variable ready, room;
@@ -94,7 +95,8 @@ void run_tiles(const DemSource& source, const BuildOptions& o, Plan& p, Sink&& s
         BuildReport& r = p.report;
         r.samples += kTileSamples * kTileSamples;
         r.nodata_filled += tile.nodata_filled;
-        r.max_quantisation_error = std::max<double>(r.max_quantisation_error, tile.max_quantisation_error);
+        r.max_quantisation_error =
+            std::max<double>(r.max_quantisation_error, tile.max_quantisation_error);
         r.max_step = std::max(r.max_step, tile.step);
         for (int i = 0; i < o.levels; ++i) {
           r.levels[i].triangles += mesh.triangles[i];
@@ -152,7 +154,8 @@ BuildReport build_dataset(const DemSource& source, const BuildOptions& options,
   DatasetWriter writer(path, header_for(source, options, p));
   run_tiles(source, options, p, [&](const std::vector<std::byte>& b) { writer.append(b); });
   writer.finish();
-  p.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  p.report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return p.report;
 }
 
@@ -160,7 +163,8 @@ BuildReport build_in_memory(const DemSource& source, const BuildOptions& options
   const auto start = std::chrono::steady_clock::now();
   Plan p = plan_build(source, options);
   run_tiles(source, options, p, [](const std::vector<std::byte>&) {});
-  p.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  p.report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return p.report;
 }
 
@@ -191,8 +195,8 @@ void merge_datasets(const std::vector<std::string>& parts, const std::string& pa
   }
   const uint32_t total = h0.tiles_x * h0.tiles_y;
   if (expected != total)
-    throw std::runtime_error("merge: the parts hold tiles 0.." + std::to_string(expected) +
-                             " of " + std::to_string(total));
+    throw std::runtime_error("merge: the parts hold tiles 0.." + std::to_string(expected) + " of " +
+                             std::to_string(total));
   DatasetHeader h = h0;
   h.first_tile = 0;
   h.tile_count = total;

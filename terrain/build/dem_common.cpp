@@ -109,8 +109,7 @@ std::unique_ptr<DemSource> open_dem(const std::string& path) {
 
 DemSummary scan_dem(const DemSource& source) {
   const int w = source.width(), h = source.height();
-  if (w < 2 || h < 2)
-    throw DemError(source.description() + ": at least 2x2 samples are needed");
+  if (w < 2 || h < 2) throw DemError(source.description() + ": at least 2x2 samples are needed");
   const std::optional<float> nd = source.nodata();
   const bool nan_is_nodata = nd && std::isnan(*nd);
   DemSummary s;

@@ -44,7 +44,8 @@ class FbmDem final : public DemSource {
       const int ni = (x0 + w - 1) / cell - i0 + 2, nj = (y0 + h - 1) / cell - j0 + 2;
       std::vector<double> lat(static_cast<size_t>(ni) * nj);
       for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) lat[j * ni + i] = amplitude * lattice(seed_, octave, i0 + i, j0 + j);
+        for (int i = 0; i < ni; ++i)
+          lat[j * ni + i] = amplitude * lattice(seed_, octave, i0 + i, j0 + j);
       std::vector<int> ci(w);
       std::vector<double> wx(w);
       for (int x = 0; x < w; ++x) {

@@ -11,7 +11,11 @@ namespace {
 class PgmDem final : public DemSource {
  public:
   PgmDem(MappedFile file, std::string path, int w, int h, int bytes, size_t offset)
-      : file_(std::move(file)), path_(std::move(path)), w_(w), h_(h), bytes_(bytes),
+      : file_(std::move(file)),
+        path_(std::move(path)),
+        w_(w),
+        h_(h),
+        bytes_(bytes),
         offset_(offset) {}
   int width() const override { return w_; }
   int height() const override { return h_; }
@@ -51,7 +55,8 @@ long header_number(const unsigned char* d, size_t size, size_t& pos, const std::
   }
   long value = 0;
   size_t start = pos;
-  while (pos < size && std::isdigit(d[pos]) && value < 1'000'000'000) value = value * 10 + (d[pos++] - '0');
+  while (pos < size && std::isdigit(d[pos]) && value < 1'000'000'000)
+    value = value * 10 + (d[pos++] - '0');
   if (pos == start) throw DemError(path + ": PGM header: missing or bad " + what);
   return value;
 }
@@ -81,8 +86,8 @@ std::unique_ptr<DemSource> open_pgm(const std::string& path) {
   if (w < 2 || h < 2)
     throw DemError(path + ": " + std::to_string(w) + "x" + std::to_string(h) +
                    " DEM: at least 2x2 samples are needed");
-  return std::make_unique<PgmDem>(std::move(file), path, static_cast<int>(w),
-                                  static_cast<int>(h), bytes, pos);
+  return std::make_unique<PgmDem>(std::move(file), path, static_cast<int>(w), static_cast<int>(h),
+                                  bytes, pos);
 }
 
 }  // namespace terrain

@@ -35,6 +35,7 @@ class RawDem final : public DemSource {
       }
     }
   }
+
  private:
   MappedFile file_;
   std::string path_;
@@ -46,14 +47,12 @@ static_assert(std::endian::native == std::endian::little, "raw and .hdrt are lit
 
 }  // namespace
 
-std::unique_ptr<DemSource> open_raw(const std::string& path, int width, int height,
-                                    RawType type) {
+std::unique_ptr<DemSource> open_raw(const std::string& path, int width, int height, RawType type) {
   if (width < 2 || height < 2)
     throw DemError(path + ": " + std::to_string(width) + "x" + std::to_string(height) +
                    " DEM: at least 2x2 samples are needed");
   MappedFile file(path);
-  const size_t need =
-      static_cast<size_t>(width) * height * (type == RawType::int16 ? 2 : 4);
+  const size_t need = static_cast<size_t>(width) * height * (type == RawType::int16 ? 2 : 4);
   if (file.size() != need)
     throw DemError(path + ": " + (file.size() < need ? "truncated" : "wrong size") + ": " +
                    std::to_string(width) + "x" + std::to_string(height) +

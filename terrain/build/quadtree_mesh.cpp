@@ -61,8 +61,8 @@ Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_
         const SideDeviation so = side_deviation(tile.q.data(), cy, cx, 1, hs);
         const SideDeviation e = side_deviation(tile.qt.data(), cx, cy, 1, hs);
         const SideDeviation no = side_deviation(tile.q.data(), cy, cx, -1, hs);
-        dev = {w.without_mid, w.with_mid,   so.without_mid, so.with_mid,
-               e.without_mid, e.with_mid,   no.without_mid, no.with_mid};
+        dev = {w.without_mid, w.with_mid, so.without_mid, so.with_mid,
+               e.without_mid, e.with_mid, no.without_mid, no.with_mid};
       }
   }
   // The spacing rule: at level i, no refinement of a node whose vertex spacing (s/2 samples)
@@ -92,7 +92,8 @@ Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_
         int8_t& cs = h.coarsest_split[node_index(d, gx, gy)];
         if (cs >= level) {
           if (d + 1 < kDepths)
-            for (int k = 0; k < 4; ++k) stack.push_back({d + 1, 2 * gx + (k & 1), 2 * gy + (k >> 1)});
+            for (int k = 0; k < 4; ++k)
+              stack.push_back({d + 1, 2 * gx + (k & 1), 2 * gy + (k >> 1)});
           continue;
         }
         if (level <= spacing_cap[d] && h.error_as_leaf(level, d, gx, gy) > bound) {

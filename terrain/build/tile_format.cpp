@@ -14,7 +14,9 @@
 
 namespace terrain {
 
-uint32_t crc32_of(const void* data, size_t bytes) { return libdeflate_crc32(0, data, bytes); }
+uint32_t crc32_of(const void* data, size_t bytes) {
+  return libdeflate_crc32(0, data, bytes);
+}
 
 namespace detail {
 namespace {
@@ -203,7 +205,9 @@ Dataset Dataset::open(const std::string& path) {
   return d;
 }
 
-Dataset::Dataset(Dataset&& o) noexcept { *this = std::move(o); }
+Dataset::Dataset(Dataset&& o) noexcept {
+  *this = std::move(o);
+}
 Dataset& Dataset::operator=(Dataset&& o) noexcept {
   if (this != &o) {
     if (data_) munmap(const_cast<std::byte*>(data_), size_);

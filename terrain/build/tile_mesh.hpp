@@ -15,9 +15,13 @@ namespace terrain::detail {
 constexpr int kN = kTileSamples;  // 257
 constexpr int kDepths = 8;        // quadtree depth 0 (a 256-cell node) .. 7 (a 2-cell node)
 
-constexpr int node_offset(int depth) { return ((1 << 2 * depth) - 1) / 3; }
+constexpr int node_offset(int depth) {
+  return ((1 << 2 * depth) - 1) / 3;
+}
 constexpr int kNodes = node_offset(kDepths);  // 21845
-constexpr int node_index(int depth, int gx, int gy) { return node_offset(depth) + (gy << depth) + gx; }
+constexpr int node_index(int depth, int gx, int gy) {
+  return node_offset(depth) + (gy << depth) + gx;
+}
 
 // How a source becomes height units, and which nodata fill applies.
 struct SampleRule {
@@ -59,7 +63,7 @@ Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_
 
 struct TileMesh {
   std::vector<std::array<uint16_t, 2>> xy;  // vertex positions, in buffer order
-  std::vector<uint32_t> block_end;           // per level
+  std::vector<uint32_t> block_end;          // per level
   std::vector<std::vector<uint32_t>> indices;
   std::vector<uint32_t> triangles;
   std::vector<float> max_error;

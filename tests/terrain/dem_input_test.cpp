@@ -72,28 +72,34 @@ TEST(DemInput, RawInt16AndFloat32) {
   b->read(1, 0, 1, 2, got.data());
   EXPECT_EQ(got[0], 3.5f);
   EXPECT_EQ(got[1], -0.0f);
-  EXPECT_NE(error_of([&] { terrain::open_raw(dir + "/a.raw", 4, 2, terrain::RawType::int16); })
-                .find("truncated"),
+  EXPECT_NE(error_of([&] {
+              terrain::open_raw(dir + "/a.raw", 4, 2, terrain::RawType::int16);
+            }).find("truncated"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { terrain::open_raw(dir + "/a.raw", 2, 2, terrain::RawType::int16); })
-                .find("wrong size"),
+  EXPECT_NE(error_of([&] {
+              terrain::open_raw(dir + "/a.raw", 2, 2, terrain::RawType::int16);
+            }).find("wrong size"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { terrain::open_raw(dir + "/a.raw", 1, 1, terrain::RawType::int16); })
-                .find("at least 2x2"),
+  EXPECT_NE(error_of([&] {
+              terrain::open_raw(dir + "/a.raw", 1, 1, terrain::RawType::int16);
+            }).find("at least 2x2"),
             std::string::npos);
 }
 
 TEST(DemInput, NaNAllNodataAndFill) {
-  EXPECT_NE(error_of([] { terrain::scan_dem(*terrain::memory_dem(2, 2, {1, NAN, 3, 4})); })
-                .find("NaN at sample (1, 0)"),
+  EXPECT_NE(error_of([] {
+              terrain::scan_dem(*terrain::memory_dem(2, 2, {1, NAN, 3, 4}));
+            }).find("NaN at sample (1, 0)"),
             std::string::npos);
-  EXPECT_NE(error_of([] { terrain::scan_dem(*terrain::memory_dem(2, 2, {-9, -9, -9, -9}, -9.f)); })
-                .find("every sample is nodata"),
+  EXPECT_NE(error_of([] {
+              terrain::scan_dem(*terrain::memory_dem(2, 2, {-9, -9, -9, -9}, -9.f));
+            }).find("every sample is nodata"),
             std::string::npos);
   const terrain::DemSummary s = terrain::scan_dem(*terrain::memory_dem(2, 2, {NAN, 5, -2, 8}, NAN));
   EXPECT_EQ(s.nodata_count, 1u);
   EXPECT_EQ(s.fill, -2.f);  // the lowest valid sample
-  EXPECT_NE(error_of([] { terrain::memory_dem(1, 1, {1}); }).find("at least 2x2"), std::string::npos);
+  EXPECT_NE(error_of([] { terrain::memory_dem(1, 1, {1}); }).find("at least 2x2"),
+            std::string::npos);
 }
 
 // A nodata hole in a built tile is filled with the lowest valid sample, counted once, and the

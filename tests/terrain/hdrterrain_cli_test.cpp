@@ -1,9 +1,9 @@
 // hdrterrain as a user runs it: exit codes (usage 2, other errors 1) and messages.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 #include "terrain_test_support.hpp"
 
@@ -64,8 +64,8 @@ TEST(HdrterrainCli, BuildRangesMergeInfo) {
   EXPECT_NE(r.output.find("2 x 2 tiles"), std::string::npos);
   ASSERT_EQ(run("build --generate 513 --seed 5 --tiles 0:3 -o " + dir + "/parts").code, 0);
   ASSERT_EQ(run("build --generate 513 --seed 5 --tiles 3:4 -o " + dir + "/parts").code, 0);
-  r = run("merge " + dir + "/parts/terrain.tiles-0-3.hdrt " + dir + "/parts/terrain.tiles-3-4.hdrt -o " +
-          dir + "/merged");
+  r = run("merge " + dir + "/parts/terrain.tiles-0-3.hdrt " + dir +
+          "/parts/terrain.tiles-3-4.hdrt -o " + dir + "/merged");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(file_bytes(dir + "/merged/terrain.hdrt"), file_bytes(dir + "/whole/terrain.hdrt"));
   r = run("info " + dir + "/merged/terrain.hdrt");

@@ -27,7 +27,8 @@ void check_dataset(const terrain::Dataset& set, const terrain::DemSource& dem, d
   for (uint32_t i = 0; i < h.tile_count; ++i) {
     const terrain::TileView t = set.tile(i);
     SCOPED_TRACE("tile " + std::to_string(h.first_tile + i));
-    const std::vector<double> units = expected_units(dem, t.header->tile_x, t.header->tile_y, scale, fill);
+    const std::vector<double> units =
+        expected_units(dem, t.header->tile_x, t.header->tile_y, scale, fill);
     std::vector<LevelCheck> levels;
     for (uint32_t l = 0; l < h.levels; ++l) {
       levels.push_back(check_level(t, l, units));
@@ -81,8 +82,10 @@ TEST(MeshHierarchy, CliffsSpikesPlateausNoiseBathymetry) {
   struct Case {
     const char* name;
     std::unique_ptr<terrain::DemSource> dem;
-  } cases[] = {{"cliffs", cliffs(300, 257)},   {"spikes", spikes(257, 300)},
-               {"plateaus", plateaus(257, 257)}, {"noise", noise(257, 257)},
+  } cases[] = {{"cliffs", cliffs(300, 257)},
+               {"spikes", spikes(257, 300)},
+               {"plateaus", plateaus(257, 257)},
+               {"noise", noise(257, 257)},
                {"bathymetry", bathymetry(257, 257)}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -129,7 +132,8 @@ TEST(MeshHierarchy, AntialiasSpacingRuleCapsCoarseLevels) {
     EXPECT_TRUE(c.failures.empty());
     EXPECT_LE(c.max_error_quantised, (1 << l) - 1) << l;
   }
-  for (uint32_t l = 6; l < 9; ++l) EXPECT_LT(b.levels[l].triangle_count, a.levels[l].triangle_count) << l;
+  for (uint32_t l = 6; l < 9; ++l)
+    EXPECT_LT(b.levels[l].triangle_count, a.levels[l].triangle_count) << l;
   EXPECT_GT(b.levels[8].max_error, 255);  // the rule's price, stated in the level table
 }
 

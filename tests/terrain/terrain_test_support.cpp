@@ -13,14 +13,15 @@ namespace terrain_test {
 
 using terrain::DemSource;
 
-std::string jacksboro_path() { return std::string(TEST_DATA_DIR) + "/dem/jacksboro_fault_dem.pgm"; }
+std::string jacksboro_path() {
+  return std::string(TEST_DATA_DIR) + "/dem/jacksboro_fault_dem.pgm";
+}
 
 std::string temp_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() /
-                                  ("hdrterrain-test-" + std::to_string(::getpid())) /
-                                  (std::string(info->test_suite_name()) + "." + info->name()) /
-                                  name;
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / ("hdrterrain-test-" + std::to_string(::getpid())) /
+      (std::string(info->test_suite_name()) + "." + info->name()) / name;
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();
@@ -36,7 +37,8 @@ std::unique_ptr<DemSource> from(int w, int h, double (*f)(int, int, std::mt19937
   std::mt19937 rng(12345);
   std::vector<float> s(static_cast<size_t>(w) * h);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) s[static_cast<size_t>(y) * w + x] = static_cast<float>(f(x, y, rng));
+    for (int x = 0; x < w; ++x)
+      s[static_cast<size_t>(y) * w + x] = static_cast<float>(f(x, y, rng));
   return terrain::memory_dem(w, h, std::move(s));
 }
 }  // namespace
@@ -108,7 +110,8 @@ LevelCheck check_level(const terrain::TileView& t, uint32_t level,
       fail("vertex " + std::to_string(i) + " outside the tile");
       return r;
     }
-    const double quantised = th.base + std::round((units[v[i].y * n + v[i].x] - th.base) / th.step) * th.step;
+    const double quantised =
+        th.base + std::round((units[v[i].y * n + v[i].x] - th.base) / th.step) * th.step;
     if (th.base + double(v[i].q) * th.step != quantised)
       fail("vertex " + std::to_string(i) + " height " + std::to_string(v[i].q) +
            " is not the quantised sample");
@@ -130,24 +133,34 @@ LevelCheck check_level(const terrain::TileView& t, uint32_t level,
     while (end < idx.size() && idx[end] != terrain::kPrimitiveRestart) ++end;
     const std::vector<uint32_t> fan(idx.begin() + start, idx.begin() + end);
     start = end + 1;
-    if (fan.size() < 4) { fail("a fan of fewer than 2 triangles"); continue; }
+    if (fan.size() < 4) {
+      fail("a fan of fewer than 2 triangles");
+      continue;
+    }
     std::vector<uint32_t> distinct(fan);
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
     if (distinct.size() > 9) fail("a fan of " + std::to_string(distinct.size()) + " vertices");
     for (uint32_t k : fan)
-      if (k >= block_end) { fail("index " + std::to_string(k) + " beyond the level's blocks"); return r; }
-      else used[k] = 1;
+      if (k >= block_end) {
+        fail("index " + std::to_string(k) + " beyond the level's blocks");
+        return r;
+      } else
+        used[k] = 1;
     for (size_t k = 1; k + 1 < fan.size(); ++k) {
       const auto& a = v[fan[0]];
       const auto& b = v[fan[k]];
       const auto& c = v[fan[k + 1]];
       ++r.triangles;
-      auto edge = [](const terrain::UnpackedVertex& p, const terrain::UnpackedVertex& q, int64_t x, int64_t y) {
+      auto edge = [](const terrain::UnpackedVertex& p, const terrain::UnpackedVertex& q, int64_t x,
+                     int64_t y) {
         return (int64_t(q.x) - p.x) * (y - p.y) - (int64_t(q.y) - p.y) * (x - p.x);
       };
       const int64_t area = edge(a, b, c.x, c.y);
-      if (area == 0) { fail("a degenerate triangle"); continue; }
+      if (area == 0) {
+        fail("a degenerate triangle");
+        continue;
+      }
       const int sign = area > 0 ? 1 : -1;
       if (orientation == 0) orientation = sign;
       if (sign != orientation) fail("a triangle of the other orientation");
@@ -180,12 +193,16 @@ LevelCheck check_level(const terrain::TileView& t, uint32_t level,
   for (uint32_t k = 0; k < block_end; ++k)
     if (!used[k]) fail("vertex " + std::to_string(k) + " of the level's blocks unused");
   for (int k = 0; k < n * n; ++k)
-    if (!covered[k]) { fail("sample " + std::to_string(k) + " not covered"); break; }
+    if (!covered[k]) {
+      fail("sample " + std::to_string(k) + " not covered");
+      break;
+    }
   if (doubled_area != 2 * 256 * 256) fail("the triangles' area is not the tile's");
   for (const auto& [e, count] : edges) {
     const auto& p = v[e.first];
     const auto& q = v[e.second];
-    const bool border = (p.x == q.x && (p.x == 0 || p.x == 256)) || (p.y == q.y && (p.y == 0 || p.y == 256));
+    const bool border =
+        (p.x == q.x && (p.x == 0 || p.x == 256)) || (p.y == q.y && (p.y == 0 || p.y == 256));
     if (count != (border ? 1 : 2)) fail("an edge in " + std::to_string(count) + " triangles");
   }
   return r;

@@ -20,17 +20,17 @@ std::string temp_dir(const std::string& name);
 std::vector<unsigned char> file_bytes(const std::string& path);
 
 // Generated terrains, metres, deterministic.
-std::unique_ptr<terrain::DemSource> cliffs(int w, int h);     // 600 m steps along diagonals
-std::unique_ptr<terrain::DemSource> spikes(int w, int h);     // flat, sparse ±900 m single samples
-std::unique_ptr<terrain::DemSource> plateaus(int w, int h);   // terraced fBm
-std::unique_ptr<terrain::DemSource> noise(int w, int h);      // uniform white noise ±3000 m
-std::unique_ptr<terrain::DemSource> bathymetry(int w, int h); // a trench from -5000 to +200 m
+std::unique_ptr<terrain::DemSource> cliffs(int w, int h);    // 600 m steps along diagonals
+std::unique_ptr<terrain::DemSource> spikes(int w, int h);    // flat, sparse ±900 m single samples
+std::unique_ptr<terrain::DemSource> plateaus(int w, int h);  // terraced fBm
+std::unique_ptr<terrain::DemSource> noise(int w, int h);     // uniform white noise ±3000 m
+std::unique_ptr<terrain::DemSource> bathymetry(int w, int h);  // a trench from -5000 to +200 m
 
 // The heights one tile of a DEM should hold: 257² samples, clamped beyond the DEM's edge (the
 // padding rule), nodata replaced by `fill`, in height units (scale = metres per source unit /
 // metres per height unit).
-std::vector<double> expected_units(const terrain::DemSource& dem, uint32_t tile_x,
-                                   uint32_t tile_y, double scale, float fill = 0);
+std::vector<double> expected_units(const terrain::DemSource& dem, uint32_t tile_x, uint32_t tile_y,
+                                   double scale, float fill = 0);
 
 struct LevelCheck {
   double max_error_quantised = 0;  // |mesh − quantised sample|, height units, over all 257²

@@ -68,7 +68,8 @@ TEST(TileFormat, ThreadsAndRangesGiveTheSameBytes) {
     return std::string("(merged)");
   };
   EXPECT_NE(merge_error({parts[0], parts[1]}).find("missing"), std::string::npos);
-  EXPECT_NE(merge_error({parts[0], parts[1], parts[2], parts[2]}).find("two parts"), std::string::npos);
+  EXPECT_NE(merge_error({parts[0], parts[1], parts[2], parts[2]}).find("two parts"),
+            std::string::npos);
   o.first_tile = 1;
   o.tile_count = 2;
   o.levels = 8;
@@ -95,14 +96,16 @@ TEST(TileFormat, ReaderRefusesDamagedFiles) {
   b = good;
   b[20] ^= 1;  // dem_height
   write_bytes(dir + "/header.hdrt", b);
-  EXPECT_NE(format_error([&] { terrain::Dataset::open(dir + "/header.hdrt"); }).find("header checksum"),
-            std::string::npos);
+  EXPECT_NE(
+      format_error([&] { terrain::Dataset::open(dir + "/header.hdrt"); }).find("header checksum"),
+      std::string::npos);
 
   b = good;
   b[130] ^= 1;  // the tile table
   write_bytes(dir + "/table.hdrt", b);
-  EXPECT_NE(format_error([&] { terrain::Dataset::open(dir + "/table.hdrt"); }).find("table checksum"),
-            std::string::npos);
+  EXPECT_NE(
+      format_error([&] { terrain::Dataset::open(dir + "/table.hdrt"); }).find("table checksum"),
+      std::string::npos);
 
   b.assign(good.begin(), good.end() - 8);
   write_bytes(dir + "/short.hdrt", b);
@@ -112,8 +115,9 @@ TEST(TileFormat, ReaderRefusesDamagedFiles) {
   b = good;
   b[8] = 2;  // version 2
   write_bytes(dir + "/v2.hdrt", b);
-  EXPECT_NE(format_error([&] { terrain::Dataset::open(dir + "/v2.hdrt"); }).find("format version 2"),
-            std::string::npos);
+  EXPECT_NE(
+      format_error([&] { terrain::Dataset::open(dir + "/v2.hdrt"); }).find("format version 2"),
+      std::string::npos);
 
   b.assign(good.begin(), good.begin() + 100);
   write_bytes(dir + "/tiny.hdrt", b);

@@ -1,11 +1,11 @@
 // hdrterrain: the terrain pre-processor's command (build, merge, info, bench).
+#include <malloc.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <malloc.h>
 #include <thread>
 
 #include "terrain/build.hpp"
@@ -38,7 +38,8 @@ void add_dem_options(CLI::App& c, DemArgs& a, terrain::BuildOptions& o) {
   c.add_option("--height-scale", o.height_scale, "metres per DEM unit")->capture_default_str();
   c.add_option("--height-unit", o.height_unit, "metres per height unit (the unit of e_i)")
       ->capture_default_str();
-  c.add_option("--spacing", a.spacing, "sample spacing in metres, X or X,Y (default: the file's, else 1)");
+  c.add_option("--spacing", a.spacing,
+               "sample spacing in metres, X or X,Y (default: the file's, else 1)");
   c.add_option("--levels", o.levels, "levels M_0..M_{n-1}, e_i = 2^i - 1")
       ->check(CLI::Range(1, terrain::kMaxLevels))
       ->capture_default_str();
@@ -59,8 +60,8 @@ std::shared_ptr<terrain::DemSource> open_source(const DemArgs& a, terrain::Build
     char x = 0, extra = 0;
     if (std::sscanf(a.raw_size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x')
       throw UsageError("--raw-size " + a.raw_size + ": expected WxH, e.g. 4097x4097");
-    s = terrain::open_raw(a.path, w, h,
-                          a.raw_type == "int16" ? terrain::RawType::int16 : terrain::RawType::float32);
+    s = terrain::open_raw(
+        a.path, w, h, a.raw_type == "int16" ? terrain::RawType::int16 : terrain::RawType::float32);
   } else {
     s = terrain::open_dem(a.path);
   }
@@ -69,8 +70,10 @@ std::shared_ptr<terrain::DemSource> open_source(const DemArgs& a, terrain::Build
     double sx = 0, sy = 0;
     char comma = 0, extra = 0;
     const int n = std::sscanf(a.spacing.c_str(), "%lf%c%lf%c", &sx, &comma, &sy, &extra);
-    if (n == 1) sy = sx;
-    else if (n != 3 || comma != ',') throw UsageError("--spacing " + a.spacing + ": expected X or X,Y");
+    if (n == 1)
+      sy = sx;
+    else if (n != 3 || comma != ',')
+      throw UsageError("--spacing " + a.spacing + ": expected X or X,Y");
     if (!(sx > 0) || !(sy > 0)) throw UsageError("--spacing must be positive");
     o.spacing_x = sx;
     o.spacing_y = sy;
@@ -149,7 +152,8 @@ int main(int argc, char** argv) {
       if (!tiles.empty()) {
         unsigned a = 0, b = 0;
         char colon = 0, extra = 0;
-        if (std::sscanf(tiles.c_str(), "%u%c%u%c", &a, &colon, &b, &extra) != 3 || colon != ':' || b <= a)
+        if (std::sscanf(tiles.c_str(), "%u%c%u%c", &a, &colon, &b, &extra) != 3 || colon != ':' ||
+            b <= a)
           throw UsageError("--tiles " + tiles + ": expected A:B with A < B");
         options.first_tile = a;
         options.tile_count = b - a;
@@ -203,8 +207,8 @@ int main(int argc, char** argv) {
       const auto gen = terrain::generate_fbm(bench_size, bench_seed);
       std::vector<float> samples(static_cast<size_t>(bench_size) * bench_size);
       {
-        const int threads = bench_threads > 0 ? bench_threads
-                                               : std::max(1u, std::thread::hardware_concurrency());
+        const int threads =
+            bench_threads > 0 ? bench_threads : std::max(1u, std::thread::hardware_concurrency());
         std::vector<std::thread> pool;
         for (int k = 0; k < threads; ++k)
           pool.emplace_back([&, k] {
@@ -215,16 +219,19 @@ int main(int argc, char** argv) {
           });
         for (auto& t : pool) t.join();
       }
-      const double gen_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double gen_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const auto mem = terrain::memory_dem(bench_size, bench_size, std::move(samples));
       terrain::BuildOptions o;
       o.threads = bench_threads;
       const terrain::BuildReport r = terrain::build_in_memory(*mem, o);
       const double dem_samples = static_cast<double>(bench_size) * bench_size;
-      std::printf("generated fBm %dx%d seed %u in %.3f s\n", bench_size, bench_size, bench_seed, gen_s);
+      std::printf("generated fBm %dx%d seed %u in %.3f s\n", bench_size, bench_size, bench_seed,
+                  gen_s);
       std::printf("mesh hierarchy: %u tiles, %d levels, %.3f s on %d threads\n", r.tile_count,
                   o.levels, r.seconds,
-                  bench_threads > 0 ? bench_threads : static_cast<int>(std::thread::hardware_concurrency()));
+                  bench_threads > 0 ? bench_threads
+                                    : static_cast<int>(std::thread::hardware_concurrency()));
       std::printf("%.2f M samples/s (DEM samples; %.2f M tile samples/s with the overlap)\n",
                   dem_samples / r.seconds / 1e6, r.samples / r.seconds / 1e6);
       return 0;

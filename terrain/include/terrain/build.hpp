@@ -11,12 +11,12 @@
 namespace terrain {
 
 struct BuildOptions {
-  double height_scale = 1.0;  // metres per source unit
-  double height_unit = 1.0;   // metres per height unit (the unit of e_i = 2^i - 1)
+  double height_scale = 1.0;            // metres per source unit
+  double height_unit = 1.0;             // metres per height unit (the unit of e_i = 2^i - 1)
   double spacing_x = 0, spacing_y = 0;  // metres; 0 takes the source's, else 1
   int levels = 9;                       // M_0 .. M_{levels-1}
-  bool antialias = false;  // the paper's spacing rule: no refinement below spacing e_i
-  int threads = 0;         // 0: every core
+  bool antialias = false;               // the paper's spacing rule: no refinement below spacing e_i
+  int threads = 0;                      // 0: every core
   uint32_t first_tile = 0, tile_count = UINT32_MAX;  // a range of row-major tiles
 };
 

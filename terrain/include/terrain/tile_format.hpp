@@ -71,12 +71,12 @@ static_assert(sizeof(TileHeader) == 64);
 
 // After TileHeader, one per level 0 (finest) .. levels-1 (coarsest).
 struct LevelEntry {
-  uint32_t block_end;      // level i uses vertices [0, block_end): blocks coarse to fine
-  uint32_t index_first;    // in uint32 from indices_offset
-  uint32_t index_count;    // fans separated by kPrimitiveRestart
+  uint32_t block_end;    // level i uses vertices [0, block_end): blocks coarse to fine
+  uint32_t index_first;  // in uint32 from indices_offset
+  uint32_t index_count;  // fans separated by kPrimitiveRestart
   uint32_t triangle_count;
-  float max_error;         // the bound the builder met, height units (<= 2^i - 1)
-  uint8_t morph_shift;     // offsets to this level are in units of 2^morph_shift steps
+  float max_error;      // the bound the builder met, height units (<= 2^i - 1)
+  uint8_t morph_shift;  // offsets to this level are in units of 2^morph_shift steps
   uint8_t reserved[3];
 };
 static_assert(sizeof(LevelEntry) == 24);
