@@ -2,6 +2,9 @@
 # nested L-infinity mesh hierarchy, packed progressive vertex data and the .hdrt file format.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GDAL REQUIRED IMPORTED_TARGET GLOBAL gdal)
+# Debian's libsquish.pc names an include directory of /include, which CMake refuses: found by hand.
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(SQUISH_LIBRARY squish REQUIRED)
 
 add_library(terrain STATIC
   build/mapped_file.cpp
@@ -14,8 +17,9 @@ add_library(terrain STATIC
   build/quadtree_mesh.cpp
   build/fan_order.cpp
   build/vertex_packing.cpp
+  build/texture.cpp
   build/tile_format.cpp
   build/build.cpp
 )
-target_include_directories(terrain PUBLIC include PRIVATE build)
-target_link_libraries(terrain PRIVATE PkgConfig::GDAL PkgConfig::DEFLATE Threads::Threads)
+target_include_directories(terrain PUBLIC include PRIVATE build ${SQUISH_INCLUDE_DIR})
+target_link_libraries(terrain PRIVATE PkgConfig::GDAL ${SQUISH_LIBRARY} PkgConfig::DEFLATE Threads::Threads)

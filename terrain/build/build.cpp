@@ -86,14 +86,27 @@ void run_tiles(const DemSource& source, const BuildOptions& o, Plan& p, Sink&& s
           if (failure) return;
         }
         const uint32_t t = p.first + k;
+        const auto started = std::chrono::steady_clock::now();
         const detail::TileSamples tile =
             detail::read_tile(source, p.rule, t % p.tiles_x, t / p.tiles_x);
         const detail::Hierarchy h = detail::build_hierarchy(tile, o.levels, p.antialias_spacing);
         const detail::TileMesh mesh = detail::emit_mesh(tile, h);
-        std::vector<std::byte> bytes = detail::serialize_tile(tile, mesh);
+        const auto meshed = std::chrono::steady_clock::now();
+        std::vector<uint8_t> texture;
+        if (o.textures)
+          texture = dxt1_mip_chain(
+              prelit_level0(source, tile.tile_x, tile.tile_y, o.height_scale, p.rule.nodata,
+                            p.rule.fill, p.spacing_x, p.spacing_y, o.texture),
+              o.texture);
+        const auto textured = std::chrono::steady_clock::now();
+        std::vector<std::byte> bytes = detail::serialize_tile(tile, mesh, texture);
         std::lock_guard lock(mutex);
         BuildReport& r = p.report;
         r.samples += kTileSamples * kTileSamples;
+        r.mesh_thread_seconds +=
+            std::chrono::duration<double>(meshed - started).count() +
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - textured).count();
+        r.texture_thread_seconds += std::chrono::duration<double>(textured - meshed).count();
         r.nodata_filled += tile.nodata_filled;
         r.max_quantisation_error =
             std::max<double>(r.max_quantisation_error, tile.max_quantisation_error);
@@ -140,9 +153,16 @@ void run_tiles(const DemSource& source, const BuildOptions& o, Plan& p, Sink&& s
 }
 
 DatasetHeader header_for(const DemSource& source, const BuildOptions& o, const Plan& p) {
-  return detail::make_header(source.width(), source.height(), p.tiles_x, p.tiles_y, o.levels,
-                             p.first, p.count, p.spacing_x, p.spacing_y, o.height_unit,
-                             o.antialias ? 1u : 0u);
+  DatasetHeader h = detail::make_header(
+      source.width(), source.height(), p.tiles_x, p.tiles_y, o.levels, p.first, p.count,
+      p.spacing_x, p.spacing_y, o.height_unit, (o.antialias ? 1u : 0u) | (o.textures ? 2u : 0u));
+  if (o.textures) {
+    h.sun_azimuth = static_cast<float>(o.texture.sun_azimuth);
+    h.sun_elevation = static_cast<float>(o.texture.sun_elevation);
+    h.texture_size = kTextureSize;
+    h.texture_levels = kTextureLevels;
+  }
+  return h;
 }
 
 }  // namespace

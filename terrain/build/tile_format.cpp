@@ -32,7 +32,8 @@ void pad_to(std::vector<std::byte>& out, size_t alignment) {
 
 }  // namespace
 
-std::vector<std::byte> serialize_tile(const TileSamples& tile, const TileMesh& mesh) {
+std::vector<std::byte> serialize_tile(const TileSamples& tile, const TileMesh& mesh,
+                                      const std::vector<uint8_t>& texture) {
   const uint32_t levels = static_cast<uint32_t>(mesh.block_end.size());
   TileHeader th{};
   th.tile_x = tile.tile_x;
@@ -76,6 +77,9 @@ std::vector<std::byte> serialize_tile(const TileSamples& tile, const TileMesh& m
     th.border_count[k] = static_cast<uint32_t>(mesh.border[k].size());
     put(out, mesh.border[k].data(), mesh.border[k].size());
   }
+  th.texture_offset = static_cast<uint32_t>(out.size());
+  th.texture_bytes = static_cast<uint32_t>(texture.size());
+  put(out, texture.data(), texture.size());
   std::memcpy(out.data(), &th, sizeof th);
   return out;
 }
@@ -185,7 +189,8 @@ Dataset Dataset::open(const std::string& path) {
   if (h->header_bytes != sizeof(DatasetHeader) || h->tile_samples != kTileSamples ||
       h->levels < 1 || h->levels > static_cast<uint32_t>(kMaxLevels) || h->tiles_x == 0 ||
       h->tiles_y == 0 || h->dem_width < 2 || h->dem_height < 2 ||
-      uint64_t{h->first_tile} + h->tile_count > uint64_t{h->tiles_x} * h->tiles_y)
+      uint64_t{h->first_tile} + h->tile_count > uint64_t{h->tiles_x} * h->tiles_y ||
+      ((h->flags & 2) && (h->texture_size != 256 || h->texture_levels != 9)))
     throw fail("inconsistent header fields");
   if (h->file_bytes != d.size_)
     throw fail("the header says " + std::to_string(h->file_bytes) + " bytes, the file has " +
@@ -260,6 +265,12 @@ TileView Dataset::tile(uint32_t i) const {
   uint64_t border_total = 0;
   for (uint32_t c : th->border_count) border_total += c;
   section(th->border_offset, border_total * 4, 4);
+  const uint32_t texture_bytes =
+      header_->flags & 2 ? dxt1_chain_bytes(header_->texture_size, header_->texture_levels) : 0;
+  if (th->texture_bytes != texture_bytes)
+    throw FormatError(where + "texture of " + std::to_string(th->texture_bytes) + " bytes, " +
+                      std::to_string(texture_bytes) + " expected");
+  section(th->texture_offset, texture_bytes, 4);
   v.vertices = {reinterpret_cast<const PackedVertex*>(bytes.data() + th->vertices_offset), nv};
   v.morph = {reinterpret_cast<const int8_t*>(bytes.data() + th->morph_offset), nv * (levels - 1)};
   v.indices = {reinterpret_cast<const uint32_t*>(bytes.data() + th->indices_offset), index_total};
@@ -268,6 +279,7 @@ TileView Dataset::tile(uint32_t i) const {
     v.border[k] = {border, th->border_count[k]};
     border += th->border_count[k];
   }
+  v.texture = {reinterpret_cast<const uint8_t*>(bytes.data() + th->texture_offset), texture_bytes};
   for (uint32_t idx : v.indices)
     if (idx != kPrimitiveRestart && idx >= nv) throw FormatError(where + "index out of range");
   return v;

@@ -79,6 +79,7 @@ std::pair<int64_t, int> mesh_height(const TileSamples& tile, const Hierarchy& h,
                                     int y);
 void compute_morph(const TileSamples& tile, const Hierarchy& h, TileMesh& mesh);
 
-std::vector<std::byte> serialize_tile(const TileSamples& tile, const TileMesh& mesh);
+std::vector<std::byte> serialize_tile(const TileSamples& tile, const TileMesh& mesh,
+                                      const std::vector<uint8_t>& texture);
 
 }  // namespace terrain::detail

@@ -11,9 +11,11 @@ namespace {
 
 using namespace terrain_test;
 
-terrain::Dataset build(const terrain::DemSource& dem, const terrain::BuildOptions& o,
+// Meshes only: the textures have their own tests (texture_test.cpp).
+terrain::Dataset build(const terrain::DemSource& dem, terrain::BuildOptions o,
                        const std::string& name) {
   const std::string path = temp_dir(name) + "/terrain.hdrt";
+  o.textures = false;
   terrain::build_dataset(dem, o, path);
   return terrain::Dataset::open(path);
 }

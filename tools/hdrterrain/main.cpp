@@ -45,6 +45,16 @@ void add_dem_options(CLI::App& c, DemArgs& a, terrain::BuildOptions& o) {
       ->capture_default_str();
   c.add_flag("--antialias", o.antialias, "the paper's spacing rule: no refinement below e_i");
   c.add_option("--threads", o.threads, "threads over tiles (0: every core)")->capture_default_str();
+  c.add_flag(
+      "--no-texture", [&o](int64_t) { o.textures = false; }, "no pre-lit textures");
+  c.add_option("--sun-azimuth", o.texture.sun_azimuth, "degrees clockwise from north")
+      ->check(CLI::Range(0.0, 360.0))
+      ->capture_default_str();
+  c.add_option("--sun-elevation", o.texture.sun_elevation, "degrees above the horizon")
+      ->check(CLI::Range(0.0, 90.0))
+      ->capture_default_str();
+  c.add_flag("--cluster-fit", o.texture.cluster_fit,
+             "libsquish's cluster fit (slower, better DXT1)");
 }
 
 std::shared_ptr<terrain::DemSource> open_source(const DemArgs& a, terrain::BuildOptions& o,
@@ -95,7 +105,9 @@ void print_report(const terrain::BuildReport& r, const terrain::DemSource& s) {
                 static_cast<unsigned long long>(r.levels[i].triangles),
                 static_cast<unsigned long long>(r.levels[i].vertices), r.levels[i].max_error,
                 r.levels[i].morph_shifted);
-  std::printf("%.3f s, %.2f M tile samples/s\n", r.seconds, r.samples / r.seconds / 1e6);
+  std::printf("%.3f s, %.2f M tile samples/s; thread seconds: mesh %.3f, textures %.3f\n",
+              r.seconds, r.samples / r.seconds / 1e6, r.mesh_thread_seconds,
+              r.texture_thread_seconds);
 }
 
 }  // namespace
@@ -185,6 +197,9 @@ int main(int argc, char** argv) {
                   h.tile_count, h.first_tile, h.levels);
       std::printf("spacing %g x %g m, height unit %g m%s\n", h.spacing_x, h.spacing_y,
                   h.height_unit, h.flags & 1 ? ", antialias spacing rule" : "");
+      if (h.flags & 2)
+        std::printf("textures: %u² DXT1, %u mip levels, sun at azimuth %g, elevation %g\n",
+                    h.texture_size, h.texture_levels, h.sun_azimuth, h.sun_elevation);
       std::vector<unsigned long long> tris(h.levels), verts(h.levels);
       std::vector<double> err(h.levels);
       for (uint32_t i = 0; i < h.tile_count; ++i) {
@@ -224,7 +239,10 @@ int main(int argc, char** argv) {
       const auto mem = terrain::memory_dem(bench_size, bench_size, std::move(samples));
       terrain::BuildOptions o;
       o.threads = bench_threads;
+      o.textures = false;
       const terrain::BuildReport r = terrain::build_in_memory(*mem, o);
+      o.textures = true;
+      const terrain::BuildReport rt = terrain::build_in_memory(*mem, o);
       const double dem_samples = static_cast<double>(bench_size) * bench_size;
       std::printf("generated fBm %dx%d seed %u in %.3f s\n", bench_size, bench_size, bench_seed,
                   gen_s);
@@ -234,6 +252,11 @@ int main(int argc, char** argv) {
                                     : static_cast<int>(std::thread::hardware_concurrency()));
       std::printf("%.2f M samples/s (DEM samples; %.2f M tile samples/s with the overlap)\n",
                   dem_samples / r.seconds / 1e6, r.samples / r.seconds / 1e6);
+      std::printf(
+          "with textures: %.3f s, %.2f M samples/s; thread seconds: mesh %.3f, "
+          "textures %.3f (textures alone %.2f M samples/s per thread)\n",
+          rt.seconds, dem_samples / rt.seconds / 1e6, rt.mesh_thread_seconds,
+          rt.texture_thread_seconds, dem_samples / rt.texture_thread_seconds / 1e6);
       return 0;
     }
   } catch (const UsageError& e) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "terrain/dem.hpp"
+#include "terrain/texture.hpp"
 
 namespace terrain {
 
@@ -16,7 +17,9 @@ struct BuildOptions {
   double spacing_x = 0, spacing_y = 0;  // metres; 0 takes the source's, else 1
   int levels = 9;                       // M_0 .. M_{levels-1}
   bool antialias = false;               // the paper's spacing rule: no refinement below spacing e_i
-  int threads = 0;                      // 0: every core
+  bool textures = true;                 // the pre-lit DXT1 texture of every tile
+  TextureOptions texture;
+  int threads = 0;                                   // 0: every core
   uint32_t first_tile = 0, tile_count = UINT32_MAX;  // a range of row-major tiles
 };
 
@@ -36,6 +39,7 @@ struct BuildReport {
   uint32_t max_step = 1;              // largest per-tile quantisation step
   std::vector<LevelTotals> levels;
   double seconds = 0;
+  double mesh_thread_seconds = 0, texture_thread_seconds = 0;  // summed over threads
 };
 
 // Builds tiles [first_tile, first_tile + tile_count) of `source` into `path` (written atomically).

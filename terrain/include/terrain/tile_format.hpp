@@ -35,12 +35,15 @@ struct DatasetHeader {
   uint32_t first_tile, tile_count;  // the row-major tiles this file holds
   double spacing_x, spacing_y;      // metres between samples
   double height_unit;               // metres per height unit
-  uint32_t flags;                   // bit 0: antialias spacing rule
+  uint32_t flags;                   // bit 0: antialias spacing rule, bit 1: textures
   uint32_t reserved0;
   uint64_t table_offset;  // 128
   uint64_t file_bytes;
-  uint32_t table_crc32;  // of the tile table
-  uint32_t reserved[6];
+  uint32_t table_crc32;              // of the tile table
+  float sun_azimuth, sun_elevation;  // degrees, of the pre-lit textures
+  uint32_t texture_size;             // texels a side of a tile's level 0 (256), 0: no textures
+  uint32_t texture_levels;           // DXT1 mip levels per tile (9: 256² .. 1²)
+  uint32_t reserved[2];
   uint32_t header_crc32;  // of bytes 0..123
 };
 static_assert(sizeof(DatasetHeader) == 128);
@@ -66,8 +69,20 @@ struct TileHeader {
   uint32_t indices_offset;   // uint32 fans, all levels one after the other
   uint32_t border_offset;    // uint32 vertex indices: west, east, north, south borders
   uint32_t border_count[4];  // west (x = 0), east (x = 256), north (y = 0), south (y = 256)
+  uint32_t texture_offset;   // DXT1 blocks of every mip level, level 0 first
+  uint32_t texture_bytes;    // 0 without textures
 };
-static_assert(sizeof(TileHeader) == 64);
+static_assert(sizeof(TileHeader) == 72);
+
+// DXT1 bytes of a size² level: 8 per 4×4 block, partial blocks padded.
+inline constexpr uint32_t dxt1_bytes(uint32_t size) {
+  return ((size + 3) / 4) * ((size + 3) / 4) * 8;
+}
+inline constexpr uint32_t dxt1_chain_bytes(uint32_t size, uint32_t levels) {
+  uint32_t total = 0;
+  for (uint32_t m = 0; m < levels; ++m) total += dxt1_bytes(size >> m);
+  return total;
+}
 
 // After TileHeader, one per level 0 (finest) .. levels-1 (coarsest).
 struct LevelEntry {
@@ -102,6 +117,10 @@ struct TileView {
   std::span<const int8_t> morph;  // vertex v's offset to level j (1..) at [v*(levels-1) + j-1]
   std::span<const uint32_t> indices;
   std::span<const uint32_t> border[4];
+  std::span<const uint8_t> texture;  // empty without textures
+  std::span<const uint8_t> texture_level(uint32_t size, uint32_t m) const {
+    return texture.subspan(dxt1_chain_bytes(size, m), dxt1_bytes(size >> m));
+  }
   std::span<const uint32_t> level_indices(uint32_t level) const {
     return indices.subspan(levels[level].index_first, levels[level].index_count);
   }
