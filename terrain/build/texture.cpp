@@ -39,15 +39,24 @@ double sinc(double x) {
 
 }  // namespace
 
-std::array<float, 3> shade_cell(const float h[4], double sx, double sy, const TextureOptions& o) {
+namespace {
+
+struct Sun {
+  double x, y, z;  // towards the sun: x east, y north, z up
+  explicit Sun(const TextureOptions& o) {
+    const double az = o.sun_azimuth * M_PI / 180, el = o.sun_elevation * M_PI / 180;
+    x = std::sin(az) * std::cos(el);
+    y = std::cos(az) * std::cos(el);
+    z = std::sin(el);
+  }
+};
+
+std::array<float, 3> shade(const float h[4], double sx, double sy, const Sun& sun) {
   // Rows run south: the normal of z(x east, y north) is (−dz/dx, −dz/dy, 1).
   const double dzdx = (h[1] + h[3] - h[0] - h[2]) / (2 * sx);
   const double dzdy_south = (h[2] + h[3] - h[0] - h[1]) / (2 * sy);
   const double nx = -dzdx, ny = dzdy_south, nz = 1, len = std::sqrt(nx * nx + ny * ny + nz * nz);
-  const double az = o.sun_azimuth * M_PI / 180, el = o.sun_elevation * M_PI / 180;
-  const double lambert = std::max(0.0, (nx * std::sin(az) * std::cos(el) +
-                                        ny * std::cos(az) * std::cos(el) + nz * std::sin(el)) /
-                                           len);
+  const double lambert = std::max(0.0, (nx * sun.x + ny * sun.y + nz * sun.z) / len);
   const float light = static_cast<float>(0.3 + 0.7 * lambert);
   const double slope_deg = std::acos(nz / len) * 180 / M_PI;
   const float rock = static_cast<float>(std::clamp((slope_deg - 30) / 20, 0.0, 1.0));
@@ -55,6 +64,12 @@ std::array<float, 3> shade_cell(const float h[4], double sx, double sy, const Te
   std::array<float, 3> out;
   for (int k = 0; k < 3; ++k) out[k] = light * (c[k] + rock * (kRock[k] - c[k]));
   return out;
+}
+
+}  // namespace
+
+std::array<float, 3> shade_cell(const float h[4], double sx, double sy, const TextureOptions& o) {
+  return shade(h, sx, sy, Sun(o));
 }
 
 TextureLevel prelit_level0(const DemSource& source, int tile_x, int tile_y, double height_scale,
@@ -79,6 +94,7 @@ TextureLevel prelit_level0(const DemSource& source, int tile_x, int tile_y, doub
       if (nodata && (v == *nodata || (nan_nodata && std::isnan(v)))) v = fill;
       h[static_cast<size_t>(y) * n + x] = static_cast<float>(v * height_scale);
     }
+  const Sun sun(o);
   TextureLevel t;
   t.size = kTextureSize;
   t.margin = m;
@@ -89,7 +105,7 @@ TextureLevel prelit_level0(const DemSource& source, int tile_x, int tile_y, doub
       const float c[4] = {h[static_cast<size_t>(y) * n + x], h[static_cast<size_t>(y) * n + x + 1],
                           h[static_cast<size_t>(y + 1) * n + x],
                           h[static_cast<size_t>(y + 1) * n + x + 1]};
-      const std::array<float, 3> rgb = shade_cell(c, sx, sy, o);
+      const std::array<float, 3> rgb = shade(c, sx, sy, sun);
       std::copy(rgb.begin(), rgb.end(), &t.rgb[(static_cast<size_t>(y) * w + x) * 3]);
     }
   return t;
