@@ -1,6 +1,8 @@
 // DEM input: every reader on real and written files, and every bad-input class with its message.
+#include <cpl_conv.h>
 #include <gdal.h>
 #include <gtest/gtest.h>
+#include <ogr_srs_api.h>
 
 #include <cmath>
 #include <cstring>
@@ -156,6 +158,38 @@ TEST(DemInput, GdalGeoTiffWithNodataAndSpacing) {
   write_file(not_raster, "hello", 5);
   EXPECT_NE(error_of([&] { terrain::open_dem(not_raster); }).find("not a raster GDAL can read"),
             std::string::npos);
+}
+
+// int16 and uint16 rasters, and geographic coordinates: the Jacksboro DEM's own grid (3 arc
+// seconds at 36.59° N) is about 74 m east-west and 92.6 m north-south (its README).
+TEST(DemInput, GdalIntegerTypesAndDegrees) {
+  GDALAllRegister();
+  GDALDriverH driver = GDALGetDriverByName("GTiff");
+  for (GDALDataType type : {GDT_Int16, GDT_UInt16}) {
+    const std::string path = temp_dir(GDALGetDataTypeName(type)) + "/dem.tif";
+    GDALDatasetH ds = GDALCreate(driver, path.c_str(), 4, 3, 1, type, nullptr);
+    ASSERT_NE(ds, nullptr);
+    double gt[6] = {-84.41375, 1.0 / 1200, 0, 36.73292, 0, -1.0 / 1200};
+    GDALSetGeoTransform(ds, gt);
+    OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+    ASSERT_EQ(OSRImportFromEPSG(srs, 4326), OGRERR_NONE);
+    char* wkt = nullptr;
+    OSRExportToWkt(srs, &wkt);
+    GDALSetProjection(ds, wkt);
+    CPLFree(wkt);
+    OSRDestroySpatialReference(srs);
+    std::vector<float> v(12);
+    for (int k = 0; k < 12; ++k) v[k] = (type == GDT_Int16 ? -600.f : 0.f) + 1000.f * k;
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    ASSERT_EQ(GDALRasterIO(band, GF_Write, 0, 0, 4, 3, v.data(), 4, 3, GDT_Float32, 0, 0), CE_None);
+    GDALClose(ds);
+    const auto dem = terrain::open_dem(path);
+    std::vector<float> got(12);
+    dem->read(0, 0, 4, 3, got.data());
+    EXPECT_EQ(got, v) << GDALGetDataTypeName(type);
+    EXPECT_NEAR(dem->spacing_x(), 74.4, 0.5);
+    EXPECT_NEAR(dem->spacing_y(), 92.6, 0.5);
+  }
 }
 
 TEST(DemInput, GeneratorSizesAndWindows) {
