@@ -17,6 +17,21 @@ std::string jacksboro_path() {
   return std::string(TEST_DATA_DIR) + "/dem/jacksboro_fault_dem.pgm";
 }
 
+namespace {
+std::filesystem::path run_dir() {
+  return std::filesystem::temp_directory_path() / ("hdrterrain-test-" + std::to_string(::getpid()));
+}
+// The run's files (about 200 MB of data sets) go when the tests end.
+struct RemoveRunDir : ::testing::Environment {
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(run_dir(), ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const remove_run_dir =
+    ::testing::AddGlobalTestEnvironment(new RemoveRunDir);
+}  // namespace
+
 std::string temp_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path p =
