@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "reference/hash.hpp"
+
 namespace tonemap {
 
 double srgb_encode(double linear) {
@@ -16,20 +18,6 @@ double srgb_decode(double encoded) {
   const double v = std::clamp(std::isnan(encoded) ? 0.0 : encoded, 0.0, 1.0);
   return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
 }
-
-namespace {
-
-// A 32-bit integer hash (Wellons' lowbias32) for reproducible dither noise.
-std::uint32_t hash32(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
-
-}  // namespace
 
 double dither_noise(int x, int y, int channel, unsigned seed) {
   const std::uint32_t pixel =

@@ -4,22 +4,13 @@
 #include <cmath>
 #include <string>
 
+#include "reference/hash.hpp"
 #include "tonemap/text_values.hpp"
 
 namespace tonemap::sampling {
 
 namespace {
 
-// A 32-bit integer hash (Wellons' lowbias32), so that the random positions are a function of
-// (seed, slot, generation) that a GPU shader can compute the same way.
-std::uint32_t hash32(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
 double unit(std::uint32_t h) {
   return (h >> 8) * (1.0 / 16777216.0);
 }  // [0, 1), 24 bits

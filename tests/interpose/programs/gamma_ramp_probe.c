@@ -55,15 +55,10 @@ int main(int argc, char** argv) {
   if (argc < 3) return fail("usage: gamma_ramp_probe query | randr|vidmode DURING [frames]");
   const int vidmode = strcmp(argv[1], "vidmode") == 0;
   const int frames = argc > 3 ? atoi(argv[3]) : 3;
-  const int attributes[] = {GLX_X_RENDERABLE,
-                            True,
-                            GLX_DRAWABLE_TYPE,
-                            GLX_WINDOW_BIT,
-                            GLX_RENDER_TYPE,
-                            GLX_RGBA_BIT,
-                            GLX_DOUBLEBUFFER,
-                            True,
-                            None};
+  /* clang-format off */
+  const int attributes[] = {GLX_X_RENDERABLE, True, GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT,
+                            GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DOUBLEBUFFER, True, None};
+  /* clang-format on */
   struct glx_window window;
   if (!glx_window_open(&window, "gamma_ramp_probe", attributes, 128, 32, NULL)) return 1;
   Display* d = window.display;
