@@ -888,6 +888,16 @@ TEST(Launcher, UsageErrorsExitWithTwo) {
   EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --zone-tolerance 0 -- true").exit_code, 2);
   EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --precision fp8 -- true").exit_code, 2);
   EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " -- /nonexistent/program").exit_code, 127);
+  EXPECT_EQ(test::run(std::string(LAUNCHER_PATH) + " --zones 2").exit_code, 2) << "no program";
+}
+
+// As Steam's launch options call it (`hdrshim %command%`): no `--`, and the program's own
+// options, even ones named like ours, stay the program's.
+TEST(Launcher, RunsTheProgramWithoutDashDash) {
+  const auto r = test::run(std::string(LAUNCHER_PATH) +
+                           " --zones 2 sh -c 'echo \"$HDRSHIM_ZONES $1\"' sh --zones");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "2 --zones\n");
 }
 
 }  // namespace

@@ -70,8 +70,11 @@ std::string preload_with(const std::string& library, const char* existing) {
 int main(int argc, char** argv) {
   CLI::App app{
       "Runs a program with HDR tone mapping: libhdrshim.so preloaded, configured by "
-      "the options below (each sets the HDRSHIM_* variable named in its help)"};
-  app.footer("Example: hdrshim --zones 8 --stats frames.jsonl -- glxgears");
+      "the options below (each sets the HDRSHIM_* variable named in its help).\n"
+      "  hdrshim [OPTIONS] [--] PROGRAM [ARGS...]"};
+  app.footer(
+      "Examples: hdrshim --zones 8 --stats frames.jsonl -- glxgears\n"
+      "          hdrshim %command%    (Steam's launch options)");
   // Every variable of the parameter table has its option here, checked as the shim reads it.
   std::map<std::string, std::string> env;
   for (const tonemap::Parameter& p : tonemap::parameters()) {
@@ -95,17 +98,24 @@ int main(int argc, char** argv) {
       ->check(hdrtm::non_empty_path())
       ->capture_default_str();
   app.set_version_flag("--version", HDRSHIM_VERSION);
-  std::vector<std::string> command;
-  app.add_option("command", command, "The program and its arguments, after --")
-      ->required()
-      ->take_all();
+  // The program and its arguments follow the options, with or without `--`: Steam's launch
+  // options say `hdrshim %command%`, as `mangohud %command%`. Parsing stops at the first word
+  // that is not an option of ours, so the program's own options stay its own.
+  app.prefix_command();
+  const auto usage_error = [](const std::string& message) {
+    std::cerr << "hdrshim: usage error: " << message << "\n(see hdrshim --help)\n";
+    return 2;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "hdrshim: usage error: " << e.what() << "\n(see hdrshim --help)\n";
-    return 2;
+    return usage_error(e.what());
   }
+  std::vector<std::string> command = app.remaining();
+  if (!command.empty() && command.front() == "--") command.erase(command.begin());
+  if (command.empty())
+    return usage_error("no program to run: hdrshim [OPTIONS] [--] PROGRAM [ARGS]");
 
   if (!std::filesystem::exists(as_loaded_here(library))) {
     std::cerr << "hdrshim: " << as_loaded_here(library) << " does not exist (use --library)\n";
