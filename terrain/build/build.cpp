@@ -36,6 +36,8 @@ Plan plan_build(const DemSource& source, const BuildOptions& o) {
     throw std::runtime_error("levels must be 1.." + std::to_string(kMaxLevels));
   if (source.width() < 2 || source.height() < 2)
     throw DemError(source.description() + ": at least 2x2 samples are needed");
+  if (o.textures && o.texture.image)
+    check_colour_image(*o.texture.image, source.width(), source.height());
   Plan p;
   p.rule.scale = o.height_scale / o.height_unit;
   p.rule.nodata = source.nodata();

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace terrain {
 namespace {
@@ -51,18 +53,32 @@ struct Sun {
   }
 };
 
-std::array<float, 3> shade(const float h[4], double sx, double sy, const Sun& sun) {
+struct Normal {
+  double nx, ny, nz, len;
+};
+
+Normal normal(const float h[4], double sx, double sy) {
   // Rows run south: the normal of z(x east, y north) is (−dz/dx, −dz/dy, 1).
   const double dzdx = (h[1] + h[3] - h[0] - h[2]) / (2 * sx);
   const double dzdy_south = (h[2] + h[3] - h[0] - h[1]) / (2 * sy);
-  const double nx = -dzdx, ny = dzdy_south, nz = 1, len = std::sqrt(nx * nx + ny * ny + nz * nz);
-  const double lambert = std::max(0.0, (nx * sun.x + ny * sun.y + nz * sun.z) / len);
-  const float light = static_cast<float>(0.3 + 0.7 * lambert);
-  const double slope_deg = std::acos(nz / len) * 180 / M_PI;
+  const double nx = -dzdx, ny = dzdy_south, nz = 1;
+  return {nx, ny, nz, std::sqrt(nx * nx + ny * ny + nz * nz)};
+}
+
+// Lambert with a 0.3 ambient floor, so that slopes facing away stay readable.
+float light(const Normal& n, const Sun& sun) {
+  const double lambert = std::max(0.0, (n.nx * sun.x + n.ny * sun.y + n.nz * sun.z) / n.len);
+  return static_cast<float>(0.3 + 0.7 * lambert);
+}
+
+std::array<float, 3> shade(const float h[4], double sx, double sy, const Sun& sun) {
+  const Normal n = normal(h, sx, sy);
+  const float lit = light(n, sun);
+  const double slope_deg = std::acos(n.nz / n.len) * 180 / M_PI;
   const float rock = static_cast<float>(std::clamp((slope_deg - 30) / 20, 0.0, 1.0));
   const std::array<float, 3> c = ramp(0.25f * (h[0] + h[1] + h[2] + h[3]));
   std::array<float, 3> out;
-  for (int k = 0; k < 3; ++k) out[k] = light * (c[k] + rock * (kRock[k] - c[k]));
+  for (int k = 0; k < 3; ++k) out[k] = lit * (c[k] + rock * (kRock[k] - c[k]));
   return out;
 }
 
@@ -70,6 +86,41 @@ std::array<float, 3> shade(const float h[4], double sx, double sy, const Sun& su
 
 std::array<float, 3> shade_cell(const float h[4], double sx, double sy, const TextureOptions& o) {
   return shade(h, sx, sy, Sun(o));
+}
+
+void check_colour_image(const ColourImage& image, int dem_width, int dem_height) {
+  const std::string& name = image.name;
+  if (image.width < 2 || image.height < 2)
+    throw std::runtime_error(name + ": the texture image is " + std::to_string(image.width) + "x" +
+                             std::to_string(image.height) + " pixels; at least 2x2 are needed");
+  const double image_aspect = static_cast<double>(image.width) / image.height;
+  const double grid_aspect = static_cast<double>(dem_width - 1) / (dem_height - 1);
+  if (std::abs(image_aspect / grid_aspect - 1) > kImageAspectTolerance) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  ": the texture image's aspect %dx%d (%.4f) differs from the DEM's %dx%d cells "
+                  "(%.4f) by more than %g%%",
+                  image.width, image.height, image_aspect, dem_width - 1, dem_height - 1,
+                  grid_aspect, kImageAspectTolerance * 100);
+    throw std::runtime_error(name + text);
+  }
+}
+
+std::array<float, 3> image_cell(const ColourImage& im, int cells_x, int cells_y, int cx, int cy) {
+  // Pixel centres sit at (i + 0.5)·w/cells_x in cell units: the image spans the grid exactly.
+  const double px = std::clamp((cx + 0.5) * im.width / cells_x - 0.5, 0.0, im.width - 1.0);
+  const double py = std::clamp((cy + 0.5) * im.height / cells_y - 0.5, 0.0, im.height - 1.0);
+  const int x0 = std::min(static_cast<int>(px), im.width - 2),
+            y0 = std::min(static_cast<int>(py), im.height - 2);
+  const double fx = px - x0, fy = py - y0;
+  const auto at = [&](int x, int y, int c) {
+    return static_cast<double>(im.rgb[(static_cast<size_t>(y) * im.width + x) * 3 + c]);
+  };
+  std::array<float, 3> out;
+  for (int c = 0; c < 3; ++c)
+    out[c] = static_cast<float>((1 - fy) * ((1 - fx) * at(x0, y0, c) + fx * at(x0 + 1, y0, c)) +
+                                fy * ((1 - fx) * at(x0, y0 + 1, c) + fx * at(x0 + 1, y0 + 1, c)));
+  return out;
 }
 
 TextureLevel prelit_level0(const DemSource& source, int tile_x, int tile_y, double height_scale,
@@ -105,7 +156,19 @@ TextureLevel prelit_level0(const DemSource& source, int tile_x, int tile_y, doub
       const float c[4] = {h[static_cast<size_t>(y) * n + x], h[static_cast<size_t>(y) * n + x + 1],
                           h[static_cast<size_t>(y + 1) * n + x],
                           h[static_cast<size_t>(y + 1) * n + x + 1]};
-      const std::array<float, 3> rgb = shade(c, sx, sy, sun);
+      std::array<float, 3> rgb;
+      if (o.image) {
+        // Cells beyond the DEM take the edge's colour, as its samples clamp for the mesh.
+        const int cx = std::clamp(x0 + x, 0, source.width() - 2),
+                  cy = std::clamp(y0 + y, 0, source.height() - 2);
+        rgb = image_cell(*o.image, source.width() - 1, source.height() - 1, cx, cy);
+        if (o.image_lighting) {
+          const float l = light(normal(c, sx, sy), sun);
+          for (float& v : rgb) v *= l;
+        }
+      } else {
+        rgb = shade(c, sx, sy, sun);
+      }
       std::copy(rgb.begin(), rgb.end(), &t.rgb[(static_cast<size_t>(y) * w + x) * 3]);
     }
   return t;

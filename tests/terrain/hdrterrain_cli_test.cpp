@@ -73,4 +73,50 @@ TEST(HdrterrainCli, BuildRangesMergeInfo) {
   EXPECT_NE(r.output.find("every tile's checksum and sections valid"), std::string::npos);
 }
 
+// A little-endian colour PFM (bottom row first, as the format stores it) of w x h linear values.
+void write_pfm(const std::string& path, int w, int h) {
+  FILE* f = std::fopen(path.c_str(), "wb");
+  std::fprintf(f, "PF\n%d %d\n-1.0\n", w, h);
+  for (int i = 0; i < w * h; ++i) {
+    const float rgb[3] = {0.2f, 0.5f, static_cast<float>(i % w) / w};
+    std::fwrite(rgb, sizeof rgb, 1, f);
+  }
+  std::fclose(f);
+}
+
+TEST(HdrterrainCli, TextureImage) {
+  const std::string dir = temp_dir("image");
+  write_pfm(dir + "/ok.pfm", 32, 32);
+  write_pfm(dir + "/one.pfm", 1, 1);
+  write_pfm(dir + "/wide.pfm", 64, 32);
+  {
+    FILE* f = std::fopen((dir + "/junk.png").c_str(), "wb");
+    std::fputs("not an image", f);
+    std::fclose(f);
+  }
+  const std::string build = "build --generate 257 -o " + dir + "/out --texture ";
+  Result r = run(build + dir + "/ok.pfm --texture-lighting on");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("info " + dir + "/out/terrain.hdrt");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("textures: 256² DXT1"), std::string::npos) << r.output;
+  r = run(build + dir + "/missing.png");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("missing.png: cannot open"), std::string::npos) << r.output;
+  r = run(build + dir + "/junk.png");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("junk.png: unrecognised image format"), std::string::npos) << r.output;
+  r = run(build + dir + "/one.pfm");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("1x1 pixels; at least 2x2"), std::string::npos) << r.output;
+  r = run(build + dir + "/wide.pfm");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("aspect 64x32 (2.0000) differs from the DEM's 256x256 cells"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(run(build + dir + "/ok.pfm --texture-lighting maybe").code, 2);
+  EXPECT_EQ(run(build + dir + "/ok.pfm --no-texture").code, 2);
+  EXPECT_EQ(run("build --generate 257 -o " + dir + "/out --texture-lighting on").code, 2);
+}
+
 }  // namespace

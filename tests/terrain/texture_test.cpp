@@ -151,3 +151,119 @@ TEST(Texture, FileCarriesTheChainOrNot) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace terrain_test;
+
+// A smooth colour image, display values 0..255.
+terrain::ColourImage gradient(int w, int h) {
+  terrain::ColourImage im{"gradient", w, h, {}};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      im.rgb.push_back(30 + 200.f * x / (w - 1));
+      im.rgb.push_back(220 - 180.f * y / (h - 1));
+      im.rgb.push_back(static_cast<float>(128 + 60 * std::sin(0.2 * x + 0.15 * y)));
+    }
+  return im;
+}
+
+// The stated rule, written out: the image spans the cells edge to edge, so cell c's centre
+// (c + 0.5) / cells is pixel coordinate (c + 0.5) · w / cells − 0.5; bilinear, clamped.
+double expected(const terrain::ColourImage& im, int cells_x, int cells_y, int cx, int cy, int c) {
+  const double u = std::clamp((cx + 0.5) * im.width / cells_x - 0.5, 0.0, im.width - 1.0);
+  const double v = std::clamp((cy + 0.5) * im.height / cells_y - 0.5, 0.0, im.height - 1.0);
+  const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+  const int i1 = std::min(i + 1, im.width - 1), j1 = std::min(j + 1, im.height - 1);
+  const auto p = [&](int x, int y) {
+    return im.rgb[(static_cast<size_t>(y) * im.width + x) * 3 + c];
+  };
+  const double fu = u - i, fv = v - j;
+  return (1 - fv) * ((1 - fu) * p(i, j) + fu * p(i1, j)) +
+         fv * ((1 - fu) * p(i, j1) + fu * p(i1, j1));
+}
+
+TEST(ImageTexture, TilesDecodeToTheResampledImage) {
+  const int w = 513, h = 433;
+  std::vector<float> flat(static_cast<size_t>(w) * h, 100.f);
+  const auto dem = terrain::memory_dem(w, h, std::move(flat));
+  // 96 x 81 pixels over 512 x 432 cells (both 32:27): 5.33 cells a pixel, not a whole number,
+  // so the bilinear weights vary; the second tile row runs 80 cells beyond the DEM.
+  const auto image = std::make_shared<terrain::ColourImage>(gradient(96, 81));
+  const std::string dir = temp_dir("image");
+  terrain::BuildOptions o;
+  o.texture.image = image;
+  terrain::build_dataset(*dem, o, dir + "/t.hdrt");
+  const terrain::Dataset d = terrain::Dataset::open(dir + "/t.hdrt");
+  ASSERT_EQ(d.header().tiles_x, 2u);
+  ASSERT_EQ(d.header().tiles_y, 2u);
+  double sum = 0, worst = 0;
+  size_t count = 0;
+  std::vector<uint8_t> rgba(256 * 256 * 4);
+  for (uint32_t t = 0; t < 4; ++t) {
+    const int tx = static_cast<int>(t % 2), ty = static_cast<int>(t / 2);
+    squish::DecompressImage(rgba.data(), 256, 256, d.tile(t).texture.data(), squish::kDxt1);
+    for (int y = 0; y < 256; ++y)
+      for (int x = 0; x < 256; ++x) {
+        // Beyond the DEM the cells clamp to its edge, as the mesh's samples do.
+        const int cx = std::min(tx * 256 + x, w - 2), cy = std::min(ty * 256 + y, h - 2);
+        for (int c = 0; c < 3; ++c) {
+          const double e =
+              std::abs(rgba[(y * 256 + x) * 4 + c] - expected(*image, w - 1, h - 1, cx, cy, c));
+          sum += e;
+          worst = std::max(worst, e);
+          ++count;
+        }
+      }
+  }
+  const double mean = sum / count;
+  std::printf("DXT1 (range fit) of a 96x81 image over 512x432 cells: mean |error| %.2f, max %.1f\n",
+              mean, worst);
+  // Measured 1.22 and 5.4: twice those, inside Dxt1ChainDecodesNearTheTexels' 4.5 and 30.
+  EXPECT_LT(mean, 2.5);
+  EXPECT_LT(worst, 11);
+  // The mip levels are the computed texture's chain over the image's level 0.
+  const std::vector<uint8_t> chain = terrain::dxt1_mip_chain(
+      terrain::prelit_level0(*dem, 1, 1, 1, {}, 0, 1, 1, o.texture), o.texture);
+  EXPECT_TRUE(std::equal(chain.begin(), chain.end(), d.tile(3).texture.begin()));
+}
+
+TEST(ImageTexture, LightingMultipliesByTheSunsLambertTerm) {
+  // A plane rising 0.5 m a metre to the east: normal (−0.5, 0, 1)/|·|, the sun at 315°, 45°
+  // points at (sin 315° cos 45°, cos 315° cos 45°, sin 45°); light = 0.3 + 0.7 · max(0, n·s).
+  const int n = 257;
+  std::vector<float> plane(static_cast<size_t>(n) * n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) plane[static_cast<size_t>(y) * n + x] = 0.5f * x;
+  const auto dem = terrain::memory_dem(n, n, std::move(plane));
+  terrain::TextureOptions o;
+  o.image = std::make_shared<terrain::ColourImage>(gradient(64, 64));
+  const terrain::TextureLevel off = terrain::prelit_level0(*dem, 0, 0, 1, {}, 0, 1, 1, o);
+  o.image_lighting = true;
+  const terrain::TextureLevel on = terrain::prelit_level0(*dem, 0, 0, 1, {}, 0, 1, 1, o);
+  const double az = 315 * M_PI / 180, el = 45 * M_PI / 180;
+  const double dot = (-0.5 * std::sin(az) * std::cos(el) + std::sin(el)) / std::sqrt(1.25);
+  const double light = 0.3 + 0.7 * dot;
+  for (int y = 0; y < 256; y += 17)
+    for (int x = 0; x < 256; x += 13)
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_NEAR(off.at(x, y, c), expected(*o.image, 256, 256, x, y, c), 1e-3);
+        ASSERT_NEAR(on.at(x, y, c), light * off.at(x, y, c), 1e-3);
+      }
+}
+
+TEST(ImageTexture, ImagesThatCannotCoverTheDemAreRefused) {
+  const auto check = [](int w, int h) {
+    terrain::ColourImage im{"im", w, h, std::vector<float>(static_cast<size_t>(w) * h * 3)};
+    terrain::check_colour_image(im, 513, 257);  // 512 x 256 cells: aspect 2
+  };
+  EXPECT_THROW(check(1, 1), std::runtime_error);
+  EXPECT_THROW(check(2, 1), std::runtime_error);
+  EXPECT_NO_THROW(check(4, 2));
+  EXPECT_NO_THROW(check(200, 100));
+  EXPECT_NO_THROW(check(201, 100));                   // 0.5% off
+  EXPECT_THROW(check(203, 100), std::runtime_error);  // 1.5% off
+  EXPECT_THROW(check(100, 100), std::runtime_error);
+}
+
+}  // namespace

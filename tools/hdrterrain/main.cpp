@@ -11,6 +11,7 @@
 #include "terrain/build.hpp"
 #include "terrain/dem.hpp"
 #include "terrain/tile_format.hpp"
+#include "texture_image.hpp"
 
 namespace {
 
@@ -25,6 +26,7 @@ struct DemArgs {
   std::string raw_size, raw_type = "int16", spacing;
   double nodata = NAN;
   bool has_nodata = false;
+  std::string texture, texture_lighting = "off";
 };
 
 void add_dem_options(CLI::App& c, DemArgs& a, terrain::BuildOptions& o) {
@@ -52,6 +54,12 @@ void add_dem_options(CLI::App& c, DemArgs& a, terrain::BuildOptions& o) {
       ->capture_default_str();
   c.add_option("--sun-elevation", o.texture.sun_elevation, "degrees above the horizon")
       ->check(CLI::Range(0.0, 90.0))
+      ->capture_default_str();
+  c.add_option("--texture", a.texture,
+               "colour image draped over the whole DEM instead of the computed colours");
+  c.add_option("--texture-lighting", a.texture_lighting,
+               "light the --texture image by the sun and the DEM's normals")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   c.add_flag("--cluster-fit", o.texture.cluster_fit,
              "libsquish's cluster fit (slower, better DXT1)");
@@ -170,7 +178,16 @@ int main(int argc, char** argv) {
         options.first_tile = a;
         options.tile_count = b - a;
       }
+      if (!dem.texture.empty() && !options.textures)
+        throw UsageError("--texture and --no-texture together");
+      if (build->count("--texture-lighting") && dem.texture.empty())
+        throw UsageError("--texture-lighting without --texture");
       const auto source = open_source(dem, options, dem.has_nodata);
+      if (!dem.texture.empty()) {
+        options.texture.image =
+            std::make_shared<terrain::ColourImage>(hdrterrain::read_colour_image(dem.texture));
+        options.texture.image_lighting = dem.texture_lighting == "on";
+      }
       std::filesystem::create_directories(out_dir);
       const std::string name =
           tiles.empty() ? "terrain.hdrt"

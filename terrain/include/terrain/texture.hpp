@@ -5,17 +5,42 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "terrain/dem.hpp"
 
 namespace terrain {
 
+// A user's colour image draped over the whole DEM: RGB floats, display-referred 0..255, top row
+// north (the DEM's first row).
+struct ColourImage {
+  std::string name;  // the file, for messages
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+};
+
+// An image's aspect may differ from the DEM grid's by this fraction at most.
+inline constexpr double kImageAspectTolerance = 0.01;
+
 struct TextureOptions {
   double sun_azimuth = 315;   // degrees clockwise from north (the north-west light of maps)
   double sun_elevation = 45;  // degrees above the horizon
   bool cluster_fit = false;   // libsquish's cluster fit (slower, better) instead of range fit
+  // Set: the texture is this image instead of the colour ramp, lit by the sun only if asked.
+  std::shared_ptr<const ColourImage> image;
+  bool image_lighting = false;
 };
+
+// Throws std::runtime_error naming the image when the image cannot cover a DEM of dem_width x
+// dem_height samples: under 2x2 pixels, or its aspect more than kImageAspectTolerance from the
+// grid's (dem_width − 1) : (dem_height − 1) cells.
+void check_colour_image(const ColourImage& image, int dem_width, int dem_height);
+
+// The image's colour for DEM cell (cx, cy) of a grid of cells_x x cells_y cells: bilinear at the
+// cell's centre, the image covering the grid's extent edge to edge, clamped at its edges.
+std::array<float, 3> image_cell(const ColourImage& image, int cells_x, int cells_y, int cx, int cy);
 
 inline constexpr int kTextureSize = 256;    // texels a side at level 0
 inline constexpr int kTextureLevels = 9;    // 256² .. 1²
