@@ -7,7 +7,7 @@ add_executable(terrain_tests
   hdrterrain_cli_test.cpp
   texture_test.cpp
 )
-target_link_libraries(terrain_tests PRIVATE terrain PkgConfig::GDAL ${SQUISH_LIBRARY} GTest::gtest_main)
+target_link_libraries(terrain_tests PRIVATE terrain PkgConfig::GDAL PkgConfig::STB ${SQUISH_LIBRARY} GTest::gtest_main)
 target_include_directories(terrain_tests PRIVATE ${SQUISH_INCLUDE_DIR})
 target_compile_definitions(terrain_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"

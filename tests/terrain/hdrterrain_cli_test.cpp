@@ -1,6 +1,9 @@
 // hdrterrain as a user runs it: exit codes (usage 2, other errors 1) and messages.
 #include <gtest/gtest.h>
 
+#include <squish.h>
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
 #include <sys/wait.h>
 #include <array>
 #include <cstdio>
@@ -117,6 +120,48 @@ TEST(HdrterrainCli, TextureImage) {
   EXPECT_EQ(run(build + dir + "/ok.pfm --texture-lighting maybe").code, 2);
   EXPECT_EQ(run(build + dir + "/ok.pfm --no-texture").code, 2);
   EXPECT_EQ(run("build --generate 257 -o " + dir + "/out --texture-lighting on").code, 2);
+}
+
+// 8-bit files keep their values: a JPEG and a PNG (written by stb) through the command, tile 0's
+// level 0 decoded against the bilinear rule over the pixels stb decodes from the same file.
+TEST(HdrterrainCli, TextureJpegAndPngKeepTheirValues) {
+  const std::string dir = temp_dir("image8");
+  const int n = 64;
+  std::vector<unsigned char> pixels;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      for (const int v : {20 + 3 * x, 230 - 3 * y, 60 + 2 * (x + y) % 120})
+        pixels.push_back(static_cast<unsigned char>(v));
+  ASSERT_TRUE(stbi_write_jpg((dir + "/t.jpg").c_str(), n, n, 3, pixels.data(), 95));
+  ASSERT_TRUE(stbi_write_png((dir + "/t.png").c_str(), n, n, 3, pixels.data(), n * 3));
+  for (const std::string name : {"t.jpg", "t.png"}) {
+    const Result r =
+        run("build --generate 257 --texture " + dir + "/" + name + " -o " + dir + "/out-" + name);
+    ASSERT_EQ(r.code, 0) << r.output;
+    int w = 0, h = 0, channels = 0;
+    unsigned char* decoded = stbi_load((dir + "/" + name).c_str(), &w, &h, &channels, 3);
+    ASSERT_NE(decoded, nullptr);
+    terrain::ColourImage image{name, w, h, std::vector<float>(decoded, decoded + w * h * 3)};
+    stbi_image_free(decoded);
+    const terrain::Dataset d = terrain::Dataset::open(dir + "/out-" + name + "/terrain.hdrt");
+    std::vector<uint8_t> rgba(256 * 256 * 4);
+    squish::DecompressImage(rgba.data(), 256, 256, d.tile(0).texture.data(), squish::kDxt1);
+    double sum = 0, worst = 0;
+    for (int y = 0; y < 256; ++y)
+      for (int x = 0; x < 256; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const double e =
+              std::abs(rgba[(y * 256 + x) * 4 + c] - image_rule(image, 256, 256, x, y, c));
+          sum += e;
+          worst = std::max(worst, e);
+        }
+    std::printf("%s: DXT1 against the image, mean |error| %.2f, max %.1f\n", name.c_str(),
+                sum / (256 * 256 * 3), worst);
+    // Measured 1.33 and 12.5 (JPEG), 1.29 and 12.1 (PNG), the blue sawtooth's edges DXT1's
+    // worst: twice those, inside Texture.Dxt1ChainDecodesNearTheTexels' 4.5 and 30.
+    EXPECT_LT(sum / (256 * 256 * 3), 2.7) << name;
+    EXPECT_LT(worst, 25) << name;
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -221,6 +222,21 @@ LevelCheck check_level(const terrain::TileView& t, uint32_t level,
     if (count != (border ? 1 : 2)) fail("an edge in " + std::to_string(count) + " triangles");
   }
   return r;
+}
+
+// The stated rule, written out: the image spans the cells edge to edge, so cell c's centre
+// (c + 0.5) / cells is pixel coordinate (c + 0.5) · w / cells − 0.5; bilinear, clamped.
+double image_rule(const terrain::ColourImage& im, int cells_x, int cells_y, int cx, int cy, int c) {
+  const double u = std::clamp((cx + 0.5) * im.width / cells_x - 0.5, 0.0, im.width - 1.0);
+  const double v = std::clamp((cy + 0.5) * im.height / cells_y - 0.5, 0.0, im.height - 1.0);
+  const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+  const int i1 = std::min(i + 1, im.width - 1), j1 = std::min(j + 1, im.height - 1);
+  const auto p = [&](int x, int y) {
+    return im.rgb[(static_cast<size_t>(y) * im.width + x) * 3 + c];
+  };
+  const double fu = u - i, fv = v - j;
+  return (1 - fv) * ((1 - fu) * p(i, j) + fu * p(i1, j)) +
+         fv * ((1 - fu) * p(i, j1) + fu * p(i1, j1));
 }
 
 }  // namespace terrain_test

@@ -48,4 +48,9 @@ struct LevelCheck {
 LevelCheck check_level(const terrain::TileView& t, uint32_t level,
                        const std::vector<double>& units);
 
+// Channel c of a --texture image at DEM cell (cx, cy) of cells_x x cells_y: docs/terrain.md's
+// bilinear rule written out apart from the library's.
+double image_rule(const terrain::ColourImage& image, int cells_x, int cells_y, int cx, int cy,
+                  int c);
+
 }  // namespace terrain_test

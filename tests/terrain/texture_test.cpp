@@ -168,21 +168,6 @@ terrain::ColourImage gradient(int w, int h) {
   return im;
 }
 
-// The stated rule, written out: the image spans the cells edge to edge, so cell c's centre
-// (c + 0.5) / cells is pixel coordinate (c + 0.5) · w / cells − 0.5; bilinear, clamped.
-double expected(const terrain::ColourImage& im, int cells_x, int cells_y, int cx, int cy, int c) {
-  const double u = std::clamp((cx + 0.5) * im.width / cells_x - 0.5, 0.0, im.width - 1.0);
-  const double v = std::clamp((cy + 0.5) * im.height / cells_y - 0.5, 0.0, im.height - 1.0);
-  const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
-  const int i1 = std::min(i + 1, im.width - 1), j1 = std::min(j + 1, im.height - 1);
-  const auto p = [&](int x, int y) {
-    return im.rgb[(static_cast<size_t>(y) * im.width + x) * 3 + c];
-  };
-  const double fu = u - i, fv = v - j;
-  return (1 - fv) * ((1 - fu) * p(i, j) + fu * p(i1, j)) +
-         fv * ((1 - fu) * p(i, j1) + fu * p(i1, j1));
-}
-
 TEST(ImageTexture, TilesDecodeToTheResampledImage) {
   const int w = 513, h = 433;
   std::vector<float> flat(static_cast<size_t>(w) * h, 100.f);
@@ -209,7 +194,7 @@ TEST(ImageTexture, TilesDecodeToTheResampledImage) {
         const int cx = std::min(tx * 256 + x, w - 2), cy = std::min(ty * 256 + y, h - 2);
         for (int c = 0; c < 3; ++c) {
           const double e =
-              std::abs(rgba[(y * 256 + x) * 4 + c] - expected(*image, w - 1, h - 1, cx, cy, c));
+              std::abs(rgba[(y * 256 + x) * 4 + c] - image_rule(*image, w - 1, h - 1, cx, cy, c));
           sum += e;
           worst = std::max(worst, e);
           ++count;
@@ -247,7 +232,7 @@ TEST(ImageTexture, LightingMultipliesByTheSunsLambertTerm) {
   for (int y = 0; y < 256; y += 17)
     for (int x = 0; x < 256; x += 13)
       for (int c = 0; c < 3; ++c) {
-        ASSERT_NEAR(off.at(x, y, c), expected(*o.image, 256, 256, x, y, c), 1e-3);
+        ASSERT_NEAR(off.at(x, y, c), image_rule(*o.image, 256, 256, x, y, c), 1e-3);
         ASSERT_NEAR(on.at(x, y, c), light * off.at(x, y, c), 1e-3);
       }
 }
