@@ -1,7 +1,8 @@
-// The pre-lit texture: a height and slope colour ramp under Lambert light from the sun, dyadic
-// Lanczos mipmaps, DXT1 by libsquish. Each tile computes its texels with a margin from the
-// neighbouring tiles' samples, so its first kSeamlessLevels mip levels are those of the whole
-// DEM's texture (no seams) while tiles stay independent; coarser levels clamp at their edge.
+// The pre-lit texture: a height and slope colour ramp (or a user's image, bilinear per cell,
+// optionally lit) under Lambert light from the sun, dyadic Lanczos mipmaps, DXT1 by libsquish.
+// Each tile computes its texels with a margin from the neighbouring tiles' samples, so its first
+// kSeamlessLevels mip levels are those of the whole DEM's texture (no seams) while tiles stay
+// independent; coarser levels clamp at their edge.
 #include "terrain/texture.hpp"
 
 #include <squish.h>
@@ -90,6 +91,9 @@ std::array<float, 3> shade_cell(const float h[4], double sx, double sy, const Te
 
 void check_colour_image(const ColourImage& image, int dem_width, int dem_height) {
   const std::string& name = image.name;
+  if (image.rgb.size() !=
+      static_cast<size_t>(std::max(0, image.width)) * std::max(0, image.height) * 3)
+    throw std::runtime_error(name + ": the texture image's pixels do not match its size");
   if (image.width < 2 || image.height < 2)
     throw std::runtime_error(name + ": the texture image is " + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + " pixels; at least 2x2 are needed");
