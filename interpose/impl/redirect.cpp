@@ -155,6 +155,13 @@ tonemap::ToneMapParams scaled_params(const Settings& s) {
   return params;
 }
 
+// The pipeline's parameters from the settings, at its creation and after each reload.
+void configure_pipeline(ContextRecord& c, const Settings& s) {
+  c.settings_generation = settings_generation();
+  c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
+  c.pipeline->set_statistics_sampling(s.statistics_samples);
+}
+
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
 // then the real swap.
 void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
@@ -171,18 +178,14 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     if (s.fault == Fault::Pipeline)
       throw tonemap::gpu::GpuError("forced failure (HDRSHIM_FAULT=pipeline)");
     c.pipeline = tonemap::gpu::Pipeline::create(c.system->loader());
-    c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
-    c.pipeline->set_statistics_sampling(s.statistics_samples);
+    configure_pipeline(c, s);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
-    c.settings_generation = settings_generation();
     log(LogLevel::Info,
         context_label(c) + ": tone mapping " + std::to_string(c.framebuffer.width()) + "x" +
             std::to_string(c.framebuffer.height()) + ", " + s.params.zones_text() + " zones");
   }
   if (c.settings_generation != settings_generation()) {  // a config file changed
-    c.settings_generation = settings_generation();
-    c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
-    c.pipeline->set_statistics_sampling(s.statistics_samples);
+    configure_pipeline(c, s);
     c.ramp_generation = 0;  // HDRSHIM_GAMMA_RAMP may have changed
     if (s.gamma_ramp != GammaRampMode::Input) c.pipeline->set_gamma_ramp({});
   }
@@ -433,7 +436,7 @@ void follow_viewport(ContextRecord& c, int width, int height) {
 void follow_keys(ContextRecord& c);  // below, beside fall_back
 
 bool present_if_redirected(ContextRecord* c) {
-  if (RealCall::active() || !c || c->pass_through || c->destroyed) return false;
+  if (RealCall::active() || !c || !(c->redirected || c->toggled_off)) return false;
   try {
     follow_keys(*c);
     if (!c->redirected) return false;
@@ -493,14 +496,13 @@ void follow_keys(ContextRecord& c) {
     }
     return;
   }
-  if (!c.toggled_off || c.redirected || c.pass_through || !c.framebuffer.made()) return;
+  if (!c.toggled_off || c.redirected || c.pass_through || c.destroyed) return;
   c.toggled_off = false;
   int width = 0, height = 0;
   if (!c.system->drawable_size(c, width, height) || width <= 0 || height <= 0) return;
-  if ((width != c.framebuffer.width() || height != c.framebuffer.height()) &&
-      !ensure_framebuffer(c, width, height))
-    return fall_back(c, "cannot resize the float framebuffer after the toggle key");
-  redirect(c);
+  if (width != c.framebuffer.width() || height != c.framebuffer.height())
+    resize_or_fall_back(c, width, height);
+  if (!c.pass_through) redirect(c);
 }
 
 void fall_back(ContextRecord& c, const std::string& why) {
