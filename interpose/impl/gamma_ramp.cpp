@@ -82,6 +82,19 @@ tonemap::GammaRamp from_arrays(int n, const unsigned short* red, const unsigned 
   return ramp;
 }
 
+void to_arrays(const tonemap::GammaRamp& ramp, unsigned short* red, unsigned short* green,
+               unsigned short* blue) {
+  std::copy(ramp.red.begin(), ramp.red.end(), red);
+  std::copy(ramp.green.begin(), ramp.green.end(), green);
+  std::copy(ramp.blue.begin(), ramp.blue.end(), blue);
+}
+
+// The X server refuses exponents outside [0.1, 10].
+bool valid_gamma(const XF86VidModeGamma& g) {
+  const auto in_range = [](float e) { return e >= 0.1f && e <= 10.0f; };
+  return in_range(g.red) && in_range(g.green) && in_range(g.blue);
+}
+
 }  // namespace
 
 std::uint64_t program_ramp_generation() {
@@ -112,9 +125,7 @@ Bool hook_XF86VidModeGetGammaRamp(Display* d, int screen, int n, unsigned short*
     const std::lock_guard lock(r.mutex);
     const Recorded* entry = find({d, Api::VidMode, static_cast<unsigned long>(screen)});
     if (entry && entry->ramp.size() == n) {
-      std::copy(entry->ramp.red.begin(), entry->ramp.red.end(), red);
-      std::copy(entry->ramp.green.begin(), entry->ramp.green.end(), green);
-      std::copy(entry->ramp.blue.begin(), entry->ramp.blue.end(), blue);
+      to_arrays(entry->ramp, red, green, blue);
       return True;
     }
   }
@@ -122,10 +133,8 @@ Bool hook_XF86VidModeGetGammaRamp(Display* d, int screen, int n, unsigned short*
 }
 
 Bool hook_XF86VidModeSetGamma(Display* d, int screen, XF86VidModeGamma* gamma) {
-  // The X server refuses exponents outside [0.1, 10]: so do we, through it.
-  if (!keeping() || !gamma || !(gamma->red >= 0.1f && gamma->red <= 10.0f) ||
-      !(gamma->green >= 0.1f && gamma->green <= 10.0f) ||
-      !(gamma->blue >= 0.1f && gamma->blue <= 10.0f))
+  // Exponents the server refuses go to it, so that the program gets its refusal.
+  if (!keeping() || !gamma || !valid_gamma(*gamma))
     return REAL(XF86VidModeSetGamma)(d, screen, gamma);
   record({d, Api::VidMode, static_cast<unsigned long>(screen)},
          tonemap::GammaRamp::from_gamma(gamma->red, gamma->green, gamma->blue), gamma);
@@ -162,9 +171,7 @@ XRRCrtcGamma* hook_XRRGetCrtcGamma(Display* d, RRCrtc crtc) {
     if (entry && allocate) {
       XRRCrtcGamma* copy = allocate(entry->ramp.size());
       if (copy) {
-        std::copy(entry->ramp.red.begin(), entry->ramp.red.end(), copy->red);
-        std::copy(entry->ramp.green.begin(), entry->ramp.green.end(), copy->green);
-        std::copy(entry->ramp.blue.begin(), entry->ramp.blue.end(), copy->blue);
+        to_arrays(entry->ramp, copy->red, copy->green, copy->blue);
         return copy;
       }
     }

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <set>
+#include <utility>
 
 #include "config_files.hpp"
 #include "settings.hpp"
@@ -113,6 +114,13 @@ bool files_changed(Process& p) {
   return changed;
 }
 
+// Makes `next` the process's settings (the reading it replaces stays, for the references
+// taken to it) and tells the contexts, by the generation. Under `p.reload`.
+void publish(Process& p, Settings next) {
+  p.current.store(new Settings(std::move(next)), std::memory_order_release);
+  p.generation.fetch_add(1, std::memory_order_acq_rel);
+}
+
 }  // namespace
 
 const Settings& settings() {
@@ -148,39 +156,31 @@ void reload_settings_if_changed() {
   for (const std::string& warning : warnings) log(LogLevel::Warn, warning);
   // The tone mapping's parameters change live; what decides which programs, contexts and
   // windows are tone-mapped, where captures go and the buffers' precision stay as they were.
-  auto* next = new Settings(*p.current.load(std::memory_order_acquire));
-  next->params = fresh.params;
-  next->adaptation = fresh.adaptation;
-  next->fixed_dt = fresh.fixed_dt;
-  next->blur = fresh.blur;
-  next->statistics_samples = fresh.statistics_samples;
-  next->input = fresh.input;
-  next->input_scale = fresh.input_scale;
-  next->gamma_ramp = fresh.gamma_ramp;
-  next->dither = fresh.dither;
-  p.current.store(next, std::memory_order_release);
-  p.generation.fetch_add(1, std::memory_order_acq_rel);
+  Settings next = *p.current.load(std::memory_order_acquire);
+  next.params = fresh.params;
+  next.adaptation = fresh.adaptation;
+  next.fixed_dt = fresh.fixed_dt;
+  next.blur = fresh.blur;
+  next.statistics_samples = fresh.statistics_samples;
+  next.input = fresh.input;
+  next.input_scale = fresh.input_scale;
+  next.gamma_ramp = fresh.gamma_ramp;
+  next.dither = fresh.dither;
   log(LogLevel::Info, "a config file changed: tone mapping with key " +
-                          tonemap::shortest(next->params.key) + ", " + next->params.zones_text() +
+                          tonemap::shortest(next.params.key) + ", " + next.params.zones_text() +
                           " zones");
+  publish(p, std::move(next));
 }
 
 void cycle_zones() {
   settings();
   Process& p = process();
   const std::lock_guard lock(p.reload);
-  auto* next = new Settings(*p.current.load(std::memory_order_acquire));
-  tonemap::ToneMapParams& params = next->params;
-  if (params.zones == 0) {
-    params.set_zones("auto");
-  } else if (params.auto_zones) {
-    params.set_zones("8");
-  } else {
-    params.set_zones("0");
-  }
-  p.current.store(next, std::memory_order_release);
-  p.generation.fetch_add(1, std::memory_order_acq_rel);
+  Settings next = *p.current.load(std::memory_order_acquire);
+  tonemap::ToneMapParams& params = next.params;
+  params.set_zones(params.zones == 0 ? "auto" : params.auto_zones ? "8" : "0");
   log(LogLevel::Info, "the cycle key: " + params.zones_text() + " zones");
+  publish(p, std::move(next));
 }
 
 std::uint64_t settings_generation() {
