@@ -17,15 +17,11 @@ GammaRampStage::~GammaRampStage() {
 }
 
 void GammaRampStage::set_ramp(const GammaRamp& ramp) {
-  if (ramp.size() < 2 || ramp.green.size() != ramp.red.size() ||
-      ramp.blue.size() != ramp.red.size())
+  if (!ramp.well_formed())
     throw std::invalid_argument("gamma ramp: the channels need the same size, >= 2");
   std::vector<float> texels(static_cast<size_t>(ramp.size()) * 4, 0.0f);
-  for (int i = 0; i < ramp.size(); ++i) {
-    texels[4 * i] = ramp.red[i] / 65535.0f;
-    texels[4 * i + 1] = ramp.green[i] / 65535.0f;
-    texels[4 * i + 2] = ramp.blue[i] / 65535.0f;
-  }
+  for (int i = 0; i < ramp.size(); ++i)
+    for (int c = 0; c < 3; ++c) texels[4 * i + c] = ramp.channel(c)[i] / 65535.0f;
   if (ramp.size() != size_) {
     gl_.DeleteTextures(1, &ramp_);
     ramp_ = make_texture(gl_, ramp.size(), 1, GL_RGBA32F, GL_RGBA, GL_FLOAT);

@@ -17,16 +17,12 @@ double decode_extended(double e) {
   return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
 }
 
-const std::vector<std::uint16_t>& channel_of(const GammaRamp& ramp, int channel) {
-  return channel == 0 ? ramp.red : channel == 1 ? ramp.green : ramp.blue;
-}
-
 }  // namespace
 
 bool GammaRamp::identity() const {
   const int n = size();
   for (int c = 0; c < 3; ++c) {
-    const std::vector<std::uint16_t>& entries = channel_of(*this, c);
+    const std::vector<std::uint16_t>& entries = channel(c);
     for (int i = 0; i < n; ++i) {
       if (std::abs(entries[i] - 65535.0 * i / (n - 1)) > 1.0) return false;
     }
@@ -34,9 +30,9 @@ bool GammaRamp::identity() const {
   return true;
 }
 
-double GammaRamp::at(int channel, double v) const {
+double GammaRamp::at(int c, double v) const {
   if (!(v >= 0.0)) return v;
-  const std::vector<std::uint16_t>& entries = channel_of(*this, channel);
+  const std::vector<std::uint16_t>& entries = channel(c);
   const int n = size();
   if (v >= 1.0) return entries[n - 1] / 65535.0 * v;
   const double position = v * (n - 1);
@@ -51,7 +47,7 @@ GammaRamp GammaRamp::from_gamma(double red, double green, double blue, int size)
   GammaRamp ramp;
   const double gamma[3] = {red, green, blue};
   for (int c = 0; c < 3; ++c) {
-    std::vector<std::uint16_t>& entries = c == 0 ? ramp.red : c == 1 ? ramp.green : ramp.blue;
+    std::vector<std::uint16_t>& entries = ramp.channel(c);
     entries.resize(static_cast<size_t>(size));
     for (int i = 0; i < size; ++i) {
       const double v = std::pow(static_cast<double>(i) / (size - 1), 1.0 / gamma[c]);
@@ -63,19 +59,16 @@ GammaRamp GammaRamp::from_gamma(double red, double green, double blue, int size)
 
 void apply_gamma_ramp(Image& image, const GammaRamp& ramp, bool srgb_input) {
   if (ramp.empty()) return;
-  if (ramp.size() < 2 || ramp.green.size() != ramp.red.size() ||
-      ramp.blue.size() != ramp.red.size())
+  if (!ramp.well_formed())
     throw std::invalid_argument("apply_gamma_ramp: the channels need the same size, >= 2");
   const int channels = std::min(image.channels, 3);
   for (size_t i = 0; i < image.pixels(); ++i) {
     float* p = image.pixel(i);
     for (int c = 0; c < channels; ++c) {
       const double v = p[c];
-      if (srgb_input || !(v >= 0.0) || std::isinf(v)) {
-        p[c] = static_cast<float>(srgb_input && std::isfinite(v) ? ramp.at(c, v) : v);
-      } else {
-        p[c] = static_cast<float>(decode_extended(ramp.at(c, encode_extended(v))));
-      }
+      if (!std::isfinite(v) || v < 0.0) continue;  // as they are: the pipeline sanitises them
+      p[c] = static_cast<float>(srgb_input ? ramp.at(c, v)
+                                           : decode_extended(ramp.at(c, encode_extended(v))));
     }
   }
 }

@@ -17,13 +17,21 @@ struct GammaRamp {
 
   int size() const { return static_cast<int>(red.size()); }
   bool empty() const { return red.empty(); }
+  // The three channels of one size, at least 2 entries each: what a ramp must be to be read.
+  bool well_formed() const {
+    return red.size() >= 2 && green.size() == red.size() && blue.size() == red.size();
+  }
+  const std::vector<std::uint16_t>& channel(int c) const {
+    return c == 0 ? red : c == 1 ? green : blue;
+  }
+  std::vector<std::uint16_t>& channel(int c) { return c == 0 ? red : c == 1 ? green : blue; }
   // Within one 16-bit step of i * 65535 / (N - 1) at every entry: reading through it changes
   // nothing worth a pass.
   bool identity() const;
-  // The screen's value for display value v of `channel` (0..2): the entries interpolated
+  // The screen's value for display value v of channel `c` (0..2): the entries interpolated
   // linearly; past 1, the value at 1 times v, so that over-bright values stay over-bright
   // (the ramp is defined on [0, 1] alone); below 0, and NaN, v itself (the pipeline sanitises).
-  double at(int channel, double v) const;
+  double at(int c, double v) const;
 
   // What XF86VidModeSetGamma's three exponents mean: entry i = (i / (N - 1))^(1 / gamma),
   // rounded, as the X server computes its ramp. Exponents must be > 0.
