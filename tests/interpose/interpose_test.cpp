@@ -178,12 +178,9 @@ TEST_F(Osmesa, EditingTheConfigFileChangesTheRunningProgram) {
       "env HDRSHIM_CONFIG_FILE=" + test::quote(conf) + " HDRSHIM_STATS=" + test::quote(stats) +
       " HDRSHIM_DITHER=0 HDRSHIM_DT=0.016 HDRSHIM_CAPTURE_FRAMES=0,299 HDRSHIM_CAPTURE_DIR=" +
       test::quote(dir.file("capture")) + " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " +
-      scene("out.ppm", 300) + " & pid=$!; while [ ! -s " + test::quote(stats) +
-      " ] || [ $(wc -l < " + test::quote(stats) +
-      ") -lt 5 ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; "
-      "echo zones=2 > " +
-      test::quote(conf + ".new") + " && mv " + test::quote(conf + ".new") + " " +
-      test::quote(conf) + "; wait $pid";
+      scene("out.ppm", 300) + " & pid=$!; " + shell_wait_for_lines(stats) +
+      "lines 5; echo zones=2 > " + test::quote(conf + ".new") + " && mv " +
+      test::quote(conf + ".new") + " " + test::quote(conf) + "; wait $pid";
   const auto r = test::run("sh -c " + test::quote(script));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::vector<std::string> lines = lines_of(stats);
@@ -535,14 +532,15 @@ TEST_F(Window, MultisampledWindowReadsAndClamping) {
 // and 3 (lit_sphere) reaches the float buffer as the lighting equation gives it, where a real
 // window holds it clamped at 1; the program's own float framebuffer keeps its own clamping
 // (lit_sphere checks that itself, with and without us).
+// `run(env, arguments, shim)` runs lit_sphere with those arguments.
 void expect_lighting_unclamped_under_the_shim_only(
     const std::function<test::CommandResult(const Env&, const std::string&, bool)>& run) {
   test::TempDir dir;
-  const auto plain = run({}, "lit_sphere " + test::quote(dir.file("plain.pfm")) + " 2", false);
+  const auto plain = run({}, test::quote(dir.file("plain.pfm")) + " 2", false);
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   expect_clamped_lighting(tonemap::read_image(dir.file("plain.pfm")));
   const auto shim = run(with(kExact, {{"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}),
-                        "lit_sphere " + test::quote(dir.file("shim.pfm")) + " 2", true);
+                        test::quote(dir.file("shim.pfm")) + " 2", true);
   ASSERT_EQ(shim.exit_code, 0) << shim.output;
   const std::string base = capture_base(dir.file("capture"), 1);
   ASSERT_FALSE(base.empty());
@@ -553,10 +551,8 @@ void expect_lighting_unclamped_under_the_shim_only(
 
 TEST_F(Window, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
   expect_lighting_unclamped_under_the_shim_only(
-      [](const Env& env, const std::string& command, bool shim) {
-        return run_with(
-            env, program(command.substr(0, command.find(' '))) + command.substr(command.find(' ')),
-            shim);
+      [](const Env& env, const std::string& arguments, bool shim) {
+        return run_with(env, program("lit_sphere") + " " + arguments, shim);
       });
 }
 
@@ -571,10 +567,7 @@ TEST(GammaRamp, KeptOffTheScreenAndAppliedToThePicture) {
   const OwnXvfb xvfb;
   ASSERT_FALSE(xvfb.display().empty());
   const auto on_own_server = [&](const Env& env, const std::string& arguments, bool shim) {
-    std::string line = "env DISPLAY=" + xvfb.display();
-    if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);
-    for (const auto& [name, value] : env) line += " " + name + "=" + test::quote(value);
-    return test::run(line + " " + program("gamma_ramp_probe") + " " + arguments);
+    return run_with(env, program("gamma_ramp_probe") + " " + arguments, shim, xvfb.display());
   };
   const auto before = on_own_server({}, "query", false);
   ASSERT_EQ(before.exit_code, 0) << before.output;
@@ -616,22 +609,15 @@ TEST_F(Window, ToggleAndCycleKeysWhileTheProgramRuns) {
   const OwnXvfb xvfb;
   ASSERT_FALSE(xvfb.display().empty());
   const std::string stats = dir.file("stats.jsonl"), display = test::quote(xvfb.display());
-  const std::string press = "DISPLAY=" + display +
-                            " xdotool keydown KEY; sleep 0.1; DISPLAY=" + display +
-                            " xdotool keyup KEY; ";
   const auto pressing = [&](const std::string& key) {
-    std::string line = press;
-    for (size_t at; (at = line.find("KEY")) != std::string::npos;) line.replace(at, 3, key);
-    return line;
+    return "DISPLAY=" + display + " xdotool keydown " + key + "; sleep 0.1; DISPLAY=" + display +
+           " xdotool keyup " + key + "; ";
   };
-  const std::string wait_for =
-      "w() { while [ ! -s " + test::quote(stats) + " ] || [ $(wc -l < " + test::quote(stats) +
-      ") -lt $1 ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; }; ";
   const std::string script = "env DISPLAY=" + display + " HDRSHIM_STATS=" + test::quote(stats) +
                              " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + program("glx_scene") +
-                             " legacy 250 0 1 5 & pid=$!; " + wait_for + "w 5; " + pressing("End") +
-                             "w 20; " + pressing("Home") + "sleep 0.4; " + pressing("Home") +
-                             "wait $pid";
+                             " legacy 250 0 1 5 & pid=$!; " + shell_wait_for_lines(stats) +
+                             "lines 5; " + pressing("End") + "lines 20; " + pressing("Home") +
+                             "sleep 0.4; " + pressing("Home") + "wait $pid";
   const auto r = test::run("sh -c " + test::quote(script));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::vector<std::string> lines = lines_of(stats);
@@ -827,8 +813,8 @@ TEST_F(Shim32, WindowProgramsAsTheir64BitBuilds) {
 
 TEST_F(Shim32, FixedFunctionLightingReachesTheFloatBufferUnclamped) {
   expect_lighting_unclamped_under_the_shim_only(
-      [this](const Env& env, const std::string& command, bool shim) {
-        return shim ? run32(env, command) : run32(env, command, "");
+      [this](const Env& env, const std::string& arguments, bool shim) {
+        return run32(env, "lit_sphere " + arguments, shim ? SHIM32_PATH : "");
       });
 }
 

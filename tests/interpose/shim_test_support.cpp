@@ -44,8 +44,15 @@ OwnXvfb::~OwnXvfb() {
   test::run("sh " + test::quote(XVFB_SCRIPT) + " stop " + test::quote(dir_.file("xvfb")));
 }
 
-test::CommandResult run_with(const Env& env, const std::string& command, bool shim) {
-  std::string line = "env DISPLAY=" + test::quote(x_display());
+std::string shell_wait_for_lines(const std::string& stats) {
+  const std::string file = test::quote(stats);
+  return "lines() { while [ ! -s " + file + " ] || [ $(wc -l < " + file +
+         ") -lt $1 ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; }; ";
+}
+
+test::CommandResult run_with(const Env& env, const std::string& command, bool shim,
+                             const std::string& display) {
+  std::string line = "env DISPLAY=" + test::quote(display);
   if (shim) line += " LD_PRELOAD=" + test::quote(SHIM_PATH);
   for (const auto& [name, value] : env) line += " " + name + "=" + test::quote(value);
   return test::run(line + " " + command);

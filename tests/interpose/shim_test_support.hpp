@@ -33,8 +33,15 @@ class OwnXvfb {
   std::string display_;
 };
 
-// Runs `command` with `env` added (and DISPLAY set to the tests' Xvfb); `shim` preloads us.
-test::CommandResult run_with(const Env& env, const std::string& command, bool shim = true);
+// For `sh -c` scripts that start a program in the background as $pid and act while it runs:
+// the text of a shell function `lines N` that waits until the statistics file `stats` has N
+// lines, or the program has ended.
+std::string shell_wait_for_lines(const std::string& stats);
+
+// Runs `command` with `env` added and DISPLAY set to `display` (the tests' Xvfb unless given);
+// `shim` preloads us.
+test::CommandResult run_with(const Env& env, const std::string& command, bool shim = true,
+                             const std::string& display = x_display());
 
 struct Rgb8 {
   int width = 0, height = 0;
