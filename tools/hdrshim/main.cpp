@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "tonemap/parameters.hpp"
 #include "validators.hpp"
 
@@ -102,20 +103,13 @@ int main(int argc, char** argv) {
   // options say `hdrshim %command%`, as `mangohud %command%`. Parsing stops at the first word
   // that is not an option of ours, so the program's own options stay its own.
   app.prefix_command();
-  const auto usage_error = [](const std::string& message) {
-    std::cerr << "hdrshim: usage error: " << message << "\n(see hdrshim --help)\n";
-    return 2;
-  };
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    return usage_error(e.what());
-  }
+  if (const auto exit_code = hdrtm::parse_command_line(app, argc, argv, "hdrshim"))
+    return *exit_code;
   std::vector<std::string> command = app.remaining();
   if (!command.empty() && command.front() == "--") command.erase(command.begin());
   if (command.empty())
-    return usage_error("no program to run: hdrshim [OPTIONS] [--] PROGRAM [ARGS]");
+    return hdrtm::usage_error("hdrshim",
+                              "no program to run: hdrshim [OPTIONS] [--] PROGRAM [ARGS]");
 
   if (!std::filesystem::exists(as_loaded_here(library))) {
     std::cerr << "hdrshim: " << as_loaded_here(library) << " does not exist (use --library)\n";

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <thread>
 
+#include "command_line.hpp"
 #include "terrain/build.hpp"
 #include "terrain/dem.hpp"
 #include "terrain/tile_format.hpp"
@@ -156,16 +157,8 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bench_threads, "threads over tiles (0: every core)")
       ->capture_default_str();
 
-  const auto usage_error = [](const std::string& message) {
-    std::cerr << "hdrterrain: usage error: " << message << "\n(see hdrterrain --help)\n";
-    return 2;
-  };
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    return usage_error(e.what());
-  }
+  if (const auto exit_code = hdrtm::parse_command_line(app, argc, argv, "hdrterrain"))
+    return *exit_code;
   try {
     if (build->parsed()) {
       dem.has_nodata = build->count("--nodata") > 0;
@@ -277,7 +270,7 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const UsageError& e) {
-    return usage_error(e.what());
+    return hdrtm::usage_error("hdrterrain", e.what());
   } catch (const std::exception& e) {
     std::cerr << "hdrterrain: error: " << e.what() << '\n';
     return 1;

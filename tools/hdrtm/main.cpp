@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
@@ -25,21 +26,11 @@ int main(int argc, char** argv) {
   add(hdrtm::add_parameters_command);
   add(hdrtm::add_operators_command);
 
-  const auto usage_error = [](const std::string& message) {
-    std::cerr << "hdrtm: usage error: " << message << "\n(see hdrtm --help)\n";
-    return 2;
-  };
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help and --version are "errors" of exit code 0 to CLI11: it prints them.
-    if (e.get_exit_code() == 0) return app.exit(e);
-    return usage_error(e.what());
-  }
+  if (const auto exit_code = hdrtm::parse_command_line(app, argc, argv, "hdrtm")) return *exit_code;
   try {
     for (const CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
   } catch (const hdrtm::UsageError& e) {
-    return usage_error(e.what());
+    return hdrtm::usage_error("hdrtm", e.what());
   } catch (const std::exception& e) {
     std::cerr << "hdrtm: error: " << e.what() << '\n';
     return 1;
