@@ -14,18 +14,8 @@ namespace {
 
 using namespace terrain_test;
 
-void write_file(const std::string& path, const void* data, size_t bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
-}
-
 std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const terrain::DemError& e) {
-    return e.what();
-  }
-  return "(no DemError)";
+  return message_of<terrain::DemError>(f);
 }
 
 TEST(DemInput, JacksboroPgm) {
@@ -50,26 +40,26 @@ TEST(DemInput, PgmBadInput) {
   const std::string dir = temp_dir("pgm");
   const std::string truncated = dir + "/truncated.pgm";
   std::vector<unsigned char> bytes = file_bytes(jacksboro_path());
-  write_file(truncated, bytes.data(), bytes.size() - 10);
+  write_bytes(truncated, bytes.data(), bytes.size() - 10);
   EXPECT_NE(error_of([&] { terrain::open_pgm(truncated); }).find("truncated"), std::string::npos);
   const std::string tiny = dir + "/tiny.pgm";
-  write_file(tiny, "P5\n1 1\n65535\n\0\1", 15);
+  write_bytes(tiny, "P5\n1 1\n65535\n\0\1", 15);
   EXPECT_NE(error_of([&] { terrain::open_pgm(tiny); }).find("at least 2x2"), std::string::npos);
   const std::string bad = dir + "/bad.pgm";
-  write_file(bad, "P5\nx 1\n255\n", 11);
+  write_bytes(bad, "P5\nx 1\n255\n", 11);
   EXPECT_NE(error_of([&] { terrain::open_pgm(bad); }).find("width"), std::string::npos);
 }
 
 TEST(DemInput, RawInt16AndFloat32) {
   const std::string dir = temp_dir("raw");
   const int16_t i16[6] = {-300, 0, 7, 32767, -32768, 12};
-  write_file(dir + "/a.raw", i16, sizeof i16);
+  write_bytes(dir + "/a.raw", i16, sizeof i16);
   const auto a = terrain::open_raw(dir + "/a.raw", 3, 2, terrain::RawType::int16);
   std::vector<float> got(6);
   a->read(0, 0, 3, 2, got.data());
   for (int k = 0; k < 6; ++k) EXPECT_EQ(got[k], i16[k]);
   const float f32[4] = {-10.25f, 3.5f, 1e4f, -0.0f};
-  write_file(dir + "/b.raw", f32, sizeof f32);
+  write_bytes(dir + "/b.raw", f32, sizeof f32);
   const auto b = terrain::open_raw(dir + "/b.raw", 2, 2, terrain::RawType::float32);
   b->read(1, 0, 1, 2, got.data());
   EXPECT_EQ(got[0], 3.5f);
@@ -155,7 +145,7 @@ TEST(DemInput, GdalGeoTiffWithNodataAndSpacing) {
   EXPECT_EQ(s.nodata_count, 1u);
   EXPECT_EQ(s.fill, -100.f);  // negative heights (bathymetry) are kept
   const std::string not_raster = temp_dir("gdal") + "/x.txt";
-  write_file(not_raster, "hello", 5);
+  write_bytes(not_raster, "hello", 5);
   EXPECT_NE(error_of([&] { terrain::open_dem(not_raster); }).find("not a raster GDAL can read"),
             std::string::npos);
 }

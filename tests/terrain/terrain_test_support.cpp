@@ -48,6 +48,11 @@ std::vector<unsigned char> file_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+void write_bytes(const std::string& path, const void* data, size_t bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+}
+
 namespace {
 std::unique_ptr<DemSource> from(int w, int h, double (*f)(int, int, std::mt19937&)) {
   std::mt19937 rng(12345);

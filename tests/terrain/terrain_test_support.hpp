@@ -18,6 +18,18 @@ std::string jacksboro_path();
 // A fresh directory under the test's temporary directory.
 std::string temp_dir(const std::string& name);
 std::vector<unsigned char> file_bytes(const std::string& path);
+void write_bytes(const std::string& path, const void* data, size_t bytes);
+
+// The message of the `Error` that `f` throws, or "(no error)".
+template <typename Error>
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 // Generated terrains, metres, deterministic.
 std::unique_ptr<terrain::DemSource> cliffs(int w, int h);    // 600 m steps along diagonals

@@ -10,17 +10,8 @@ namespace {
 
 using namespace terrain_test;
 
-void write_bytes(const std::string& path, const std::vector<unsigned char>& b) {
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), b.size());
-}
-
 std::string format_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const terrain::FormatError& e) {
-    return e.what();
-  }
-  return "(no FormatError)";
+  return message_of<terrain::FormatError>(f);
 }
 
 TEST(TileFormat, PackingRoundTripsEveryField) {
@@ -89,38 +80,38 @@ TEST(TileFormat, ReaderRefusesDamagedFiles) {
 
   std::vector<unsigned char> b = good;
   b[set.table()[0].offset + 1000] ^= 1;  // a byte inside the tile
-  write_bytes(dir + "/tile.hdrt", b);
+  write_bytes(dir + "/tile.hdrt", b.data(), b.size());
   const terrain::Dataset damaged = terrain::Dataset::open(dir + "/tile.hdrt");
   EXPECT_NE(format_error([&] { damaged.tile(0); }).find("checksum"), std::string::npos);
 
   b = good;
   b[20] ^= 1;  // dem_height
-  write_bytes(dir + "/header.hdrt", b);
+  write_bytes(dir + "/header.hdrt", b.data(), b.size());
   EXPECT_NE(
       format_error([&] { terrain::Dataset::open(dir + "/header.hdrt"); }).find("header checksum"),
       std::string::npos);
 
   b = good;
   b[130] ^= 1;  // the tile table
-  write_bytes(dir + "/table.hdrt", b);
+  write_bytes(dir + "/table.hdrt", b.data(), b.size());
   EXPECT_NE(
       format_error([&] { terrain::Dataset::open(dir + "/table.hdrt"); }).find("table checksum"),
       std::string::npos);
 
   b.assign(good.begin(), good.end() - 8);
-  write_bytes(dir + "/short.hdrt", b);
+  write_bytes(dir + "/short.hdrt", b.data(), b.size());
   EXPECT_NE(format_error([&] { terrain::Dataset::open(dir + "/short.hdrt"); }).find("truncated"),
             std::string::npos);
 
   b = good;
   b[8] = 2;  // version 2
-  write_bytes(dir + "/v2.hdrt", b);
+  write_bytes(dir + "/v2.hdrt", b.data(), b.size());
   EXPECT_NE(
       format_error([&] { terrain::Dataset::open(dir + "/v2.hdrt"); }).find("format version 2"),
       std::string::npos);
 
   b.assign(good.begin(), good.begin() + 100);
-  write_bytes(dir + "/tiny.hdrt", b);
+  write_bytes(dir + "/tiny.hdrt", b.data(), b.size());
   EXPECT_NE(format_error([&] { terrain::Dataset::open(dir + "/tiny.hdrt"); }).find("128-byte"),
             std::string::npos);
 }
