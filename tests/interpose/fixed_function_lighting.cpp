@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 
 #include "programs/lit_sphere.h"
 
@@ -83,6 +84,7 @@ void expect_unclamped_lighting(const tonemap::Image& got, int storage_bits,
       }
     }
   }
+  std::cout << what << ": worst relative error " << worst << " (bound " << relative << ")\n";
   EXPECT_EQ(off, 0) << what << ": worst relative error " << worst;
   EXPECT_GT(over_one, 1000) << "the scene is meant to light far above 1";
 }
