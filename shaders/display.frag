@@ -6,6 +6,8 @@
 //   LOCAL       1: V_m from the local operator; 2: selected here from the multiscale blurs
 //               (ZONES of them; MANUAL_BILINEAR where their format is not filterable);
 //               0: the global operator
+//   CURVE       1: Ld from a sampled operator's fitted curve (gpu/sampled_operator.cpp), a
+//               table uniform in ln Lw (LOCAL 0, WHITE_MODE 0)
 //   BLOCKS      1 (zones = auto): only unsettled 8x8 blocks take V_m, the others V = L
 //   WHITE_MODE  0: no burn-out; 1: white = the frame's max (scaled); 2: u_white
 //   SATURATION  0: grey Ld; 1: chromaticity kept (C / Lw Ld); 2: (C / Lw)^u_saturation Ld
@@ -36,6 +38,30 @@ uniform sampler2D u_unsettled;  // one texel per 8x8 block, 1 where V_m holds
 #endif
 #if WHITE_MODE == 2
 uniform float u_white;
+#endif
+#if CURVE
+uniform sampler2D u_curve;  // ln(Ld + 1e-4) at kTableSide^2 points, row by row
+uniform vec4 u_curve_range;  // (ln Lw of the first point, points per unit of ln Lw, Lw at the
+                             // first point, Ld there)
+uniform vec2 u_curve_ends;   // (Ld at Lw = 0, Ld from the last point on)
+const int kCurveSide = 64;   // SampledOperatorStage::kTableSide
+const float kCurveLast = float(kCurveSide * kCurveSide - 1);
+
+float curve_point(int i) {
+  return texelFetch(u_curve, ivec2(i % kCurveSide, i / kCurveSide), 0).x;
+}
+
+// tonemap::ToneCurve::evaluate through its uniform table: linear in Lw below the first point,
+// linear in ln(Ld + offset) against ln Lw between points, constant beyond the last.
+float curve_display(float lw) {
+  if (!(lw > 0.0)) return u_curve_ends.x;
+  float t = (log(lw) - u_curve_range.x) * u_curve_range.y;
+  if (t <= 0.0) return u_curve_ends.x + (u_curve_range.w - u_curve_ends.x) * (lw / u_curve_range.z);
+  if (!(t < kCurveLast)) return u_curve_ends.y;
+  int i = int(t);
+  float a = curve_point(i), b = curve_point(i + 1);
+  return max(exp(mix(a, b, t - float(i))) - 1e-4, 0.0);
+}
 #endif
 #if SATURATION == 2
 uniform float u_saturation;
@@ -99,7 +125,9 @@ void main() {
   float scale = u_key / state.y;
   float lw = luminance(c);
   float l = scale * lw;
-#if WHITE_MODE == 1
+#if CURVE
+  float ld = curve_display(lw);
+#elif WHITE_MODE == 1
   float ld = global_operator(l, true, scale * state.z, u_largest_finite);
 #elif WHITE_MODE == 2
   float ld = global_operator(l, true, u_white, u_largest_finite);

@@ -9,6 +9,8 @@
 //               average of such: the adaptation smooths them over frames)
 //   STEPS       1 (zones = auto, every pixel): a third output holds the block's largest step
 //               |Lw(right or upper neighbour) - Lw|, one row and column beyond the block read
+//   MOMENTS     1 (the sampled operators, never with STEPS): a third output holds the block's
+//               (sum of Lw, smallest positive Lw), for the operators' mean and range
 //   INPUT_SRGB  1: the frame holds sRGB-encoded display values, decoded first
 #include "luminance.glsl"
 #include "hash.glsl"
@@ -23,6 +25,9 @@ layout(location = 0) out vec4 o_stats;
 layout(location = 1) out uvec4 o_counts;
 #if STEPS
 layout(location = 2) out vec4 o_step;
+#elif MOMENTS
+layout(location = 2) out vec4 o_moments;
+vec2 moments = vec2(0.0, 3.402823466e38);
 #endif
 const int kBlock = 8;  // the pipeline's LogAverageStage::kBlock
 
@@ -40,6 +45,9 @@ void add_pixel(vec3 raw, vec3 c, float lw, inout vec4 stats, inout uvec4 counts)
   counts += classify(raw.r) + classify(raw.g) + classify(raw.b);
   stats = vec4(stats.x + log(u_delta + lw), min(stats.y, lw), max(stats.z, lw),
                max(stats.w, max(c.r, max(c.g, c.b))));
+#if MOMENTS
+  moments = vec2(moments.x + lw, lw > 0.0 ? min(moments.y, lw) : moments.y);
+#endif
 }
 
 void main() {
@@ -62,6 +70,9 @@ void main() {
   }
   float weight = float((end.x - origin.x) * (end.y - origin.y)) / float(SAMPLES * SAMPLES);
   stats.x *= weight;
+#if MOMENTS
+  moments.x *= weight;
+#endif
   counts = uvec4(vec4(counts) * weight + 0.5);
 #elif STEPS
   // Fixed bounds (8x8 blocks and one more row and column), so that the compiler unrolls
@@ -95,4 +106,7 @@ void main() {
 #endif
   o_stats = stats;
   o_counts = counts;
+#if MOMENTS
+  o_moments = vec4(moments, 0.0, 0.0);
+#endif
 }

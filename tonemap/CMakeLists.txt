@@ -67,6 +67,7 @@ add_library(tonemap_gpu STATIC
   gpu/local_operator.cpp
   gpu/display.cpp
   gpu/gamma_ramp.cpp
+  gpu/sampled_operator.cpp
   gpu/statistics_readback.cpp
   gpu/pipeline.cpp
   gpu/compute_pass.cpp

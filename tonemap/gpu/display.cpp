@@ -17,15 +17,16 @@ DisplayStage::DisplayStage(Passes& passes)
   // fails here.
   programs_.get(
       "#define LOCAL 0\n#define BLOCKS 0\n#define WHITE_MODE 0\n#define SATURATION 2\n"
-      "#define OUTPUT 2\n#define INPUT_SRGB 0\n");
+      "#define OUTPUT 2\n#define INPUT_SRGB 0\n#define CURVE 0\n");
 }
 
 void DisplayStage::draw(const FrameInput& input, const Target& state, const Local* local,
                         const ToneMapParams& params, Output output, unsigned seed,
-                        const Target& destination) {
+                        const Target& destination, const CurveTable* curve) {
   passes_.timer.begin(kName);
   // Burn-out is the global operator's alone (zones = 0).
-  const int white_mode = params.zones > 0 ? 0 : static_cast<int>(params.white.mode);
+  if (curve) local = nullptr;
+  const int white_mode = params.zones > 0 || curve ? 0 : static_cast<int>(params.white.mode);
   const int saturation = params.saturation == 0 ? 0 : params.saturation == 1 ? 1 : 2;
   const PackedGaussians* packed = local ? local->packed : nullptr;
   std::string defines;
@@ -43,7 +44,8 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
              "\n#define WHITE_MODE " + std::to_string(white_mode) + "\n#define SATURATION " +
              std::to_string(saturation) + "\n#define OUTPUT " +
              std::to_string(static_cast<int>(output)) + "\n#define INPUT_SRGB " +
-             std::to_string(input.srgb) + "\n";
+             std::to_string(input.srgb) + "\n#define CURVE " + std::to_string(curve != nullptr) +
+             "\n";
   const GLuint p = programs_.get(defines);
   passes_.use(p);
   passes_.bind_texture(0, input.texture);
@@ -72,6 +74,13 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
     }
     gl_.Uniform1fv(passes_.uniform(p, "u_sharpening"), packed->zones(), sharpening);
     gl_.Uniform1f(passes_.uniform(p, "u_epsilon"), static_cast<float>(params.epsilon));
+  }
+  if (curve) {
+    passes_.bind_texture(4, curve->table);
+    gl_.Uniform1i(passes_.uniform(p, "u_curve"), 4);
+    gl_.Uniform4f(passes_.uniform(p, "u_curve_range"), curve->log_first, curve->log_scale,
+                  curve->first_world, curve->first_display);
+    gl_.Uniform2f(passes_.uniform(p, "u_curve_ends"), curve->at_zero, curve->last_display);
   }
   gl_.BindFramebuffer(GL_FRAMEBUFFER, destination.framebuffer);
   gl_.Viewport(0, 0, destination.width, destination.height);

@@ -18,6 +18,15 @@
 
 namespace tonemap::gpu {
 
+// A sampled operator's curve as the display pass reads it (gpu/sampled_operator.cpp): ln(Ld +
+// ToneCurve::kLogOffset) at kSide^2 points uniform in ln Lw, row by row, in an R32F texture.
+struct CurveTable {
+  static constexpr int kSide = 64;  // display.frag's kCurveSide
+  GLuint table = 0;
+  float log_first = 0, log_scale = 0;  // point index = (ln Lw - log_first) * log_scale
+  float first_world = 0, first_display = 0, last_display = 0, at_zero = 0;
+};
+
 class DisplayStage {
  public:
   static constexpr const char* kName = "display";
@@ -40,11 +49,13 @@ class DisplayStage {
   };
 
   // Writes the frame into `destination` (its size) from the input and the adapted `state`.
-  // `local` null: the global operator (with burn-out). The pass is compiled for the
+  // `local` null: the global operator (with burn-out), or with `curve` a sampled operator's
+  // curve (the frame's white and key then play no part). The pass is compiled for the
   // configuration the first time a frame uses it (display.frag's defines), so that no pixel
   // branches on a parameter.
   void draw(const FrameInput& input, const Target& state, const Local* local,
-            const ToneMapParams& params, Output output, unsigned seed, const Target& destination);
+            const ToneMapParams& params, Output output, unsigned seed, const Target& destination,
+            const CurveTable* curve = nullptr);
 
   // The frame ends: programs of configurations it did not draw go.
   void end_frame() { programs_.end_frame(); }

@@ -12,10 +12,11 @@ namespace tonemap::gpu {
 LogAverageStage::LogAverageStage(Passes& passes)
     : passes_(passes),
       gl_(passes.gl),
-      first_(passes.gl, version_header(passes.gles), "log_average.frag") {
+      first_(passes.gl, version_header(passes.gles), "log_average.frag"),
+      level_programs_(passes.gl, version_header(passes.gles), "log_average_levels.frag") {
   first_program(false,
                 false);  // every pixel, linear input: a shader that does not build fails here
-  levels_program_ = build_program(gl_, version_header(passes.gles), "log_average_levels.frag");
+  level_programs_.get("#define MOMENTS 0\n");
   if (passes.compute) {
     try {
       compute_ = build_compute_program(gl_, passes.gles, "log_average.comp");
@@ -29,12 +30,13 @@ LogAverageStage::~LogAverageStage() {
   if (!gl_.DeleteProgram) return;
   set_steps(false);
   release_levels();
-  for (GLuint p : {levels_program_, compute_}) gl_.DeleteProgram(p);
+  gl_.DeleteProgram(compute_);
 }
 
 GLuint LogAverageStage::first_program(bool sampled, bool srgb) {
   const std::string defines = "#define SAMPLES " + std::to_string(sampled ? samples_ : 0) +
                               "\n#define STEPS " + std::to_string(steps_ != 0) +
+                              "\n#define MOMENTS " + std::to_string(moments_) +
                               "\n#define INPUT_SRGB " + std::to_string(srgb) + "\n";
   return first_.get(defines);
 }
@@ -64,6 +66,7 @@ LogAverageStage::Level LogAverageStage::make_level(int width, int height) {
 void LogAverageStage::release_levels() {
   for (Level& level : levels_) {
     gl_.DeleteTextures(1, &level.counts);
+    gl_.DeleteTextures(1, &level.moments);
     release(gl_, level.stats);
   }
   levels_.clear();
@@ -71,8 +74,9 @@ void LogAverageStage::release_levels() {
 
 void LogAverageStage::resize(int width, int height) {
   if (width == width_ && height == height_) return;
-  const bool steps = steps_ != 0;
+  const bool steps = steps_ != 0, moments = moments_;
   set_steps(false);
+  set_moments(false);
   release_levels();
   int w = width, h = height;
   do {
@@ -84,10 +88,49 @@ void LogAverageStage::resize(int width, int height) {
   height_ = height;
   measured_ = false;
   set_steps(steps);
+  set_moments(moments);
+}
+
+void LogAverageStage::attach_moments(Level& level) {
+  level.moments =
+      make_texture(gl_, level.stats.width, level.stats.height, GL_RGBA32F, GL_RGBA, GL_FLOAT);
+  attach_color(gl_, level.stats, 2, level.moments, "a log-average level's moments");
+}
+
+void LogAverageStage::detach_attachment_2(const Target& target) {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, 0, 0);
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  gl_.DrawBuffers(2, buffers);
+}
+
+void LogAverageStage::set_moments(bool on) {
+  if (on && steps_) set_steps(false);
+  if (levels_.empty()) {
+    moments_ = on;  // the levels take them when they are made
+    return;
+  }
+  if (on == moments_) return;
+  moments_ = on;
+  for (Level& level : levels_) {
+    if (on) {
+      try {
+        attach_moments(level);
+      } catch (...) {
+        set_moments(false);
+        throw;
+      }
+    } else if (level.moments) {
+      detach_attachment_2(level.stats);
+      gl_.DeleteTextures(1, &level.moments);
+      level.moments = 0;
+    }
+  }
 }
 
 void LogAverageStage::set_steps(bool on) {
   if (on == (steps_ != 0) || levels_.empty()) return;
+  if (on && moments_) set_moments(false);
   if (on) {
     steps_ = make_texture(gl_, blocks().width, blocks().height, GL_R32F, GL_RED, GL_FLOAT);
     try {
@@ -98,10 +141,7 @@ void LogAverageStage::set_steps(bool on) {
     }
     return;
   }
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, blocks().framebuffer);
-  gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, 0, 0);
-  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  gl_.DrawBuffers(2, buffers);
+  detach_attachment_2(blocks());
   gl_.DeleteTextures(1, &steps_);
   steps_ = 0;
 }
@@ -165,20 +205,24 @@ void LogAverageStage::run(const FrameInput& input, float delta, bool exact) {
                        static_cast<long long>(input.width) * input.height >= kMinSampledPixels;
   if (sampled) {
     first_level_by_fragments(input, delta, true);
-  } else if (use_compute_) {
+  } else if (use_compute_ && !moments_) {
     first_level_by_compute(input, delta);
   } else {
     first_level_by_fragments(input, delta, false);
   }
   sampled_ = sampled;
-  passes_.use(levels_program_);
-  gl_.Uniform1i(passes_.uniform(levels_program_, "u_stats"), 0);
-  gl_.Uniform1i(passes_.uniform(levels_program_, "u_counts"), 1);
-  gl_.Uniform1i(passes_.uniform(levels_program_, "u_block"), kBlock);
+  const GLuint levels_program =
+      level_programs_.get("#define MOMENTS " + std::to_string(moments_) + "\n");
+  passes_.use(levels_program);
+  gl_.Uniform1i(passes_.uniform(levels_program, "u_stats"), 0);
+  gl_.Uniform1i(passes_.uniform(levels_program, "u_counts"), 1);
+  gl_.Uniform1i(passes_.uniform(levels_program, "u_moments"), 2);
+  gl_.Uniform1i(passes_.uniform(levels_program, "u_block"), kBlock);
   for (size_t i = 1; i < levels_.size(); ++i) {
     passes_.bind_texture(0, levels_[i - 1].stats.texture);
     passes_.bind_texture(1, levels_[i - 1].counts);
-    gl_.Uniform2i(passes_.uniform(levels_program_, "u_size"), levels_[i - 1].stats.width,
+    passes_.bind_texture(2, levels_[i - 1].moments);
+    gl_.Uniform2i(passes_.uniform(levels_program, "u_size"), levels_[i - 1].stats.width,
                   levels_[i - 1].stats.height);
     passes_.draw_into(levels_[i].stats);
   }

@@ -29,6 +29,10 @@ class LogAverageStage {
   void resize(int width, int height);
   // zones = auto: the first level also holds each block's largest step between neighbours.
   void set_steps(bool on);
+  // The sampled operators: every level also holds (sum of Lw, smallest positive Lw), at
+  // attachment 2 (never with steps, which turns off). The first pass runs as fragments then.
+  void set_moments(bool on);
+  bool moments() const { return moments_; }
 
   // The first pass as a compute shader where there is one (Pipeline::set_reduction_path).
   bool set_path(Pipeline::ComputePath path);
@@ -49,20 +53,28 @@ class LogAverageStage {
   // Whether the last frame's statistics came from samples.
   bool sampled() const { return sampled_; }
   // The frame ends: first passes it did not use go.
-  void end_frame() { first_.end_frame(); }
+  void end_frame() {
+    first_.end_frame();
+    level_programs_.end_frame();
+  }
 
   // The first level (kBlock x kBlock sums) and its steps; the 1x1 result and its counts.
   const Target& blocks() const { return levels_.front().stats; }
   GLuint steps() const { return steps_; }
   const Target& result() const { return levels_.back().stats; }
   GLuint result_counts() const { return levels_.back().counts; }
+  // With moments: at attachment 2 of result()'s framebuffer.
+  GLuint result_moments() const { return levels_.back().moments; }
   long long pixels() const { return static_cast<long long>(width_) * height_; }
 
  private:
   struct Level {
     Target stats;       // RGBA32F: (sum of log(delta + Lw), min Lw, max Lw, largest channel)
-    GLuint counts = 0;  // RGBA32UI at attachment 1: (NaN, +Inf, -Inf, negative)
+    GLuint counts = 0;   // RGBA32UI at attachment 1: (NaN, +Inf, -Inf, negative)
+    GLuint moments = 0;  // RGBA32F at attachment 2, with moments: (sum Lw, min positive Lw)
   };
+  void attach_moments(Level& level);
+  void detach_attachment_2(const Target& target);
   Level make_level(int width, int height);
   void release_levels();
   void use_first(GLuint program, const FrameInput& input, float delta);
@@ -73,7 +85,9 @@ class LogAverageStage {
   Passes& passes_;
   const GladGLContext& gl_;
   ProgramVariants first_;  // the first pass (log_average.frag), by its defines
-  GLuint levels_program_ = 0, compute_ = 0;
+  ProgramVariants level_programs_;  // log_average_levels.frag, by MOMENTS
+  GLuint compute_ = 0;
+  bool moments_ = false;
   int samples_ = 0;
   bool sampled_ = false;
   unsigned frame_ = 0;  // moves the samples from frame to frame
@@ -81,7 +95,7 @@ class LogAverageStage {
   bool use_compute_ = false;
   bool measured_ = false;  // Auto: both paths timed for this frame size
   int width_ = 0, height_ = 0;
-  std::vector<Level> levels_;
+  std::vector<Level> levels_;  // the reduction's levels, the first kBlock x kBlock blocks
   GLuint steps_ = 0;  // R32F at attachment 2 of the first level
 };
 

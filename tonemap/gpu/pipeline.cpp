@@ -20,6 +20,7 @@
 #include "gpu/log_average.hpp"
 #include "gpu/passes.hpp"
 #include "gpu/program.hpp"
+#include "gpu/sampled_operator.hpp"
 #include "gpu/settled_blocks.hpp"
 #include "gpu/state_guard.hpp"
 #include "gpu/statistics_readback.hpp"
@@ -71,6 +72,9 @@ struct Pipeline::Impl {
   std::optional<StatisticsReadback> readback;
   std::optional<GammaRampStage> gamma_ramp;  // made when a program first sets a ramp
   bool ramp_active = false;
+  std::optional<SampledOperatorStage> sampled;  // made when an operator is first set
+  SampledOperator op;                           // name "": Reinhard's operators
+  bool op_changed = false;                      // configure `sampled` before the next frame
 
   ToneMapParams params;
   AdaptationParams adaptation_params;
@@ -102,15 +106,30 @@ struct Pipeline::Impl {
 
   // Sizes every stage for a width x height frame; nothing is reallocated while size, zones,
   // precision and blur stay the same.
+  bool sampled_operator() const { return !op.name.empty(); }
+  // The zones a frame runs: none through a sampled operator.
+  ToneMapParams frame_params() const {
+    ToneMapParams p = params;
+    if (sampled_operator()) p.zones = 0;
+    return p;
+  }
+
   void prepare(int width, int height) {
     if (output.texture && (output.width != width || output.height != height)) release(gl, output);
     log_average->resize(width, height);
-    local_operator->configure(width, height, params, precision, blur);
-    const bool automatic = params.zones > 0 && params.auto_zones;
+    const ToneMapParams frame = frame_params();
+    local_operator->configure(width, height, frame, precision, blur);
+    const bool automatic = frame.zones > 0 && frame.auto_zones;
     if (!automatic && settled_blocks->configured()) readback->release_queries();
     settled_blocks->configure(automatic ? log_average->blocks().width : 0,
                               automatic ? log_average->blocks().height : 0);
     log_average->set_steps(automatic);
+    log_average->set_moments(sampled_operator());
+    if (sampled_operator() && op_changed) {
+      if (!sampled) sampled.emplace(*passes);
+      sampled->configure(op, params);
+      op_changed = false;
+    }
   }
 
   // Our own output target, for the process_* calls that read the frame back.
@@ -151,10 +170,12 @@ struct Pipeline::Impl {
   }
 
   // One frame into `destination`.
+  // `wait`: the frame's own samples are waited for (the caller reads the frame back anyway).
   void run(const FrameInput& program_frame, double dt, bool reset, DisplayStage::Output output_kind,
-           unsigned seed, const Target& destination) {
+           unsigned seed, const Target& destination, bool wait) {
     Passes& p = *passes;
     p.start_frame(readback->start_frame());
+    const ToneMapParams params = frame_params();
     const bool local = params.zones > 0;
     // Auto paths are timed before the frame's own passes and queries.
     log_average->choose_path(program_frame, static_cast<float>(params.delta));
@@ -166,10 +187,18 @@ struct Pipeline::Impl {
         ramp_active ? gamma_ramp->apply(program_frame, precision) : program_frame;
 
     // Burn-out to the frame's largest luminance needs every pixel's.
-    const bool exact = params.zones == 0 && params.white.mode == White::Mode::Max;
+    // So do the sampled operators, for the frame's mean and its darkest non-black pixel.
+    const bool exact = (params.zones == 0 && params.white.mode == White::Mode::Max) ||
+                       sampled_operator();
     log_average->run(frame, static_cast<float>(params.delta), exact);
     adaptation->run(log_average->result(), log_average->pixels(), dt, reset, adaptation_params);
     const Target& state = adaptation->state();
+    const CurveTable* curve = nullptr;
+    if (sampled_operator()) {
+      sampled->gather(frame, state, log_average->result(), dt, reset);
+      sampled->collect(wait || !sampled->ready());
+      curve = &sampled->lookup();
+    }
 
     GLuint settled_query = 0;
     if (local) {
@@ -193,7 +222,7 @@ struct Pipeline::Impl {
       p.drop_region();
     } else {
       display->draw(frame, state, local ? &results : nullptr, params, output_kind, seed,
-                    destination);
+                    destination, curve);
     }
     p.count_unconditional();  // one display pass a frame (two where the local overwrites)
     display->end_frame();
@@ -238,6 +267,10 @@ void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParam
   params.validate();
   adaptation.validate();
   Impl& p = *impl_;
+  // reinhard02 reads the key and the white: its curve starts again when they change.
+  if (p.sampled_operator() && (params.key != p.params.key || params.white.mode != p.params.white.mode ||
+                                 params.white.value != p.params.white.value))
+    p.op_changed = true;
   p.params = params;
   p.adaptation_params = adaptation;
   p.precision = precision;
@@ -264,9 +297,11 @@ Plane Pipeline::read_stage(Stage stage) {
     Target scratch = make_float_target(p.gl, frame.width, frame.height);
     p.passes->bind_vertex_array();
     const DisplayStage::Local results = p.local_results();
-    const bool local = p.params.zones > 0 && p.local_operator->configured();
-    p.display->draw(frame, p.adaptation->state(), local ? &results : nullptr, p.params,
-                    DisplayStage::Output::DisplayLuminance, 0, scratch);
+    const ToneMapParams params = p.frame_params();
+    const bool local = params.zones > 0 && p.local_operator->configured();
+    p.display->draw(frame, p.adaptation->state(), local ? &results : nullptr, params,
+                    DisplayStage::Output::DisplayLuminance, 0, scratch,
+                    p.sampled_operator() && p.sampled ? &p.sampled->lookup() : nullptr);
     const int channel = stage == Stage::WorldLuminance       ? 1
                         : stage == Stage::LocalLuminance     ? 2
                         : stage == Stage::LargestConvolution ? 3
@@ -317,7 +352,7 @@ ImageD Pipeline::process_linear(const Image& image, double dt, bool reset) {
   p.prepare(image.width, image.height);
   const FrameInput frame = p.upload(image);
   p.run(frame, dt, reset, DisplayStage::Output::Linear, 0,
-        p.output_target(image.width, image.height, GL_RGBA32F));
+        p.output_target(image.width, image.height, GL_RGBA32F), true);
   p.last_frame_uploaded = true;
   p.readback->wait();
   return convert_raster<double>(read_output<float>(p, image, GL_FLOAT));
@@ -330,7 +365,7 @@ Image8 Pipeline::process_srgb8(const Image& image, double dt, bool reset, bool d
   p.prepare(image.width, image.height);
   const FrameInput frame = p.upload(image);
   p.run(frame, dt, reset, dither ? DisplayStage::Output::SrgbDither : DisplayStage::Output::Srgb,
-        seed, p.output_target(image.width, image.height, GL_RGBA8));
+        seed, p.output_target(image.width, image.height, GL_RGBA8), true);
   p.last_frame_uploaded = true;
   p.readback->wait();
   return read_output<unsigned char>(p, image, GL_UNSIGNED_BYTE);
@@ -345,7 +380,8 @@ void Pipeline::process_texture(unsigned texture, int width, int height, double d
   p.readback->poll();
   p.last_frame_uploaded = false;
   p.run({texture, width, height, p.input_srgb}, dt, reset,
-        static_cast<DisplayStage::Output>(encoding), seed, Target{0, framebuffer, width, height});
+        static_cast<DisplayStage::Output>(encoding), seed, Target{0, framebuffer, width, height},
+        false);
 }
 
 FrameStatistics Pipeline::last_statistics() const {
@@ -400,6 +436,23 @@ void Pipeline::set_gamma_ramp(const GammaRamp& ramp) {
   const StateGuard guard(p.gl, p.gles);
   if (!p.gamma_ramp) p.gamma_ramp.emplace(*p.passes);
   p.gamma_ramp->set_ramp(ramp);
+}
+
+void Pipeline::set_operator(const SampledOperator& op) {
+  Impl& p = *impl_;
+  if (op.name.empty()) {
+    p.op = SampledOperator{};
+    return;
+  }
+  op.validate();
+  operators::make_operator(op.name, op.values, p.params);  // its parameters, checked now
+  p.op = op;
+  p.op_changed = true;
+}
+
+ToneCurve Pipeline::last_curve() const {
+  const Impl& p = *impl_;
+  return p.sampled_operator() && p.sampled ? p.sampled->curve() : ToneCurve{};
 }
 
 void Pipeline::set_input_encoding(bool srgb) {

@@ -53,6 +53,18 @@ DisplayError display_error(const Plane& exact, const Plane& test, double floor) 
   return e;
 }
 
+ToneCurve fit_operator_curve(const operators::GlobalOperator& op, std::span<const double> samples,
+                             double min_positive, double max, int segments) {
+  std::vector<double> world(samples.begin(), samples.end());
+  if (min_positive > 0 && max >= min_positive) {
+    const double lo = std::log(min_positive), hi = std::log(max);
+    for (int i = 0; i <= kGridPoints; ++i) world.push_back(std::exp(lo + (hi - lo) * i / kGridPoints));
+  }
+  std::vector<double> mapped(world.size());
+  for (size_t i = 0; i < world.size(); ++i) mapped[i] = op.display(world[i]);
+  return fit_curve(world, mapped, segments, op.display(0.0));
+}
+
 OperatorFrames::OperatorFrames(std::unique_ptr<operators::GlobalOperator> op,
                                const OperatorFrameOptions& options)
     : op_(std::move(op)), options_(options), sampler_((options.validate(), options.sampling)) {}
@@ -77,20 +89,8 @@ OperatorFrame OperatorFrames::process(const Image& image, double dt, bool reset)
   if (options_.sampling.strategy == sampling::Strategy::Exact) {
     for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = op_->display(lw.data[i]);
   } else {
-    // The operator on the samples and on kGridPoints + 1 luminances log-spaced over the
-    // frame's non-black range (its darkest and brightest included): the curve spans every
-    // pixel, and ranges with few samples (a dark tail that box filtering averages away) still
-    // have points to place knots at.
-    std::vector<double> world(samples.begin(), samples.end());
-    if (stats.min_positive > 0) {
-      const double lo = std::log(stats.min_positive), hi = std::log(stats.max);
-      for (int i = 0; i <= kGridPoints; ++i) {
-        world.push_back(std::exp(lo + (hi - lo) * i / kGridPoints));
-      }
-    }
-    std::vector<double> mapped(world.size());
-    for (size_t i = 0; i < world.size(); ++i) mapped[i] = op_->display(world[i]);
-    frame.curve = fit_curve(world, mapped, options_.segments, op_->display(0.0));
+    frame.curve = fit_operator_curve(*op_, samples, stats.min_positive, stats.max,
+                                     options_.segments);
     for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = frame.curve.evaluate(lw.data[i]);
   }
   curve_ = frame.curve;

@@ -89,14 +89,14 @@ Sampler::Sampler(const SamplingParams& params) : params_(params) {
   params_.validate();
 }
 
-double Sampler::draw_slot(const Plane& l, size_t slot) {
-  const int w = l.width, h = l.height;
+SampleRect Sampler::slot_rect(size_t slot) {
+  const int w = width_, h = height_;
   switch (params_.strategy) {
     case Strategy::Halton: {
       const std::uint64_t i = next_halton_++;
       const int x = std::min(w - 1, static_cast<int>(halton(i, 2) * w));
       const int y = std::min(h - 1, static_cast<int>(halton(i, 3) * h));
-      return l.at(x, y);
+      return {x, y, x + 1, y + 1};
     }
     case Strategy::Downsample: {
       const int cx = static_cast<int>(slot % grid_.columns),
@@ -104,8 +104,8 @@ double Sampler::draw_slot(const Plane& l, size_t slot) {
       const auto edge = [](int i, int cells, int side) {
         return static_cast<int>(static_cast<long long>(i) * side / cells);
       };
-      return box_mean(l, edge(cx, grid_.columns, w), edge(cx + 1, grid_.columns, w),
-                      edge(cy, grid_.rows, h), edge(cy + 1, grid_.rows, h));
+      return {edge(cx, grid_.columns, w), edge(cy, grid_.rows, h), edge(cx + 1, grid_.columns, w),
+              edge(cy + 1, grid_.rows, h)};
     }
     case Strategy::Random: {
       const int cx = static_cast<int>(slot % grid_.columns),
@@ -120,48 +120,65 @@ double Sampler::draw_slot(const Plane& l, size_t slot) {
       const int x = std::min(w - 1, static_cast<int>((cx + unit(hx)) * cell_w));
       const int y = std::min(h - 1, static_cast<int>((cy + unit(hy)) * cell_h));
       const int r = params_.filter_radius;
-      return box_mean(l, std::max(0, x - r), std::min(w, x + r + 1), std::max(0, y - r),
-                      std::min(h, y + r + 1));
+      return {std::max(0, x - r), std::max(0, y - r), std::min(w, x + r + 1),
+              std::min(h, y + r + 1)};
     }
     case Strategy::Exact:
       break;
   }
-  return l.data[slot];
+  return {};
+}
+
+const Sampler::Plan& Sampler::plan(int width, int height, bool reset) {
+  plan_.rects.clear();
+  plan_.first = 0;
+  if (params_.strategy == Strategy::Exact || width <= 0 || height <= 0) {
+    plan_.slots = 0;
+    return plan_;
+  }
+  const bool resized = width != width_ || height != height_;
+  if (reset || resized || plan_.slots == 0) {
+    width_ = width;
+    height_ = height;
+    grid_ = sample_grid(width, height, params_.samples);
+    const size_t n = params_.strategy == Strategy::Halton
+                         ? static_cast<size_t>(params_.samples)
+                         : static_cast<size_t>(grid_.columns) * grid_.rows;
+    plan_.slots = n;
+    generation_.assign(n, 0);
+    next_halton_ = 1;
+    cursor_ = 0;
+    for (size_t i = 0; i < n; ++i) plan_.rects.push_back(slot_rect(i));
+    return plan_;
+  }
+  const size_t n = plan_.slots;
+  const size_t fresh = std::min(n, static_cast<size_t>(std::ceil(params_.refresh * n)));
+  plan_.first = cursor_;
+  for (size_t k = 0; k < fresh; ++k) {
+    plan_.rects.push_back(slot_rect(cursor_));
+    cursor_ = (cursor_ + 1) % n;
+  }
+  return plan_;
 }
 
 std::span<const double> Sampler::draw(const Plane& l, bool reset) {
   drawn_ = 0;
   if (l.empty()) {
     values_.clear();
+    plan_.slots = 0;
     return values_;
   }
   if (params_.strategy == Strategy::Exact) {
     drawn_ = l.data.size();
     return l.data;
   }
-  const bool resized = l.width != width_ || l.height != height_;
-  if (reset || resized || values_.empty()) {
-    width_ = l.width;
-    height_ = l.height;
-    grid_ = sample_grid(l.width, l.height, params_.samples);
-    const size_t n = params_.strategy == Strategy::Halton
-                         ? static_cast<size_t>(params_.samples)
-                         : static_cast<size_t>(grid_.columns) * grid_.rows;
-    values_.assign(n, 0.0);
-    generation_.assign(n, 0);
-    next_halton_ = 1;
-    cursor_ = 0;
-    for (size_t i = 0; i < n; ++i) values_[i] = draw_slot(l, i);
-    drawn_ = n;
-    return values_;
+  const Plan& p = plan(l.width, l.height, reset);
+  values_.resize(p.slots);
+  for (size_t k = 0; k < p.rects.size(); ++k) {
+    const SampleRect& r = p.rects[k];
+    values_[(p.first + k) % p.slots] = box_mean(l, r.x0, r.x1, r.y0, r.y1);
   }
-  const size_t n = values_.size();
-  const size_t fresh = std::min(n, static_cast<size_t>(std::ceil(params_.refresh * n)));
-  for (size_t k = 0; k < fresh; ++k) {
-    values_[cursor_] = draw_slot(l, cursor_);
-    cursor_ = (cursor_ + 1) % n;
-  }
-  drawn_ = fresh;
+  drawn_ = p.rects.size();
   return values_;
 }
 

@@ -9,10 +9,13 @@
 #include <string>
 
 #include "tonemap/adaptation.hpp"
+#include "tonemap/curve.hpp"
 #include "tonemap/gamma_ramp.hpp"
+#include "tonemap/operators.hpp"
 #include "tonemap/params.hpp"
 #include "tonemap/raster.hpp"
 #include "tonemap/reference.hpp"
+#include "tonemap/sampling.hpp"
 
 namespace tonemap::gpu {
 
@@ -108,6 +111,24 @@ enum class Stage {
   DisplayLuminance
 };
 
+// A global operator of tonemap/operators.hpp through the sampled path of Artusi et al. 2003
+// (docs/operators.md): each frame N samples of its luminance are gathered on the GPU and read
+// back a frame late without a stall; the operator runs on them on the CPU, in double
+// precision; its curve, fitted piecewise linearly in log luminance, reaches the display pass
+// as a small texture, which applies it at every pixel with the usual colour recovery and
+// encoding. The CPU twin is tonemap::OperatorFrames.
+struct SampledOperator {
+  std::string name;  // an operator of operators::operator_list(); "": Reinhard's as before
+  operators::OperatorValues values;   // its parameters; a missing one takes its default
+  sampling::SamplingParams sampling;  // Halton, Downsample or Random (not Exact)
+  int segments = 32;                  // of the fitted curve, 1..kMaxSegments
+  // The world luminance of the frame's value 1, for the operators that read absolute
+  // luminance (HDRSHIM_INPUT_SCALE): the samples and the statistics are scaled by it.
+  double input_scale = 1.0;
+  // Throws ParameterError naming the option and the value.
+  void validate() const;
+};
+
 class Pipeline {
  public:
   // Builds the passes in the current context; throws GpuError when the context lacks what
@@ -121,6 +142,17 @@ class Pipeline {
   // operator's buffers exist only while zones > 0.
   void set_parameters(const ToneMapParams& params, const AdaptationParams& adaptation = {},
                       Precision precision = Precision::Fp16, BlurMethod blur = BlurMethod::Exact);
+
+  // From the next frame, `op` instead of Reinhard's operator (set_parameters' key and white
+  // are reinhard02's; its zones do not apply, its saturation and delta do); an empty name
+  // goes back to Reinhard's. Validates first (ParameterError, and nothing changes).
+  // process_linear and process_srgb8 apply the curve of the frame's own samples (they wait
+  // for them); process_texture the curve of the newest samples that have arrived without a
+  // stall, usually the frame before's (the first frame, or one after a reset or a new size,
+  // waits for its own).
+  void set_operator(const SampledOperator& op);
+  // The curve the last frame applied; empty before any frame through an operator.
+  ToneCurve last_curve() const;
 
   // After a frame with zones > 0: L, V_{Z-1} (recomputed at every pixel: the frame computes
   // it only where a pixel still needs it) or V_m of that frame, read back. zones = auto: a

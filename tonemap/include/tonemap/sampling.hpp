@@ -50,9 +50,27 @@ struct Grid {
 };
 Grid sample_grid(int width, int height, int n);
 
+// The box a sample is the mean of: [x0, x1) x [y0, y1) of the frame (one pixel for Halton).
+struct SampleRect {
+  int x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+};
+
 class Sampler {
  public:
   explicit Sampler(const SamplingParams& params);
+
+  // What a frame draws anew, without reading it: the boxes of slots first, first + 1, ...
+  // (mod slots), rects.size() of them; the other slots keep their values. The GPU stage
+  // gathers by it, draw() reads by it.
+  struct Plan {
+    size_t slots = 0;  // N: the samples the operator reads
+    size_t first = 0;
+    std::vector<SampleRect> rects;
+  };
+  // The plan of a width x height frame (Strategy::Exact has none: slots 0). reset, or a new
+  // size: every slot anew; otherwise ceil(refresh N) of them, in rotation. Advances the
+  // sampler as draw() does: call one or the other for a frame.
+  const Plan& plan(int width, int height, bool reset);
 
   // This frame's samples of `luminance` (sanitised world luminance). reset (a single image, a
   // cut, a new size): every sample drawn anew; otherwise ceil(refresh N) of them, in rotation,
@@ -62,9 +80,10 @@ class Sampler {
   size_t drawn_last() const { return drawn_; }
 
  private:
-  double draw_slot(const Plane& luminance, size_t slot);
+  SampleRect slot_rect(size_t slot);
 
   SamplingParams params_;
+  Plan plan_;
   Grid grid_;
   int width_ = 0, height_ = 0;
   std::vector<double> values_;
