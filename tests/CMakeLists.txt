@@ -90,6 +90,7 @@ hdrshim_test(gpu_tests
   gpu/color_recovery_test.cpp
   gpu/encode_test.cpp
   gpu/gamma_ramp_test.cpp
+  gpu/sampled_operator_test.cpp
   gpu/pipeline_test.cpp
   gpu/state_guard_test.cpp
   gpu/tm_test.cpp)

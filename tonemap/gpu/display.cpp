@@ -39,13 +39,12 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
     else
       defines += "#define MANUAL_BILINEAR 0\n";
   }
-  defines += "#define LOCAL " + std::to_string(packed ? 2 : local != nullptr) +
-             "\n#define BLOCKS " + std::to_string(local && local->unsettled) +
-             "\n#define WHITE_MODE " + std::to_string(white_mode) + "\n#define SATURATION " +
-             std::to_string(saturation) + "\n#define OUTPUT " +
-             std::to_string(static_cast<int>(output)) + "\n#define INPUT_SRGB " +
-             std::to_string(input.srgb) + "\n#define CURVE " + std::to_string(curve != nullptr) +
-             "\n";
+  defines +=
+      "#define LOCAL " + std::to_string(packed ? 2 : local != nullptr) + "\n#define BLOCKS " +
+      std::to_string(local && local->unsettled) + "\n#define WHITE_MODE " +
+      std::to_string(white_mode) + "\n#define SATURATION " + std::to_string(saturation) +
+      "\n#define OUTPUT " + std::to_string(static_cast<int>(output)) + "\n#define INPUT_SRGB " +
+      std::to_string(input.srgb) + "\n#define CURVE " + std::to_string(curve != nullptr) + "\n";
   const GLuint p = programs_.get(defines);
   passes_.use(p);
   passes_.bind_texture(0, input.texture);

@@ -69,7 +69,7 @@ class LogAverageStage {
 
  private:
   struct Level {
-    Target stats;       // RGBA32F: (sum of log(delta + Lw), min Lw, max Lw, largest channel)
+    Target stats;        // RGBA32F: (sum of log(delta + Lw), min Lw, max Lw, largest channel)
     GLuint counts = 0;   // RGBA32UI at attachment 1: (NaN, +Inf, -Inf, negative)
     GLuint moments = 0;  // RGBA32F at attachment 2, with moments: (sum Lw, min positive Lw)
   };
@@ -84,7 +84,7 @@ class LogAverageStage {
 
   Passes& passes_;
   const GladGLContext& gl_;
-  ProgramVariants first_;  // the first pass (log_average.frag), by its defines
+  ProgramVariants first_;           // the first pass (log_average.frag), by its defines
   ProgramVariants level_programs_;  // log_average_levels.frag, by MOMENTS
   GLuint compute_ = 0;
   bool moments_ = false;
@@ -96,7 +96,7 @@ class LogAverageStage {
   bool measured_ = false;  // Auto: both paths timed for this frame size
   int width_ = 0, height_ = 0;
   std::vector<Level> levels_;  // the reduction's levels, the first kBlock x kBlock blocks
-  GLuint steps_ = 0;  // R32F at attachment 2 of the first level
+  GLuint steps_ = 0;           // R32F at attachment 2 of the first level
 };
 
 }  // namespace tonemap::gpu

@@ -188,8 +188,8 @@ struct Pipeline::Impl {
 
     // Burn-out to the frame's largest luminance needs every pixel's.
     // So do the sampled operators, for the frame's mean and its darkest non-black pixel.
-    const bool exact = (params.zones == 0 && params.white.mode == White::Mode::Max) ||
-                       sampled_operator();
+    const bool exact =
+        (params.zones == 0 && params.white.mode == White::Mode::Max) || sampled_operator();
     log_average->run(frame, static_cast<float>(params.delta), exact);
     adaptation->run(log_average->result(), log_average->pixels(), dt, reset, adaptation_params);
     const Target& state = adaptation->state();
@@ -268,8 +268,9 @@ void Pipeline::set_parameters(const ToneMapParams& params, const AdaptationParam
   adaptation.validate();
   Impl& p = *impl_;
   // reinhard02 reads the key and the white: its curve starts again when they change.
-  if (p.sampled_operator() && (params.key != p.params.key || params.white.mode != p.params.white.mode ||
-                                 params.white.value != p.params.white.value))
+  if (p.sampled_operator() &&
+      (params.key != p.params.key || params.white.mode != p.params.white.mode ||
+       params.white.value != p.params.white.value))
     p.op_changed = true;
   p.params = params;
   p.adaptation_params = adaptation;

@@ -214,7 +214,7 @@ void SampledOperatorStage::arrive(const Slot& slot, const void* mapped) {
   stats.min = s * static_cast<double>(f[5]);
   stats.min_positive = f[9] < FLT_MAX ? s * static_cast<double>(f[9]) : 0.0;
   stats.mean = pixels > 0 && std::isfinite(f[8]) ? s * static_cast<double>(f[8]) / pixels
-                                                   : sample_sum / std::max<size_t>(1, slot.samples);
+                                                 : sample_sum / std::max<size_t>(1, slot.samples);
   operator_->prepare(stats, slot.dt, slot.reset);
   curve_ = fit_operator_curve(*operator_, values_, stats.min_positive, stats.max, op_.segments);
   set_table();

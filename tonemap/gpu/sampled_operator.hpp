@@ -71,7 +71,7 @@ class SampledOperatorStage {
   std::unique_ptr<operators::GlobalOperator> operator_;
   std::unique_ptr<sampling::Sampler> sampler_;
   int width_ = 0, height_ = 0;
-  size_t slots_ = 0;  // N of the current plan
+  size_t slots_ = 0;          // N of the current plan
   std::vector<GLint> rects_;  // per slot: x0, y0, x1, y1 of the box it averages
   GLuint rect_texture_ = 0;   // RGBA32I, kRowSlots x rows
   Target samples_;            // R32F, kRowSlots x rows

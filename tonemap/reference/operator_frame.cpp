@@ -58,7 +58,8 @@ ToneCurve fit_operator_curve(const operators::GlobalOperator& op, std::span<cons
   std::vector<double> world(samples.begin(), samples.end());
   if (min_positive > 0 && max >= min_positive) {
     const double lo = std::log(min_positive), hi = std::log(max);
-    for (int i = 0; i <= kGridPoints; ++i) world.push_back(std::exp(lo + (hi - lo) * i / kGridPoints));
+    for (int i = 0; i <= kGridPoints; ++i)
+      world.push_back(std::exp(lo + (hi - lo) * i / kGridPoints));
   }
   std::vector<double> mapped(world.size());
   for (size_t i = 0; i < world.size(); ++i) mapped[i] = op.display(world[i]);
@@ -89,8 +90,8 @@ OperatorFrame OperatorFrames::process(const Image& image, double dt, bool reset)
   if (options_.sampling.strategy == sampling::Strategy::Exact) {
     for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = op_->display(lw.data[i]);
   } else {
-    frame.curve = fit_operator_curve(*op_, samples, stats.min_positive, stats.max,
-                                     options_.segments);
+    frame.curve =
+        fit_operator_curve(*op_, samples, stats.min_positive, stats.max, options_.segments);
     for (size_t i = 0; i < lw.data.size(); ++i) display.data[i] = frame.curve.evaluate(lw.data[i]);
   }
   curve_ = frame.curve;
