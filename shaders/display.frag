@@ -40,7 +40,7 @@ uniform sampler2D u_unsettled;  // one texel per 8x8 block, 1 where V_m holds
 uniform float u_white;
 #endif
 #if CURVE
-uniform sampler2D u_curve;  // ln(Ld + 1e-4) at kTableSide^2 points, row by row
+uniform sampler2D u_curve;  // Ld at kCurveSide^2 points uniform in ln Lw, row by row
 uniform vec4 u_curve_range;  // (ln Lw of the first point, points per unit of ln Lw, Lw at the
                              // first point, Ld there)
 uniform vec2 u_curve_ends;   // (Ld at Lw = 0, Ld from the last point on)
@@ -52,7 +52,9 @@ float curve_point(int i) {
 }
 
 // tonemap::ToneCurve::evaluate through its uniform table: linear in Lw below the first point,
-// linear in ln(Ld + offset) against ln Lw between points, constant beyond the last.
+// constant beyond the last, and between points linear in Ld: the curve is linear in
+// ln(Ld + 1e-4) between its knots, which a 1/4095 of its range departs from by at most
+// (step^2 / 8) times its curvature there, below 1e-5 relative (an exp a pixel saved).
 float curve_display(float lw) {
   if (!(lw > 0.0)) return u_curve_ends.x;
   float t = (log(lw) - u_curve_range.x) * u_curve_range.y;
@@ -60,7 +62,7 @@ float curve_display(float lw) {
   if (!(t < kCurveLast)) return u_curve_ends.y;
   int i = int(t);
   float a = curve_point(i), b = curve_point(i + 1);
-  return max(exp(mix(a, b, t - float(i))) - 1e-4, 0.0);
+  return mix(a, b, t - float(i));
 }
 #endif
 #if SATURATION == 2

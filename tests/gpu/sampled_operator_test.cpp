@@ -65,13 +65,15 @@ std::string describe(const std::string& op, Strategy s, const std::string& image
 
 // The GPU gathers the twin's boxes and fits the same curve; it differs by float: the box means
 // and the frame's statistics (the log-average within log_average_bound, the mean and the
-// extremes to float rounding), the curve through its 4096-point table (the table's spacing
-// puts a knot up to half a point off: a few 1e-4 relative where the curve bends), log and
-// exp in the display pass (a few 2^-21). A knot the greedy fit places differently (two
+// extremes to float rounding), and by the curve's 4096-point table, interpolated linearly in
+// Ld where the curve is linear in ln(Ld + 1e-4): off by (h^2 / 8) s^2 (Ld + 1e-4) / Ld for a
+// log-log slope s and a step h of 1/4095 of the range in ln Lw (up to 35: h < 0.009), below
+// 1e-5 relative for s <= 1 where Ld >> 1e-4. A knot the greedy fit places differently (two
 // candidates within float of each other) moves the curve by less than its own fitting error.
-// Measured worst over all 90 (EGL GL and ES, OSMesa alike): 1.5e-4 % mean, 1.6e-3 % RMS, every
-// pixel within one code; the bounds are about three times that.
-constexpr double kMean = 5e-4, kRms = 5e-3, kWithin = 0.9999;
+// Measured worst over all 90 (EGL GL and ES, OSMesa alike): 4.3e-4 % mean (6e-4 % in a
+// sequence), 1.6e-3 % RMS, every pixel within one code; the bounds: the table's 1e-5 for the
+// mean, about three times the measured RMS.
+constexpr double kMean = 1e-3, kRms = 5e-3, kWithin = 0.9999;
 TEST_P(GpuSampledOperator, IsItsCpuTwinOnTheRealImages) {
   tonemap::DisplayError worst;
   for (const char* name : gpu_test::kRealImages) {

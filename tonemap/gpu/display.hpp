@@ -18,8 +18,8 @@
 
 namespace tonemap::gpu {
 
-// A sampled operator's curve as the display pass reads it (gpu/sampled_operator.cpp): ln(Ld +
-// ToneCurve::kLogOffset) at kSide^2 points uniform in ln Lw, row by row, in an R32F texture.
+// A sampled operator's curve as the display pass reads it (gpu/sampled_operator.cpp): Ld at
+// kSide^2 points uniform in ln Lw, row by row, in an R32F texture.
 struct CurveTable {
   static constexpr int kSide = 64;  // display.frag's kCurveSide
   GLuint table = 0;

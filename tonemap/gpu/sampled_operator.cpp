@@ -240,8 +240,7 @@ void SampledOperatorStage::set_table() {
   lookup_.last_display = static_cast<float>(curve_.display.back());
   const std::vector<double> table = curve_.uniform_table(kTableSize);
   std::vector<float> texels(table.size());
-  for (size_t i = 0; i < table.size(); ++i)
-    texels[i] = static_cast<float>(std::log(std::max(table[i], 0.0) + ToneCurve::kLogOffset));
+  for (size_t i = 0; i < table.size(); ++i) texels[i] = static_cast<float>(table[i]);
   gl_.BindTexture(GL_TEXTURE_2D, lookup_.table);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kTableSide, kTableSide, GL_RED, GL_FLOAT,

@@ -57,12 +57,23 @@ double encoded(double display) {
                         : 1.0 + 1.055 / 2.4 * std::log(display);
 }
 
-Segment measure(const std::vector<double>& x, const std::vector<double>& y, size_t a, size_t b) {
+// The sorted pairs, with what every measure reads of them computed once: each point is measured
+// once per level of splitting (about log2 of the segments), a few thousand times a frame.
+struct Pairs {
+  std::vector<double> x, y;
+  std::vector<double> log_y;      // log(y + kLogOffset), as between() takes it
+  std::vector<double> encoded_y;  // encoded(y)
+};
+
+Segment measure(const Pairs& p, size_t a, size_t b) {
   Segment s{a, b, a, 0.0};
-  const double ea = y[a], eb = y[b];  // interpolated as evaluate() does
+  // Interpolated as evaluate() does: ToneCurve::between(y[a], y[b], t) with its logs hoisted.
+  const double la = p.log_y[a], span = p.log_y[b] - p.log_y[a];
+  const double xa = p.x[a], width = p.x[b] - p.x[a];
   for (size_t i = a + 1; i < b; ++i) {
-    const double t = (x[i] - x[a]) / (x[b] - x[a]);
-    const double err = std::abs(encoded(ToneCurve::between(ea, eb, t)) - encoded(y[i]));
+    const double t = (p.x[i] - xa) / width;
+    const double between = std::exp(la + t * span) - ToneCurve::kLogOffset;
+    const double err = std::abs(encoded(between) - p.encoded_y[i]);
     if (err > s.error) {
       s.error = err;
       s.worst = i;
@@ -91,7 +102,8 @@ ToneCurve fit_curve(std::span<const double> world, std::span<const double> displ
   }
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return world[a] < world[b]; });
   // The sorted, distinct pairs (an operator is a function: equal Lw, equal Ld).
-  std::vector<double> x, y;
+  Pairs pairs;
+  std::vector<double>&x = pairs.x, &y = pairs.y;
   for (size_t i : order) {
     const double lx = std::log(world[i]);
     if (!x.empty() && lx == x.back()) continue;
@@ -99,24 +111,30 @@ ToneCurve fit_curve(std::span<const double> world, std::span<const double> displ
     y.push_back(display[i]);
   }
   if (x.empty()) return curve;
-  std::vector<char> knot(x.size(), 0);
-  knot.front() = knot.back() = 1;
+  for (double v : y) {
+    pairs.log_y.push_back(std::log(v + ToneCurve::kLogOffset));
+    pairs.encoded_y.push_back(encoded(v));
+  }
+  const size_t n = x.size();
+  std::vector<char> knot(n, 0);
+  knot[0] = 1;
+  knot[n - 1] = 1;
   std::priority_queue<Segment> worst;
-  if (x.size() > 2) worst.push(measure(x, y, 0, x.size() - 1));
+  if (x.size() > 2) worst.push(measure(pairs, 0, x.size() - 1));
   int count = x.size() > 1 ? 1 : 0;
   while (count < segments && !worst.empty() && worst.top().error > 0) {
     const Segment s = worst.top();
     worst.pop();
     knot[s.worst] = 1;
     ++count;
-    if (s.worst - s.a > 1) worst.push(measure(x, y, s.a, s.worst));
-    if (s.b - s.worst > 1) worst.push(measure(x, y, s.worst, s.b));
+    if (s.worst - s.a > 1) worst.push(measure(pairs, s.a, s.worst));
+    if (s.b - s.worst > 1) worst.push(measure(pairs, s.worst, s.b));
   }
   for (size_t i = 0; i < x.size(); ++i) {
     if (!knot[i]) continue;
     curve.log_luminance.push_back(x[i]);
     curve.display.push_back(y[i]);
-    curve.log_display.push_back(std::log(y[i] + ToneCurve::kLogOffset));
+    curve.log_display.push_back(pairs.log_y[i]);
   }
   return curve;
 }

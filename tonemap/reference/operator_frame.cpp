@@ -11,6 +11,11 @@ namespace tonemap {
 
 namespace {
 constexpr int kGridPoints = 64;
+// The samples' quantiles the curve is fitted to: the greedy fit measures every pair once per
+// split of its segment, and with 16384 pairs it took 7-13 ms a frame on this machine; 4097
+// evenly spaced order statistics (the darkest and brightest included) place the knots as well
+// (docs/operators.md, "The curve").
+constexpr size_t kFitQuantiles = 4097;
 }  // namespace
 
 void OperatorFrameOptions::validate() const {
@@ -56,6 +61,13 @@ DisplayError display_error(const Plane& exact, const Plane& test, double floor) 
 ToneCurve fit_operator_curve(const operators::GlobalOperator& op, std::span<const double> samples,
                              double min_positive, double max, int segments) {
   std::vector<double> world(samples.begin(), samples.end());
+  if (world.size() > kFitQuantiles) {
+    std::sort(world.begin(), world.end());
+    std::vector<double> quantiles(kFitQuantiles);
+    for (size_t i = 0; i < kFitQuantiles; ++i)
+      quantiles[i] = world[i * (world.size() - 1) / (kFitQuantiles - 1)];
+    world = std::move(quantiles);
+  }
   if (min_positive > 0 && max >= min_positive) {
     const double lo = std::log(min_positive), hi = std::log(max);
     for (int i = 0; i <= kGridPoints; ++i)

@@ -12,7 +12,10 @@
 #include "commands.hpp"
 #include "operator_options.hpp"
 #include "output.hpp"
+#include "timing.hpp"
 #include "tonemap/encode.hpp"
+#include "tonemap/frame_bench.hpp"
+#include "tonemap/gpu.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/reference.hpp"
 #include "validators.hpp"
@@ -29,6 +32,7 @@ struct OperatorsArgs {
   std::string size = "1920x1080";
   int repeats = 3;
   int flicker_frames = 16;
+  int gpu_frames = 5;  // of the GPU table; 0: none
   std::string json;
   OperatorOptions op;  // samples, segments, refresh, filter, operator parameters
 };
@@ -120,6 +124,60 @@ double flicker(const OperatorsArgs& args, std::string_view name, sp::Strategy s,
   return sum / (args.flicker_frames - 1);
 }
 
+// The GPU pipeline on `frame` as the shim runs it (an RGBA16F texture to dithered 8-bit sRGB,
+// a frame late: tonemap/frame_bench.hpp), Reinhard's global operator and every operator by
+// every strategy, in full-screen copies; beside it the exact CPU operator's time (`times`).
+nlohmann::json gpu_times(const OperatorsArgs& args, const tonemap::Image& frame,
+                         const nlohmann::json& times) {
+  auto context = tonemap::gpu::HeadlessContext::create();
+  auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
+  tonemap::gpu::FrameBench bench(context->loader(), frame);
+  pipeline->set_parameters({});
+  const FrameTiming global = time_frames(*pipeline, bench, args.gpu_frames);
+  std::printf(
+      "\nGPU time of the same frame as the shim runs it (texture to dithered sRGB, "
+      "median of %d, interleaved with copies): Reinhard's global operator %.2f ms, "
+      "%.2f copies\n\n",
+      args.gpu_frames, global.frame_ms, global.copies());
+  std::printf(
+      "| operator | sampling | frame ms | copies | x global | sampled_operator ms | "
+      "exact CPU ms / frame ms |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+  nlohmann::json rows = nlohmann::json::array();
+  rows.push_back({{"operator", "reinhard"},
+                  {"sampling", "-"},
+                  {"frame_ms", global.frame_ms},
+                  {"copy_ms", global.copy_ms},
+                  {"copies", global.copies()}});
+  for (const ops::OperatorInfo& info : ops::operator_list()) {
+    double exact_ms = 0;
+    for (const nlohmann::json& t : times)
+      if (t["operator"] == info.name) exact_ms = t["exact_ms"].get<double>();
+    for (sp::Strategy s : kSampled) {
+      tonemap::gpu::SampledOperator op;
+      op.name = std::string(info.name);
+      op.values = args.op.values;
+      op.sampling = args.op.frame.sampling;
+      op.sampling.strategy = s;
+      op.segments = args.op.frame.segments;
+      pipeline->set_operator(op);
+      const FrameTiming t = time_frames(*pipeline, bench, args.gpu_frames);
+      const double stage =
+          t.stage_ms.count("sampled_operator") ? t.stage_ms.at("sampled_operator") : 0.0;
+      std::printf("| %s | %s | %.2f | %.2f | %.2f | %.2f | %.1f |\n", op.name.c_str(),
+                  std::string(sp::strategy_name(s)).c_str(), t.frame_ms, t.copies(),
+                  t.frame_ms / global.frame_ms, stage, exact_ms / t.frame_ms);
+      rows.push_back({{"operator", op.name},
+                      {"sampling", sp::strategy_name(s)},
+                      {"frame_ms", t.frame_ms},
+                      {"copy_ms", t.copy_ms},
+                      {"copies", t.copies()},
+                      {"stage_ms", t.stage_ms},
+                      {"exact_cpu_ms", exact_ms}});
+    }
+  }
+  return rows;
+}
+
 int run_operators(const OperatorsArgs& args) {
   args.op.frame.sampling.validate();
   for (const ops::OperatorInfo& info : ops::operator_list()) {
@@ -201,6 +259,7 @@ int run_operators(const OperatorsArgs& args) {
                                {"downsample_ms", sampled[1]},
                                {"random_ms", sampled[2]}});
   }
+  if (args.gpu_frames > 0) report["gpu"] = gpu_times(args, frame, report["times"]);
   if (!args.json.empty()) write_json(args.json, report);
   return 0;
 }
@@ -220,6 +279,8 @@ Action add_operators_command(CLI::App& app) {
   add_integer_option(*cmd, "--repeats", args->repeats, 1, 100, "Timed runs per case (best kept)");
   add_integer_option(*cmd, "--flicker-frames", args->flicker_frames, 2, 1000,
                      "Frames of the flicker sequences");
+  add_integer_option(*cmd, "--gpu-frames", args->gpu_frames, 0, 1000,
+                     "Frames timed per case of the GPU table (0: no GPU table)");
   cmd->add_option("--json", args->json, "Write the tables as JSON to this file")
       ->check(non_empty_path());
   add_operator_options(*cmd, args->op, false);

@@ -44,7 +44,8 @@ struct DisplayError {
 DisplayError display_error(const Plane& exact, const Plane& test, double floor = 1e-3);
 
 // The sampled path's curve of `op` (prepared for the frame): fitted to the operator on the
-// samples and on 65 luminances log-spaced over [min_positive, max] (the frame's non-black
+// samples (4097 of their quantiles when there are more) and on 65 luminances log-spaced over
+// [min_positive, max] (the frame's non-black
 // range: the curve spans every pixel, and ranges with few samples, a dark tail that box
 // filtering averages away, still have points to place knots at). The GPU stage fits the same.
 ToneCurve fit_operator_curve(const operators::GlobalOperator& op, std::span<const double> samples,
