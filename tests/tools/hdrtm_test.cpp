@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -275,6 +276,58 @@ TEST(HdrtmReport, WritesTablesAndPlotsWithAParetoFront) {
                             dir.file("x") + " --size 12y4"))
                 .exit_code,
             2);
+}
+
+// The sampled operators' report: every operator, strategy, sample and segment count, their
+// errors against the exact operator, a front for each operator, a plot for each operator.
+TEST(HdrtmReport, OperatorsReportSweepsEveryOperatorAndStrategy) {
+  test::TempDir dir;
+  const auto r = test::run(hdrtm("report " + test::data_path("hdr/interior.exr") + " --out " +
+                                 dir.file("r") + " --size 128x64 --frames 1 --operators"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json rows = json_file(dir.file("r/operators.json"));
+  // 6 operators x 3 strategies x (4 sample counts at 32 segments + 4 segment counts).
+  ASSERT_EQ(rows.size(), 6u * 3 * 8);
+  std::map<std::string, double> four, sixty_four;  // RMS % by operator and strategy
+  std::map<std::string, int> fronts;
+  for (const auto& row : rows) {
+    EXPECT_GT(row["ms"].get<double>(), 0.0);
+    EXPECT_GE(row["rms_percent"].get<double>(), row["mean_percent"].get<double>());
+    const std::string key =
+        row["operator"].get<std::string>() + " " + row["sampling"].get<std::string>();
+    if (row["samples"] == 16384 && row["segments"] == 4) four[key] = row["rms_percent"];
+    if (row["samples"] == 16384 && row["segments"] == 64) sixty_four[key] = row["rms_percent"];
+    fronts[row["operator"].get<std::string>()] += row["pareto"].get<bool>();
+  }
+  // More segments follow the operator more closely: 64 against 4, for every operator whose
+  // curve 4 segments do not already fit to float (tumblin99's power law is one segment).
+  for (const auto& [key, rms] : four) {
+    if (key.rfind("tumblin99", 0) == 0) continue;
+    EXPECT_LT(sixty_four[key], rms) << key;
+  }
+  EXPECT_EQ(fronts.size(), 6u);
+  for (const auto& [op, n] : fronts) EXPECT_GE(n, 1) << op;
+  for (const char* file : {"r/operators.csv", "r/operators.md", "r/operators_ward97_128x64.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(file))) << file;
+}
+
+// hdrtm operators' GPU table: Reinhard's global operator, then every operator by every
+// strategy, each with its frame's cost and the exact CPU operator's time beside it.
+TEST(HdrtmOperators, TimesEveryOperatorOnTheGpu) {
+  test::TempDir dir;
+  const auto r = test::run(hdrtm("operators " + test::data_path("hdr/interior.exr") +
+                                 " --size 64x32 --repeats 1 --flicker-frames 2 --gpu-frames 1 "
+                                 "--json " +
+                                 dir.file("o.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json gpu = json_file(dir.file("o.json"))["gpu"];
+  ASSERT_EQ(gpu.size(), 1u + 6 * 3);
+  EXPECT_EQ(gpu[0]["operator"], "reinhard");
+  for (size_t i = 1; i < gpu.size(); ++i) {
+    EXPECT_GT(gpu[i]["frame_ms"].get<double>(), 0.0);
+    EXPECT_GT(gpu[i]["exact_cpu_ms"].get<double>(), 0.0);
+    EXPECT_TRUE(gpu[i]["stage_ms"].contains("sampled_operator")) << gpu[i].dump();
+  }
 }
 
 TEST(HdrtmBench, WritesOneObjectPerConfigurationWithTheDocumentedKeys) {

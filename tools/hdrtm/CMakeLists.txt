@@ -7,6 +7,7 @@ add_executable(hdrtm
   accuracy_command.cpp
   bench_command.cpp
   report_command.cpp
+  report_operators.cpp
   parameters_command.cpp
   timing.cpp
   output.cpp

@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "gpu_choices.hpp"
 #include "output.hpp"
+#include "report_operators.hpp"
 #include "timing.hpp"
 #include "tonemap/cpu.hpp"
 #include "tonemap/io.hpp"
@@ -41,6 +42,7 @@ struct ReportArgs {
     return s;
   }();
   bool plots = true;
+  bool operators = false;  // the sampled operators' report instead (report_operators.hpp)
 };
 
 struct Row {
@@ -76,30 +78,6 @@ struct Row {
            precision + sampled;
   }
 };
-
-// Box-filtered to width x height (each output pixel averages the input pixels it covers).
-tonemap::Image resample(const tonemap::Image& in, int width, int height) {
-  if (in.width == width && in.height == height) return in;
-  tonemap::Image out(width, height, 3);
-  for (int y = 0; y < height; ++y) {
-    const int y0 = static_cast<int>(static_cast<long long>(y) * in.height / height);
-    const int y1 =
-        std::max(y0 + 1, static_cast<int>(static_cast<long long>(y + 1) * in.height / height));
-    for (int x = 0; x < width; ++x) {
-      const int x0 = static_cast<int>(static_cast<long long>(x) * in.width / width);
-      const int x1 =
-          std::max(x0 + 1, static_cast<int>(static_cast<long long>(x + 1) * in.width / width));
-      for (int c = 0; c < 3; ++c) {
-        double sum = 0;
-        for (int v = y0; v < y1; ++v) {
-          for (int u = x0; u < x1; ++u) sum += tonemap::sanitize_sample(in.at(u, v, c));
-        }
-        out.at(x, y, c) = static_cast<float>(sum / ((x1 - x0) * (y1 - y0)));
-      }
-    }
-  }
-  return out;
-}
 
 struct CpuTimes {
   double ms = 0;  // the median over the frames
@@ -261,6 +239,13 @@ int run_report(const ReportArgs& args) {
   fs::create_directories(args.out);
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
+  if (args.operators) {
+    const size_t n = write_operator_report(
+        {args.images, args.sweep.sizes, args.sweep.frames, args.out, args.plots}, *context,
+        *pipeline);
+    std::cout << "report: " << n << " sampled-operator configurations in " << args.out << "\n";
+    return 0;
+  }
   std::vector<Row> rows;
   for (const std::string& path : args.images) {
     const tonemap::Image original = tonemap::read_image(path);
@@ -396,6 +381,29 @@ int run_report(const ReportArgs& args) {
 
 }  // namespace
 
+tonemap::Image resample(const tonemap::Image& in, int width, int height) {
+  if (in.width == width && in.height == height) return in;
+  tonemap::Image out(width, height, 3);
+  for (int y = 0; y < height; ++y) {
+    const int y0 = static_cast<int>(static_cast<long long>(y) * in.height / height);
+    const int y1 =
+        std::max(y0 + 1, static_cast<int>(static_cast<long long>(y + 1) * in.height / height));
+    for (int x = 0; x < width; ++x) {
+      const int x0 = static_cast<int>(static_cast<long long>(x) * in.width / width);
+      const int x1 =
+          std::max(x0 + 1, static_cast<int>(static_cast<long long>(x + 1) * in.width / width));
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0;
+        for (int v = y0; v < y1; ++v) {
+          for (int u = x0; u < x1; ++u) sum += tonemap::sanitize_sample(in.at(u, v, c));
+        }
+        out.at(x, y, c) = static_cast<float>(sum / ((x1 - x0) * (y1 - y0)));
+      }
+    }
+  }
+  return out;
+}
+
 Action add_report_command(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -408,6 +416,9 @@ Action add_report_command(CLI::App& app) {
       ->check(non_empty_path());
   add_sweep_options(*cmd, args->sweep, "Sizes WxH the images are resampled to (repeatable)");
   cmd->add_flag("!--no-plots", args->plots, "Skip the gnuplot PNGs");
+  cmd->add_flag("--operators", args->operators,
+                "Instead: the sampled global operators against their exact versions, over "
+                "strategies, sample and segment counts (operators.md/.csv/.json and plots)");
   return [args] { return run_report(*args); };
 }
 
