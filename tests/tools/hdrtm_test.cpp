@@ -311,8 +311,8 @@ TEST(HdrtmReport, OperatorsReportSweepsEveryOperatorAndStrategy) {
     EXPECT_TRUE(std::filesystem::exists(dir.file(file))) << file;
 }
 
-// hdrtm operators' GPU table: Reinhard's global operator, then every operator by every
-// strategy, each with its frame's cost and the exact CPU operator's time beside it.
+// hdrtm operators' GPU table: for every operator Reinhard's global operator, then the operator
+// by every strategy, each with its frame's cost and the exact CPU operator's time beside it.
 TEST(HdrtmOperators, TimesEveryOperatorOnTheGpu) {
   test::TempDir dir;
   const auto r = test::run(hdrtm("operators " + test::data_path("hdr/interior.exr") +
@@ -321,10 +321,13 @@ TEST(HdrtmOperators, TimesEveryOperatorOnTheGpu) {
                                  dir.file("o.json")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json gpu = json_file(dir.file("o.json"))["gpu"];
-  ASSERT_EQ(gpu.size(), 1u + 6 * 3);
-  EXPECT_EQ(gpu[0]["operator"], "reinhard");
-  for (size_t i = 1; i < gpu.size(); ++i) {
+  ASSERT_EQ(gpu.size(), 6u * (1 + 3));
+  for (size_t i = 0; i < gpu.size(); ++i) {
     EXPECT_GT(gpu[i]["frame_ms"].get<double>(), 0.0);
+    if (i % 4 == 0) {
+      EXPECT_EQ(gpu[i]["operator"], "reinhard");
+      continue;
+    }
     EXPECT_GT(gpu[i]["exact_cpu_ms"].get<double>(), 0.0);
     EXPECT_TRUE(gpu[i]["stage_ms"].contains("sampled_operator")) << gpu[i].dump();
   }

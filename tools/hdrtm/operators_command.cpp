@@ -133,22 +133,27 @@ nlohmann::json gpu_times(const OperatorsArgs& args, const tonemap::Image& frame,
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
   tonemap::gpu::FrameBench bench(context->loader(), frame);
   pipeline->set_parameters({});
-  const FrameTiming global = time_frames(*pipeline, bench, args.gpu_frames);
   std::printf(
       "\nGPU time of the same frame as the shim runs it (texture to dithered sRGB, "
-      "median of %d, interleaved with copies): Reinhard's global operator %.2f ms, "
-      "%.2f copies\n\n",
-      args.gpu_frames, global.frame_ms, global.copies());
+      "median of %d, interleaved with copies); Reinhard's global operator timed again "
+      "before each operator:\n\n",
+      args.gpu_frames);
+  // Copies, not milliseconds, compare rows: each row's copies are timed beside its frames,
+  // while the machine's speed drifts from row to row.
   std::printf(
-      "| operator | sampling | frame ms | copies | x global | sampled_operator ms | "
-      "exact CPU ms / frame ms |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+      "| operator | sampling | frame ms | copies | global's copies | more copies | "
+      "sampled_operator ms | exact CPU ms / frame ms |\n| --- | --- | --- | --- | --- | "
+      "--- | --- | --- |\n");
   nlohmann::json rows = nlohmann::json::array();
-  rows.push_back({{"operator", "reinhard"},
-                  {"sampling", "-"},
-                  {"frame_ms", global.frame_ms},
-                  {"copy_ms", global.copy_ms},
-                  {"copies", global.copies()}});
   for (const ops::OperatorInfo& info : ops::operator_list()) {
+    pipeline->set_operator({});
+    const FrameTiming global = time_frames(*pipeline, bench, args.gpu_frames);
+    rows.push_back({{"operator", "reinhard"},
+                    {"sampling", "-"},
+                    {"before", info.name},
+                    {"frame_ms", global.frame_ms},
+                    {"copy_ms", global.copy_ms},
+                    {"copies", global.copies()}});
     double exact_ms = 0;
     for (const nlohmann::json& t : times)
       if (t["operator"] == info.name) exact_ms = t["exact_ms"].get<double>();
@@ -163,9 +168,9 @@ nlohmann::json gpu_times(const OperatorsArgs& args, const tonemap::Image& frame,
       const FrameTiming t = time_frames(*pipeline, bench, args.gpu_frames);
       const double stage =
           t.stage_ms.count("sampled_operator") ? t.stage_ms.at("sampled_operator") : 0.0;
-      std::printf("| %s | %s | %.2f | %.2f | %.2f | %.2f | %.1f |\n", op.name.c_str(),
+      std::printf("| %s | %s | %.2f | %.2f | %.2f | %+.2f | %.2f | %.1f |\n", op.name.c_str(),
                   std::string(sp::strategy_name(s)).c_str(), t.frame_ms, t.copies(),
-                  t.frame_ms / global.frame_ms, stage, exact_ms / t.frame_ms);
+                  global.copies(), t.copies() - global.copies(), stage, exact_ms / t.frame_ms);
       rows.push_back({{"operator", op.name},
                       {"sampling", sp::strategy_name(s)},
                       {"frame_ms", t.frame_ms},
