@@ -1,5 +1,7 @@
 #include "gpu_test_support.hpp"
 
+#include <GLES3/gl3.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -182,6 +184,38 @@ double blur_relative_bound(int zone, tonemap::gpu::Precision precision) {
   const int n = 2 * tonemap::gaussian_radius(tonemap::zone_scale(zone)) + 1;
   return 2 * (n + 1) * kFloatRounding +
          (precision == tonemap::gpu::Precision::Fp16 ? 2 * kHalfRounding : 0);
+}
+
+}  // namespace gpu_test
+
+namespace gpu_test {
+
+TextureFrame texture_frame(const tonemap::Image& image) {
+  std::vector<float> rgba(image.pixels() * 4, 1.0f);
+  for (size_t i = 0; i < image.pixels(); ++i) {
+    for (int c = 0; c < 3; ++c) rgba[4 * i + c] = image.pixel(i)[c];
+  }
+  GLuint textures[2], fbo;
+  glGenTextures(2, textures);
+  for (int t = 0; t < 2; ++t) {
+    glBindTexture(GL_TEXTURE_2D, textures[t]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT,
+                 t == 0 ? rgba.data() : nullptr);
+  }
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, textures[1], 0);
+  return {textures[0], textures[1], fbo};
+}
+
+tonemap::Plane TextureFrame::read(int width, int height, int channel) const {
+  std::vector<float> rgba(static_cast<size_t>(width) * height * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
+  tonemap::Plane out(width, height, 1);
+  for (size_t i = 0; i < out.pixels(); ++i) out.data[i] = rgba[4 * i + channel];
+  return out;
 }
 
 }  // namespace gpu_test

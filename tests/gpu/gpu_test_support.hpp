@@ -108,3 +108,17 @@ size_t samples_beyond(const tonemap::ImageD& reference, const tonemap::ImageD& t
                       const std::string& what);
 
 }  // namespace gpu_test
+
+namespace gpu_test {
+
+// `image` in an RGBA32F texture (alpha 1), and an RGBA32F target of its size behind a
+// framebuffer: a caller's frame for Pipeline::process_texture, made with the global GL
+// functions in the current (EGL) context.
+struct TextureFrame {
+  unsigned input = 0, output = 0, framebuffer = 0;
+  // The output's channel `channel` read back.
+  tonemap::Plane read(int width, int height, int channel) const;
+};
+TextureFrame texture_frame(const tonemap::Image& image);
+
+}  // namespace gpu_test

@@ -19,21 +19,7 @@ TEST(GpuTexture, TextureInFramebufferOutEqualsTheUploadPath) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
   const tonemap::Image image = tonemap::read_image(test::data_path("hdr/sunrise.exr"));
-  std::vector<float> rgba(image.pixels() * 4, 1.0f);
-  for (size_t i = 0; i < image.pixels(); ++i) {
-    for (int c = 0; c < 3; ++c) rgba[4 * i + c] = image.pixel(i)[c];
-  }
-  GLuint textures[2], fbo;
-  glGenTextures(2, textures);
-  for (int t = 0; t < 2; ++t) {
-    glBindTexture(GL_TEXTURE_2D, textures[t]);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT,
-                 t == 0 ? rgba.data() : nullptr);
-  }
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, textures[1], 0);
+  const gpu_test::TextureFrame frame = gpu_test::texture_frame(image);
   ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
 
   for (const char* zones : {"0", "8", "auto"}) {
@@ -41,9 +27,9 @@ TEST(GpuTexture, TextureInFramebufferOutEqualsTheUploadPath) {
     params.set_zones(zones);
     pipeline->set_parameters(params);
     const tonemap::ImageD expected = pipeline->process_linear(image, 0.0, true);
-    pipeline->process_texture(textures[0], image.width, image.height, 0.0, true, fbo);
+    pipeline->process_texture(frame.input, image.width, image.height, 0.0, true, frame.framebuffer);
     std::vector<float> out(image.pixels() * 4);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, frame.framebuffer);
     glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, out.data());
     for (size_t i = 0; i < image.pixels(); ++i) {
       for (int c = 0; c < 3; ++c)

@@ -263,44 +263,27 @@ TEST(GpuSampledTexture, FirstFrameWaitsLaterFramesUseTheNewestCurve) {
   auto context = tonemap::gpu::HeadlessContext::create();
   auto pipeline = tonemap::gpu::Pipeline::create(context->loader());
   const tonemap::Image image = gpu_test::real_image("forest");
-  std::vector<float> rgba(image.pixels() * 4, 1.0f);
-  for (size_t i = 0; i < image.pixels(); ++i)
-    for (int c = 0; c < 3; ++c) rgba[4 * i + c] = image.pixel(i)[c];
-  GLuint textures[2], fbo;
-  glGenTextures(2, textures);
-  for (int t = 0; t < 2; ++t) {
-    glBindTexture(GL_TEXTURE_2D, textures[t]);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT,
-                 t == 0 ? rgba.data() : nullptr);
-  }
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, textures[1], 0);
+  const gpu_test::TextureFrame frame = gpu_test::texture_frame(image);
 
   const tonemap::gpu::SampledOperator op = sampled("drago03", Strategy::Halton);
   pipeline->set_operator(op);
   const tonemap::ImageD reference = pipeline->process_linear(image, 0.0, true);
   pipeline->set_operator(op);  // starts again: its first frame waits
-  for (int frame = 0; frame < 4; ++frame) {
-    pipeline->process_texture(textures[0], image.width, image.height, 1.0 / 60, frame == 0, fbo);
-    std::vector<float> out(image.pixels() * 4);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, out.data());
-    tonemap::Plane expected(image.width, image.height, 1), test(image.width, image.height, 1);
-    for (size_t i = 0; i < image.pixels(); ++i) {
-      expected.data[i] = reference.pixel(i)[1];
-      test.data[i] = out[4 * i + 1];
-    }
+  for (int f = 0; f < 4; ++f) {
+    pipeline->process_texture(frame.input, image.width, image.height, 1.0 / 60, f == 0,
+                              frame.framebuffer);
+    const tonemap::Plane test = frame.read(image.width, image.height, 1);
+    tonemap::Plane expected(image.width, image.height, 1);
+    for (size_t i = 0; i < image.pixels(); ++i) expected.data[i] = reference.pixel(i)[1];
     const tonemap::DisplayError e = tonemap::display_error(expected, test);
-    if (frame == 0) {
+    if (f == 0) {
       EXPECT_EQ(e.max_codes, 0.0) << "the first frame is the frame's own curve";
       EXPECT_LT(e.mean_percent, 1e-4);
     } else {
       // Later frames draw 1/8 of the samples anew (other Halton points): another curve
       // through the same operator, within the sampled path's own error of it.
-      EXPECT_LT(e.mean_percent, 0.5) << "frame " << frame;
-      EXPECT_GT(e.within_one_code, 0.99) << "frame " << frame;
+      EXPECT_LT(e.mean_percent, 0.5) << "frame " << f;
+      EXPECT_GT(e.within_one_code, 0.99) << "frame " << f;
     }
   }
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));

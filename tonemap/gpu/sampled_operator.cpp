@@ -142,12 +142,7 @@ void SampledOperatorStage::gather(const FrameInput& frame, const Target& state,
   const size_t sample_bytes = (passes_.gles ? 4 : 1) * sizeof(float);
   const GLsizeiptr bytes = static_cast<GLsizeiptr>(kHeaderFloats * sizeof(float) +
                                                    sample_bytes * kRowSlots * samples_.height);
-  if (!slot.buffer) {
-    gl_.GenBuffers(1, &slot.buffer);
-    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
-    gl_.BufferData(GL_PIXEL_PACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
-  }
-  gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
+  bind_pack_buffer(gl_, slot.buffer, bytes);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, state.framebuffer);
   gl_.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, nullptr);

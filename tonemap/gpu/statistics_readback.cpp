@@ -32,12 +32,7 @@ void StatisticsReadback::queue(const Target& state, const Target& result, Work w
   Slot& slot = slots_[next_];
   next_ = 1 - next_;
   slot.work = std::move(work);
-  if (!slot.buffer) {
-    gl_.GenBuffers(1, &slot.buffer);
-    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
-    gl_.BufferData(GL_PIXEL_PACK_BUFFER, kBytes, nullptr, GL_STREAM_READ);
-  }
-  gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.buffer);
+  bind_pack_buffer(gl_, slot.buffer, kBytes);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, state.framebuffer);
   gl_.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, nullptr);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, result.framebuffer);

@@ -66,4 +66,13 @@ void release(const GladGLContext& gl, Target& target) {
   target = Target{};
 }
 
+void bind_pack_buffer(const GladGLContext& gl, GLuint& buffer, GLsizeiptr bytes) {
+  if (!buffer) {
+    gl.GenBuffers(1, &buffer);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
+    gl.BufferData(GL_PIXEL_PACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
+  }
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
+}
+
 }  // namespace tonemap::gpu

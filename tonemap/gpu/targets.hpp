@@ -32,6 +32,10 @@ void attach_color(const GladGLContext& gl, const Target& target, int index, GLui
 // Frees the framebuffer and its texture (textures attached beyond 0 are their owner's).
 void release(const GladGLContext& gl, Target& target);
 
+// Binds `buffer` as the pixel-pack buffer, made first (of `bytes`, for reading back a frame's
+// results behind a fence) where it is 0.
+void bind_pack_buffer(const GladGLContext& gl, GLuint& buffer, GLsizeiptr bytes);
+
 // Throws GpuError naming `what` unless the bound framebuffer is complete.
 void check_complete(const GladGLContext& gl, const char* what);
 
