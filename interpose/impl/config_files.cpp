@@ -33,6 +33,18 @@ void read_item(std::string_view item, const std::string& where, Environment& int
   const std::string key(trimmed(item.substr(0, equals)));
   const std::string value(trimmed(item.substr(equals + 1)));
   const tonemap::Parameter* row = row_named(key);
+  const tonemap::OperatorSetting* setting = tonemap::operator_setting_named(key);
+  if (!row && setting && setting->name == key) {  // an operator's own: drago03_bias
+    try {
+      tonemap::parse_operator_value(*setting, value);
+    } catch (const tonemap::ParameterError& e) {
+      warnings.push_back(where + ": " + key + "=" + tonemap::quoted(value) + " is invalid (" +
+                         e.what() + "); ignored");
+      return;
+    }
+    into[setting->variable] = value;
+    return;
+  }
   if (!row) {
     warnings.push_back(where + ": unknown key " + tonemap::quoted(key) +
                        " (the keys are the names of docs/parameters.md); ignored");

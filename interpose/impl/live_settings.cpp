@@ -32,6 +32,9 @@ Environment process_variables() {
     const std::string name(p.variable);
     if (const char* value = std::getenv(name.c_str())) environment[name] = value;
   }
+  for (const tonemap::OperatorSetting& s : tonemap::operator_settings()) {
+    if (const char* value = std::getenv(s.variable.c_str())) environment[s.variable] = value;
+  }
   for (const char* name : kConfigVariables) {
     if (const char* value = std::getenv(name)) environment[name] = value;
   }
@@ -162,13 +165,19 @@ void reload_settings_if_changed() {
   next.fixed_dt = fresh.fixed_dt;
   next.blur = fresh.blur;
   next.statistics_samples = fresh.statistics_samples;
+  next.operator_name = fresh.operator_name;
+  next.sampling = fresh.sampling;
+  next.segments = fresh.segments;
+  next.operator_values = fresh.operator_values;
   next.input = fresh.input;
   next.input_scale = fresh.input_scale;
   next.gamma_ramp = fresh.gamma_ramp;
   next.dither = fresh.dither;
-  log(LogLevel::Info, "a config file changed: tone mapping with key " +
-                          tonemap::shortest(next.params.key) + ", " + next.params.zones_text() +
-                          " zones");
+  log(LogLevel::Info,
+      "a config file changed: tone mapping with " +
+          (next.operator_name.empty() ? "key " + tonemap::shortest(next.params.key) + ", " +
+                                            next.params.zones_text() + " zones"
+                                      : "the operator " + next.operator_name));
   publish(p, std::move(next));
 }
 

@@ -22,24 +22,37 @@ class Reader {
   template <typename Apply>
   void read(ParameterId id, Apply&& apply) {
     const tonemap::Parameter& p = tonemap::parameter(id);
-    const auto found = environment_.find(p.variable);
+    read(p.variable, p.default_text, p.fallback, apply);
+  }
+
+  // An operator's own parameter (HDRSHIM_DRAGO03_BIAS), into `values` under its key.
+  void read(const tonemap::OperatorSetting& setting, tonemap::operators::OperatorValues& values) {
+    read(setting.variable, tonemap::default_text(setting), {}, [&](const std::string& v) {
+      values[std::string(setting.parameter->key)] = tonemap::parse_operator_value(setting, v);
+    });
+  }
+
+ private:
+  template <typename Apply>
+  void read(std::string_view variable, std::string_view default_text, std::string_view fallback,
+            Apply&& apply) {
+    const auto found = environment_.find(variable);
     if (found == environment_.end()) return;
     try {
       apply(found->second);
     } catch (const std::exception& e) {
       // ParameterError: a bad value. Anything else would be our bug: the program runs on all
       // the same, with the default, and the warning says what happened.
-      std::string used = "the default " + std::string(p.default_text);
-      if (!p.fallback.empty()) {
-        apply(std::string(p.fallback));
-        used = std::string(p.fallback) + " instead";
+      std::string used = "the default " + std::string(default_text);
+      if (!fallback.empty()) {
+        apply(std::string(fallback));
+        used = std::string(fallback) + " instead";
       }
-      warnings_.push_back(std::string(p.variable) + "=" + tonemap::quoted(found->second) +
+      warnings_.push_back(std::string(variable) + "=" + tonemap::quoted(found->second) +
                           " is invalid (" + e.what() + "); using " + used);
     }
   }
 
- private:
   const Environment& environment_;
   std::vector<std::string>& warnings_;
 };
@@ -113,6 +126,22 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   r.read(Id::Statistics, [&](const std::string& v) {
     s.statistics_samples = tm::gpu::statistics_sampling_named(tm::parse_word(Id::Statistics, v));
   });
+  r.read(Id::Operator, [&](const std::string& v) {
+    const std::string name = tm::parse_word(Id::Operator, v);
+    s.operator_name = name == "reinhard" ? "" : name;
+  });
+  r.read(Id::Sampling, [&](const std::string& v) {
+    s.sampling.strategy = tm::sampling::strategy_named(tm::parse_word(Id::Sampling, v));
+  });
+  r.read(Id::Samples,
+         [&](const std::string& v) { s.sampling.samples = tm::parse_integer(Id::Samples, v); });
+  r.read(Id::Segments,
+         [&](const std::string& v) { s.segments = tm::parse_integer(Id::Segments, v); });
+  r.read(Id::SampleRefresh, [&](const std::string& v) {
+    s.sampling.refresh = tm::parse_number(Id::SampleRefresh, v);
+  });
+  for (const tm::OperatorSetting& setting : tm::operator_settings())
+    r.read(setting, s.operator_values);
   r.read(Id::Input,
          [&](const std::string& v) { s.input = input_named(tm::parse_word(Id::Input, v)); });
   r.read(Id::InputScale,

@@ -45,6 +45,13 @@ struct Settings {
   tonemap::gpu::Precision precision = tonemap::gpu::Precision::Fp16;
   tonemap::gpu::BlurMethod blur = tonemap::gpu::BlurMethod::Exact;
   int statistics_samples = 1;  // pixels a side of each 8x8 block, 0: all (HDRSHIM_STATISTICS)
+  // HDRSHIM_OPERATOR: "" for Reinhard's operator (the word "reinhard"), else a name of
+  // operators::operator_list(), with its sampled path and every operator's parameters given
+  // (HDRSHIM_DRAGO03_BIAS, ...; the chosen operator reads its own).
+  std::string operator_name;
+  tonemap::sampling::SamplingParams sampling;  // HDRSHIM_SAMPLING, _SAMPLES, _SAMPLE_REFRESH
+  int segments = 32;                           // HDRSHIM_SEGMENTS
+  tonemap::operators::OperatorValues operator_values;
   InputEncoding input = InputEncoding::Auto;
   double input_scale = 1.0;  // the luminance of the program's 1 (HDRSHIM_INPUT_SCALE)
   GammaRampMode gamma_ramp = GammaRampMode::Input;

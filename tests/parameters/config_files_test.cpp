@@ -50,6 +50,27 @@ TEST(ConfigFiles, LinesCommentsAndBadLinesWithTheirNumbers) {
   EXPECT_EQ(warnings[3], "/c/h.conf:9: expected key=value, found 'no equals sign'");
 }
 
+// The operators' own parameters by their names (drago03_bias), checked as their variables are.
+TEST(ConfigFiles, OperatorParametersByTheirNames) {
+  Environment into;
+  std::vector<std::string> warnings;
+  hdrshim::read_config_text(
+      "operator=drago03\ndrago03_bias=0.7\nsamples=4096\nward97_bins=2.5\ndrago03-bias=0.6\n",
+      "/c/h.conf", false, into, warnings);
+  EXPECT_EQ(into, (Environment{{"HDRSHIM_OPERATOR", "drago03"},
+                               {"HDRSHIM_DRAGO03_BIAS", "0.7"},
+                               {"HDRSHIM_SAMPLES", "4096"}}));
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0],
+            "/c/h.conf:4: ward97_bins='2.5' is invalid (not an integer; expected an integer in "
+            "[2, 100000]); ignored");
+  EXPECT_EQ(warnings[1].rfind("/c/h.conf:5: unknown key 'drago03-bias'", 0), 0u) << warnings[1];
+  const hdrshim::Settings s = hdrshim::parse_settings(into, warnings);
+  EXPECT_EQ(s.operator_name, "drago03");
+  EXPECT_EQ(s.operator_values.at("drago03-bias"), 0.7);
+  EXPECT_EQ(s.sampling.samples, 4096);
+}
+
 TEST(ConfigFiles, OneLineKeepsListsWhole) {
   Environment into;
   std::vector<std::string> warnings;

@@ -97,9 +97,16 @@ TEST(Docs, ExampleConfigIsTheTablesAndParsesClean) {
   hdrshim::read_config_text(uncommented, "hdrshim.conf", false, into, warnings);
   EXPECT_TRUE(warnings.empty()) << warnings.front();
   EXPECT_EQ(into.size(), keys);
-  size_t shim_rows = 0;
+  size_t shim_rows = tonemap::operator_settings().size();
   for (const Parameter& p : tonemap::parameters()) shim_rows += !p.variable.empty();
   EXPECT_GE(keys + 3, shim_rows) << "every key, but those unset by default";
+}
+
+const tonemap::OperatorSetting* operator_setting(const std::string& variable) {
+  for (const tonemap::OperatorSetting& s : tonemap::operator_settings()) {
+    if (s.variable == variable) return &s;
+  }
+  return nullptr;
 }
 
 TEST(Docs, ShimTableHasEveryVariableWithItsOptionDefaultAndRange) {
@@ -115,6 +122,12 @@ TEST(Docs, ShimTableHasEveryVariableWithItsOptionDefaultAndRange) {
     if (variable == "HDRSHIM_IMPL") continue;  // read by the libc-only front, in C
     // Where settings come from (config_files.hpp), not settings of the table.
     if (variable == "HDRSHIM_CONFIG" || variable == "HDRSHIM_CONFIG_FILE") continue;
+    if (const tonemap::OperatorSetting* s = operator_setting(variable)) {  // HDRSHIM_DRAGO03_BIAS
+      EXPECT_EQ(without_backticks(cells[1]), s->option) << variable;
+      EXPECT_EQ(without_backticks(cells[2]), tonemap::default_text(*s)) << variable;
+      EXPECT_EQ(without_backticks(cells[3]), tonemap::range_text(*s)) << variable;
+      continue;
+    }
     ASSERT_TRUE(by_variable.count(variable)) << variable << " is not in the parameter table";
     const Parameter& p = *by_variable[variable];
     EXPECT_EQ(without_backticks(cells[1]), p.launcher.empty() ? "—" : std::string(p.launcher))
@@ -123,6 +136,8 @@ TEST(Docs, ShimTableHasEveryVariableWithItsOptionDefaultAndRange) {
     EXPECT_EQ(without_backticks(cells[3]), tonemap::range_text(p)) << variable;
   }
   for (const auto& [variable, p] : by_variable) EXPECT_TRUE(listed.count(variable)) << variable;
+  for (const tonemap::OperatorSetting& s : tonemap::operator_settings())
+    EXPECT_TRUE(listed.count(s.variable)) << s.variable;
 }
 
 // The option a cell names: "`--key A`" is --key, "`-o, --output OUT`" is -o.
@@ -177,6 +192,7 @@ TEST(Docs, TmSettersAreTheTablesSetters) {
   for (const Parameter& p : tonemap::parameters()) {
     if (!p.setter.empty()) named.insert(std::string(p.setter));
   }
+  named.insert("tmSetOperatorParameter");  // the operators' own parameters, by key
   EXPECT_EQ(declared, named);
 }
 

@@ -25,6 +25,15 @@ std::vector<std::string> bad_values(const Parameter& p) {
       if (std::isfinite(p.bounds.hi)) v.push_back(tonemap::shortest(p.bounds.hi * 1.5));
       return v;
     }
+    case Type::Integer:
+      return {"",
+              " 300",
+              "300.0",
+              "1e3",
+              "abc",
+              tonemap::shortest(p.bounds.lo - 1),
+              tonemap::shortest(p.bounds.hi + 1),
+              "99999999999999999999"};
     case Type::Zones:
       return {"", " 3", "3.0", "9", "-1", "99999999999999999999", "AUTO"};
     case Type::White:
@@ -56,6 +65,8 @@ std::string good_value(const Parameter& p) {
     case Type::Seconds:
       return std::isfinite(p.bounds.hi) ? tonemap::shortest(p.bounds.hi / 2)
                                         : tonemap::shortest(p.bounds.lo + 0.25);
+    case Type::Integer:
+      return tonemap::shortest(p.bounds.hi);
     case Type::Zones:
       return "auto";
     case Type::White:
@@ -137,6 +148,41 @@ TEST(FrontEnds, AcceptTheSameValues) {
       hdrshim::parse_settings({{std::string(p.variable), value}}, warnings);
       EXPECT_TRUE(warnings.empty()) << p.variable << "=" << value << ": " << warnings[0];
     }
+  }
+}
+
+// The operators' own parameters (made from operators::operator_list(), not the table): the
+// launcher's option, hdrtm's and the variable refuse the same values with the same message.
+TEST(FrontEnds, OperatorParametersRefuseTheSameValuesWithTheSameMessage) {
+  for (const tonemap::OperatorSetting& s : tonemap::operator_settings()) {
+    const tonemap::Bounds& b = s.parameter->bounds;
+    for (const std::string& value :
+         {std::string(""), std::string("nan"), std::string(" 1"), tonemap::shortest(b.hi * 2 + 1),
+          tonemap::shortest(b.lo - 1)}) {
+      std::string message;
+      try {
+        tonemap::parse_operator_value(s, value);
+        ADD_FAILURE() << s.name << " accepts " << value;
+        continue;
+      } catch (const tonemap::ParameterError& e) {
+        message = e.what();
+      }
+      const std::string refusal = tonemap::quoted(value) + " is invalid (" + message + ")";
+      const auto r = test::run(launcher(s.option, value, "HDRSHIM"));
+      EXPECT_EQ(r.exit_code, 2) << s.option << " " << value << ": " << r.output;
+      EXPECT_NE(r.output.find(s.option + ": " + refusal), std::string::npos) << r.output;
+      const auto h = test::run(hdrtm_map(s.option, value));
+      EXPECT_EQ(h.exit_code, 2) << s.option << " " << value << ": " << h.output;
+      EXPECT_NE(h.output.find(s.option + ": " + refusal), std::string::npos) << h.output;
+      std::vector<std::string> warnings;
+      hdrshim::parse_settings({{s.variable, value}}, warnings);
+      ASSERT_EQ(warnings.size(), 1u) << s.variable << "=" << value;
+      EXPECT_EQ(warnings[0].rfind(s.variable + "=" + refusal, 0), 0u) << warnings[0];
+    }
+    const std::string good = tonemap::shortest(b.hi);
+    const auto r = test::run(launcher(s.option, good, s.variable));
+    EXPECT_EQ(r.exit_code, 0) << s.option << " " << good << ": " << r.output;
+    EXPECT_EQ(r.output, good) << s.option;
   }
 }
 

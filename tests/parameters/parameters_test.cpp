@@ -181,6 +181,70 @@ TEST(ParameterGrammar, ZonesAreAnIntegerOrAuto) {
     EXPECT_EQ(verdict(Id::Zones, text), reason + range) << text;
 }
 
+// HDRSHIM_SAMPLES and HDRSHIM_SEGMENTS: decimal integers in the ranges of
+// sampling::SamplingParams and ToneCurve, as hdrtm's --samples and --segments take them.
+TEST(ParameterGrammar, IntegersAreDecimalWithinTheirRange) {
+  EXPECT_EQ(tonemap::parse_integer(Id::Samples, "256"), 256);
+  EXPECT_EQ(tonemap::parse_integer(Id::Samples, "+65536"), 65536);
+  EXPECT_EQ(tonemap::parse_integer(Id::Segments, "1"), 1);
+  EXPECT_EQ(tonemap::parse_integer(Id::Segments, "4096"), 4096);
+  const std::string samples = "; expected an integer from 256 to 65536";
+  EXPECT_EQ(verdict(Id::Samples, "255"), "out of range" + samples);
+  EXPECT_EQ(verdict(Id::Samples, "65537"), "out of range" + samples);
+  EXPECT_EQ(verdict(Id::Samples, "1e4"), "not an integer" + samples);
+  EXPECT_EQ(verdict(Id::Samples, "16384.0"), "not an integer" + samples);
+  EXPECT_EQ(verdict(Id::Samples, "many"), "not a number" + samples);
+  EXPECT_EQ(verdict(Id::Samples, ""), "is empty" + samples);
+  EXPECT_EQ(verdict(Id::Segments, "0"), "out of range; expected an integer from 1 to 4096");
+  EXPECT_EQ(tonemap::range_text(parameter(Id::Samples)), "256..65536");
+  EXPECT_EQ(tonemap::check_integer(Id::Segments, 4096), std::nullopt);
+  EXPECT_EQ(tonemap::check_integer(Id::Segments, 4097),
+            "out of range; expected an integer from 1 to 4096");
+  EXPECT_THROW(tonemap::parse_integer(Id::Key, "1"), std::logic_error);
+}
+
+// HDRSHIM_OPERATOR's words are "reinhard" and the operators' list, in its order; the operators'
+// own parameters are named from their keys.
+TEST(ParameterTable, OperatorWordsAndSettingsAreTheOperatorsList) {
+  EXPECT_EQ(parameter(Id::Operator).words, tonemap::operator_words());
+  EXPECT_EQ(tonemap::operator_words().rfind("reinhard reinhard02 drago03", 0), 0u);
+  EXPECT_EQ(verdict(Id::Sampling, "exact"),
+            "not one of the choices; expected halton, "
+            "downsample or random");
+  size_t count = 0;
+  std::set<std::string> table_names;
+  for (const tonemap::Parameter& p : tonemap::parameters()) table_names.insert(std::string(p.name));
+  for (const tonemap::operators::OperatorInfo& info : tonemap::operators::operator_list()) {
+    for (const tonemap::operators::OperatorParameter& p : info.parameters) {
+      const tonemap::OperatorSetting& s = tonemap::operator_settings()[count++];
+      EXPECT_EQ(s.parameter, &p);
+      EXPECT_EQ(s.op, &info);
+      EXPECT_EQ(s.option, "--" + std::string(p.key));
+      EXPECT_EQ(s.name.find('-'), std::string::npos) << s.name;
+      EXPECT_EQ(s.variable.substr(0, 8), "HDRSHIM_");
+      EXPECT_FALSE(table_names.count(s.name)) << s.name << " is a row of the table too";
+      EXPECT_EQ(tonemap::operator_setting_named(s.name), &s);
+      EXPECT_EQ(tonemap::operator_setting_named(p.key), &s);
+    }
+  }
+  EXPECT_EQ(count, tonemap::operator_settings().size());
+  const tonemap::OperatorSetting* bias = tonemap::operator_setting_named("drago03_bias");
+  ASSERT_NE(bias, nullptr);
+  EXPECT_EQ(bias->variable, "HDRSHIM_DRAGO03_BIAS");
+  EXPECT_EQ(bias->option, "--drago03-bias");
+  EXPECT_EQ(tonemap::parse_operator_value(*bias, "0.5"), 0.5);
+  EXPECT_EQ(tonemap::check_operator_value(*bias, 1.5),
+            "out of range; expected a number in [0.5, 1]");
+  EXPECT_EQ(tonemap::range_text(*bias), "[0.5, 1]");
+  EXPECT_EQ(tonemap::default_text(*bias), "0.85");
+  const tonemap::OperatorSetting* bins = tonemap::operator_setting_named("ward97_bins");
+  ASSERT_NE(bins, nullptr);
+  EXPECT_THROW(tonemap::parse_operator_value(*bins, "50.5"), ParameterError);
+  EXPECT_EQ(tonemap::check_operator_value(*bins, 50.5),
+            "not an integer; expected an integer in [2, 100000]");
+  EXPECT_EQ(tonemap::operator_setting_named("drago03"), nullptr);
+}
+
 TEST(ParameterGrammar, WhiteIsInfMaxOrPositive) {
   EXPECT_EQ(tonemap::parse_white("inf").mode, tonemap::White::Mode::Infinite);
   EXPECT_EQ(tonemap::parse_white("infinity").mode, tonemap::White::Mode::Infinite);

@@ -3,12 +3,14 @@
 // naming the variable.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <set>
 #include <sstream>
 
 #include "settings.hpp"
+#include "tonemap/operator_frame.hpp"
 #include "tonemap/parameters.hpp"
 
 namespace {
@@ -39,7 +41,11 @@ std::string describe(const Settings& s) {
       << s.adaptation.tau_down << ' ' << s.adaptation.dt_max << ' '
       << (s.fixed_dt ? std::to_string(*s.fixed_dt) : "clock") << ' '
       << static_cast<int>(s.precision) << ' ' << static_cast<int>(s.blur) << ' '
-      << s.statistics_samples << ' ' << static_cast<int>(s.input) << ' ' << s.input_scale << ' '
+      << s.statistics_samples << ' ' << s.operator_name << '|'
+      << static_cast<int>(s.sampling.strategy) << ' ' << s.sampling.samples << ' '
+      << s.sampling.refresh << ' ' << s.segments << ' ';
+  for (const auto& [key, value] : s.operator_values) out << key << '=' << value << ',';
+  out << ' ' << static_cast<int>(s.input) << ' ' << s.input_scale << ' '
       << static_cast<int>(s.gamma_ramp) << ' ' << s.toggle_key << '|' << s.cycle_key << ' '
       << s.dither << ' ' << s.capture_dir << '|' << s.capture_frames.contains(0)
       << s.capture_frames.contains(1) << s.capture_frames.contains(1LL << 50) << ' ' << s.stats_path
@@ -77,6 +83,27 @@ TEST(Settings, NoVariablesAreTheDefaults) {
   EXPECT_EQ(s.fault, hdrshim::Fault::Off);
   EXPECT_EQ(s.min_width, 0);
   EXPECT_EQ(s.min_height, 0);
+  EXPECT_EQ(s.operator_name, "");  // "reinhard"
+  EXPECT_EQ(tonemap::parameter(tonemap::ParameterId::Operator).default_text, "reinhard");
+  const tonemap::sampling::SamplingParams sampling;
+  EXPECT_EQ(s.sampling.strategy, sampling.strategy);
+  EXPECT_EQ(tonemap::sampling::strategy_name(s.sampling.strategy),
+            tonemap::parameter(tonemap::ParameterId::Sampling).default_text);
+  EXPECT_EQ(s.sampling.samples, sampling.samples);
+  EXPECT_EQ(s.sampling.samples,
+            tonemap::parse_integer(tonemap::ParameterId::Samples,
+                                   tonemap::parameter(tonemap::ParameterId::Samples).default_text));
+  EXPECT_EQ(s.sampling.refresh, sampling.refresh);
+  EXPECT_EQ(
+      s.sampling.refresh,
+      tonemap::parse_number(tonemap::ParameterId::SampleRefresh,
+                            tonemap::parameter(tonemap::ParameterId::SampleRefresh).default_text));
+  EXPECT_EQ(s.segments, tonemap::gpu::SampledOperator{}.segments);
+  EXPECT_EQ(s.segments, tonemap::OperatorFrameOptions{}.segments);
+  EXPECT_EQ(s.segments, tonemap::parse_integer(
+                            tonemap::ParameterId::Segments,
+                            tonemap::parameter(tonemap::ParameterId::Segments).default_text));
+  EXPECT_TRUE(s.operator_values.empty());  // each operator's own default
 }
 
 // Good values of every variable, each alone.
@@ -113,6 +140,20 @@ TEST(Settings, EveryVariableTakesItsValues) {
        [](S s) { return s.blur == tonemap::gpu::BlurMethod::Multiscale; }},
       {"HDRSHIM_STATISTICS", "all", [](S s) { return s.statistics_samples == 0; }},
       {"HDRSHIM_STATISTICS", "4", [](S s) { return s.statistics_samples == 2; }},
+      {"HDRSHIM_OPERATOR", "drago03", [](S s) { return s.operator_name == "drago03"; }},
+      {"HDRSHIM_OPERATOR", "pattanaik00", [](S s) { return s.operator_name == "pattanaik00"; }},
+      {"HDRSHIM_SAMPLING", "random",
+       [](S s) { return s.sampling.strategy == tonemap::sampling::Strategy::Random; }},
+      {"HDRSHIM_SAMPLING", "downsample",
+       [](S s) { return s.sampling.strategy == tonemap::sampling::Strategy::Downsample; }},
+      {"HDRSHIM_SAMPLES", "256", [](S s) { return s.sampling.samples == 256; }},
+      {"HDRSHIM_SAMPLES", "65536", [](S s) { return s.sampling.samples == 65536; }},
+      {"HDRSHIM_SEGMENTS", "4096", [](S s) { return s.segments == 4096; }},
+      {"HDRSHIM_SEGMENTS", "1", [](S s) { return s.segments == 1; }},
+      {"HDRSHIM_SAMPLE_REFRESH", "1", [](S s) { return s.sampling.refresh == 1; }},
+      {"HDRSHIM_DRAGO03_BIAS", "0.7",
+       [](S s) { return s.operator_values.at("drago03-bias") == 0.7; }},
+      {"HDRSHIM_WARD97_BINS", "50", [](S s) { return s.operator_values.at("ward97-bins") == 50; }},
       {"HDRSHIM_INPUT", "srgb", [](S s) { return s.input == hdrshim::InputEncoding::Srgb; }},
       {"HDRSHIM_INPUT", "linear", [](S s) { return s.input == hdrshim::InputEncoding::Linear; }},
       {"HDRSHIM_INPUT_SCALE", "250", [](S s) { return s.input_scale == 250; }},
@@ -199,6 +240,16 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_GAMMA_RAMP", "screen"},
       {"HDRSHIM_TOGGLE_KEY", ""},
       {"HDRSHIM_CYCLE_KEY", ""},
+      {"HDRSHIM_OPERATOR", "Drago03"},
+      {"HDRSHIM_OPERATOR", "reinhard "},
+      {"HDRSHIM_SAMPLING", "exact"},  // hdrtm's alone: the shim has no pixels but samples
+      {"HDRSHIM_SAMPLES", "255"},
+      {"HDRSHIM_SAMPLES", "65537"},
+      {"HDRSHIM_SAMPLES", "1e4"},
+      {"HDRSHIM_SEGMENTS", "0"},
+      {"HDRSHIM_SEGMENTS", "4097"},
+      {"HDRSHIM_SAMPLE_REFRESH", "0"},
+      {"HDRSHIM_SAMPLE_REFRESH", "1.5"},
   };
   std::set<std::string> covered;
   for (const auto& [variable, value] : cases) {
@@ -227,6 +278,50 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
         << p.warnings[0];
     EXPECT_EQ(describe(p.settings), kDefaults) << row.variable;
   }
+}
+
+// The operators' own parameters, one variable each (made from operators::operator_list()):
+// a good value lands under its key, a bad one keeps the operator's default with one warning
+// in the words of the others.
+TEST(Settings, EveryOperatorParameterIsAVariable) {
+  size_t count = 0;
+  for (const tonemap::operators::OperatorInfo& info : tonemap::operators::operator_list()) {
+    for (const tonemap::operators::OperatorParameter& p : info.parameters) {
+      ++count;
+      std::string variable = "HDRSHIM_";
+      for (char c : p.key) variable += c == '-' ? '_' : static_cast<char>(std::toupper(c));
+      // The bounds' upper end when it is in them and finite, else just inside the lower one.
+      const double good = std::isfinite(p.bounds.hi) && !p.bounds.hi_open ? p.bounds.hi
+                          : p.integer                                     ? p.bounds.lo + 1
+                                                                          : p.bounds.lo + 0.5;
+      const Parsed ok = parse({{variable, tonemap::shortest(good)}});
+      EXPECT_TRUE(ok.warnings.empty()) << variable << ": " << ok.warnings[0];
+      ASSERT_EQ(ok.settings.operator_values.count(std::string(p.key)), 1u) << variable;
+      EXPECT_EQ(ok.settings.operator_values.at(std::string(p.key)), good) << variable;
+      const std::string bad =
+          std::isfinite(p.bounds.hi) ? tonemap::shortest(p.bounds.hi * 2 + 1) : "-1";
+      for (const std::string& value : {bad, std::string("nan"), std::string("")}) {
+        const Parsed refused = parse({{variable, value}});
+        ASSERT_EQ(refused.warnings.size(), 1u) << variable << "=" << value;
+        const std::string expected_end = "); using the default " + tonemap::shortest(p.fallback);
+        EXPECT_EQ(
+            refused.warnings[0].rfind(variable + "=" + tonemap::quoted(value) + " is invalid (", 0),
+            0u)
+            << refused.warnings[0];
+        EXPECT_NE(refused.warnings[0].find(expected_end), std::string::npos) << refused.warnings[0];
+        EXPECT_EQ(describe(refused.settings), kDefaults) << variable << "=" << value;
+      }
+      if (p.integer) {
+        const Parsed fraction = parse({{variable, tonemap::shortest(p.bounds.lo + 1.5)}});
+        ASSERT_EQ(fraction.warnings.size(), 1u) << variable;
+        EXPECT_NE(fraction.warnings[0].find("(not an integer; expected an integer "),
+                  std::string::npos)
+            << fraction.warnings[0];
+      }
+    }
+  }
+  EXPECT_EQ(count, tonemap::operator_settings().size());
+  EXPECT_GE(count, 10u);  // drago03, reinhard05, ward97, tumblin99, pattanaik00 have some
 }
 
 // A bad frame set falls back to the cheap choice, frame 0 alone, not to capturing every frame.

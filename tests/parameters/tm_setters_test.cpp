@@ -51,4 +51,56 @@ TEST(TmSetters, RangesAndMessagesAreTheTables) {
   EXPECT_TRUE(tonemap::check(Id::Key, "inf"));
 }
 
+// The operator and its sampled path: the table's words and ranges; an operator's own parameter
+// by its key, in its range. Nothing changes on a refused value.
+TEST(TmSetters, OperatorSamplingAndTheOperatorsParameters) {
+  EXPECT_STREQ(tmGetOperator(), "reinhard");
+  EXPECT_EQ(tmSetOperator("drago03"), TM_OK);
+  EXPECT_STREQ(tmGetOperator(), "drago03");
+  EXPECT_EQ(tmSetOperator("Drago03"), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetErrorMessage(),
+               ("tmSetOperator: operator: 'Drago03' is invalid (not one of the choices; expected " +
+                tonemap::expected(tonemap::parameter(Id::Operator)) + ")")
+                   .c_str());
+  EXPECT_EQ(tmSetOperator(nullptr), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetOperator(), "drago03");
+  EXPECT_EQ(tmSetSampling("random"), TM_OK);
+  EXPECT_EQ(tmSetSampling("exact"), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetErrorMessage(),
+               "tmSetSampling: sampling: 'exact' is invalid (not one of the choices; expected "
+               "halton, downsample or random)");
+  EXPECT_EQ(tmSetSamples(256), TM_OK);
+  EXPECT_EQ(tmSetSamples(255), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetErrorMessage(),
+               "tmSetSamples: samples: out of range; expected an integer from 256 to 65536");
+  EXPECT_EQ(tmSetSamples(65537), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmSetSegments(4096), TM_OK);
+  EXPECT_EQ(tmSetSegments(0), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmSetSampleRefresh(1), TM_OK);
+  EXPECT_EQ(tmSetSampleRefresh(0), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetErrorMessage(),
+               "tmSetSampleRefresh: sample_refresh: out of range; expected a number in (0, 1]");
+  EXPECT_EQ(tmSetSampleRefresh(NAN), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmSetOperatorParameter("drago03-bias", 0.7), TM_OK);
+  EXPECT_EQ(tmSetOperatorParameter("drago03-bias", 1.5), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetErrorMessage(),
+               "tmSetOperatorParameter: drago03-bias: out of range; expected a number in [0.5, "
+               "1]");
+  // Another operator's parameter is kept for when that operator is chosen.
+  EXPECT_EQ(tmSetOperatorParameter("ward97-bins", 50), TM_OK);
+  EXPECT_EQ(tmSetOperatorParameter("ward97-bins", 50.5), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetErrorMessage(),
+               "tmSetOperatorParameter: ward97-bins: not an integer; expected an integer in [2, "
+               "100000]");
+  EXPECT_EQ(tmSetOperatorParameter("drago03_bias", 0.7), TM_ERROR_INVALID_VALUE);
+  EXPECT_STREQ(tmGetErrorMessage(),
+               "tmSetOperatorParameter: 'drago03_bias' is no operator's parameter "
+               "(docs/parameters.md: drago03-bias, ...)");
+  EXPECT_EQ(tmSetOperatorParameter(nullptr, 1), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmSetOperator("ward97"), TM_OK);
+  EXPECT_EQ(tmSetOperator("reinhard"), TM_OK);
+  EXPECT_STREQ(tmGetOperator(), "reinhard");
+  EXPECT_STREQ(tmGetErrorMessage(), "");
+}
+
 }  // namespace

@@ -27,6 +27,7 @@ struct Instance {
   bool enabled = false;
   GLint saved_draw = 0, saved_read = 0, saved_viewport[4] = {};
   bool adapted = false;
+  unsigned long long operator_generation = ~0ull;  // of the operator the pipeline has
 
   ~Instance() {
     if (!gl.DeleteFramebuffers) return;
@@ -42,7 +43,26 @@ struct Settings {
   tonemap::ToneMapParams params;
   tonemap::AdaptationParams adaptation;
   bool fp32 = false;
+  // tmSetOperator and its sampled path; `values` holds every operator's parameters given,
+  // the chosen one reads its own.
+  std::string operator_name = "reinhard";
+  tonemap::sampling::SamplingParams sampling;
+  int segments = 32;
+  tonemap::operators::OperatorValues values;
+  // Changes with each change of the above: the pipeline restarts its samples only then.
+  unsigned long long operator_generation = 0;
 };
+
+// The operator `s` asks for, as the pipeline takes it ("" for Reinhard's).
+tonemap::gpu::SampledOperator sampled_operator(const Settings& s) {
+  tonemap::gpu::SampledOperator op;
+  if (s.operator_name == "reinhard") return op;
+  op.name = s.operator_name;
+  op.values = tonemap::operator_values_for(op.name, s.values);
+  op.sampling = s.sampling;
+  op.segments = s.segments;
+  return op;
+}
 
 thread_local std::unique_ptr<Instance> instance;
 thread_local Settings settings;
@@ -84,6 +104,10 @@ TMstatus change(F&& f) {
     f(next);
     next.params.validate();
     next.adaptation.validate();
+    if (const auto op = sampled_operator(next); !op.name.empty()) {
+      op.validate();
+      tonemap::operators::make_operator(op.name, op.values, next.params);
+    }
     settings = next;
     return TM_OK;
   });
@@ -107,6 +131,30 @@ TMstatus invalid(tonemap::ParameterId id, const std::string& problem) {
   const tonemap::Parameter& p = tonemap::parameter(id);
   return fail(TM_ERROR_INVALID_VALUE,
               std::string(p.setter) + ": " + std::string(p.name) + ": " + problem);
+}
+
+// A change of the operator or its sampled path.
+template <typename F>
+TMstatus change_operator(F&& f) {
+  return change([&](Settings& s) {
+    f(s);
+    ++s.operator_generation;
+  });
+}
+
+TMstatus set_integer(tonemap::ParameterId id, int value, int& (*field)(Settings&)) {
+  if (const auto problem = tonemap::check_integer(id, value)) return invalid(id, *problem);
+  return change_operator([&](Settings& s) { field(s) = value; });
+}
+
+// A word of the table's row, from C.
+TMstatus set_word(tonemap::ParameterId id, const char* word,
+                  void (*apply)(Settings&, const std::string&)) {
+  if (!word)
+    return invalid(id, "a null pointer; expected " + tonemap::expected(tonemap::parameter(id)));
+  if (const auto problem = tonemap::check(id, word))
+    return invalid(id, tonemap::quoted(word) + " is invalid (" + *problem + ")");
+  return change_operator([&](Settings& s) { apply(s, word); });
 }
 
 TMstatus set_number(tonemap::ParameterId id, double value, double tonemap::ToneMapParams::*field) {
@@ -210,6 +258,10 @@ TMstatus tmCompress(double dt) {
     in.pipeline->set_parameters(
         settings.params, settings.adaptation,
         settings.fp32 ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16);
+    if (in.operator_generation != settings.operator_generation) {
+      in.pipeline->set_operator(sampled_operator(settings));
+      in.operator_generation = settings.operator_generation;
+    }
     in.pipeline->process_texture(in.color, in.width, in.height, dt, !in.adapted,
                                  in.result_framebuffer, tonemap::gpu::Encoding::Srgb);
     in.adapted = true;
@@ -279,6 +331,46 @@ TMstatus tmSetWhite(double white) {
 }
 TMstatus tmSetPrecision(int fp32) {
   return change([&](Settings& s) { s.fp32 = fp32 != 0; });
+}
+TMstatus tmSetOperator(const char* name) {
+  return set_word(tonemap::ParameterId::Operator, name,
+                  [](Settings& s, const std::string& word) { s.operator_name = word; });
+}
+TMstatus tmSetSampling(const char* strategy) {
+  return set_word(tonemap::ParameterId::Sampling, strategy,
+                  [](Settings& s, const std::string& word) {
+                    s.sampling.strategy = tonemap::sampling::strategy_named(word);
+                  });
+}
+TMstatus tmSetSamples(int samples) {
+  return set_integer(tonemap::ParameterId::Samples, samples,
+                     [](Settings& s) -> int& { return s.sampling.samples; });
+}
+TMstatus tmSetSegments(int segments) {
+  return set_integer(tonemap::ParameterId::Segments, segments,
+                     [](Settings& s) -> int& { return s.segments; });
+}
+TMstatus tmSetSampleRefresh(double refresh) {
+  const auto id = tonemap::ParameterId::SampleRefresh;
+  if (const auto problem = tonemap::check_number(id, refresh)) return invalid(id, *problem);
+  return change_operator([&](Settings& s) { s.sampling.refresh = refresh; });
+}
+TMstatus tmSetOperatorParameter(const char* key, double value) {
+  const tonemap::OperatorSetting* setting = key ? tonemap::operator_setting_named(key) : nullptr;
+  if (!setting || setting->parameter->key != key) {
+    return fail(TM_ERROR_INVALID_VALUE,
+                std::string("tmSetOperatorParameter: ") +
+                    (key ? tonemap::quoted(key) : std::string("a null pointer")) +
+                    " is no operator's parameter (docs/parameters.md: drago03-bias, ...)");
+  }
+  if (const auto problem = tonemap::check_operator_value(*setting, value)) {
+    return fail(TM_ERROR_INVALID_VALUE,
+                "tmSetOperatorParameter: " + std::string(key) + ": " + *problem);
+  }
+  return change_operator([&](Settings& s) { s.values[std::string(key)] = value; });
+}
+const char* tmGetOperator(void) {
+  return settings.operator_name.c_str();
 }
 double tmGetKey(void) {
   return settings.params.key;

@@ -1,6 +1,11 @@
 #include "tonemap/parameters.hpp"
 
+#include "tonemap/curve.hpp"
+#include "tonemap/sampling.hpp"
+
 #include <array>
+#include <cctype>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -168,6 +173,61 @@ constexpr std::array kTable = {
               .doc = "pixels of each 8x8 block the frame's log-average is taken from: all 64, or "
                      "1 or 4 jittered from frame to frame (white max and zones auto read all; "
                      "gpu.md)"},
+    Parameter{.id = Id::Operator,
+              .name = "operator",
+              .variable = "HDRSHIM_OPERATOR",
+              .launcher = "--operator",
+              .setter = "tmSetOperator",
+              .type = Type::Word,
+              // operator_words(): a test checks that these are "reinhard" and operator_list().
+              .words = "reinhard reinhard02 drago03 reinhard05 ward97 tumblin99 pattanaik00",
+              .default_text = "reinhard",
+              .doc = "the tone-mapping operator: reinhard, Reinhard's global or local operator "
+                     "as above; or a global operator through the sampled path of Artusi et al. "
+                     "2003, its curve fitted to samples of the frame before (operators.md); "
+                     "hdrtm map's --operator"},
+    Parameter{.id = Id::Sampling,
+              .name = "sampling",
+              .variable = "HDRSHIM_SAMPLING",
+              .launcher = "--sampling",
+              .setter = "tmSetSampling",
+              .type = Type::Word,
+              .words = "halton downsample random",
+              .default_text = "halton",
+              .doc = "with an operator other than reinhard: how its samples are taken (Halton "
+                     "points, box-filtered cells, jittered filtered points; operators.md, "
+                     "\"Sampling\"); hdrtm map's --sampling, which also takes exact"},
+    Parameter{.id = Id::Samples,
+              .name = "samples",
+              .variable = "HDRSHIM_SAMPLES",
+              .launcher = "--samples",
+              .setter = "tmSetSamples",
+              .type = Type::Integer,
+              .bounds = {sampling::kMinSamples, sampling::kMaxSamples},
+              .default_text = "16384",
+              .doc = "with an operator other than reinhard: samples N of each frame the "
+                     "operator reads; hdrtm map's --samples"},
+    Parameter{.id = Id::Segments,
+              .name = "segments",
+              .variable = "HDRSHIM_SEGMENTS",
+              .launcher = "--segments",
+              .setter = "tmSetSegments",
+              .type = Type::Integer,
+              .bounds = {1, kMaxSegments},
+              .default_text = "32",
+              .doc = "with an operator other than reinhard: segments of its curve, fitted "
+                     "piecewise linearly in log luminance; hdrtm map's --segments"},
+    Parameter{.id = Id::SampleRefresh,
+              .name = "sample_refresh",
+              .variable = "HDRSHIM_SAMPLE_REFRESH",
+              .launcher = "--sample-refresh",
+              .setter = "tmSetSampleRefresh",
+              .type = Type::Number,
+              .bounds = {0, 1, true, false},
+              .default_text = "0.125",
+              .doc = "with an operator other than reinhard: the fraction of the samples drawn "
+                     "anew each frame, the rest kept from earlier frames; hdrtm map's "
+                     "--sample-refresh"},
     Parameter{.id = Id::Enabled,
               .name = "enabled",
               .variable = "HDRSHIM",
@@ -376,6 +436,8 @@ std::string_view type_name(ParameterType type) {
   switch (type) {
     case Type::Number:
       return "number";
+    case Type::Integer:
+      return "integer";
     case Type::Seconds:
       return "seconds";
     case Type::Zones:
@@ -406,6 +468,8 @@ std::string expected(const Parameter& p) {
   switch (p.type) {
     case Type::Number:
       return "a number " + p.bounds.text();
+    case Type::Integer:
+      return "an integer from " + shortest(p.bounds.lo) + " to " + shortest(p.bounds.hi);
     case Type::Seconds:
       return "seconds " + p.bounds.text();
     case Type::Zones:
@@ -442,6 +506,8 @@ std::string range_text(const Parameter& p) {
       if (text.rfind(">=", 0) == 0) text = "≥" + text.substr(2);
       return text;
     }
+    case Type::Integer:
+      return shortest(p.bounds.lo) + ".." + shortest(p.bounds.hi);
     case Type::Zones:
       return "0.." + std::to_string(kMaxZones) + ", auto";
     case Type::White:
@@ -477,6 +543,9 @@ std::optional<std::string> check(ParameterId id, std::string_view text) {
       case Type::Number:
       case Type::Seconds:
         parse_number(id, text);
+        break;
+      case Type::Integer:
+        parse_integer(id, text);
         break;
       case Type::Zones:
         parse_zones(text);
@@ -518,6 +587,12 @@ std::optional<std::string> check(ParameterId id, std::string_view text) {
 double parse_number(ParameterId id, std::string_view text) {
   const Parameter& p = of_type(id, {Type::Number, Type::Seconds});
   return parse_number(text, p.bounds, expected(p));
+}
+
+int parse_integer(ParameterId id, std::string_view text) {
+  const Parameter& p = of_type(id, {Type::Integer});
+  return static_cast<int>(tonemap::parse_integer(text, static_cast<long long>(p.bounds.lo),
+                                                 static_cast<long long>(p.bounds.hi), expected(p)));
 }
 
 ZoneCount parse_zones(std::string_view text) {
@@ -614,6 +689,89 @@ std::optional<std::string> check_white(const White& white) {
   const std::string problem = number_problem(white.value, kPositive);
   if (problem.empty()) return std::nullopt;
   return problem + "; expected " + expected(parameter(Id::White));
+}
+
+std::optional<std::string> check_integer(ParameterId id, long long value) {
+  const Parameter& p = of_type(id, {Type::Integer});
+  if (value >= p.bounds.lo && value <= p.bounds.hi) return std::nullopt;
+  return "out of range; expected " + expected(p);
+}
+
+namespace {
+
+std::vector<OperatorSetting> make_operator_settings() {
+  std::vector<OperatorSetting> settings;
+  for (const operators::OperatorInfo& info : operators::operator_list()) {
+    for (const operators::OperatorParameter& p : info.parameters) {
+      OperatorSetting s{&info, &p, std::string(p.key), "HDRSHIM_", "--" + std::string(p.key)};
+      for (char& c : s.name) c = c == '-' ? '_' : c;
+      for (char c : s.name) s.variable += static_cast<char>(std::toupper(c));
+      settings.push_back(std::move(s));
+    }
+  }
+  return settings;
+}
+
+}  // namespace
+
+std::span<const OperatorSetting> operator_settings() {
+  static const std::vector<OperatorSetting> settings = make_operator_settings();
+  return settings;
+}
+
+const OperatorSetting* operator_setting_named(std::string_view name_or_key) {
+  for (const OperatorSetting& s : operator_settings()) {
+    if (s.name == name_or_key || s.parameter->key == name_or_key) return &s;
+  }
+  return nullptr;
+}
+
+std::string expected(const OperatorSetting& s) {
+  return std::string(s.parameter->integer ? "an integer " : "a number ") +
+         s.parameter->bounds.text();
+}
+
+std::string range_text(const OperatorSetting& s) {
+  std::string text = s.parameter->bounds.text();
+  if (text.rfind("in ", 0) == 0) text = text.substr(3);
+  if (text.rfind(">=", 0) == 0) text = "≥" + text.substr(2);
+  return text;
+}
+
+std::string default_text(const OperatorSetting& s) {
+  return shortest(s.parameter->fallback);
+}
+
+double parse_operator_value(const OperatorSetting& s, std::string_view text) {
+  const double value = parse_number(text, s.parameter->bounds, expected(s));
+  if (s.parameter->integer && value != std::floor(value))
+    throw ParameterError("not an integer; expected " + expected(s));
+  return value;
+}
+
+std::optional<std::string> check_operator_value(const OperatorSetting& s, double value) {
+  const std::string problem = number_problem(value, s.parameter->bounds);
+  if (!problem.empty()) return problem + "; expected " + expected(s);
+  if (s.parameter->integer && value != std::floor(value))
+    return "not an integer; expected " + expected(s);
+  return std::nullopt;
+}
+
+operators::OperatorValues operator_values_for(std::string_view name,
+                                              const operators::OperatorValues& all) {
+  operators::OperatorValues values;
+  for (const operators::OperatorParameter& p : operators::operator_info(name).parameters) {
+    if (const auto found = all.find(p.key); found != all.end())
+      values[std::string(p.key)] = found->second;
+  }
+  return values;
+}
+
+std::string operator_words() {
+  std::string words = "reinhard";
+  for (const operators::OperatorInfo& info : operators::operator_list())
+    words += " " + std::string(info.name);
+  return words;
 }
 
 }  // namespace tonemap

@@ -94,6 +94,18 @@ int main(int argc, char** argv) {
         ->type_name(hdrtm::value_name(p))
         ->check(hdrtm::parameter_check(p.id));
   }
+  // And every operator's own parameters (--drago03-bias), from the operators' list.
+  for (const tonemap::OperatorSetting& s : tonemap::operator_settings()) {
+    const std::string variable = s.variable;
+    app.add_option_function<std::string>(
+           s.option, [&env, variable](const std::string& v) { env[variable] = v; },
+           std::string(s.parameter->doc) + " (--operator " + std::string(s.op->name) + "; " +
+               tonemap::range_text(s) + "; default " + tonemap::default_text(s) + ") (" + variable +
+               ")")
+        ->type_name(s.parameter->integer ? "INTEGER" : "NUMBER")
+        ->check(hdrtm::check_with(
+            [&s](const std::string& text) { tonemap::parse_operator_value(s, text); }));
+  }
   std::string library = default_library();
   app.add_option("--library", library, "The shim to preload (HDRSHIM_LIBRARY)")
       ->check(hdrtm::non_empty_path())

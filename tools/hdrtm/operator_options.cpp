@@ -1,8 +1,7 @@
 #include "operator_options.hpp"
 
-#include <cmath>
-
 #include "commands.hpp"
+#include "tonemap/parameters.hpp"
 #include "validators.hpp"
 
 namespace hdrtm {
@@ -41,25 +40,19 @@ void add_operator_options(CLI::App& cmd, OperatorOptions& o, bool with_name) {
   add_integer_option(cmd, "--sample-filter", s.filter_radius, 0, 16,
                      "With --operator --sampling random: the box filter's radius r, (2r+1)^2 "
                      "pixels");
-  for (const ops::OperatorInfo& info : ops::operator_list()) {
-    for (const ops::OperatorParameter& p : info.parameters) {
-      const std::string key(p.key);
-      const std::string expected =
-          std::string(p.integer ? "an integer " : "a number ") + p.bounds.text();
-      const auto parse = [p, expected](const std::string& text) {
-        const double v = tonemap::parse_number(text, p.bounds, expected);
-        if (p.integer && v != std::floor(v)) {
-          throw tonemap::ParameterError("not an integer; expected " + expected);
-        }
-        return v;
-      };
-      cmd.add_option_function<std::string>(
-             "--" + key, [&o, key, parse](const std::string& text) { o.values[key] = parse(text); },
-             std::string(p.doc) + " (--operator " + std::string(info.name) + "; " +
-                 p.bounds.text() + "; default " + tonemap::shortest(p.fallback) + ")")
-          ->check(check_with(parse))
-          ->type_name(p.integer ? "INTEGER" : "NUMBER");
-    }
+  // Each operator's parameters, under the names the shim's settings give them too.
+  for (const tonemap::OperatorSetting& setting : tonemap::operator_settings()) {
+    const tonemap::OperatorSetting* s = &setting;
+    const std::string key(s->parameter->key);
+    const auto parse = [s](const std::string& text) {
+      return tonemap::parse_operator_value(*s, text);
+    };
+    cmd.add_option_function<std::string>(
+           s->option, [&o, key, parse](const std::string& text) { o.values[key] = parse(text); },
+           std::string(s->parameter->doc) + " (--operator " + std::string(s->op->name) + "; " +
+               s->parameter->bounds.text() + "; default " + tonemap::default_text(*s) + ")")
+        ->check(check_with(parse))
+        ->type_name(s->parameter->integer ? "INTEGER" : "NUMBER");
   }
 }
 

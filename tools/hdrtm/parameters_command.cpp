@@ -16,6 +16,11 @@ std::string code(std::string_view text) {
   return text.empty() ? "—" : "`" + std::string(text) + "`";
 }
 
+// An operator's parameter's meaning, and whose it is.
+std::string operator_doc(const tonemap::OperatorSetting& s) {
+  return std::string(s.parameter->doc) + " (operator " + std::string(s.op->name) + ")";
+}
+
 int run_parameters() {
   std::cout
       << "| name | variable | launcher | hdrtm | setter | type | range | default | meaning |\n"
@@ -30,6 +35,13 @@ int run_parameters() {
     std::cout << "| " << p.name << " | " << code(p.variable) << " | " << launcher << " | "
               << code(p.hdrtm) << " | " << code(p.setter) << " | " << tonemap::type_name(p.type)
               << " | " << tonemap::range_text(p) << " | " << defaults << " | " << p.doc << " |\n";
+  }
+  // The operators' own parameters, from operators::operator_list().
+  for (const tonemap::OperatorSetting& s : tonemap::operator_settings()) {
+    std::cout << "| " << s.name << " | " << code(s.variable) << " | " << code(s.option) << " | "
+              << code(s.option) << " | `tmSetOperatorParameter` | "
+              << (s.parameter->integer ? "integer" : "number") << " | " << tonemap::range_text(s)
+              << " | " << code(tonemap::default_text(s)) << " | " << operator_doc(s) << " |\n";
   }
   return 0;
 }
@@ -49,6 +61,12 @@ int run_config() {
       std::cout << "# unset: " << p.default_text << "\n#" << p.name << "=\n";
     else
       std::cout << "#" << p.name << "=" << p.default_text << "\n";
+  }
+  for (const tonemap::OperatorSetting& s : tonemap::operator_settings()) {
+    std::cout << "\n# " << operator_doc(s) << "\n# "
+              << (s.parameter->integer ? "integer" : "number") << ", " << tonemap::range_text(s)
+              << "; the variable " << s.variable << "\n#" << s.name << "="
+              << tonemap::default_text(s) << "\n";
   }
   return 0;
 }

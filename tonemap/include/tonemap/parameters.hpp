@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tonemap/frame_set.hpp"
+#include "tonemap/operators.hpp"
 #include "tonemap/params.hpp"
 #include "tonemap/text_values.hpp"
 
@@ -33,6 +34,11 @@ enum class ParameterId {
   Precision,
   Blur,
   Statistics,
+  Operator,
+  Sampling,
+  Samples,
+  Segments,
+  SampleRefresh,
   Enabled,
   Input,
   InputScale,
@@ -53,6 +59,7 @@ enum class ParameterId {
 
 enum class ParameterType {
   Number,    // a real number within `bounds`
+  Integer,   // a decimal integer within `bounds`
   Seconds,   // the same, in seconds
   Zones,     // 0..8 or auto
   White,     // inf, max or a number > 0
@@ -101,6 +108,7 @@ std::optional<std::string> check(ParameterId id, std::string_view text);
 
 // The parsers, one per type; each throws ParameterError for a value `check` refuses.
 double parse_number(ParameterId id, std::string_view text);  // Number, Seconds
+int parse_integer(ParameterId id, std::string_view text);    // Integer
 struct ZoneCount {
   int zones = 0;
   bool automatic = false;  // "auto": zones = kMaxZones
@@ -125,5 +133,41 @@ LogSetting parse_log(std::string_view text);
 std::optional<std::string> check_number(ParameterId id, double value);
 std::optional<std::string> check_zones(int zones, bool automatic);
 std::optional<std::string> check_white(const White& white);
+std::optional<std::string> check_integer(ParameterId id, long long value);
+
+// The global operators' own parameters (operators::operator_list(), "drago03-bias") as the
+// front ends name them, made from the operators' list rather than written out a second time:
+// the shim's variable HDRSHIM_DRAGO03_BIAS, the config files' key drago03_bias, the
+// launcher's and hdrtm's option --drago03-bias, the setter tmSetOperatorParameter.
+struct OperatorSetting {
+  const operators::OperatorInfo* op = nullptr;
+  const operators::OperatorParameter* parameter = nullptr;
+  std::string name;      // "drago03_bias"
+  std::string variable;  // "HDRSHIM_DRAGO03_BIAS"
+  std::string option;    // "--drago03-bias"
+};
+// Every operator's parameters, in operator_list()'s order.
+std::span<const OperatorSetting> operator_settings();
+// The setting of that config name ("drago03_bias") or key ("drago03-bias"); nullptr if none.
+const OperatorSetting* operator_setting_named(std::string_view name_or_key);
+// "an integer in [1, 10]", "a number > 0".
+std::string expected(const OperatorSetting& s);
+// "[1, 10]", "> 0", as range_text.
+std::string range_text(const OperatorSetting& s);
+// The default as the docs show it ("0.85").
+std::string default_text(const OperatorSetting& s);
+// The value of `text`; throws ParameterError (what is wrong; expected ...) as the table's
+// parsers do.
+double parse_operator_value(const OperatorSetting& s, std::string_view text);
+// The same for a value given as a number (tmSetOperatorParameter): nothing, or the message.
+std::optional<std::string> check_operator_value(const OperatorSetting& s, double value);
+// Of `all` (values given for any operator, by key), those that are parameters of the
+// operator `name` (which operators::make_operator takes); throws ParameterError for no such
+// operator.
+operators::OperatorValues operator_values_for(std::string_view name,
+                                              const operators::OperatorValues& all);
+// The words of HDRSHIM_OPERATOR: "reinhard" (Reinhard's operator as before) and every name of
+// operator_list(), separated by spaces.
+std::string operator_words();
 
 }  // namespace tonemap

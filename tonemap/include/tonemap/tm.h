@@ -64,6 +64,20 @@ TMstatus tmSetSaturation(double saturation);
 TMstatus tmSetTau(double tau_up, double tau_down);
 TMstatus tmSetWhite(double white); /* scaled luminance; 0 = infinite (Eq. 3), < 0 = max */
 TMstatus tmSetPrecision(int fp32); /* 0: fp16 (default), 1: fp32 */
+/* The operator from the next tmCompress (docs/operators.md): "reinhard" (the default),
+ * Reinhard's global or local operator set by the calls above; or a global operator of the
+ * parameter table's list ("drago03", "ward97", ...) through the sampled path of Artusi et
+ * al. 2003: its curve fitted to samples of the frame before, read back without a stall. */
+TMstatus tmSetOperator(const char* name);
+TMstatus tmSetSampling(const char* strategy); /* "halton" (default), "downsample", "random" */
+TMstatus tmSetSamples(int samples);           /* 256..65536, default 16384 */
+TMstatus tmSetSegments(int segments);         /* of the fitted curve, 1..4096, default 32 */
+TMstatus tmSetSampleRefresh(double refresh);  /* drawn anew each frame, (0, 1], 0.125 */
+/* One of an operator's own parameters by its key ("drago03-bias"; docs/parameters.md);
+ * kept for when that operator is chosen. */
+TMstatus tmSetOperatorParameter(const char* key, double value);
+/* The operator's name ("reinhard" for Reinhard's), valid until the next tmSetOperator. */
+const char* tmGetOperator(void);
 double tmGetKey(void);
 int tmGetZones(void); /* TM_ZONES_AUTO for auto */
 double tmGetEpsilon(void);
