@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 
 #include "frame_output.hpp"
 #include "gamma_ramp.hpp"
@@ -13,6 +14,7 @@
 #include "real.hpp"
 #include "scissor_off.hpp"
 #include "settings.hpp"
+#include "tonemap/parameters.hpp"
 
 namespace hdrshim {
 
@@ -155,11 +157,41 @@ tonemap::ToneMapParams scaled_params(const Settings& s) {
   return params;
 }
 
-// The pipeline's parameters from the settings, at its creation and after each reload.
+// HDRSHIM_OPERATOR and its sampled path as the pipeline takes them: the chosen operator's
+// own values of all the operators' (the others' would be refused as not its parameters).
+tonemap::gpu::SampledOperator sampled_operator(const Settings& s) {
+  tonemap::gpu::SampledOperator op;
+  op.name = s.operator_name;
+  if (op.name.empty()) return op;
+  op.values = tonemap::operator_values_for(op.name, s.operator_values);
+  op.sampling = s.sampling;
+  op.segments = s.segments;
+  op.input_scale = s.input_scale;
+  return op;
+}
+
+// The pipeline's parameters from the settings, at its creation and after each reload. An
+// operator the pipeline refuses (values each valid alone that it cannot take together) leaves
+// Reinhard's operator, with one warning: the program runs on.
 void configure_pipeline(ContextRecord& c, const Settings& s) {
   c.settings_generation = settings_generation();
   c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
   c.pipeline->set_statistics_sampling(s.statistics_samples);
+  try {
+    c.pipeline->set_operator(sampled_operator(s));
+  } catch (const std::invalid_argument& e) {
+    log_once(
+        LogLevel::Warn, "operator " + s.operator_name,
+        "HDRSHIM_OPERATOR=" + s.operator_name + " is refused (" + e.what() + "); using reinhard");
+    c.pipeline->set_operator({});
+  }
+}
+
+// What a context tone-maps with, for the log.
+std::string operator_label(const Settings& s) {
+  if (s.operator_name.empty()) return s.params.zones_text() + " zones";
+  return "the operator " + s.operator_name + ", " + std::to_string(s.sampling.samples) + " " +
+         std::string(tonemap::sampling::strategy_name(s.sampling.strategy)) + " samples";
 }
 
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
@@ -180,9 +212,9 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     c.pipeline = tonemap::gpu::Pipeline::create(c.system->loader());
     configure_pipeline(c, s);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
-    log(LogLevel::Info,
-        context_label(c) + ": tone mapping " + std::to_string(c.framebuffer.width()) + "x" +
-            std::to_string(c.framebuffer.height()) + ", " + s.params.zones_text() + " zones");
+    log(LogLevel::Info, context_label(c) + ": tone mapping " +
+                            std::to_string(c.framebuffer.width()) + "x" +
+                            std::to_string(c.framebuffer.height()) + ", " + operator_label(s));
   }
   if (c.settings_generation != settings_generation()) {  // a config file changed
     configure_pipeline(c, s);
