@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -14,6 +15,10 @@
 #include "tonemap/pipeline.hpp"
 
 namespace {
+
+// Bounds of HdrtmGpuOperator (below), from its measurement.
+constexpr double kGpuOperatorWorstCodes = 0.4;
+constexpr double kGpuOperatorMeanCodes = 1.5e-4;
 
 std::string hdrtm(const std::string& args) {
   return test::quote(test::hdrtm_path()) + " " + args;
@@ -604,7 +609,9 @@ TEST(HdrtmMapOperator, RefusalsAreUsageErrors) {
       {" --sampling exact", "--sampling needs --operator"},
       {" --operator mantiuk06", "--operator"},
       {" --operator ward97 --samples 100", "--samples"},
-      {" --operator ward97 --backend gpu", "--operator runs on the CPU"},
+      {" --operator ward97 --backend gpu --sampling exact",
+       "--sampling exact runs the operator on every pixel, which only the CPU does; with "
+       "--backend gpu take halton, downsample or random"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = test::run(hdrtm("map " + image("studio") + out + args));
@@ -612,5 +619,59 @@ TEST(HdrtmMapOperator, RefusalsAreUsageErrors) {
     EXPECT_NE(r.output.find(message), std::string::npos) << args << ": " << r.output;
   }
 }
+
+// --operator with --backend gpu: the pipeline's sampled stage against the CPU twin (map's
+// default path, OperatorFrames) on a real image. Both fit the operator's curve to samples at
+// the same boxes (Sampler::plan); the GPU gathers them in float, reads its log-average, mean
+// and range over every pixel where the twin reads the samples, and evaluates the curve in
+// float through a 4096-point table. The differences are in 8-bit sRGB codes (not rounded) of
+// the display values clamped to [0, 1]. Measured on llvmpipe (the test prints them): largest
+// 0.127 codes (pattanaik00; 0.026 ward97, 0.012 reinhard02, <= 0.008 the others), mean at
+// most 4.8e-5 codes (reinhard02); the bounds are 3 times the largest of each.
+class HdrtmGpuOperator : public testing::TestWithParam<std::string> {};
+
+TEST_P(HdrtmGpuOperator, GpuOperatorIsTheCpuTwin) {
+  test::TempDir dir;
+  const std::string args = " --operator " + GetParam() + " --samples 4096";
+  const auto cpu = test::run(hdrtm("map " + image("sunrise") + " -o " + dir.file("c.pfm") + args));
+  ASSERT_EQ(cpu.exit_code, 0) << cpu.output;
+  const auto gpu = test::run(hdrtm("map " + image("sunrise") + " -o " + dir.file("g.pfm") + args +
+                                   " --backend gpu --json " + dir.file("g.json")));
+  ASSERT_EQ(gpu.exit_code, 0) << gpu.output;
+  EXPECT_NE(gpu.output.find(GetParam() + " halton on the GPU (4096 samples"), std::string::npos)
+      << gpu.output;
+  const tonemap::Image c = tonemap::read_image(dir.file("c.pfm"));
+  const tonemap::Image g = tonemap::read_image(dir.file("g.pfm"));
+  ASSERT_EQ(c.data.size(), g.data.size());
+  double worst = 0, sum = 0;
+  for (size_t i = 0; i < c.data.size(); ++i) {
+    if (c.channels == 4 && i % 4 == 3) continue;
+    const auto code = [](float v) {
+      return 255.0 * tonemap::srgb_encode(std::clamp(static_cast<double>(v), 0.0, 1.0));
+    };
+    const double d = std::abs(code(c.data[i]) - code(g.data[i]));
+    worst = std::max(worst, d);
+    sum += d;
+  }
+  const double mean = sum / static_cast<double>(c.data.size());
+  std::cout << GetParam() << ": GPU - CPU twin, largest " << worst << " codes, mean " << mean
+            << " codes\n";
+  EXPECT_LE(worst, kGpuOperatorWorstCodes) << GetParam();
+  EXPECT_LE(mean, kGpuOperatorMeanCodes) << GetParam();
+  const nlohmann::json j = json_file(dir.file("g.json"));
+  EXPECT_EQ(j["operator"]["name"], GetParam());
+  EXPECT_FALSE(j["frames"][0]["curve"]["display"].empty());
+}
+
+std::vector<std::string> operator_names() {
+  std::vector<std::string> names;
+  for (const auto& info : tonemap::operators::operator_list()) names.emplace_back(info.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryOperator, HdrtmGpuOperator, testing::ValuesIn(operator_names()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 }  // namespace

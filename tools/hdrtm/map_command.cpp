@@ -76,6 +76,17 @@ void check_outputs(const MapOptions& options) {
   }
 }
 
+// --operator and its options as the GPU pipeline takes them (operator_options.cpp checked them).
+tonemap::gpu::SampledOperator sampled_operator(const OperatorOptions& o) {
+  tonemap::gpu::SampledOperator op;
+  op.name = o.name;
+  op.values = o.values;
+  op.sampling = o.frame.sampling;
+  op.sampling.strategy = tonemap::sampling::strategy_named(o.sampling);
+  op.segments = o.frame.segments;
+  return op;
+}
+
 int run_map(const MapOptions& options) {
   check_outputs(options);
   const tonemap::ToneMapParams& params = options.params;
@@ -86,13 +97,18 @@ int run_map(const MapOptions& options) {
     std::cerr << "hdrtm: note: --white applies to the global operator only (--zones 0); ignored\n";
   }
   tonemap::Adaptation adaptation(options.adaptation);
-  // --operator: the global operators' path, in double precision on the CPU.
-  const std::unique_ptr<tonemap::OperatorFrames> operator_frames =
+  // --operator: the global operators' path, in double precision on the CPU; with --backend
+  // gpu, the pipeline's sampled stage instead (checked here all the same, for the messages).
+  std::unique_ptr<tonemap::OperatorFrames> operator_frames =
       make_operator_frames(options.op, params, *options.command);
-  if (operator_frames && options.backend == "gpu") {
-    throw UsageError(
-        "--operator runs on the CPU (the GPU stage is not built yet); leave out "
-        "--backend gpu");
+  const bool gpu_operator = operator_frames && options.backend == "gpu";
+  if (gpu_operator) {
+    if (options.op.sampling == "exact") {
+      throw UsageError(
+          "--sampling exact runs the operator on every pixel, which only the CPU does; with "
+          "--backend gpu take halton, downsample or random, or leave out --backend gpu");
+    }
+    operator_frames.reset();
   }
   GpuBackend gpu;
   if (options.backend == "gpu") {
@@ -103,6 +119,7 @@ int run_map(const MapOptions& options) {
     gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
     gpu.pipeline->set_parameters(params, options.adaptation, precision_named(options.precision),
                                  blur_named(options.blur));
+    if (gpu_operator) gpu.pipeline->set_operator(sampled_operator(options.op));
     // Per-stage GPU times for the JSON report (each timed pass waits for the GPU).
     if (!options.json.empty()) gpu.pipeline->set_timing(true);
   }
@@ -150,10 +167,12 @@ int run_map(const MapOptions& options) {
       result.log_average = stats.log_average;
       result.key_luminance = stats.key_luminance;
       result.zones_run = stats.zones_run;
-      result.white = params.white.mode == tonemap::White::Mode::Value ? params.white.value
+      result.white = gpu_operator ? std::numeric_limits<double>::infinity()
+                     : params.white.mode == tonemap::White::Mode::Value ? params.white.value
                      : params.white.mode == tonemap::White::Mode::Max
                          ? params.key / stats.key_luminance * stats.max_luminance
                          : std::numeric_limits<double>::infinity();
+      if (gpu_operator) operator_frame.curve = gpu.pipeline->last_curve();
     } else {
       // A single image is mapped on its own; a sequence maps each frame with the adapted key.
       tonemap::KeyLuminance key;
@@ -188,13 +207,18 @@ int run_map(const MapOptions& options) {
 
     std::cout << input << " -> " << output << ": " << image.width << "x" << image.height
               << ", log-average " << result.log_average;
-    if (sequence && !operator_frames) std::cout << ", adapted " << result.key_luminance;
+    if (sequence && !operator_frames && !gpu_operator)
+      std::cout << ", adapted " << result.key_luminance;
     if (operator_frames) {
       std::cout << ", " << options.op.name << " " << options.op.sampling;
       if (!operator_frame.curve.log_luminance.empty()) {
         std::cout << " (" << operator_frame.new_samples << " new of " << operator_frame.samples
                   << " samples, " << operator_frame.curve.segments() << " segments)";
       }
+    } else if (gpu_operator) {
+      std::cout << ", " << options.op.name << " " << options.op.sampling << " on the GPU ("
+                << options.op.frame.sampling.samples << " samples, "
+                << operator_frame.curve.segments() << " segments)";
     } else {
       std::cout << ", zones " << params.zones_text();
       if (params.auto_zones) std::cout << " (" << result.zones_run << " run)";
@@ -220,6 +244,8 @@ int run_map(const MapOptions& options) {
     if (operator_frames) {
       frame["samples"] = operator_frame.samples;
       frame["new_samples"] = operator_frame.new_samples;
+    }
+    if (operator_frames || gpu_operator) {
       frame["curve"] = {{"log_luminance", operator_frame.curve.log_luminance},
                         {"display", operator_frame.curve.display}};
     }
@@ -261,7 +287,7 @@ int run_map(const MapOptions& options) {
           {"dither", options.dither}}},
         {"frames", frames},
     };
-    if (operator_frames) {
+    if (operator_frames || gpu_operator) {
       report["operator"] = {{"name", options.op.name},
                             {"sampling", options.op.sampling},
                             {"samples", options.op.frame.sampling.samples},
