@@ -130,3 +130,7 @@ if(DEBIAN_PYTHON)
   set_tests_properties(extreme_peers PROPERTIES TIMEOUT 600)
 endif()
 add_subdirectory(terrain)
+
+# The tm* API with the global operators (tests/api): tmSetOperator reaches the pipeline.
+hdrshim_test(tm_operator_tests api/tm_operator_test.cpp)
+target_link_libraries(tm_operator_tests PRIVATE OpenGL::EGL OpenGL::GL)
