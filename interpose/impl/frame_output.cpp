@@ -48,6 +48,7 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
       {"width", c.framebuffer.width()},
       {"height", c.framebuffer.height()},
       {"input", srgb_input ? "srgb" : "linear"},
+      {"operator", c.tone_operator},
       {"zones", settings().params.auto_zones ? nlohmann::json("auto")
                                              : nlohmann::json(settings().params.zones)},
       {"zones_run", s.zones_run},

@@ -179,7 +179,9 @@ void configure_pipeline(ContextRecord& c, const Settings& s) {
   c.pipeline->set_statistics_sampling(s.statistics_samples);
   try {
     c.pipeline->set_operator(sampled_operator(s));
+    c.tone_operator = s.operator_name.empty() ? "reinhard" : s.operator_name;
   } catch (const std::invalid_argument& e) {
+    c.tone_operator = "reinhard";
     log_once(
         LogLevel::Warn, "operator " + s.operator_name,
         "HDRSHIM_OPERATOR=" + s.operator_name + " is refused (" + e.what() + "); using reinhard");

@@ -3,6 +3,8 @@
 // the same operator, sampling, samples and segments) applied to the captured input.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -132,6 +134,18 @@ TEST(ShimOperatorSettings, EditingTheConfigFileChangesTheOperator) {
       " && mv " + test::quote(conf + ".new") + " " + test::quote(conf) + "; wait $pid";
   const auto r = test::run("sh -c " + test::quote(script));
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The statistics say which operator each frame had: reinhard, then ward97 once and for good.
+  const std::vector<std::string> lines = lines_of(stats);
+  ASSERT_EQ(lines.size(), 600u);
+  int changes = 0;
+  std::string previous = "reinhard";
+  for (const std::string& line : lines) {
+    const std::string op = nlohmann::json::parse(line).at("operator").get<std::string>();
+    changes += op != previous;
+    previous = op;
+  }
+  EXPECT_EQ(changes, 1);
+  EXPECT_EQ(previous, "ward97");
   const std::string first = dir.file("capture/ctx0-frame000000"),
                     last = dir.file("capture/ctx0-frame000599");
   const tonemap::Image input = tonemap::read_image(first + "-input.exr");
