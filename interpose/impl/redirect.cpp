@@ -178,6 +178,8 @@ void configure_pipeline(ContextRecord& c, const Settings& s) {
   c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
   c.pipeline->set_statistics_sampling(s.statistics_samples);
   try {
+    if (s.fault == Fault::Operator && !s.operator_name.empty())
+      throw tonemap::ParameterError("forced failure (HDRSHIM_FAULT=operator)");
     c.pipeline->set_operator(sampled_operator(s));
     c.tone_operator = s.operator_name.empty() ? "reinhard" : s.operator_name;
   } catch (const std::invalid_argument& e) {

@@ -70,6 +70,7 @@ Fault fault_named(const std::string& fault) {
   if (fault == "framebuffer") return Fault::Framebuffer;
   if (fault == "pipeline") return Fault::Pipeline;
   if (fault == "present") return Fault::Present;
+  if (fault == "operator") return Fault::Operator;
   return Fault::Off;
 }
 

@@ -28,7 +28,7 @@ enum class GammaRampMode { Input, Ignore, Pass };
 using FrameSet = tonemap::FrameSet;
 
 // Failures the tests can force, one class at a time (HDRSHIM_FAULT).
-enum class Fault { Off, PrivateContext, Framebuffer, Pipeline, Present };
+enum class Fault { Off, PrivateContext, Framebuffer, Pipeline, Present, Operator };
 
 // Where an OSMesa frame ends: OSMesa has no swap.
 struct OsmesaTriggers {

@@ -117,6 +117,24 @@ TEST(ShimOperatorSettings, ParametersSamplingAndSegmentsReachThePipeline) {
       << "the values did not reach the pipeline";
 }
 
+// An operator the pipeline refuses (forced: no value the settings accept is refused) leaves
+// Reinhard's operator, with one warning; the program runs on.
+TEST(ShimOperatorSettings, ARefusedOperatorFallsBackToReinhardWithOneWarning) {
+  test::TempDir dir;
+  const Capture capture = run_scene(dir, {{"HDRSHIM_OPERATOR", "drago03"},
+                                          {"HDRSHIM_FAULT", "operator"},
+                                          {"HDRSHIM_STATS", dir.file("stats.jsonl")}});
+  const std::string warning =
+      "hdrshim: warning: HDRSHIM_OPERATOR=drago03 is refused (forced failure "
+      "(HDRSHIM_FAULT=operator)); using reinhard";
+  const size_t at = capture.log.find(warning);
+  EXPECT_NE(at, std::string::npos) << capture.log;
+  EXPECT_EQ(capture.log.find(warning, at + 1), std::string::npos) << "warned twice";
+  EXPECT_LE(max_difference(reference_of(capture.input), capture.output), kMaxCodes);
+  for (const std::string& line : lines_of(dir.file("stats.jsonl")))
+    EXPECT_EQ(nlohmann::json::parse(line).at("operator"), "reinhard");
+}
+
 // Live reload: the config file names an operator while the program runs; the frames before are
 // Reinhard's, the last one the operator's twin with the file's parameter.
 TEST(ShimOperatorSettings, EditingTheConfigFileChangesTheOperator) {

@@ -184,6 +184,7 @@ TEST(Settings, EveryVariableTakesItsValues) {
        [](S s) { return !s.osmesa.finish && s.osmesa.flush && s.osmesa.make_current; }},
       {"HDRSHIM_FAULT", "pipeline", [](S s) { return s.fault == hdrshim::Fault::Pipeline; }},
       {"HDRSHIM_FAULT", "present", [](S s) { return s.fault == hdrshim::Fault::Present; }},
+      {"HDRSHIM_FAULT", "operator", [](S s) { return s.fault == hdrshim::Fault::Operator; }},
   };
   std::set<std::string> covered;
   for (const Case& c : cases) {

@@ -359,9 +359,11 @@ constexpr std::array kTable = {
               .name = "fault",
               .variable = "HDRSHIM_FAULT",
               .type = Type::Word,
-              .words = "none private-context framebuffer pipeline present",
+              .words = "none private-context framebuffer pipeline present operator",
               .default_text = "none",
-              .doc = "force one failure class (tests): that context falls back to pass-through"},
+              .doc = "force one failure class (tests): that context falls back to pass-through; "
+                     "operator: the pipeline refuses HDRSHIM_OPERATOR's operator, and Reinhard's "
+                     "runs"},
 };
 
 [[noreturn]] void fail(const std::string& reason, const Parameter& p) {
