@@ -125,4 +125,24 @@ TEST_F(TmOperator, CompressAppliesTheOperatorAndReinhardGivesItBack) {
   EXPECT_LE(max_codes(compress_bands(), reinhard), 1);
 }
 
+// reinhard02 reads tmSetKey's key: a key set after the operator, between frames, reaches it
+// (the pipeline's set_parameters starts the operator again for a new key).
+TEST_F(TmOperator, Reinhard02FollowsTheKey) {
+  ASSERT_EQ(tmSetOperator("reinhard02"), TM_OK);
+  ASSERT_EQ(tmSetSamples(512), TM_OK);
+  compress_bands();
+  ASSERT_EQ(tmSetKey(0.5), TM_OK);
+  const std::vector<unsigned char> keyed = compress_bands();
+  ASSERT_EQ(tmSetKey(0.18), TM_OK);
+  tonemap::OperatorFrameOptions options;
+  options.sampling.samples = 512;
+  tonemap::ToneMapParams params;
+  params.key = 0.5;
+  tonemap::OperatorFrames twin(tonemap::operators::make_operator("reinhard02", {}, params),
+                               options);
+  const tonemap::Image8 expected =
+      tonemap::encode_srgb8(twin.process(bands_image(), 0.0, true).image);
+  EXPECT_LE(max_codes(keyed, expected), 1);
+}
+
 }  // namespace
