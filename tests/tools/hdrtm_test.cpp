@@ -599,6 +599,17 @@ TEST(HdrtmMapOperator, WritesTheOperatorFramesResult) {
   EXPECT_EQ(j["frames"][0]["curve"]["display"].size(), 17u);
 }
 
+// --operator reinhard, the shim's word for Reinhard's operator, is map without --operator.
+TEST(HdrtmMapOperator, ReinhardIsReinhardsOperatorAsWithout) {
+  test::TempDir dir;
+  for (const std::string& args : {std::string(), std::string(" --operator reinhard")}) {
+    const auto r = test::run(hdrtm("map " + image("studio") + " -o " +
+                                   dir.file(args.empty() ? "a.pfm" : "b.pfm") + args));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  EXPECT_EQ(test::read_text(dir.file("a.pfm")), test::read_text(dir.file("b.pfm")));
+}
+
 TEST(HdrtmMapOperator, RefusalsAreUsageErrors) {
   test::TempDir dir;
   const std::string out = " -o " + dir.file("x.png");
@@ -608,6 +619,8 @@ TEST(HdrtmMapOperator, RefusalsAreUsageErrors) {
       {" --operator drago03 --ward97-bins 20", "--ward97-bins is not a parameter of drago03"},
       {" --sampling exact", "--sampling needs --operator"},
       {" --operator mantiuk06", "--operator"},
+      {" --operator reinhard --drago03-bias 0.7",
+       "--drago03-bias needs --operator (one of the global operators, not reinhard)"},
       {" --operator ward97 --samples 100", "--samples"},
       {" --operator ward97 --backend gpu --sampling exact",
        "--sampling exact runs the operator on every pixel, which only the CPU does; with "

@@ -17,11 +17,12 @@ const char* const kSamplingOptions[] = {"--sampling", "--samples", "--segments",
 
 void add_operator_options(CLI::App& cmd, OperatorOptions& o, bool with_name) {
   if (with_name) {
-    std::vector<std::string> names;
+    // "reinhard", as the shim's HDRSHIM_OPERATOR takes it, is the same as no --operator.
+    std::vector<std::string> names = {"reinhard"};
     for (const ops::OperatorInfo& info : ops::operator_list()) names.emplace_back(info.name);
     cmd.add_option("--operator", o.name,
                    "A global operator through the sampled path of Artusi et al. 2003 "
-                   "(docs/operators.md); without it, Reinhard's operator as above")
+                   "(docs/operators.md); reinhard, or without it: Reinhard's operator as above")
         ->check(CLI::IsMember(names));
   }
   cmd.add_option("--sampling", o.sampling,
@@ -58,13 +59,12 @@ void add_operator_options(CLI::App& cmd, OperatorOptions& o, bool with_name) {
 
 std::unique_ptr<tonemap::OperatorFrames> make_operator_frames(
     const OperatorOptions& o, const tonemap::ToneMapParams& reinhard, const CLI::App& command) {
-  if (o.name.empty()) {
+  if (o.name.empty() || o.name == "reinhard") {
+    const std::string needs = " needs --operator (one of the global operators, not reinhard)";
     for (const char* option : kSamplingOptions) {
-      if (command.count(option) > 0) throw UsageError(std::string(option) + " needs --operator");
+      if (command.count(option) > 0) throw UsageError(std::string(option) + needs);
     }
-    if (!o.values.empty()) {
-      throw UsageError("--" + o.values.begin()->first + " needs --operator");
-    }
+    if (!o.values.empty()) throw UsageError("--" + o.values.begin()->first + needs);
     return nullptr;
   }
   tonemap::OperatorFrameOptions frame = o.frame;

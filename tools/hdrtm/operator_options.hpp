@@ -12,7 +12,7 @@
 namespace hdrtm {
 
 struct OperatorOptions {
-  std::string name;  // empty: Reinhard's operator as before (map without --operator)
+  std::string name;  // empty or "reinhard": Reinhard's operator as before (map without --operator)
   std::string sampling = "halton";
   tonemap::OperatorFrameOptions frame;
   tonemap::operators::OperatorValues values;  // only those given
