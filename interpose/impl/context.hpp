@@ -69,12 +69,13 @@ struct ContextRecord {
   void* private_context = nullptr;  // the window system's context, made by `system`
   GladGLContext private_gl{};
   std::unique_ptr<tonemap::gpu::Pipeline> pipeline;
-  std::uint64_t ramp_generation = 0;       // the program's gamma ramp the pipeline reads through
-  std::uint64_t settings_generation = 0;   // the settings the pipeline runs on (live reload)
-  std::string tone_operator = "reinhard";  // what the pipeline runs (HDRSHIM_OPERATOR, or the
-                                           // fallback after a refusal), for the statistics
-  bool toggled_off = false;                // the toggle key gave the window back (keys.hpp)
-  bool pass_through = false;               // after a failure, for good
+  std::uint64_t ramp_generation = 0;      // the program's gamma ramp the pipeline reads through
+  std::uint64_t settings_generation = 0;  // the settings the pipeline runs on (live reload)
+  bool toggled_off = false;               // the toggle key gave the window back (keys.hpp)
+  bool pass_through = false;              // after a failure, for good
+  // The operator the pipeline runs (HDRSHIM_OPERATOR's, or reinhard after a refusal), for the
+  // statistics.
+  std::string tone_operator = "reinhard";
 
   // Whether the program's framebuffer 0 is ours now.
   bool redirected = false;
