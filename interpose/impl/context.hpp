@@ -73,6 +73,9 @@ struct ContextRecord {
   std::uint64_t settings_generation = 0;  // the settings the pipeline runs on (live reload)
   bool toggled_off = false;               // the toggle key gave the window back (keys.hpp)
   bool pass_through = false;              // after a failure, for good
+  // The operator the pipeline runs (HDRSHIM_OPERATOR's, or reinhard after a refusal), for the
+  // statistics.
+  std::string tone_operator = "reinhard";
 
   // Whether the program's framebuffer 0 is ours now.
   bool redirected = false;

@@ -26,6 +26,7 @@ int rows_for(size_t slots) {
 }  // namespace
 
 void SampledOperator::validate() const {
+  if (name.empty()) return;  // Reinhard's operator: nothing of this is read
   operators::operator_info(name);
   sampling.validate();
   if (sampling.strategy == sampling::Strategy::Exact) {

@@ -125,7 +125,7 @@ struct SampledOperator {
   // The world luminance of the frame's value 1, for the operators that read absolute
   // luminance (HDRSHIM_INPUT_SCALE): the samples and the statistics are scaled by it.
   double input_scale = 1.0;
-  // Throws ParameterError naming the option and the value.
+  // Throws ParameterError naming the option and the value (nothing for an empty name).
   void validate() const;
 };
 
