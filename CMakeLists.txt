@@ -46,6 +46,8 @@ find_package(CLI11 REQUIRED CONFIG)
 add_subdirectory(terrain)
 hdrshim_add_32bit_build()
 add_subdirectory(tools)
+include(GNUInstallDirs)
+add_subdirectory(install)  # the install rules, the man pages and tonemap.pc
 
 include(CTest)
 if(BUILD_TESTING)

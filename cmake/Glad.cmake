@@ -11,4 +11,5 @@ add_custom_command(
   VERBATIM)
 add_library(glad_mx STATIC "${GLAD_OUT}/src/gl.c")
 target_include_directories(glad_mx SYSTEM PUBLIC "${GLAD_OUT}/include")
-set_target_properties(glad_mx PROPERTIES C_VISIBILITY_PRESET hidden)
+# Installed with libtonemap (tonemap_gpu needs it), under a name that says whose it is.
+set_target_properties(glad_mx PROPERTIES C_VISIBILITY_PRESET hidden OUTPUT_NAME tonemap_glad)
