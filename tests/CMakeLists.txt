@@ -102,6 +102,7 @@ target_link_libraries(tm_example_tests PRIVATE PkgConfig::STB)
 target_compile_definitions(tm_example_tests PRIVATE TM_EXAMPLE_PATH="$<TARGET_FILE:tm_example>")
 add_dependencies(tm_example_tests tm_example)
 add_subdirectory(interpose)
+add_subdirectory(install)
 
 # CPU memory under LeakSanitizer (gcc's runtime, liblsan): 200 tm* cycles leave nothing of ours.
 add_executable(leak_check gpu/leak_check.cpp)

@@ -1,0 +1,90 @@
+#!/bin/sh
+# Installs the build into a temporary prefix (`cmake --install BUILD --prefix TMP`), checks the
+# layout, runs the INSTALLED launcher on an OSMesa program (the installed shim must be the one
+# loaded, and it must capture a frame), and builds the tm* example program against the
+# installed libtonemap with `pkg-config --cflags --libs tonemap` (the tm* example, in C, and
+# tonemap_consumer.cpp) and runs them.
+#   install_test.sh CMAKE BUILD SOURCE LIBDIR SHIM_DIR PRELOAD_DIR SHIM32_DIR OSMESA_SCENE
+# LIBDIR: CMAKE_INSTALL_LIBDIR; SHIM_DIR, PRELOAD_DIR: HDRSHIM_LIB_DIR, HDRSHIM_PRELOAD_DIR
+# (cmake/Multilib.cmake); SHIM32_DIR: where the 32-bit shim installs, "" when not built.
+set -eu
+[ $# -eq 8 ] || { echo "usage: install_test.sh CMAKE BUILD SOURCE LIBDIR SHIM_DIR PRELOAD_DIR SHIM32_DIR OSMESA_SCENE" >&2; exit 2; }
+cmake=$1 build=$2 source=$3 libdir=$4 shim_dir=$5 preload_dir=$6 shim32_dir=$7 osmesa_scene=$8
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+fail() { echo "install_test: $*" >&2; exit 1; }
+
+"$cmake" --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 ||
+  { cat "$work/install.log" >&2; fail "cmake --install failed"; }
+
+# The layout.
+for f in bin/hdrshim bin/hdrtm bin/hdrterrain \
+  "$shim_dir/libhdrshim.so" "$shim_dir/libhdrshim_impl.so" \
+  include/tonemap/tm.h include/tonemap/gpu.hpp include/tonemap/reference.hpp \
+  "$libdir/libtonemap_reference.a" "$libdir/libtonemap_gpu.a" "$libdir/libtonemap_glad.a" \
+  "$libdir/libtonemap_io.a" "$libdir/libtonemap_files.a" "$libdir/libtonemap_cpu.a" \
+  "$libdir/pkgconfig/tonemap.pc" share/man/man1/hdrshim.1 share/man/man1/hdrtm.1 \
+  share/doc/hdrshim/README.md share/doc/hdrshim/docs/shim.md \
+  share/doc/hdrshim/docs/hdrshim.conf; do
+  [ -f "$prefix/$f" ] || fail "$f is not installed ($prefix: $(cd "$prefix" && find . -type f | head -50 | tr '\n' ' '))"
+done
+for p in hdrshim hdrtm hdrterrain; do [ -x "$prefix/bin/$p" ] || fail "bin/$p is not executable"; done
+if [ -n "$shim32_dir" ]; then
+  for f in libhdrshim.so libhdrshim_impl.so; do
+    readelf -h "$prefix/$shim32_dir/$f" | grep -q 'Class: *ELF32' ||
+      fail "$shim32_dir/$f is not the 32-bit shim"
+  done
+fi
+# The installed shim exports what the built one does (the interposed names alone).
+nm -D --defined-only "$build/$shim_dir/libhdrshim.so" | awk '{print $NF}' | sort >"$work/built.sym"
+nm -D --defined-only "$prefix/$shim_dir/libhdrshim.so" | awk '{print $NF}' | sort >"$work/installed.sym"
+cmp -s "$work/built.sym" "$work/installed.sym" || fail "the installed libhdrshim.so exports other names"
+
+# The man page: every option and the shim's variables, no path of the build.
+man=$prefix/share/man/man1/hdrshim.1
+for word in '\\-\\-capture\\-dir' '\\-\\-library' HDRSHIM_CAPTURE_DIR HDRSHIM_ZONES HDRSHIM_LIBRARY; do
+  grep -q "$word" "$man" || fail "hdrshim.1 lacks $word"
+done
+! grep -q "$build" "$man" || fail "hdrshim.1 names the build folder $build"
+
+# The installed launcher preloads PREFIX/$LIB/libhdrshim.so, and that is the library loaded.
+clean="env -u HDRSHIM_LIBRARY -u LD_PRELOAD XDG_CONFIG_HOME=$work/config"
+preload=$($clean "$prefix/bin/hdrshim" -- sh -c 'printf %s "$LD_PRELOAD"')
+[ "$preload" = "$prefix/$preload_dir/libhdrshim.so" ] ||
+  fail "the installed launcher preloads '$preload', not '$prefix/$preload_dir/libhdrshim.so'"
+$clean "$prefix/bin/hdrshim" -- cat /proc/self/maps >"$work/maps"
+grep -q " $prefix/$shim_dir/libhdrshim.so\$" "$work/maps" ||
+  fail "the installed launcher did not load $prefix/$shim_dir/libhdrshim.so: $(grep hdrshim "$work/maps")"
+
+# The shim is active in an OSMesa program started by the installed launcher: it captures.
+$clean HDRSHIM_LOG=info "$prefix/bin/hdrshim" --capture-dir "$work/captures" --capture-frames 0 -- \
+  "$osmesa_scene" "$work/scene.ppm" 2 >"$work/scene.log" 2>&1 ||
+  { cat "$work/scene.log" >&2; fail "osmesa_scene under the installed launcher failed"; }
+ls "$work/captures"/ctx*-frame000000-input.exr >/dev/null 2>&1 ||
+  { cat "$work/scene.log" >&2; fail "the installed shim captured nothing in $work/captures"; }
+
+# Programs built against the installed tree alone, with pkg-config (copied away from the
+# sources, so that no header of the source tree is found beside them).
+export PKG_CONFIG_PATH="$prefix/$libdir/pkgconfig"
+cp "$source/tools/tm_example/tm_example.c" "$source/tests/install/tonemap_consumer.cpp" "$work/"
+flags=$(pkg-config --cflags --libs tonemap egl glesv2 stb) || fail "pkg-config cannot read tonemap.pc"
+case "$flags" in *"$build"*) fail "tonemap.pc names the build folder: $flags" ;; esac
+cc -o "$work/tm_example" "$work/tm_example.c" $flags 2>"$work/cc.log" ||
+  { cat "$work/cc.log" >&2; fail "cc tm_example.c \$(pkg-config --cflags --libs tonemap ...) failed: $flags"; }
+"$work/tm_example" "$work/result.png" >"$work/tm_example.out" 2>&1 ||
+  { cat "$work/tm_example.out" >&2; fail "tm_example built against the installed tree failed"; }
+[ "$(grep -c '^frame .*: log-average' "$work/tm_example.out")" -gt 0 ] && [ -s "$work/result.png" ] ||
+  fail "tm_example printed no statistics or wrote no result: $(cat "$work/tm_example.out")"
+# The C++ API: the log-average of an image, as the installed hdrtm computes it.
+c++ -std=c++20 -o "$work/tonemap_consumer" "$work/tonemap_consumer.cpp" \
+  $(pkg-config --cflags --libs tonemap) 2>"$work/cxx.log" ||
+  { cat "$work/cxx.log" >&2; fail "c++ tonemap_consumer.cpp \$(pkg-config --cflags --libs tonemap) failed"; }
+image=$source/tests/data/hdr/city.exr
+ours=$("$work/tonemap_consumer" "$image") || fail "tonemap_consumer failed"
+"$prefix/bin/hdrtm" stats "$image" --json "$work/stats.json" >/dev/null || fail "the installed hdrtm failed"
+theirs=$(sed -n 's/.*"log_average": *\([^,]*\),*/\1/p' "$work/stats.json")
+# The same code on the same image: equal but for the last digits of the printing (1e-12).
+awk -v a="$ours" -v b="$theirs" 'BEGIN { d = a - b; exit !(b > 0 && d * d <= 1e-24 * b * b) }' ||
+  fail "tonemap_consumer's log-average $ours is not the installed hdrtm's $theirs"
+echo "install_test: installed into $prefix and ran from there"
