@@ -36,7 +36,8 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/tonemap.pc"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # Man pages from the programs' --help (Debian's help2man), hdrshim's ENVIRONMENT section from
-# the parameter table (man_environment.py reads `hdrtm parameters`).
+# the parameter table (man_environment.py reads `hdrtm parameters`, and docs/shim.md for the
+# variables outside it).
 find_program(HELP2MAN help2man REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(man_dir "${CMAKE_CURRENT_BINARY_DIR}/man")
@@ -44,8 +45,9 @@ add_custom_command(
   OUTPUT "${man_dir}/environment.h2m"
   COMMAND "${CMAKE_COMMAND}" -E make_directory "${man_dir}"
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/man_environment.py"
-          "$<TARGET_FILE:hdrtm>" "${man_dir}/environment.h2m"
-  DEPENDS hdrtm man_environment.py
+          "$<TARGET_FILE:hdrtm>" "${PROJECT_SOURCE_DIR}/docs/shim.md"
+          "${man_dir}/environment.h2m"
+  DEPENDS hdrtm man_environment.py "${PROJECT_SOURCE_DIR}/docs/shim.md"
   COMMENT "hdrshim.1's ENVIRONMENT section, from hdrtm parameters"
   VERBATIM)
 # The --library default printed in --help is the build's path: the man page says where it is.

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """hdrshim.1's ENVIRONMENT entries from the parameter table: `HDRTM parameters` prints it as
 Markdown (docs/parameters.md); each row with a variable becomes a help2man include entry.
-The columns are found by their headers, so added columns change nothing here.
-    man_environment.py HDRTM OUT.h2m"""
+The shim's few variables outside the table (HDRSHIM_CONFIG, ...) come from docs/shim.md's
+table of every variable, which tests/parameters checks against the parameter table. The
+columns are found by their headers, so added columns change nothing here.
+    man_environment.py HDRTM SHIM_MD OUT.h2m"""
 import subprocess
 import sys
 
@@ -13,21 +15,46 @@ def roff(text):
     return "\\&" + text if text.startswith((".", "'")) else text
 
 
-def main():
-    if len(sys.argv) != 3:
-        sys.exit("usage: man_environment.py HDRTM OUT.h2m")
-    table = subprocess.run([sys.argv[1], "parameters"], check=True, capture_output=True,
-                           text=True).stdout
-    rows = [[c.strip() for c in line.strip().strip("|").split("|")]
-            for line in table.splitlines() if line.startswith("|")]
+def table(lines, first_header, columns):
+    """The rows of the Markdown table whose header starts with first_header, as dicts of the
+    named columns."""
+    lines = [line.strip() for line in lines]
+    start = next((i for i, line in enumerate(lines)
+                  if line.startswith("| " + first_header + " |")), None)
+    if start is None:
+        sys.exit(f"man_environment.py: no table with the column {first_header}")
+    rows = []
+    for line in lines[start:]:
+        if not line.startswith("|"):
+            break
+        rows.append([c.strip() for c in line.strip("|").split("|")])
     header, body = rows[0], rows[2:]  # rows[1] is the |---| line
-    column = {name: header.index(name)
-              for name in ("variable", "launcher", "range", "default", "meaning")}
-    out = ["[ENVIRONMENT]"]
+    missing = [name for name in columns.values() if name not in header]
+    if missing:
+        sys.exit(f"man_environment.py: the table has no column {missing}")
+    out = []
     for row in body:
         if len(row) != len(header):
             sys.exit(f"man_environment.py: a row of {len(row)} cells, not {len(header)}: {row}")
-        cell = {name: row[i] for name, i in column.items()}
+        out.append({ours: row[header.index(theirs)] for ours, theirs in columns.items()})
+    return out
+
+
+def main():
+    if len(sys.argv) != 4:
+        sys.exit("usage: man_environment.py HDRTM SHIM_MD OUT.h2m")
+    parameters = subprocess.run([sys.argv[1], "parameters"], check=True, capture_output=True,
+                                text=True).stdout.splitlines()
+    names = ("variable", "launcher", "range", "default", "meaning")
+    rows = table(parameters, "name", {n: n for n in names})
+    listed = {row["variable"] for row in rows}
+    with open(sys.argv[2], encoding="utf-8") as f:
+        shim = table(f, "variable", {"variable": "variable", "launcher": "option",
+                                     "range": "range", "default": "default",
+                                     "meaning": "meaning"})
+    rows += [row for row in shim if row["variable"] not in listed]
+    out = ["[ENVIRONMENT]"]
+    for cell in rows:
         if cell["variable"] in ("", "—"):
             continue
         details = []
@@ -39,7 +66,7 @@ def main():
                 roff(cell["meaning"] + " (" + "; ".join(details) + ")")]
     if len(out) == 1:
         sys.exit("man_environment.py: no variable in the parameter table")
-    with open(sys.argv[2], "w", encoding="utf-8") as f:
+    with open(sys.argv[3], "w", encoding="utf-8") as f:
         f.write("\n".join(out) + "\n")
 
 

@@ -41,10 +41,18 @@ nm -D --defined-only "$build/$shim_dir/libhdrshim.so" | awk '{print $NF}' | sort
 nm -D --defined-only "$prefix/$shim_dir/libhdrshim.so" | awk '{print $NF}' | sort >"$work/installed.sym"
 cmp -s "$work/built.sym" "$work/installed.sym" || fail "the installed libhdrshim.so exports other names"
 
-# The man page: every option and the shim's variables, no path of the build.
+# The man page: every option of `hdrshim --help`, every variable of docs/shim.md's table, and
+# no path of the build.
 man=$prefix/share/man/man1/hdrshim.1
-for word in '\\-\\-capture\\-dir' '\\-\\-library' HDRSHIM_CAPTURE_DIR HDRSHIM_ZONES HDRSHIM_LIBRARY; do
-  grep -q "$word" "$man" || fail "hdrshim.1 lacks $word"
+options=$("$prefix/bin/hdrshim" --help | grep -o -- '--[a-z][a-z0-9-]*' | sort -u)
+[ -n "$options" ] || fail "hdrshim --help lists no option"
+for option in $options; do
+  grep -q -F -- "$(printf %s "$option" | sed 's/-/\\-/g')" "$man" || fail "hdrshim.1 lacks $option"
+done
+variables=$(grep -o '^| `HDRSHIM[A-Z_]*`' "$source/docs/shim.md" | tr -d '|` ' | sort -u)
+[ -n "$variables" ] || fail "docs/shim.md's table of variables was not found"
+for variable in $variables HDRSHIM_LIBRARY; do
+  grep -q -x -F ".B $variable" "$man" || fail "hdrshim.1's ENVIRONMENT lacks $variable"
 done
 ! grep -q "$build" "$man" || fail "hdrshim.1 names the build folder $build"
 
