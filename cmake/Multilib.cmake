@@ -57,6 +57,7 @@ function(hdrshim_add_32bit_build)
     BUILD_ALWAYS TRUE  # its own build system knows what changed
     INSTALL_COMMAND "")
   # Where the 32-bit build's HDRSHIM_LIBRARY_DIR is (its toolchain file's multiarch triplet).
+  set(HDRSHIM_32BIT_LIB_DIR lib/i386-linux-gnu PARENT_SCOPE)  # below the root, as installed
   set(library_dir "${HDRSHIM_LIBRARY_ROOT}/lib/i386-linux-gnu")
   set(HDRSHIM_32BIT_BUILT TRUE PARENT_SCOPE)
   set(HDRSHIM_32BIT_LIBRARY_DIR "${library_dir}" PARENT_SCOPE)

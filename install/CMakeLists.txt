@@ -19,7 +19,7 @@ install(TARGETS hdrshim hdrshim_impl LIBRARY DESTINATION ${HDRSHIM_LIB_DIR})
 if(HDRSHIM_32BIT_BUILT)  # built by the 32-bit configuration into the 64-bit build's lib/
   install(PROGRAMS "${HDRSHIM_32BIT_LIBRARY_DIR}/libhdrshim.so"
                    "${HDRSHIM_32BIT_LIBRARY_DIR}/libhdrshim_impl.so"
-          DESTINATION lib/i386-linux-gnu)
+          DESTINATION ${HDRSHIM_32BIT_LIB_DIR})
 endif()
 
 # libtonemap: static libraries, so tonemap.pc lists them and every library they link, in Libs

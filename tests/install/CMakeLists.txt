@@ -1,7 +1,7 @@
 # `cmake --install` into a temporary prefix, and programs run from there (install_test.sh).
 # It installs the whole build, so it needs everything built (what `ninja` builds by default).
 if(HDRSHIM_32BIT_BUILT)
-  set(shim32_dir lib/i386-linux-gnu)
+  set(shim32_dir ${HDRSHIM_32BIT_LIB_DIR})
 endif()
 add_test(NAME install_and_run
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh" "${CMAKE_COMMAND}"
