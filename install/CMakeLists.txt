@@ -74,6 +74,10 @@ add_custom_command(
 add_custom_target(man_pages ALL DEPENDS "${man_dir}/hdrshim.1" "${man_dir}/hdrtm.1")
 install(FILES "${man_dir}/hdrshim.1" "${man_dir}/hdrtm.1" DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
+# The launcher's bash completion: its options (from its --help), then the program's own.
+install(FILES hdrshim.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME hdrshim)
+
 # The docs, their pictures, and the example config file.
 install(FILES "${PROJECT_SOURCE_DIR}/README.md" DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/" DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)

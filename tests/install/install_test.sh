@@ -26,7 +26,7 @@ for f in bin/hdrshim bin/hdrtm bin/hdrterrain \
   "$libdir/libtonemap_io.a" "$libdir/libtonemap_files.a" "$libdir/libtonemap_cpu.a" \
   "$libdir/pkgconfig/tonemap.pc" share/man/man1/hdrshim.1 share/man/man1/hdrtm.1 \
   share/doc/hdrshim/README.md share/doc/hdrshim/docs/shim.md \
-  share/doc/hdrshim/docs/hdrshim.conf; do
+  share/doc/hdrshim/docs/hdrshim.conf share/bash-completion/completions/hdrshim; do
   [ -f "$prefix/$f" ] || fail "$f is not installed ($prefix: $(cd "$prefix" && find . -type f | head -50 | tr '\n' ' '))"
 done
 for p in hdrshim hdrtm hdrterrain; do [ -x "$prefix/bin/$p" ] || fail "bin/$p is not executable"; done
@@ -55,6 +55,17 @@ for variable in $variables HDRSHIM_LIBRARY; do
   grep -q -x -F ".B $variable" "$man" || fail "hdrshim.1's ENVIRONMENT lacks $variable"
 done
 ! grep -q "$build" "$man" || fail "hdrshim.1 names the build folder $build"
+
+# The bash completion: the launcher's options, then the program's name (from PATH).
+completion=$prefix/share/bash-completion/completions/hdrshim
+complete_words() {  # the completions of the last of the words given
+  PATH="$prefix/bin:$PATH" bash -c '. "$1"; shift; COMP_WORDS=("$@");
+    COMP_CWORD=$(($# - 1)); _hdrshim; printf "%s\n" "${COMPREPLY[@]}"' sh "$completion" "$@"
+}
+[ "$(complete_words hdrshim --zone | tr '\n' ' ')" = "--zones --zone-tolerance " ] ||
+  fail "the completion of 'hdrshim --zone' is '$(complete_words hdrshim --zone)'"
+complete_words hdrshim --zones 8 hdrt | grep -qx hdrtm ||
+  fail "the completion of 'hdrshim --zones 8 hdrt' lacks hdrtm: $(complete_words hdrshim --zones 8 hdrt)"
 
 # The installed launcher preloads PREFIX/$LIB/libhdrshim.so, and that is the library loaded.
 clean="env -u HDRSHIM_LIBRARY -u LD_PRELOAD XDG_CONFIG_HOME=$work/config"
