@@ -4,12 +4,15 @@
 # loaded, and it must capture a frame), and builds the tm* example program against the
 # installed libtonemap with `pkg-config --cflags --libs tonemap` (the tm* example, in C, and
 # tonemap_consumer.cpp) and runs them.
-#   install_test.sh CMAKE BUILD SOURCE LIBDIR SHIM_DIR PRELOAD_DIR SHIM32_DIR OSMESA_SCENE
+#   install_test.sh CMAKE BUILD SOURCE LIBDIR SHIM_DIR PRELOAD_DIR SHIM32_DIR OSMESA_SCENE [OSMESA_SCENE32]
 # LIBDIR: CMAKE_INSTALL_LIBDIR; SHIM_DIR, PRELOAD_DIR: HDRSHIM_LIB_DIR, HDRSHIM_PRELOAD_DIR
-# (cmake/Multilib.cmake); SHIM32_DIR: where the 32-bit shim installs, "" when not built.
+# (cmake/Multilib.cmake); SHIM32_DIR: where the 32-bit shim installs, "" when not built;
+# OSMESA_SCENE32: the 32-bit osmesa_scene, run by the same launcher (through qemu-i386 where
+# the kernel cannot run it).
 set -eu
-[ $# -eq 8 ] || { echo "usage: install_test.sh CMAKE BUILD SOURCE LIBDIR SHIM_DIR PRELOAD_DIR SHIM32_DIR OSMESA_SCENE" >&2; exit 2; }
+[ $# -eq 8 ] || [ $# -eq 9 ] || { echo "usage: install_test.sh CMAKE BUILD SOURCE LIBDIR SHIM_DIR PRELOAD_DIR SHIM32_DIR OSMESA_SCENE [OSMESA_SCENE32]" >&2; exit 2; }
 cmake=$1 build=$2 source=$3 libdir=$4 shim_dir=$5 preload_dir=$6 shim32_dir=$7 osmesa_scene=$8
+osmesa_scene32=${9-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
@@ -82,6 +85,17 @@ $clean HDRSHIM_LOG=info "$prefix/bin/hdrshim" --capture-dir "$work/captures" --c
   { cat "$work/scene.log" >&2; fail "osmesa_scene under the installed launcher failed"; }
 ls "$work/captures"/ctx*-frame000000-input.exr >/dev/null 2>&1 ||
   { cat "$work/scene.log" >&2; fail "the installed shim captured nothing in $work/captures"; }
+
+# The same launcher and LD_PRELOAD give a 32-bit program the installed 32-bit shim ($LIB).
+if [ -n "$osmesa_scene32" ]; then
+  run32=""  # osmesa_scene without arguments exits 2; 126: the kernel cannot execute it
+  "$osmesa_scene32" >/dev/null 2>&1 || [ $? -ne 126 ] || run32=qemu-i386
+  $clean "$prefix/bin/hdrshim" --capture-dir "$work/captures32" --capture-frames 0 -- \
+    $run32 "$osmesa_scene32" "$work/scene32.ppm" 2 >"$work/scene32.log" 2>&1 ||
+    { cat "$work/scene32.log" >&2; fail "the 32-bit osmesa_scene under the installed launcher failed"; }
+  ls "$work/captures32"/ctx*-frame000000-input.exr >/dev/null 2>&1 ||
+    { cat "$work/scene32.log" >&2; fail "the installed 32-bit shim captured nothing"; }
+fi
 
 # Programs built against the installed tree alone, with pkg-config (copied away from the
 # sources, so that no header of the source tree is found beside them).
