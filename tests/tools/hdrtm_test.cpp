@@ -19,7 +19,7 @@ namespace {
 
 // Bounds of HdrtmGpuOperator (below), from its measurement.
 constexpr double kGpuOperatorWorstCodes = 0.4;
-constexpr double kGpuOperatorMeanCodes = 1.5e-4;
+constexpr double kGpuOperatorMeanCodes = 5e-4;
 
 std::string hdrtm(const std::string& args) {
   return test::quote(test::hdrtm_path()) + " " + args;
@@ -693,10 +693,11 @@ TEST(HdrtmMapOperator, RefusalsAreUsageErrors) {
 // default path, OperatorFrames) on a real image. Both fit the operator's curve to samples at
 // the same boxes (Sampler::plan); the GPU gathers them in float, reads its log-average, mean
 // and range over every pixel where the twin reads the samples, and evaluates the curve in
-// float through a 4096-point table. The differences are in 8-bit sRGB codes (not rounded) of
-// the display values clamped to [0, 1]. Measured on llvmpipe (the test prints them): largest
-// 0.127 codes (pattanaik00; 0.026 ward97, 0.012 reinhard02, <= 0.008 the others), mean at
-// most 4.8e-5 codes (reinhard02); the bounds are 3 times the largest of each.
+// float through a 4096-point table read linearly in Ld (its own error below 1e-5 relative,
+// tests/gpu/sampled_operator_test.cpp). The differences are in 8-bit sRGB codes (not rounded)
+// of the display values clamped to [0, 1]. Measured on llvmpipe (the test prints them):
+// largest 0.127 codes (pattanaik00; 0.026 ward97, 0.012 reinhard02, <= 0.008 the others),
+// mean at most 1.8e-4 codes (ward97); the bounds are about 3 times the largest of each.
 class HdrtmGpuOperator : public testing::TestWithParam<std::string> {};
 
 TEST_P(HdrtmGpuOperator, GpuOperatorIsTheCpuTwin) {
