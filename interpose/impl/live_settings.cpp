@@ -166,6 +166,7 @@ void reload_settings_if_changed() {
   next.input_scale = fresh.input_scale;
   next.gamma_ramp = fresh.gamma_ramp;
   next.dither = fresh.dither;
+  next.hud = fresh.hud;  // shown, hidden, moved or changed from the next frame
   log(LogLevel::Info, "a config file changed: tone mapping with key " +
                           tonemap::shortest(next.params.key) + ", " + next.params.zones_text() +
                           " zones");

@@ -1,5 +1,6 @@
 #include "settings.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -70,6 +71,26 @@ InputEncoding input_named(const std::string& input) {
   if (input == "linear") return InputEncoding::Linear;
   if (input == "srgb") return InputEncoding::Srgb;
   return InputEncoding::Auto;
+}
+
+HudCorner corner_named(const std::string& corner) {
+  if (corner == "top-right") return HudCorner::TopRight;
+  if (corner == "bottom-left") return HudCorner::BottomLeft;
+  if (corner == "bottom-right") return HudCorner::BottomRight;
+  return HudCorner::TopLeft;
+}
+
+HudSettings hud_lines(HudSettings hud, const std::vector<std::string>& words) {
+  auto named = [&](const char* word) {
+    return std::find(words.begin(), words.end(), word) != words.end();
+  };
+  hud.operator_line = named("operator");
+  hud.key = named("key");
+  hud.zones = named("zones");
+  hud.luminance = named("luminance");
+  hud.plot = named("plot");
+  hud.ms = named("ms");
+  return hud;
 }
 
 }  // namespace
@@ -148,6 +169,15 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
          [&](const std::string& v) { s.window_title = tm::parse_text(Id::WindowTitle, v); });
   r.read(Id::Fault,
          [&](const std::string& v) { s.fault = fault_named(tm::parse_word(Id::Fault, v)); });
+  r.read(Id::Hud, [&](const std::string& v) { s.hud.on = tm::parse_switch(Id::Hud, v); });
+  r.read(Id::HudPosition, [&](const std::string& v) {
+    s.hud.corner = corner_named(tm::parse_word(Id::HudPosition, v));
+  });
+  r.read(Id::HudContents, [&](const std::string& v) {
+    s.hud = hud_lines(s.hud, tm::parse_words(Id::HudContents, v));
+  });
+  r.read(Id::HudScale,
+         [&](const std::string& v) { s.hud.scale = tm::parse_number(Id::HudScale, v); });
   return s;
 }
 

@@ -37,6 +37,15 @@ struct OsmesaTriggers {
   bool make_current = false;
 };
 
+// The HUD (hud.hpp): off unless asked, in a corner, with the lines HDRSHIM_HUD_CONTENTS names.
+enum class HudCorner { TopLeft, TopRight, BottomLeft, BottomRight };
+struct HudSettings {
+  bool on = false;
+  HudCorner corner = HudCorner::TopLeft;
+  bool operator_line = true, key = true, zones = true, luminance = true, plot = true, ms = true;
+  double scale = 1.0;
+};
+
 struct Settings {
   bool enabled = true;
   tonemap::ToneMapParams params;
@@ -63,6 +72,7 @@ struct Settings {
   std::string window_title = "*";  // fnmatch(3) pattern: windows whose title matches
   LogLevel log_level = LogLevel::Warn;
   std::string log_path;  // "": stderr
+  HudSettings hud;
 };
 
 // The variables, by name (only HDRSHIM_* ones matter).

@@ -47,7 +47,9 @@ std::string describe(const Settings& s) {
       << static_cast<int>(s.fault) << ' ';
   for (const std::string& e : s.exclude) out << e << ',';
   out << ' ' << s.min_width << 'x' << s.min_height << ' ' << s.window_title << '|'
-      << static_cast<int>(s.log_level) << ' ' << s.log_path;
+      << static_cast<int>(s.log_level) << ' ' << s.log_path << ' ' << s.hud.on
+      << static_cast<int>(s.hud.corner) << s.hud.operator_line << s.hud.key << s.hud.zones
+      << s.hud.luminance << s.hud.plot << s.hud.ms << ' ' << s.hud.scale;
   return out.str();
 }
 
@@ -77,6 +79,11 @@ TEST(Settings, NoVariablesAreTheDefaults) {
   EXPECT_EQ(s.fault, hdrshim::Fault::Off);
   EXPECT_EQ(s.min_width, 0);
   EXPECT_EQ(s.min_height, 0);
+  EXPECT_FALSE(s.hud.on);
+  EXPECT_EQ(s.hud.corner, hdrshim::HudCorner::TopLeft);
+  EXPECT_TRUE(s.hud.operator_line && s.hud.key && s.hud.zones && s.hud.luminance && s.hud.plot &&
+              s.hud.ms);
+  EXPECT_EQ(s.hud.scale, 1.0);
 }
 
 // Good values of every variable, each alone.
@@ -143,6 +150,19 @@ TEST(Settings, EveryVariableTakesItsValues) {
        [](S s) { return !s.osmesa.finish && s.osmesa.flush && s.osmesa.make_current; }},
       {"HDRSHIM_FAULT", "pipeline", [](S s) { return s.fault == hdrshim::Fault::Pipeline; }},
       {"HDRSHIM_FAULT", "present", [](S s) { return s.fault == hdrshim::Fault::Present; }},
+      {"HDRSHIM_HUD", "1", [](S s) { return s.hud.on; }},
+      {"HDRSHIM_HUD", "on", [](S s) { return s.hud.on; }},
+      {"HDRSHIM_HUD_POSITION", "bottom-right",
+       [](S s) { return s.hud.corner == hdrshim::HudCorner::BottomRight; }},
+      {"HDRSHIM_HUD_POSITION", "top-right",
+       [](S s) { return s.hud.corner == hdrshim::HudCorner::TopRight; }},
+      {"HDRSHIM_HUD_CONTENTS", "plot,key",
+       [](S s) {
+         return s.hud.plot && s.hud.key && !s.hud.operator_line && !s.hud.zones &&
+                !s.hud.luminance && !s.hud.ms;
+       }},
+      {"HDRSHIM_HUD_CONTENTS", "ms", [](S s) { return s.hud.ms && !s.hud.plot && !s.hud.key; }},
+      {"HDRSHIM_HUD_SCALE", "2.5", [](S s) { return s.hud.scale == 2.5; }},
   };
   std::set<std::string> covered;
   for (const Case& c : cases) {
@@ -199,6 +219,12 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_GAMMA_RAMP", "screen"},
       {"HDRSHIM_TOGGLE_KEY", ""},
       {"HDRSHIM_CYCLE_KEY", ""},
+      {"HDRSHIM_HUD", "yes please"},
+      {"HDRSHIM_HUD_POSITION", "centre"},
+      {"HDRSHIM_HUD_CONTENTS", "key,fps"},
+      {"HDRSHIM_HUD_CONTENTS", "key,,ms"},
+      {"HDRSHIM_HUD_SCALE", "0.25"},
+      {"HDRSHIM_HUD_SCALE", "5"},
   };
   std::set<std::string> covered;
   for (const auto& [variable, value] : cases) {

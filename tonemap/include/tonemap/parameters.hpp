@@ -49,6 +49,10 @@ enum class ParameterId {
   WindowTitle,
   OsmesaFrame,
   Fault,
+  Hud,
+  HudPosition,
+  HudContents,
+  HudScale,
 };
 
 enum class ParameterType {
