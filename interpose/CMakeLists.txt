@@ -31,6 +31,23 @@ set_target_properties(hdrshim_settings PROPERTIES POSITION_INDEPENDENT_CODE ON
                                                   CXX_VISIBILITY_PRESET hidden
                                                   VISIBILITY_INLINES_HIDDEN ON)
 
+# The HUD's font, rasterised at build time (hud_font/README.md): the generator runs on the build
+# machine (the 32-bit build's too, as an i386 program on its multiarch host).
+find_file(HDRSHIM_HUD_FONT DejaVuSansMono.ttf PATHS /usr/share/fonts/truetype/dejavu
+          DOC "The HUD's TrueType font (Debian: fonts-dejavu-core)")
+if(NOT HDRSHIM_HUD_FONT)
+  message(FATAL_ERROR "DejaVuSansMono.ttf not found: install fonts-dejavu-core (scripts/setup) "
+                      "or set HDRSHIM_HUD_FONT to a monospace TrueType font")
+endif()
+add_executable(make_hud_font hud_font/make_hud_font.c)
+target_link_libraries(make_hud_font PRIVATE m)  # stb_truetype: header-only
+set(hud_font "${CMAKE_CURRENT_BINARY_DIR}/hud_font.cpp")
+add_custom_command(
+  OUTPUT "${hud_font}"
+  COMMAND make_hud_font "${HDRSHIM_HUD_FONT}" 16 "${hud_font}"
+  DEPENDS make_hud_font "${HDRSHIM_HUD_FONT}"
+  COMMENT "The HUD's glyph atlas, from ${HDRSHIM_HUD_FONT}")
+
 # The implementation's code, a static library: libhdrshim_impl.so is it and its entry point,
 # and the unit tests (tests/interpose/unit) link it without going through the front.
 add_library(hdrshim_impl_code STATIC
@@ -47,6 +64,8 @@ add_library(hdrshim_impl_code STATIC
   impl/osmesa.cpp
   impl/gl_hooks.cpp
   impl/window_reads.cpp
+  impl/hud.cpp
+  "${hud_font}"
 )
 target_include_directories(hdrshim_impl_code PUBLIC . impl)
 target_link_libraries(hdrshim_impl_code PUBLIC hdrshim_settings tonemap_gpu tonemap_io glad_mx

@@ -80,6 +80,7 @@ void release_private(ContextRecord& c) {
     c.pipeline->abandon();  // its objects go with the private context
     c.pipeline.reset();
   }
+  c.hud.reset();  // no GL call: its objects go with the private context
   if (c.private_context) c.system->destroy_private(c);
   c.private_context = nullptr;
   c.private_gl = GladGLContext{};

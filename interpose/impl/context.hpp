@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "hud.hpp"
 #include "program_state.hpp"
 #include "redirected_framebuffer.hpp"
 #include "tonemap/gpu.hpp"
@@ -71,6 +72,9 @@ struct ContextRecord {
   std::unique_ptr<tonemap::gpu::Pipeline> pipeline;
   std::uint64_t ramp_generation = 0;      // the program's gamma ramp the pipeline reads through
   std::uint64_t settings_generation = 0;  // the settings the pipeline runs on (live reload)
+  std::unique_ptr<Hud> hud;               // made by the first frame HDRSHIM_HUD shows it on
+  bool hud_failed = false;                // it failed once: this context runs without it
+  long long hud_frame = -1;               // the last frame it was drawn on
   bool toggled_off = false;               // the toggle key gave the window back (keys.hpp)
   bool pass_through = false;              // after a failure, for good
 

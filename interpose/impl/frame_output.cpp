@@ -67,6 +67,10 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
   j["cpu_ms"] = {{"switch_to_private", c.timing.switch_to_private_ms},
                  {"switch_back", c.timing.switch_back_ms},
                  {"frame_boundary", c.timing.frame_boundary_ms}};
+  if (c.hud && c.hud_frame == c.timing.frames) {  // where this frame's HUD is, rows top-down
+    const HudRect& r = c.hud->rect();
+    j["hud"] = {{"x", r.x}, {"y", r.y}, {"width", r.width}, {"height", r.height}};
+  }
   return j;
 }
 

@@ -8,6 +8,7 @@
 
 #include "frame_output.hpp"
 #include "gamma_ramp.hpp"
+#include "hud.hpp"
 #include "keys.hpp"
 #include "log.hpp"
 #include "real.hpp"
@@ -204,6 +205,7 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
       c.framebuffer.color(), c.framebuffer.width(), c.framebuffer.height(), dt, first, 0,
       s.dither ? tonemap::gpu::Encoding::SrgbDither : tonemap::gpu::Encoding::Srgb,
       static_cast<unsigned>(c.timing.frames));
+  draw_hud(c, s);  // HDRSHIM_HUD: over the tone-mapped picture, before captures and the swap
   if (!s.stats_path.empty() || capture_wanted(c)) {
     const nlohmann::json statistics = frame_statistics(c, dt, srgb);
     write_statistics_line(statistics);
