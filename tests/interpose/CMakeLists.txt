@@ -16,7 +16,7 @@ add_test(NAME xvfb_stop COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh stop ${XV
 set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
-add_executable(interpose_tests interpose_test.cpp ioquake3_test.cpp hdr_scene_test.cpp
+add_executable(interpose_tests interpose_test.cpp ioquake3_test.cpp hdr_scene_test.cpp hud_test.cpp
                                shim_test_support.cpp fixed_function_lighting.cpp)
 target_include_directories(interpose_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpose)
 target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_main PkgConfig::STB
