@@ -369,7 +369,11 @@ bool draw_hud(ContextRecord& c, const Settings& s) {
     if (!c.hud) c.hud = std::make_unique<Hud>(c.private_gl);
     const tonemap::gpu::FrameStatistics statistics = c.pipeline->last_statistics();
     HudReadings r;
-    r.seconds = std::chrono::duration<double>(c.timing.last_present.time_since_epoch()).count();
+    // The adaptation's clock: HDRSHIM_DT's steps where it is fixed, else the wall clock's.
+    r.seconds =
+        s.fixed_dt
+            ? static_cast<double>(c.timing.frames) * *s.fixed_dt
+            : std::chrono::duration<double>(c.timing.last_present.time_since_epoch()).count();
     r.operator_text = operator_text(s.params);
     r.key = s.params.key;
     r.zones_run = statistics.zones_run;
