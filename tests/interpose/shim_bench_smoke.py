@@ -40,7 +40,7 @@ def main():
         with open(path) as f:
             out = json.load(f)
     for heading in ("Added inside the shim", "Where the global operator's time goes",
-                    "Frame rates with and without the shim", "Cost against size"):
+                    "Frame rates with and without the shim", "Cost against size", "The HUD"):
         if f"#### {heading}" not in result.stdout:
             sys.exit(f"the Markdown has no table '{heading}':\n{result.stdout}")
 
@@ -69,6 +69,9 @@ def main():
     if sorted((r["config"], r["size"]) for r in out["scaling"]["rows"]) != sorted(
             (c, s) for c in fits for s in SCALING_SIZES):
         sys.exit(f"scaling rows: {out['scaling']['rows']}")
+    if [r["size"] for r in out["hud"]] != SIZES:
+        sys.exit(f"hud rows: {out['hud']}")
+    positive(out["hud"][0], ("shim_ms", "hud_ms", "copy_ms"), "hud")
     print("shim_bench printed every table")
 
 

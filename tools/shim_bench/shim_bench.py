@@ -15,6 +15,8 @@ Sections (the tables printed, in Markdown):
   fps      glmark2 scenes and frame_loop with and without the shim at --fps-sizes: frame-rate
            ratios
   scaling  global and 8 pyramid zones at --scaling-sizes: linear in pixels?
+  hud      global at --sizes with and without HDRSHIM_HUD=1 (every line and the plot): the
+           HUD's milliseconds a frame, in copies
 
 All sections run in one loop of --rounds rounds, so that a change of the machine's load falls
 on every row alike; within a round, the runs with and without the shim and the pipeline alone
@@ -32,10 +34,11 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from runs import Build, frame_loop, glmark2_fps, pipeline_alone, start_xvfb  # noqa: E402
 from tables import (GLMARK2_SCENES, CONFIGS, GLOBAL, INPUTS, PYRAMID, cost_table,  # noqa: E402
-                    fps_table, in_copies, scaling_table, targets, where_table)
+                    fps_table, hud_table, in_copies, scaling_table, targets, where_table)
 
 PLAIN_FRAMES = 15  # frame_loop's timed frames without the shim
 GLMARK2_SECONDS = 2
+HUD_FRAMES = 36  # the HUD's cost is small beside the frames' spread: more frames a run
 
 
 def progress(message):
@@ -107,6 +110,17 @@ def measure_where(build, display, size, runs, samples):
         "resolve_ms": (shim_msaa["frame_ms"] - plain_msaa["frame_ms"]) - added})
 
 
+def measure_hud(build, display, size, samples):
+    """The HUD's added time at `size`: the global operator with and without it, side by side,
+    in the copies both runs measured."""
+    env, n = GLOBAL.env_dict, HUD_FRAMES
+    shim = frame_loop(build, display, size, n, env)
+    hud = frame_loop(build, display, size, n, {**env, "HDRSHIM_HUD": "1"})
+    added, copy, copies = in_copies(shim, hud)
+    samples.setdefault(size, []).append({"shim_ms": shim["frame_ms"], "hud_ms": hud["frame_ms"],
+                                         "added_ms": added, "copy_ms": copy, "copies": copies})
+
+
 def context_switch_ms(build, display, size):
     """The shim's context switches per frame by its own clock (cpu_ms), the median over the
     frames after the first three (shaders compile, auto paths time trials). Its own run:
@@ -129,8 +143,9 @@ def measure_fps(build, display, size, samples):
 def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default="build", help="the build tree")
-    parser.add_argument("--sections", nargs="+", default=["cost", "where", "fps", "scaling"],
-                        choices=["cost", "where", "fps", "scaling"])
+    parser.add_argument("--sections", nargs="+",
+                        default=["cost", "where", "fps", "scaling", "hud"],
+                        choices=["cost", "where", "fps", "scaling", "hud"])
     parser.add_argument("--sizes", nargs="+", default=["640x360", "1280x720", "1920x1080"],
                         help="the cost and where sections' window sizes")
     parser.add_argument("--fps-sizes", nargs="+", default=["640x360", "1920x1080"])
@@ -159,7 +174,7 @@ def main():
     server, display = start_xvfb(max(int(s.split("x")[0]) for s in sizes),
                                  max(int(s.split("x")[1]) for s in sizes))
     load_start = os.getloadavg()
-    cost, where, fps = {}, {}, {}
+    cost, where, fps, hud = {}, {}, {}, {}
     try:
         for r in range(args.rounds):
             for size in sizes:
@@ -170,6 +185,8 @@ def main():
                     measure_where(build, display, size, runs, where)
                 if "fps" in args.sections and size in args.fps_sizes:
                     measure_fps(build, display, size, fps)
+                if "hud" in args.sections and size in args.sizes:
+                    measure_hud(build, display, size, hud)
         switches = {size: context_switch_ms(build, display, size) for size in args.sizes} \
             if "where" in args.sections else {}
     finally:
@@ -197,6 +214,9 @@ def main():
     if "scaling" in args.sections:
         print("\n#### Cost against size\n")
         result["scaling"] = scaling_table(cost, args.scaling_sizes)
+    if "hud" in args.sections:
+        print("\n#### The HUD\n")
+        result["hud"] = hud_table(hud)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(result, f, indent=1)

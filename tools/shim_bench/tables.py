@@ -122,6 +122,19 @@ def where_table(samples, switches):
     return rows
 
 
+def hud_table(samples):
+    rows = [{"size": size, **summary(v)} for size, v in samples.items()]
+    print("| size | frame with the shim, global (ms) | with HDRSHIM_HUD=1 (ms) | HUD (ms) "
+          "| copy (ms) | HUD in copies (range) |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: |")
+    for r in rows:
+        lo, hi = r["copies_range"]
+        spread = f" ({lo:.2f}–{hi:.2f})" if len(r["rounds"]) > 1 else ""
+        print(f"| {r['size']} | {r['shim_ms']:.2f} | {r['hud_ms']:.2f} | {r['added_ms']:.2f} | "
+              f"{r['copy_ms']:.2f} | {r['copies']:.2f}{spread} |")
+    return rows
+
+
 def fps_table(glmark2_samples, cost_samples, sizes):
     rows = [{"program": k[0], "size": k[1], **summary(v)} for k, v in glmark2_samples.items()]
     for config in CONFIGS:  # frame_loop's, from its cost runs, sRGB-encoded input
