@@ -268,6 +268,8 @@ void Hud::plot(float x0, float y0, float x1, float y1, float scale, double now) 
 
 void Hud::draw(const GladGLContext& gl, const HudSettings& s, const HudReadings& r, int width,
                int height) {
+  // A clock that went back (HDRSHIM_DT set or changed by a reload) starts the plot anew.
+  if (!samples_.empty() && r.seconds < samples_.back().seconds) samples_.clear();
   samples_.push_back({r.seconds, r.adapted, r.frame_ms});
   while (samples_.size() > 1 && r.seconds - samples_.front().seconds > kPlotSeconds)
     samples_.pop_front();
