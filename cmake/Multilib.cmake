@@ -54,8 +54,11 @@ function(hdrshim_add_32bit_build)
       "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}" "-DHDRSHIM_WERROR=${HDRSHIM_WERROR}"
       -DHDRSHIM_SHIM_ONLY=ON -DHDRSHIM_32BIT=OFF -DBUILD_TESTING=OFF
       "-DHDRSHIM_LIBRARY_ROOT=${HDRSHIM_LIBRARY_ROOT}"
+      # The HUD's atlas, made by our generator (interpose/CMakeLists.txt)
+      "-DHDRSHIM_HUD_FONT_SOURCE=${PROJECT_BINARY_DIR}/interpose/hud_font.cpp"
     BUILD_ALWAYS TRUE  # its own build system knows what changed
     INSTALL_COMMAND "")
+  add_dependencies(hdrshim_32bit hdrshim_hud_font)
   # Where the 32-bit build's HDRSHIM_LIBRARY_DIR is (its toolchain file's multiarch triplet).
   set(library_dir "${HDRSHIM_LIBRARY_ROOT}/lib/i386-linux-gnu")
   set(HDRSHIM_32BIT_BUILT TRUE PARENT_SCOPE)

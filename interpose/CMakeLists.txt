@@ -31,22 +31,30 @@ set_target_properties(hdrshim_settings PROPERTIES POSITION_INDEPENDENT_CODE ON
                                                   CXX_VISIBILITY_PRESET hidden
                                                   VISIBILITY_INLINES_HIDDEN ON)
 
-# The HUD's font, rasterised at build time (hud_font/README.md): the generator runs on the build
-# machine (the 32-bit build's too, as an i386 program on its multiarch host).
-find_file(HDRSHIM_HUD_FONT DejaVuSansMono.ttf PATHS /usr/share/fonts/truetype/dejavu
-          DOC "The HUD's TrueType font (Debian: fonts-dejavu-core)")
-if(NOT HDRSHIM_HUD_FONT)
-  message(FATAL_ERROR "DejaVuSansMono.ttf not found: install fonts-dejavu-core (scripts/setup) "
-                      "or set HDRSHIM_HUD_FONT to a monospace TrueType font")
+# The HUD's font, rasterised at build time (hud_font/README.md) by a generator that runs on the
+# build machine. The atlas is data, the same for every ABI: the 32-bit build is handed the 64-bit
+# build's (HDRSHIM_HUD_FONT_SOURCE, cmake/Multilib.cmake), since a 64-bit kernel need not run
+# i386 programs.
+if(HDRSHIM_HUD_FONT_SOURCE)
+  set(hud_font "${HDRSHIM_HUD_FONT_SOURCE}")
+  set_source_files_properties("${hud_font}" PROPERTIES GENERATED TRUE)
+else()
+  find_file(HDRSHIM_HUD_FONT DejaVuSansMono.ttf PATHS /usr/share/fonts/truetype/dejavu
+            DOC "The HUD's TrueType font (Debian: fonts-dejavu-core)")
+  if(NOT HDRSHIM_HUD_FONT)
+    message(FATAL_ERROR "DejaVuSansMono.ttf not found: install fonts-dejavu-core (scripts/setup) "
+                        "or set HDRSHIM_HUD_FONT to a monospace TrueType font")
+  endif()
+  add_executable(make_hud_font hud_font/make_hud_font.c)
+  target_link_libraries(make_hud_font PRIVATE m)  # stb_truetype: header-only
+  set(hud_font "${CMAKE_CURRENT_BINARY_DIR}/hud_font.cpp")
+  add_custom_command(
+    OUTPUT "${hud_font}"
+    COMMAND make_hud_font "${HDRSHIM_HUD_FONT}" 16 "${hud_font}"
+    DEPENDS make_hud_font "${HDRSHIM_HUD_FONT}"
+    COMMENT "The HUD's glyph atlas, from ${HDRSHIM_HUD_FONT}")
+  add_custom_target(hdrshim_hud_font DEPENDS "${hud_font}")
 endif()
-add_executable(make_hud_font hud_font/make_hud_font.c)
-target_link_libraries(make_hud_font PRIVATE m)  # stb_truetype: header-only
-set(hud_font "${CMAKE_CURRENT_BINARY_DIR}/hud_font.cpp")
-add_custom_command(
-  OUTPUT "${hud_font}"
-  COMMAND make_hud_font "${HDRSHIM_HUD_FONT}" 16 "${hud_font}"
-  DEPENDS make_hud_font "${HDRSHIM_HUD_FONT}"
-  COMMENT "The HUD's glyph atlas, from ${HDRSHIM_HUD_FONT}")
 
 # The implementation's code, a static library: libhdrshim_impl.so is it and its entry point,
 # and the unit tests (tests/interpose/unit) link it without going through the front.
