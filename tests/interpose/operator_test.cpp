@@ -145,16 +145,18 @@ TEST(ShimOperatorSettings, EditingTheConfigFileChangesTheOperator) {
       "env HDRSHIM_CONFIG_FILE=" + test::quote(conf) + " HDRSHIM_STATS=" + test::quote(stats) +
       " HDRSHIM_DITHER=0 HDRSHIM_DT=0 HDRSHIM_STATISTICS=all HDRSHIM_SAMPLES=" +
       std::to_string(kSamples) +
-      " HDRSHIM_CAPTURE_FRAMES=0,599 HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) +
+      " HDRSHIM_CAPTURE_FRAMES=0,2999 HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) +
       " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + program("osmesa_scene") + " " +
-      test::quote(dir.file("out.ppm")) + " 600 & pid=$!; " + shell_wait_for_lines(stats) +
+      test::quote(dir.file("out.ppm")) + " 3000 & pid=$!; " + shell_wait_for_lines(stats) +
       "lines 5; printf 'operator=ward97\\nward97_bins=20\\n' > " + test::quote(conf + ".new") +
       " && mv " + test::quote(conf + ".new") + " " + test::quote(conf) + "; wait $pid";
   const auto r = test::run("sh -c " + test::quote(script));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The statistics say which operator each frame had: reinhard, then ward97 once and for good.
   const std::vector<std::string> lines = lines_of(stats);
-  ASSERT_EQ(lines.size(), 600u);
+  // 3000 frames (a few seconds): the edit, made after frame 5, lands long before the end even
+  // on a loaded machine (with 600 a loaded run of the suite once saw none).
+  ASSERT_EQ(lines.size(), 3000u);
   int changes = 0;
   std::string previous = "reinhard";
   for (const std::string& line : lines) {
@@ -165,7 +167,7 @@ TEST(ShimOperatorSettings, EditingTheConfigFileChangesTheOperator) {
   EXPECT_EQ(changes, 1);
   EXPECT_EQ(previous, "ward97");
   const std::string first = dir.file("capture/ctx0-frame000000"),
-                    last = dir.file("capture/ctx0-frame000599");
+                    last = dir.file("capture/ctx0-frame002999");
   const tonemap::Image input = tonemap::read_image(first + "-input.exr");
   EXPECT_LE(max_difference(reference_of(input), read_image8(first + "-output.png")), 1);
   const tonemap::Image last_input = tonemap::read_image(last + "-input.exr");

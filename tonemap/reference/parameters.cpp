@@ -364,6 +364,41 @@ constexpr std::array kTable = {
               .doc = "force one failure class (tests): that context falls back to pass-through; "
                      "operator: the pipeline refuses HDRSHIM_OPERATOR's operator, and Reinhard's "
                      "runs"},
+    Parameter{.id = Id::Hud,
+              .name = "hud",
+              .variable = "HDRSHIM_HUD",
+              .launcher = "--hud",
+              .launcher_flag_value = "1",
+              .type = Type::Switch,
+              .default_text = "0",
+              .doc = "1: draw the HUD over the tone-mapped picture, in the shim's own pass "
+                     "(docs/shim.md, \"HUD\"); 0 makes nothing of it"},
+    Parameter{.id = Id::HudPosition,
+              .name = "hud_position",
+              .variable = "HDRSHIM_HUD_POSITION",
+              .launcher = "--hud-position",
+              .type = Type::Word,
+              .words = "top-left top-right bottom-left bottom-right",
+              .default_text = "top-left",
+              .doc = "the window's corner the HUD sits in"},
+    Parameter{.id = Id::HudContents,
+              .name = "hud_contents",
+              .variable = "HDRSHIM_HUD_CONTENTS",
+              .launcher = "--hud-contents",
+              .type = Type::WordList,
+              .words = "operator key zones luminance plot ms",
+              .default_text = "operator,key,zones,luminance,plot,ms",
+              .doc = "which of the HUD's lines show (always in this order): the operator, the "
+                     "key, the zones run, the log-average and adapted luminance, a plot of the "
+                     "adapted luminance over the last 5 s, the shim's milliseconds a frame"},
+    Parameter{.id = Id::HudScale,
+              .name = "hud_scale",
+              .variable = "HDRSHIM_HUD_SCALE",
+              .launcher = "--hud-scale",
+              .type = Type::Number,
+              .bounds = {0.5, 4},
+              .default_text = "1",
+              .doc = "the HUD's size: 1 is 16-pixel text"},
 };
 
 [[noreturn]] void fail(const std::string& reason, const Parameter& p) {

@@ -55,6 +55,10 @@ enum class ParameterId {
   WindowTitle,
   OsmesaFrame,
   Fault,
+  Hud,
+  HudPosition,
+  HudContents,
+  HudScale,
 };
 
 enum class ParameterType {
