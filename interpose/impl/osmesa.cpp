@@ -92,7 +92,14 @@ class OsmesaSystem final : public WindowSystem {
     return o.buffer != nullptr;
   }
 
-  void present(ContextRecord& c) override { c.private_gl.Finish(); }
+  // Mesa copies a context's window-system buffer into the program's memory at glFinish only
+  // while that buffer is bound for drawing; the pipeline puts back the framebuffer it found
+  // bound, which need not be it. Without this the program's buffer stayed black unless
+  // statistics or captures were on (their stage timing finished with it bound).
+  void present(ContextRecord& c) override {
+    c.private_gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    c.private_gl.Finish();
+  }
 
   // No swap: glFinish ends a frame, and glFlush where HDRSHIM_OSMESA_FRAME says so. The
   // buffer is never a window's front buffer.

@@ -207,6 +207,22 @@ TEST_F(Osmesa, DisabledIsPassThroughAndEnabledDiffers) {
   EXPECT_GT(max_difference(plain, read_ppm(dir.file("on.ppm"))), 100);
 }
 
+// What the program reads from its own buffer after glFinish is the tone-mapped frame, with or
+// without statistics and captures (their stage timing once hid that the buffer stayed black
+// without them: Mesa copies the private context's frame into the program's memory only while
+// its window-system buffer is bound for drawing), and its capture.
+TEST_F(Osmesa, TheProgramsBufferHoldsTheToneMappedFrameWithoutStatistics) {
+  ASSERT_EQ(run_with(kExact, scene("bare.ppm")).exit_code, 0);
+  ASSERT_EQ(run_with(with(kExact, {{"HDRSHIM_STATS", dir.file("stats.jsonl")},
+                                   {"HDRSHIM_CAPTURE_DIR", dir.file("capture")}}),
+                     scene("observed.ppm"))
+                .exit_code,
+            0);
+  const Rgb8 bare = read_ppm(dir.file("bare.ppm")), observed = read_ppm(dir.file("observed.ppm"));
+  EXPECT_EQ(max_difference(bare, observed), 0);
+  EXPECT_GT(*std::max_element(bare.data.begin(), bare.data.end()), 100) << "not black";
+}
+
 TEST_F(Osmesa, TwoThreadsAndRecreatedContextsGiveTheSameFrames) {
   ASSERT_EQ(run_with(kExact, scene("single.ppm")).exit_code, 0);
   const auto threads = run_with(kExact, scene("threads.ppm", 3, "threads"));
