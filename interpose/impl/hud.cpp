@@ -8,6 +8,7 @@
 #include "context.hpp"
 #include "hud_font.hpp"
 #include "log.hpp"
+#include "redirect.hpp"
 #include "settings.hpp"
 #include "tonemap/gpu.hpp"
 
@@ -356,21 +357,6 @@ void Hud::draw(const GladGLContext& gl, const HudSettings& s, const HudReadings&
   if (gl.GetError() != GL_NO_ERROR) throw tonemap::gpu::GpuError("the HUD's draw failed");
 }
 
-namespace {
-
-// Reinhard's operator by its zones; another (HDRSHIM_OPERATOR) by its name and sampling.
-std::string operator_text(const ContextRecord& c, const Settings& s) {
-  const tonemap::ToneMapParams& p = s.params;
-  if (c.tone_operator != "reinhard") {
-    return c.tone_operator + ", " + std::to_string(s.sampling.samples) + " " +
-           std::string(tonemap::sampling::strategy_name(s.sampling.strategy));
-  }
-  if (!p.auto_zones && p.zones == 0) return "reinhard global";
-  return "reinhard local, " + p.zones_text() + " zones";
-}
-
-}  // namespace
-
 bool draw_hud(ContextRecord& c, const Settings& s) {
   if (!s.hud.on || c.hud_failed) return false;
   try {
@@ -382,7 +368,7 @@ bool draw_hud(ContextRecord& c, const Settings& s) {
         s.fixed_dt
             ? static_cast<double>(c.timing.frames) * *s.fixed_dt
             : std::chrono::duration<double>(c.timing.last_present.time_since_epoch()).count();
-    r.operator_text = operator_text(c, s);
+    r.operator_text = tone_operator_text(c, s);
     r.key = s.params.key;
     r.zones_run = statistics.zones_run;
     r.zones_max = c.tone_operator == "reinhard" ? s.params.zones : 0;

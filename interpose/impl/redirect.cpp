@@ -158,19 +158,6 @@ tonemap::ToneMapParams scaled_params(const Settings& s) {
   return params;
 }
 
-// HDRSHIM_OPERATOR and its sampled path as the pipeline takes them: the chosen operator's
-// own values of all the operators' (the others' would be refused as not its parameters).
-tonemap::gpu::SampledOperator sampled_operator(const Settings& s) {
-  tonemap::gpu::SampledOperator op;
-  op.name = s.operator_name;
-  if (op.name.empty()) return op;
-  op.values = tonemap::operator_values_for(op.name, s.operator_values);
-  op.sampling = s.sampling;
-  op.segments = s.segments;
-  op.input_scale = s.input_scale;
-  return op;
-}
-
 // The pipeline's parameters from the settings, at its creation and after each reload. An
 // operator the pipeline refuses (values each valid alone that it cannot take together) leaves
 // Reinhard's operator, with one warning: the program runs on.
@@ -181,7 +168,8 @@ void configure_pipeline(ContextRecord& c, const Settings& s) {
   try {
     if (s.fault == Fault::Operator && !s.operator_name.empty())
       throw tonemap::ParameterError("forced failure (HDRSHIM_FAULT=operator)");
-    c.pipeline->set_operator(sampled_operator(s));
+    c.pipeline->set_operator(tonemap::gpu::SampledOperator::named(
+        s.operator_name, s.operator_values, s.sampling, s.segments, s.input_scale));
     c.tone_operator = s.operator_name.empty() ? "reinhard" : s.operator_name;
   } catch (const std::invalid_argument& e) {
     c.tone_operator = "reinhard";
@@ -192,12 +180,18 @@ void configure_pipeline(ContextRecord& c, const Settings& s) {
   }
 }
 
-// What a context tone-maps with, for the log.
-std::string operator_label(const Settings& s) {
-  if (s.operator_name.empty()) return s.params.zones_text() + " zones";
-  return "the operator " + s.operator_name + ", " + std::to_string(s.sampling.samples) + " " +
-         std::string(tonemap::sampling::strategy_name(s.sampling.strategy)) + " samples";
+}  // namespace
+
+std::string tone_operator_text(const ContextRecord& c, const Settings& s) {
+  if (c.tone_operator != "reinhard") {
+    return c.tone_operator + ", " + std::to_string(s.sampling.samples) + " " +
+           std::string(tonemap::sampling::strategy_name(s.sampling.strategy)) + " samples";
+  }
+  if (!s.params.auto_zones && s.params.zones == 0) return "reinhard global";
+  return "reinhard local, " + s.params.zones_text() + " zones";
 }
+
+namespace {
 
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
 // then the real swap.
@@ -217,9 +211,9 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     c.pipeline = tonemap::gpu::Pipeline::create(c.system->loader());
     configure_pipeline(c, s);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
-    log(LogLevel::Info, context_label(c) + ": tone mapping " +
-                            std::to_string(c.framebuffer.width()) + "x" +
-                            std::to_string(c.framebuffer.height()) + ", " + operator_label(s));
+    log(LogLevel::Info,
+        context_label(c) + ": tone mapping " + std::to_string(c.framebuffer.width()) + "x" +
+            std::to_string(c.framebuffer.height()) + ", " + tone_operator_text(c, s));
   }
   if (c.settings_generation != settings_generation()) {  // a config file changed
     configure_pipeline(c, s);

@@ -25,6 +25,11 @@ class ErrorStash {
 // An error the program's glGetError is to see, as if its last call had raised it.
 void raise_program_error(ContextRecord& c, GLenum error);
 
+// What the context tone-maps with, for the log and the HUD: "reinhard global", "reinhard
+// local, 8 zones", or another operator (HDRSHIM_OPERATOR, unless it was refused) with its
+// sampling, "drago03, 16384 halton samples".
+std::string tone_operator_text(const ContextRecord& c, const Settings& s);
+
 // After the program's context `c` became current on a drawable: redirects a window's default
 // framebuffer into ours (creating or resizing it), or leaves a pbuffer, pixmap or no
 // drawable alone. `drawable` tells drawables apart (what is said of one is said once).

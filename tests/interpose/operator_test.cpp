@@ -75,8 +75,7 @@ TEST_P(ShimOperator, CaptureIsTheCpuTwinsCurve) {
   test::TempDir dir;
   const std::string name = GetParam();
   const Capture capture = run_scene(dir, {{"HDRSHIM_OPERATOR", name}});
-  EXPECT_NE(capture.log.find("the operator " + name + ", 1024 halton samples"), std::string::npos)
-      << capture.log;
+  EXPECT_NE(capture.log.find(name + ", 1024 halton samples"), std::string::npos) << capture.log;
   EXPECT_EQ(capture.log.find("warning"), std::string::npos) << capture.log;
   const tonemap::Image& input = capture.input;
   const Rgb8& output = capture.output;
@@ -103,8 +102,7 @@ TEST(ShimOperatorSettings, ParametersSamplingAndSegmentsReachThePipeline) {
                                           {"HDRSHIM_DRAGO03_BIAS", "0.5"},
                                           {"HDRSHIM_SAMPLING", "random"},
                                           {"HDRSHIM_SEGMENTS", "4"}});
-  EXPECT_NE(capture.log.find("the operator drago03, 1024 random samples"), std::string::npos)
-      << capture.log;
+  EXPECT_NE(capture.log.find("drago03, 1024 random samples"), std::string::npos) << capture.log;
   tonemap::OperatorFrameOptions options;
   options.sampling.strategy = tonemap::sampling::Strategy::Random;
   options.segments = 4;

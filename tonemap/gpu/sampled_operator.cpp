@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tonemap/operator_frame.hpp"
+#include "tonemap/parameters.hpp"
 #include "tonemap/text_values.hpp"
 
 namespace tonemap::gpu {
@@ -45,6 +46,20 @@ void SampledOperator::validate() const {
   }
 }
 
+SampledOperator SampledOperator::named(const std::string& name,
+                                       const operators::OperatorValues& all,
+                                       const sampling::SamplingParams& sampling, int segments,
+                                       double input_scale) {
+  SampledOperator op;
+  if (name.empty() || name == "reinhard") return op;
+  op.name = name;
+  op.values = operator_values_for(name, all);
+  op.sampling = sampling;
+  op.segments = segments;
+  op.input_scale = input_scale;
+  return op;
+}
+
 SampledOperatorStage::SampledOperatorStage(Passes& passes)
     : passes_(passes),
       gl_(passes.gl),
@@ -68,6 +83,7 @@ void SampledOperatorStage::configure(const SampledOperator& op, const ToneMapPar
   op.validate();
   operator_ = operators::make_operator(op.name, op.values, reinhard);
   op_ = op;
+  own_adaptation_ = operators::operator_info(op.name).time_dependent;
   sampler_ = std::make_unique<sampling::Sampler>(op.sampling);
   width_ = height_ = 0;
   curve_ready_ = false;
@@ -202,10 +218,7 @@ void SampledOperatorStage::arrive(const Slot& slot, const void* mapped) {
   const double pixels = static_cast<double>(width_) * height_;
   operators::FrameStatistics stats;
   stats.luminance = values_;
-  // Operators with an adaptation model of their own read the frame's log-average; the others
-  // the adapted one, so that every operator follows the scene in time as Reinhard's does.
-  const bool own_model = operators::operator_info(op_.name).time_dependent;
-  stats.log_average = s * std::exp(static_cast<double>(own_model ? f[3] : f[0]));
+  stats.log_average = s * std::exp(static_cast<double>(own_adaptation_ ? f[3] : f[0]));
   stats.max = s * static_cast<double>(f[6]);
   stats.min = s * static_cast<double>(f[5]);
   stats.min_positive = f[9] < FLT_MAX ? s * static_cast<double>(f[9]) : 0.0;

@@ -69,6 +69,9 @@ class SampledOperatorStage {
   ProgramVariants programs_;  // sample_luminance.frag, by INPUT_SRGB
   SampledOperator op_;
   std::unique_ptr<operators::GlobalOperator> operator_;
+  // Operators with an adaptation model of their own read the frame's log-average; the others
+  // the adapted one, so that every operator follows the scene in time as Reinhard's does.
+  bool own_adaptation_ = false;
   std::unique_ptr<sampling::Sampler> sampler_;
   int width_ = 0, height_ = 0;
   size_t slots_ = 0;          // N of the current plan

@@ -51,18 +51,11 @@ struct Settings {
   tonemap::operators::OperatorValues values;
   // Changes with each change of the above: the pipeline restarts its samples only then.
   unsigned long long operator_generation = 0;
-};
 
-// The operator `s` asks for, as the pipeline takes it ("" for Reinhard's).
-tonemap::gpu::SampledOperator sampled_operator(const Settings& s) {
-  tonemap::gpu::SampledOperator op;
-  if (s.operator_name == "reinhard") return op;
-  op.name = s.operator_name;
-  op.values = tonemap::operator_values_for(op.name, s.values);
-  op.sampling = s.sampling;
-  op.segments = s.segments;
-  return op;
-}
+  tonemap::gpu::SampledOperator sampled_operator() const {
+    return tonemap::gpu::SampledOperator::named(operator_name, values, sampling, segments);
+  }
+};
 
 thread_local std::unique_ptr<Instance> instance;
 thread_local Settings settings;
@@ -104,7 +97,7 @@ TMstatus change(F&& f) {
     f(next);
     next.params.validate();
     next.adaptation.validate();
-    if (const auto op = sampled_operator(next); !op.name.empty()) {
+    if (const auto op = next.sampled_operator(); !op.name.empty()) {
       op.validate();
       tonemap::operators::make_operator(op.name, op.values, next.params);
     }
@@ -259,7 +252,7 @@ TMstatus tmCompress(double dt) {
         settings.params, settings.adaptation,
         settings.fp32 ? tonemap::gpu::Precision::Fp32 : tonemap::gpu::Precision::Fp16);
     if (in.operator_generation != settings.operator_generation) {
-      in.pipeline->set_operator(sampled_operator(settings));
+      in.pipeline->set_operator(settings.sampled_operator());
       in.operator_generation = settings.operator_generation;
     }
     in.pipeline->process_texture(in.color, in.width, in.height, dt, !in.adapted,

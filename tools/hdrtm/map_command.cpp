@@ -76,17 +76,6 @@ void check_outputs(const MapOptions& options) {
   }
 }
 
-// --operator and its options as the GPU pipeline takes them (operator_options.cpp checked them).
-tonemap::gpu::SampledOperator sampled_operator(const OperatorOptions& o) {
-  tonemap::gpu::SampledOperator op;
-  op.name = o.name;
-  op.values = o.values;
-  op.sampling = o.frame.sampling;
-  op.sampling.strategy = tonemap::sampling::strategy_named(o.sampling);
-  op.segments = o.frame.segments;
-  return op;
-}
-
 int run_map(const MapOptions& options) {
   check_outputs(options);
   const tonemap::ToneMapParams& params = options.params;
@@ -119,7 +108,10 @@ int run_map(const MapOptions& options) {
     gpu.pipeline = tonemap::gpu::Pipeline::create(gpu.context->loader());
     gpu.pipeline->set_parameters(params, options.adaptation, precision_named(options.precision),
                                  blur_named(options.blur));
-    if (gpu_operator) gpu.pipeline->set_operator(sampled_operator(options.op));
+    if (gpu_operator)
+      gpu.pipeline->set_operator(tonemap::gpu::SampledOperator::named(
+          options.op.name, options.op.values, sampling_params(options.op),
+          options.op.frame.segments));
     // Per-stage GPU times for the JSON report (each timed pass waits for the GPU).
     if (!options.json.empty()) gpu.pipeline->set_timing(true);
   }

@@ -57,6 +57,12 @@ void add_operator_options(CLI::App& cmd, OperatorOptions& o, bool with_name) {
   }
 }
 
+tonemap::sampling::SamplingParams sampling_params(const OperatorOptions& o) {
+  tonemap::sampling::SamplingParams sampling = o.frame.sampling;
+  sampling.strategy = tonemap::sampling::strategy_named(o.sampling);
+  return sampling;
+}
+
 std::unique_ptr<tonemap::OperatorFrames> make_operator_frames(
     const OperatorOptions& o, const tonemap::ToneMapParams& reinhard, const CLI::App& command) {
   if (o.name.empty() || o.name == "reinhard") {
@@ -68,7 +74,7 @@ std::unique_ptr<tonemap::OperatorFrames> make_operator_frames(
     return nullptr;
   }
   tonemap::OperatorFrameOptions frame = o.frame;
-  frame.sampling.strategy = tonemap::sampling::strategy_named(o.sampling);
+  frame.sampling = sampling_params(o);
   frame.delta = reinhard.delta;
   frame.saturation = reinhard.saturation;
   try {

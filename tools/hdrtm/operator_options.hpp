@@ -22,6 +22,9 @@ struct OperatorOptions {
 // parameters (--drago03-bias, ...). With `with_name`, --operator too.
 void add_operator_options(CLI::App& command, OperatorOptions& options, bool with_name);
 
+// --sampling's strategy with --samples, --sample-refresh and --sample-filter.
+tonemap::sampling::SamplingParams sampling_params(const OperatorOptions& options);
+
 // The operator and its frames; `reinhard` holds --key and --white (reinhard02), --delta and
 // --saturation. Throws UsageError for a parameter of another operator, or a sampling option
 // without --operator.

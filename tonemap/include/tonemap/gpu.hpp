@@ -127,6 +127,12 @@ struct SampledOperator {
   double input_scale = 1.0;
   // Throws ParameterError naming the option and the value (nothing for an empty name).
   void validate() const;
+  // The operator `name` ("" and "reinhard" alike: Reinhard's operator, an empty name) with
+  // its own values of `all` (values given for any operator, by key); the shim, the C API and
+  // hdrtm all build it here. Throws ParameterError for no such operator.
+  static SampledOperator named(const std::string& name, const operators::OperatorValues& all,
+                               const sampling::SamplingParams& sampling, int segments,
+                               double input_scale = 1.0);
 };
 
 class Pipeline {
