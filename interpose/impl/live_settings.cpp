@@ -81,6 +81,14 @@ Settings read_settings(Process& p, std::vector<std::string>& warnings) {
   return parse_settings(with_config(p.variables, p.program, warnings), warnings);
 }
 
+// Which config files there are, for a player who wants to know where a game's own goes.
+std::string config_files_text(const Process& p) {
+  std::string text = "config files, each over the one before:";
+  for (const std::string& path : config_paths(p.variables, p.program))
+    text += " " + path + (access(path.c_str(), R_OK) == 0 ? " (read)" : " (none)");
+  return text;
+}
+
 // Watches the folders of the config files that exist, for writes, renames and removals of the
 // files (editors replace a file by renaming another over it).
 void watch(Process& p) {
@@ -133,6 +141,7 @@ const Settings& settings() {
     auto* parsed = new Settings(read_settings(p, warnings));
     configure_log(parsed->log_level, parsed->log_path);
     for (const std::string& warning : warnings) log(LogLevel::Warn, warning);
+    log(LogLevel::Info, config_files_text(p));
     if (parsed->enabled && !parsed->exclude.empty()) {
       const std::string name = comm_name();
       if (excluded(*parsed, name)) {

@@ -166,6 +166,15 @@ TEST_F(Osmesa, ConfigFilesInTheirOrderUnderTheVariables) {
   EXPECT_EQ(zones_of({}), 4);
   EXPECT_EQ(zones_of({{"HDRSHIM_CONFIG", "zones=5"}}), 5);
   EXPECT_EQ(zones_of({{"HDRSHIM_CONFIG", "zones=5"}, {"HDRSHIM_ZONES", "6"}}), 6);
+  // At HDRSHIM_LOG=info the shim names the files it looks for, and which it read, so that a
+  // player can find where a game's own goes.
+  const auto r =
+      run_with(with({}, {{"XDG_CONFIG_HOME", home}, {"HDRSHIM_LOG", "info"}}), scene("out.ppm", 1));
+  EXPECT_NE(
+      r.output.find("config files, each over the one before: " + home +
+                    "/hdrshim/hdrshim.conf (read) " + home + "/hdrshim/osmesa_scene.conf (read)"),
+      std::string::npos)
+      << r.output;
 }
 
 // Live reload: the file is rewritten (by renaming a new one over it, as editors do) while the
