@@ -40,7 +40,8 @@ def main():
         with open(path) as f:
             out = json.load(f)
     for heading in ("Added inside the shim", "Where the global operator's time goes",
-                    "Frame rates with and without the shim", "Cost against size", "The HUD"):
+                    "Frame rates with and without the shim", "Cost against size", "The HUD",
+                    "The keys and live reload"):
         if f"#### {heading}" not in result.stdout:
             sys.exit(f"the Markdown has no table '{heading}':\n{result.stdout}")
 
@@ -72,6 +73,10 @@ def main():
     if [r["size"] for r in out["hud"]] != SIZES:
         sys.exit(f"hud rows: {out['hud']}")
     positive(out["hud"][0], ("shim_ms", "hud_ms", "copy_ms"), "hud")
+    if [r["size"] for r in out["controls"]["rows"]] != SIZES:
+        sys.exit(f"controls rows: {out['controls']}")
+    positive(out["controls"]["rows"][0], ("off_ms", "on_ms", "copy_ms"), "controls")
+    positive(out["controls"], ("keymap_us", "inotify_us"), "controls")
     print("shim_bench printed every table")
 
 

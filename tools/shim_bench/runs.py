@@ -56,10 +56,11 @@ class Build:
         chosen = (same or triplets or [""])[0]
         self.shim = os.path.join(root, "lib", chosen, "libhdrshim.so")
         self.hdrtm = os.path.join(root, "tools", "hdrtm", "hdrtm")
-        for path in (self.shim, self.frame_loop, self.hdrtm):
+        self.controls_cost = os.path.join(root, "tools", "shim_bench", "controls_cost")
+        for path in (self.shim, self.frame_loop, self.hdrtm, self.controls_cost):
             if not os.path.exists(path):
-                fail(f"{path} is missing: build the targets hdrshim, hdrshim_impl, frame_loop "
-                     "and hdrtm first")
+                fail(f"{path} is missing: build the targets hdrshim, hdrshim_impl, frame_loop, "
+                     "controls_cost and hdrtm first")
 
 
 def clean_environment(display=None):

@@ -17,6 +17,10 @@ Sections (the tables printed, in Markdown):
   scaling  global and 8 pyramid zones at --scaling-sizes: linear in pixels?
   hud      global at --sizes with and without HDRSHIM_HUD=1 (every line and the plot): the
            HUD's milliseconds a frame, in copies
+  controls global at --sizes with the keys and live reload off (HDRSHIM_TOGGLE_KEY and
+           _CYCLE_KEY none, no config folder: no X connection, no inotify descriptor) and on
+           (both keys, a watched hdrshim.conf), in copies; and their primitives alone
+           (controls_cost: an XQueryKeymap round trip, an empty inotify read), in µs
 
 All sections run in one loop of --rounds rounds, so that a change of the machine's load falls
 on every row alike; within a round, the runs with and without the shim and the pipeline alone
@@ -29,12 +33,16 @@ time. Every frame_loop run under the shim is checked to have been tone-mapped.
 import argparse
 import json
 import os
+import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from runs import Build, frame_loop, glmark2_fps, pipeline_alone, start_xvfb  # noqa: E402
-from tables import (GLMARK2_SCENES, CONFIGS, GLOBAL, INPUTS, PYRAMID, cost_table,  # noqa: E402
-                    fps_table, hud_table, in_copies, scaling_table, targets, where_table)
+from runs import (Build, clean_environment, frame_loop, glmark2_fps, pipeline_alone,  # noqa: E402
+                  start_xvfb)
+from tables import (GLMARK2_SCENES, CONFIGS, GLOBAL, INPUTS, PYRAMID, controls_table,  # noqa: E402
+                    cost_table, fps_table, hud_table, in_copies, scaling_table, targets,
+                    where_table)
 
 PLAIN_FRAMES = 15  # frame_loop's timed frames without the shim
 GLMARK2_SECONDS = 2
@@ -121,6 +129,32 @@ def measure_hud(build, display, size, samples):
                                          "added_ms": added, "copy_ms": copy, "copies": copies})
 
 
+def measure_controls(build, display, size, samples):
+    """The keys' and live reload's added time at `size`: the global operator with both off
+    and with both on, side by side, in the copies both runs measured."""
+    with tempfile.TemporaryDirectory() as tmp:
+        watched = os.path.join(tmp, "watched")
+        os.makedirs(os.path.join(watched, "hdrshim"))
+        with open(os.path.join(watched, "hdrshim", "hdrshim.conf"), "w") as f:
+            f.write("key=0.18\n")
+        off = {**GLOBAL.env_dict, "HDRSHIM_TOGGLE_KEY": "none", "HDRSHIM_CYCLE_KEY": "none",
+               "XDG_CONFIG_HOME": os.path.join(tmp, "none")}
+        on = {**GLOBAL.env_dict, "XDG_CONFIG_HOME": watched}
+        without = frame_loop(build, display, size, HUD_FRAMES, off)
+        with_controls = frame_loop(build, display, size, HUD_FRAMES, on)
+    added, copy, copies = in_copies(without, with_controls)
+    samples.setdefault(size, []).append({"off_ms": without["frame_ms"],
+                                         "on_ms": with_controls["frame_ms"], "added_ms": added,
+                                         "copy_ms": copy, "copies": copies})
+
+
+def controls_primitives(build, display):
+    """controls_cost's JSON: the primitives' microseconds a call."""
+    out = subprocess.run([build.controls_cost], env=clean_environment(display), check=True,
+                         capture_output=True, text=True, timeout=600).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
 def context_switch_ms(build, display, size):
     """The shim's context switches per frame by its own clock (cpu_ms), the median over the
     frames after the first three (shaders compile, auto paths time trials). Its own run:
@@ -144,8 +178,8 @@ def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default="build", help="the build tree")
     parser.add_argument("--sections", nargs="+",
-                        default=["cost", "where", "fps", "scaling", "hud"],
-                        choices=["cost", "where", "fps", "scaling", "hud"])
+                        default=["cost", "where", "fps", "scaling", "hud", "controls"],
+                        choices=["cost", "where", "fps", "scaling", "hud", "controls"])
     parser.add_argument("--sizes", nargs="+", default=["640x360", "1280x720", "1920x1080"],
                         help="the cost and where sections' window sizes")
     parser.add_argument("--fps-sizes", nargs="+", default=["640x360", "1920x1080"])
@@ -174,7 +208,7 @@ def main():
     server, display = start_xvfb(max(int(s.split("x")[0]) for s in sizes),
                                  max(int(s.split("x")[1]) for s in sizes))
     load_start = os.getloadavg()
-    cost, where, fps, hud = {}, {}, {}, {}
+    cost, where, fps, hud, controls, primitives = {}, {}, {}, {}, {}, []
     try:
         for r in range(args.rounds):
             for size in sizes:
@@ -187,6 +221,10 @@ def main():
                     measure_fps(build, display, size, fps)
                 if "hud" in args.sections and size in args.sizes:
                     measure_hud(build, display, size, hud)
+                if "controls" in args.sections and size in args.sizes:
+                    measure_controls(build, display, size, controls)
+            if "controls" in args.sections:
+                primitives.append(controls_primitives(build, display))
         switches = {size: context_switch_ms(build, display, size) for size in args.sizes} \
             if "where" in args.sections else {}
     finally:
@@ -217,6 +255,9 @@ def main():
     if "hud" in args.sections:
         print("\n#### The HUD\n")
         result["hud"] = hud_table(hud)
+    if "controls" in args.sections:
+        print("\n#### The keys and live reload\n")
+        result["controls"] = controls_table(controls, primitives)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(result, f, indent=1)

@@ -135,6 +135,25 @@ def hud_table(samples):
     return rows
 
 
+def controls_table(samples, primitives):
+    rows = [{"size": size, **summary(v)} for size, v in samples.items()]
+    print("| size | keys and reload off (ms) | both on (ms) | added (ms) | copy (ms) "
+          "| added in copies (range) |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: |")
+    for r in rows:
+        lo, hi = r["copies_range"]
+        spread = f" ({lo:.2f}–{hi:.2f})" if len(r["rounds"]) > 1 else ""
+        print(f"| {r['size']} | {r['off_ms']:.2f} | {r['on_ms']:.2f} | {r['added_ms']:.2f} | "
+              f"{r['copy_ms']:.2f} | {r['copies']:.2f}{spread} |")
+    keymap = median([p["keymap_us"] for p in primitives])
+    inotify = median([p["inotify_us"] for p in primitives])
+    print(f"\nTheir primitives alone (controls_cost, medians of {len(primitives)} runs of "
+          f"{primitives[0]['calls']} calls): an XQueryKeymap round trip {keymap:.1f} µs (the "
+          f"keys, at most one every 10 ms), an empty inotify read {inotify:.2f} µs (live reload, "
+          f"one a frame).")
+    return {"rows": rows, "keymap_us": keymap, "inotify_us": inotify, "primitives": primitives}
+
+
 def fps_table(glmark2_samples, cost_samples, sizes):
     rows = [{"program": k[0], "size": k[1], **summary(v)} for k, v in glmark2_samples.items()]
     for config in CONFIGS:  # frame_loop's, from its cost runs, sRGB-encoded input
