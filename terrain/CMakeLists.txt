@@ -23,3 +23,24 @@ add_library(terrain STATIC
 )
 target_include_directories(terrain PUBLIC include PRIVATE build ${SQUISH_INCLUDE_DIR})
 target_link_libraries(terrain PRIVATE PkgConfig::GDAL ${SQUISH_LIBRARY} PkgConfig::DEFLATE Threads::Threads)
+
+# libterrain_render: the renderer (selection, geomorphs, stitching, drawing), shaders/terrain.
+find_package(glm REQUIRED CONFIG)
+file(GLOB TERRAIN_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/terrain/*.vert"
+     "${PROJECT_SOURCE_DIR}/shaders/terrain/*.frag" "${PROJECT_SOURCE_DIR}/shaders/terrain/*.glsl")
+embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp" NAMESPACE terrain::render
+              ${TERRAIN_SHADER_FILES})
+add_library(terrain_render STATIC
+  render/camera.cpp
+  render/camera_path.cpp
+  render/mesh_set.cpp
+  render/geomorph.cpp
+  render/selection.cpp
+  render/stitching.cpp
+  render/surface_error.cpp
+  render/tile_store.cpp
+  render/renderer.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp
+)
+target_include_directories(terrain_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(terrain_render PUBLIC terrain glad_mx glm::glm)

@@ -1,4 +1,5 @@
-// hdrterrain: the terrain pre-processor's command (build, merge, info, bench).
+// hdrterrain: the terrain pre-processor's and renderer's command (build, merge, info, bench,
+// render).
 #include <malloc.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "command_line.hpp"
+#include "render_command.hpp"
 #include "terrain/build.hpp"
 #include "terrain/dem.hpp"
 #include "terrain/tile_format.hpp"
@@ -157,6 +159,9 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bench_threads, "threads over tiles (0: every core)")
       ->capture_default_str();
 
+  hdrterrain::RenderArgs render_args;
+  CLI::App* render = hdrterrain::add_render_command(app, render_args);
+
   if (const auto exit_code = hdrtm::parse_command_line(app, argc, argv, "hdrterrain"))
     return *exit_code;
   try {
@@ -226,6 +231,7 @@ int main(int argc, char** argv) {
         std::printf("%5u %4d %10llu %9llu %10.3f\n", l, (1 << l) - 1, tris[l], verts[l], err[l]);
       return 0;
     }
+    if (render->parsed()) return hdrterrain::run_render(render_args);
     if (bench->parsed()) {
       // The DEM is generated into memory first, so the figure is the mesh hierarchy's alone.
       const auto t0 = std::chrono::steady_clock::now();

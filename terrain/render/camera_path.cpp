@@ -1,0 +1,137 @@
+#include "render/camera_path.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/gtc/constants.hpp>
+#include <vector>
+
+namespace terrain::render {
+
+namespace {
+
+// One keyframe: where (fractions u east, v south of the extent), how high (`height`: metres
+// above the ground, or above the highest point in tile widths for the flyover), the heading
+// and pitch in degrees (the heading NaN: along the path).
+struct Key {
+  double u, v, height, yaw, pitch;
+};
+
+// P1: 1–2 tile widths above the highest point, pitch −20°, around the data set.
+const std::vector<Key> kFlyover = {{0.15, 0.85, 1.5, NAN, -20}, {0.5, 0.7, 1.2, NAN, -20},
+                                   {0.85, 0.8, 1.8, NAN, -20},  {0.8, 0.3, 1.5, NAN, -20},
+                                   {0.4, 0.15, 1.2, NAN, -20},  {0.2, 0.45, 1.6, NAN, -20}};
+// P2: 2–50 m above the ground, pitch 0 to −5°, along the data set.
+const std::vector<Key> kGrazing = {{0.1, 0.5, 20, NAN, -2},
+                                   {0.3, 0.45, 2, NAN, 0},
+                                   {0.5, 0.55, 50, NAN, -5},
+                                   {0.7, 0.5, 5, NAN, -1},
+                                   {0.9, 0.45, 30, NAN, -3}};
+// P3: straight up from 50 m to 50 km above the centre, looking steeply down.
+// P4: 90°/s of heading while moving across at a tile width of height.
+
+double catmull_rom(double p0, double p1, double p2, double p3, double t) {
+  return 0.5 * ((2 * p1) + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t +
+                (-p0 + 3 * p1 - 3 * p2 + p3) * t * t * t);
+}
+
+Key along(const std::vector<Key>& keys, double s) {
+  // s in [0, 1): the keys span the path, the ends repeated.
+  const double x = s * double(keys.size() - 1);
+  const int i = std::min(int(x), int(keys.size()) - 2);
+  const double t = x - i;
+  auto at = [&](int k) { return keys[size_t(std::clamp(k, 0, int(keys.size()) - 1))]; };
+  const Key a = at(i - 1), b = at(i), c = at(i + 1), d = at(i + 2);
+  return {catmull_rom(a.u, b.u, c.u, d.u, t), catmull_rom(a.v, b.v, c.v, d.v, t),
+          catmull_rom(a.height, b.height, c.height, d.height, t), NAN,
+          catmull_rom(a.pitch, b.pitch, c.pitch, d.pitch, t)};
+}
+
+}  // namespace
+
+std::optional<PathKind> path_named(const std::string& name) {
+  for (PathKind k : {PathKind::flyover, PathKind::grazing, PathKind::zoom, PathKind::yaw}) {
+    if (name == path_name(k)) return k;
+  }
+  return std::nullopt;
+}
+
+const char* path_name(PathKind kind) {
+  switch (kind) {
+    case PathKind::flyover:
+      return "flyover";
+    case PathKind::grazing:
+      return "grazing";
+    case PathKind::zoom:
+      return "zoom";
+    case PathKind::yaw:
+      return "yaw";
+  }
+  return "?";
+}
+
+double ground_height(const MeshSet& m, double x, double y) {
+  const double gx = std::clamp(x / m.spacing_x(), 0.0, double(m.tiles_x() * kTileCells));
+  const double gy = std::clamp(-y / m.spacing_y(), 0.0, double(m.tiles_y() * kTileCells));
+  const uint32_t tx = std::min(uint32_t(gx / kTileCells), m.tiles_x() - 1);
+  const uint32_t ty = std::min(uint32_t(gy / kTileCells), m.tiles_y() - 1);
+  const std::vector<double>& full = m.full_resolution(ty * m.tiles_x() + tx);
+  const uint32_t sx = std::min(uint32_t(std::lround(gx - tx * kTileCells)), kTileCells);
+  const uint32_t sy = std::min(uint32_t(std::lround(gy - ty * kTileCells)), kTileCells);
+  return full[sy * kTileSamples + sx] * m.height_unit();
+}
+
+Camera camera_on_path(PathKind kind, const MeshSet& m, double seconds, int width, int height) {
+  const double w = m.tiles_x() * kTileCells * m.spacing_x();
+  const double h = m.tiles_y() * kTileCells * m.spacing_y();
+  const double tile_width = kTileCells * std::max(m.spacing_x(), m.spacing_y());
+  double top = -1e300;
+  for (size_t t = 0; t < m.tile_count(); ++t) top = std::max(top, m.tile(uint32_t(t)).max_units);
+  top *= m.height_unit();
+  const double s = std::fmod(seconds, kPathSeconds) / kPathSeconds;
+  Camera c;
+  c.width = width;
+  c.height = height;
+  c.far_plane = 4 * std::max({w, h, tile_width * 4});
+  auto place = [&](const std::vector<Key>& keys, bool above_top) {
+    const Key k = along(keys, s);
+    const Key next = along(keys, std::min(s + 1e-3, 0.999999));
+    c.position = {k.u * w, -k.v * h, 0};
+    c.position.z = above_top ? top + k.height * tile_width
+                             : ground_height(m, c.position.x, c.position.y) + k.height;
+    const glm::dvec2 dir(next.u * w - k.u * w, -(next.v * h - k.v * h));
+    c.yaw = std::atan2(dir.y, dir.x);
+    c.pitch = glm::radians(k.pitch);
+  };
+  switch (kind) {
+    case PathKind::flyover:
+      place(kFlyover, true);
+      break;
+    case PathKind::grazing:
+      place(kGrazing, false);
+      c.near_plane = 0.5;
+      break;
+    case PathKind::zoom: {
+      const double agl = 50.0 * std::pow(1000.0, s);  // 50 m → 50 km
+      c.position = {0.5 * w, -0.5 * h, 0};
+      c.position.z = ground_height(m, c.position.x, c.position.y) + agl;
+      c.yaw = glm::radians(90.0);
+      c.pitch = glm::radians(-80.0);
+      c.far_plane = std::max(c.far_plane, 4 * agl);
+      break;
+    }
+    case PathKind::yaw:
+      c.position = {(0.2 + 0.6 * s) * w, -(0.3 + 0.4 * s) * h, top + tile_width};
+      c.yaw = glm::radians(90.0) * seconds;  // 90°/s
+      c.pitch = glm::radians(-15.0);
+      break;
+  }
+  // The near plane a fraction of the height above the ground, so depth precision follows it.
+  if (kind != PathKind::grazing) {
+    const double agl = c.position.z - ground_height(m, c.position.x, c.position.y);
+    c.near_plane = std::clamp(0.25 * agl, 0.5, 100.0);
+  }
+  return c;
+}
+
+}  // namespace terrain::render

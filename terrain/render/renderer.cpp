@@ -1,0 +1,246 @@
+#include "render/renderer.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace terrain::render {
+
+std::string_view shader_source(std::string_view name);  // generated from shaders/terrain
+
+namespace {
+
+GLuint compile(const GladGLContext& gl, GLenum type, std::string_view name) {
+  const std::string_view text = shader_source(name);
+  if (text.empty()) throw std::runtime_error("no shader " + std::string(name));
+  const GLuint s = gl.CreateShader(type);
+  const char* source = text.data();
+  const GLint length = GLint(text.size());
+  gl.ShaderSource(s, 1, &source, &length);
+  gl.CompileShader(s);
+  GLint ok = 0;
+  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {};
+    gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string(name) + ": " + log);
+  }
+  return s;
+}
+
+struct StitchGpuVertex {
+  PackedVertex packed;
+  uint32_t tile, owner;
+  int8_t morph[16];
+};
+static_assert(sizeof(StitchGpuVertex) == 28);
+
+void morph_attributes(const GladGLContext& gl, GLsizei stride, size_t first) {
+  for (GLuint k = 0; k < 4; ++k) {
+    gl.EnableVertexAttribArray(1 + k);
+    gl.VertexAttribIPointer(1 + k, 4, GL_BYTE, stride,
+                            reinterpret_cast<const void*>(first + 4 * size_t(k)));
+  }
+}
+
+}  // namespace
+
+Renderer::Renderer(const GladGLContext& gl, const MeshSet& meshes, TileStore& store)
+    : gl_(gl), meshes_(meshes), store_(store) {
+  const GLuint vs = compile(gl, GL_VERTEX_SHADER, "terrain.vert");
+  const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, "terrain.frag");
+  program_ = gl.CreateProgram();
+  gl.AttachShader(program_, vs);
+  gl.AttachShader(program_, fs);
+  gl.LinkProgram(program_);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint ok = 0;
+  gl.GetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {};
+    gl.GetProgramInfoLog(program_, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("terrain program: ") + log);
+  }
+
+  // Tiles: the store's buffers, the tile and owner as constant attributes set per draw.
+  gl.GenVertexArrays(1, &tile_vao_);
+  gl.BindVertexArray(tile_vao_);
+  gl.BindBuffer(GL_ARRAY_BUFFER, store.vertex_buffer());
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribIPointer(0, 2, GL_UNSIGNED_SHORT, sizeof(PackedVertex), nullptr);
+  gl.BindBuffer(GL_ARRAY_BUFFER, store.morph_buffer());
+  morph_attributes(gl, GLsizei(store.morph_stride()), 0);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, store.index_buffer());
+
+  gl.GenBuffers(1, &stitch_buffer_);
+  gl.GenVertexArrays(1, &stitch_vao_);
+  gl.BindVertexArray(stitch_vao_);
+  gl.BindBuffer(GL_ARRAY_BUFFER, stitch_buffer_);
+  constexpr GLsizei kStride = sizeof(StitchGpuVertex);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribIPointer(0, 2, GL_UNSIGNED_SHORT, kStride, nullptr);
+  morph_attributes(gl, kStride, offsetof(StitchGpuVertex, morph));
+  gl.EnableVertexAttribArray(5);
+  gl.VertexAttribIPointer(5, 1, GL_UNSIGNED_INT, kStride,
+                          reinterpret_cast<const void*>(offsetof(StitchGpuVertex, tile)));
+  gl.EnableVertexAttribArray(6);
+  gl.VertexAttribIPointer(6, 1, GL_UNSIGNED_INT, kStride,
+                          reinterpret_cast<const void*>(offsetof(StitchGpuVertex, owner)));
+  gl.BindVertexArray(0);
+  gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+
+  gl.GenBuffers(1, &table_buffer_);
+  gl.BindBuffer(GL_TEXTURE_BUFFER, table_buffer_);
+  gl.BufferData(GL_TEXTURE_BUFFER, GLsizeiptr(meshes.tile_count() * 6 * 4 * sizeof(float)), nullptr,
+                GL_DYNAMIC_DRAW);
+  gl.GenTextures(1, &table_texture_);
+  gl.BindTexture(GL_TEXTURE_BUFFER, table_texture_);
+  gl.TexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, table_buffer_);
+  gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+  gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
+  table_.assign(meshes.tile_count() * 24, 0.0f);
+  if (GLenum e = gl.GetError(); e != GL_NO_ERROR) {
+    throw std::runtime_error("setting up the terrain renderer failed (GL error " +
+                             std::to_string(e) + ")");
+  }
+}
+
+Renderer::~Renderer() {
+  gl_.DeleteProgram(program_);
+  gl_.DeleteVertexArrays(1, &tile_vao_);
+  gl_.DeleteVertexArrays(1, &stitch_vao_);
+  gl_.DeleteBuffers(1, &stitch_buffer_);
+  gl_.DeleteBuffers(1, &table_buffer_);
+  gl_.DeleteTextures(1, &table_texture_);
+}
+
+void Renderer::upload_tile_table(const Selection& s, const Camera& camera) {
+  const double cx = std::floor(camera.position.x / meshes_.spacing_x());
+  const double cy = std::floor(-camera.position.y / meshes_.spacing_y());
+  for (const TileChoice& c : s.tiles) {
+    const TileMesh& tile = meshes_.tile(c.tile);
+    float* row = &table_[size_t(c.tile) * 24];
+    row[0] = float(double(tile.tile_x) * kTileCells - cx);
+    row[1] = float(double(tile.tile_y) * kTileCells - cy);
+    row[2] = float(tile.base);
+    row[3] = float(tile.step);
+    for (int k = 0; k < 4; ++k) row[4 + k] = c.corner[k];
+    for (uint32_t j = 1; j < tile.levels.size(); ++j) row[8 + j - 1] = tile.levels[j].morph_unit;
+    row[23] = float(store_.location(c.tile).texture_layer);
+  }
+  gl_.BindBuffer(GL_TEXTURE_BUFFER, table_buffer_);
+  gl_.BufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(table_.size() * sizeof(float)), table_.data());
+  gl_.BindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+DrawCounts Renderer::draw(const Selection& s, const std::vector<StitchVertex>& stitches,
+                          const Camera& camera, const Lighting& lighting) {
+  DrawCounts counts;
+  counts.tiles_per_level.assign(meshes_.levels(), 0);
+  upload_tile_table(s, camera);
+  const double cx = std::floor(camera.position.x / meshes_.spacing_x());
+  const double cy = std::floor(-camera.position.y / meshes_.spacing_y());
+  const glm::vec3 fraction(float(camera.position.x - cx * meshes_.spacing_x()),
+                           float(-camera.position.y - cy * meshes_.spacing_y()),
+                           float(camera.position.z));
+
+  gl_.Viewport(0, 0, camera.width, camera.height);
+  gl_.ClearColor(lighting.background.r, lighting.background.g, lighting.background.b, 1.0f);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  gl_.Disable(GL_CULL_FACE);  // stitch walls face either way
+  gl_.Enable(GL_PRIMITIVE_RESTART);
+  gl_.PrimitiveRestartIndex(kPrimitiveRestart);
+
+  gl_.UseProgram(program_);
+  const GLuint p = program_;
+  const glm::mat4 vp(camera.relative_view_projection());
+  gl_.UniformMatrix4fv(gl_.GetUniformLocation(p, "u_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(vp));
+  gl_.Uniform2f(gl_.GetUniformLocation(p, "u_spacing"), float(meshes_.spacing_x()),
+                float(meshes_.spacing_y()));
+  gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_camera_fraction"), 1, glm::value_ptr(fraction));
+  gl_.Uniform1f(gl_.GetUniformLocation(p, "u_height_unit"), float(meshes_.height_unit()));
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_levels"), GLint(meshes_.levels()));
+  gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_sun_radiance"), 1,
+                 glm::value_ptr(lighting.sun_radiance));
+  gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_albedo"), 1, glm::value_ptr(lighting.albedo));
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_textured"), store_.texture_array() != 0);
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_tiles"), 0);
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_texture"), 1);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_BUFFER, table_texture_);
+  gl_.ActiveTexture(GL_TEXTURE1);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, store_.texture_array());
+
+  gl_.BindVertexArray(tile_vao_);
+  for (const TileChoice& c : s.tiles) {
+    const int resident = store_.finest_resident(c.tile);
+    if (resident < 0) continue;
+    uint32_t level = c.level;
+    if (int(level) < resident) {
+      level = uint32_t(resident);
+      ++counts.missing_levels;
+    }
+    const TileLocation& loc = store_.location(c.tile);
+    const MeshLevel& l = meshes_.tile(c.tile).levels[level];
+    gl_.VertexAttribI1ui(5, c.tile);
+    gl_.VertexAttribI1ui(6, c.tile);
+    gl_.DrawElementsBaseVertex(GL_TRIANGLE_FAN, GLsizei(l.fans.size()), GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(loc.index_offset[level]),
+                               loc.base_vertex);
+    counts.triangles += l.triangles;
+    ++counts.tiles_per_level[level];
+  }
+
+  // Stitches: each vertex a byte copy of its tile's packed vertex and morph offsets.
+  std::vector<StitchGpuVertex> gpu(stitches.size());
+  const uint32_t stride = meshes_.levels() - 1;
+  for (size_t i = 0; i < stitches.size(); ++i) {
+    const TileMesh& tile = meshes_.tile(stitches[i].tile);
+    StitchGpuVertex& g = gpu[i];
+    g.packed = tile.vertices[stitches[i].vertex];
+    g.tile = stitches[i].tile;
+    g.owner = stitches[i - i % 3].tile;
+    std::fill(std::begin(g.morph), std::end(g.morph), int8_t{0});
+    for (uint32_t k = 0; k < stride; ++k)
+      g.morph[k] = tile.morph[size_t(stitches[i].vertex) * stride + k];
+  }
+  if (!gpu.empty()) {
+    gl_.BindVertexArray(stitch_vao_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, stitch_buffer_);
+    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(gpu.size() * sizeof(StitchGpuVertex)), gpu.data(),
+                   GL_STREAM_DRAW);
+    gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(gpu.size()));
+    gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
+  }
+  counts.stitch_triangles = stitches.size() / 3;
+  gl_.BindVertexArray(0);
+  gl_.UseProgram(0);
+  return counts;
+}
+
+uint64_t crack_pixels(const std::vector<uint8_t>& rgba, int w, int h, const uint8_t key[3]) {
+  auto is_key = [&](int x, int y) {
+    const uint8_t* p = &rgba[(size_t(y) * w + x) * 4];
+    return p[0] == key[0] && p[1] == key[1] && p[2] == key[2];
+  };
+  uint64_t n = 0;
+  for (int y = 1; y + 1 < h; ++y) {
+    for (int x = 1; x + 1 < w; ++x) {
+      if (!is_key(x, y)) continue;
+      if ((!is_key(x - 1, y) && !is_key(x + 1, y)) || (!is_key(x, y - 1) && !is_key(x, y + 1))) {
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+}  // namespace terrain::render

@@ -1,0 +1,63 @@
+// Draws a selection: every tile in one call at its level (glDrawElementsBaseVertex over the
+// store's buffers, fans with primitive restart), then all stitch triangles in one call from
+// duplicated border vertices, into whatever framebuffer is bound (the program's default one:
+// linear radiance, which the shim tone-maps).
+#pragma once
+
+#include <glad/gl.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/mesh_set.hpp"
+#include "render/selection.hpp"
+#include "render/stitching.hpp"
+#include "render/tile_store.hpp"
+
+namespace terrain::render {
+
+// The radiance model the renderer draws with, the sky's and sun's interface: the terrain is its
+// pre-lit texture times sun_radiance; the background (the sky, for now one colour) fills what
+// the terrain does not cover.
+struct Lighting {
+  glm::vec3 sun_radiance{1.0e4f};  // a sunlit, pre-lit texel of 1.0; a shadowed slope's is 0.3
+  glm::vec3 background{2.0e3f};    // the sky, a key colour for the crack check
+  glm::vec3 albedo{0.5f};          // data sets without textures
+};
+
+struct DrawCounts {
+  uint64_t triangles = 0, stitch_triangles = 0;
+  std::vector<uint32_t> tiles_per_level;
+  uint32_t missing_levels = 0;  // tiles drawn coarser than selected (data not resident)
+};
+
+class Renderer {
+ public:
+  Renderer(const GladGLContext& gl, const MeshSet& meshes, TileStore& store);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Clears to the background and draws. `stitches` as stitch() returns them.
+  DrawCounts draw(const Selection& s, const std::vector<StitchVertex>& stitches,
+                  const Camera& camera, const Lighting& lighting);
+
+ private:
+  void upload_tile_table(const Selection& s, const Camera& camera);
+  const GladGLContext& gl_;
+  const MeshSet& meshes_;
+  TileStore& store_;
+  GLuint program_ = 0, tile_vao_ = 0, stitch_vao_ = 0, stitch_buffer_ = 0, table_buffer_ = 0,
+         table_texture_ = 0;
+  GLint tile_at_ = -1;
+  std::vector<float> table_;
+};
+
+// Pixels of `key` (RGBA8 rows, bottom-up as glReadPixels gives them) that have terrain on both
+// sides in their row or in their column: the holes a crack leaves in a picture drawn over a
+// background of a colour the terrain never has.
+uint64_t crack_pixels(const std::vector<uint8_t>& rgba, int width, int height,
+                      const uint8_t key[3]);
+
+}  // namespace terrain::render

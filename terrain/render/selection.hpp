@@ -1,0 +1,51 @@
+// Selection: which tiles are drawn, front to back, and at which levels, so that every rendered
+// sample's screen-space error is at most τ pixels.
+//
+// The bound: a vertical error δ at a point of camera depth z whose direction from the eye makes
+// x/z, y/z ≤ ρ (inside the view: ρ is the frustum's half-diagonal tangent) moves it on screen by
+// at most f·δ·(|d⊥| + ρ|d_z|) / (z − δ|d_z|) pixels, from the Jacobian of the perspective map
+// (f the focal length in pixels, d the world's up in camera axes: d_z along the view, d⊥ across
+// it). So an error of at most r(z) = τ·z / (f(|d⊥| + ρ|d_z|) + τ|d_z|) metres is within τ; it
+// grows linearly with depth. At each corner of a tile's box the depth is the smallest over the
+// tile's heights, and the level there the inverse of the convex ê_j (MeshSet::level_error): a
+// concave function of position, so the bilinear interpolation of the corner levels (the
+// geomorph's per-vertex level) never exceeds it. A box reaching in front of the near plane takes
+// the near plane's level everywhere. A corner shared by tiles takes the finest of their levels,
+// so that neighbours agree on it; a tile draws the level of its finest corner.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/mesh_set.hpp"
+
+namespace terrain::render {
+
+struct TileChoice {
+  uint32_t tile = 0;
+  uint32_t level = 0;  // the mesh drawn
+  std::array<float, 4>
+      corner{};      // continuous levels, north-west, north-east, south-west, south-east
+  double depth = 0;  // nearest box depth, for the order
+};
+
+struct Selection {
+  std::vector<TileChoice> tiles;   // visible, front to back
+  std::vector<int32_t> choice_of;  // per tile: index into `tiles`, −1 when culled
+  double predicted_px = 0;         // the bound's largest screen-space error at any drawn corner
+};
+
+// The allowed error in metres at camera depth z (the formula above).
+double allowed_error(const Camera& camera, double tau, double depth);
+// The continuous level whose ê is `error` metres (the inverse of the piecewise-linear ê).
+float level_for_error(const std::vector<double>& level_error, double error);
+
+Selection select_tiles(const MeshSet& meshes, const Camera& camera, double tau);
+
+// A tile's box in camera-relative metres.
+void tile_box(const MeshSet& meshes, const Camera& camera, uint32_t t, glm::dvec3& lo,
+              glm::dvec3& hi);
+
+}  // namespace terrain::render

@@ -1,0 +1,23 @@
+// hdrterrain render: the terrain renderer's command (docs/terrain.md "hdrterrain render").
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace hdrterrain {
+
+struct RenderArgs {
+  std::string data;
+  int width = 1024, height = 768;
+  double tau = 1.0;
+  std::string path = "flyover", mode = "nested", csv, png, sheet;
+  int frames = 600, start_frame = 0, measure_every = 1, crack_every = 0, sheet_every = 60;
+  bool no_geomorph = false, no_stitch = false;
+  double sun_radiance = 5000, sky_radiance = 8000;
+};
+
+CLI::App* add_render_command(CLI::App& app, RenderArgs& args);
+// Throws std::invalid_argument for a bad command line (exit 2), anything else for failures.
+int run_render(const RenderArgs& args);
+
+}  // namespace hdrterrain
