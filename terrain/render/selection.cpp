@@ -21,6 +21,12 @@ struct ErrorFactor {
 
 }  // namespace
 
+double screen_error_px(const Camera& camera, double error, double depth) {
+  const ErrorFactor e(camera);
+  const double z = depth - error * e.dz;
+  return z <= 0 ? std::numeric_limits<double>::infinity() : error * e.k / z;
+}
+
 double allowed_error(const Camera& camera, double tau, double depth) {
   const ErrorFactor e(camera);
   return tau * depth / (e.k + tau * e.dz);

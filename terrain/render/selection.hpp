@@ -37,7 +37,9 @@ struct Selection {
   double predicted_px = 0;         // the bound's largest screen-space error at any drawn corner
 };
 
-// The allowed error in metres at camera depth z (the formula above).
+// The bound's pixels for a vertical error of `error` metres at camera depth z (the formula
+// above), and its inverse: the allowed error in metres at depth z.
+double screen_error_px(const Camera& camera, double error, double depth);
 double allowed_error(const Camera& camera, double tau, double depth);
 // The continuous level whose ê is `error` metres (the inverse of the piecewise-linear ê).
 float level_for_error(const std::vector<double>& level_error, double error);

@@ -14,3 +14,17 @@ target_compile_definitions(terrain_tests PRIVATE
   HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")
 add_dependencies(terrain_tests hdrterrain)
 gtest_discover_tests(terrain_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The renderer's gates (G3–G6) on the CPU, and its command on llvmpipe.
+add_executable(terrain_render_tests
+  terrain_test_support.cpp
+  render_gates_test.cpp
+)
+target_link_libraries(terrain_render_tests PRIVATE terrain_render terrain PkgConfig::STB
+                      GTest::gtest_main)
+target_compile_definitions(terrain_render_tests PRIVATE
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")
+add_dependencies(terrain_render_tests hdrterrain)
+gtest_discover_tests(terrain_render_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600)
