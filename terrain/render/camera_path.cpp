@@ -17,7 +17,8 @@ struct Key {
   double u, v, height, yaw, pitch;
 };
 
-// P1: 1–2 tile widths above the highest point, pitch −20°, around the data set.
+// P1: 1–2 tile widths above the highest point (less over a data set under 10 tiles across, so
+// that the view stays on it), pitch −20°, around the data set.
 const std::vector<Key> kFlyover = {{0.15, 0.85, 1.5, NAN, -20}, {0.5, 0.7, 1.2, NAN, -20},
                                    {0.85, 0.8, 1.8, NAN, -20},  {0.8, 0.3, 1.5, NAN, -20},
                                    {0.4, 0.15, 1.2, NAN, -20},  {0.2, 0.45, 1.6, NAN, -20}};
@@ -84,7 +85,10 @@ double ground_height(const MeshSet& m, double x, double y) {
 Camera camera_on_path(PathKind kind, const MeshSet& m, double seconds, int width, int height) {
   const double w = m.tiles_x() * kTileCells * m.spacing_x();
   const double h = m.tiles_y() * kTileCells * m.spacing_y();
-  const double tile_width = kTileCells * std::max(m.spacing_x(), m.spacing_y());
+  // The flyover's and the yaw path's unit of height: a tile width, or a tenth of a small data
+  // set's extent.
+  const double tile_width =
+      std::min(kTileCells * std::max(m.spacing_x(), m.spacing_y()), 0.1 * std::min(w, h));
   double top = -1e300;
   for (size_t t = 0; t < m.tile_count(); ++t) top = std::max(top, m.tile(uint32_t(t)).max_units);
   top *= m.height_unit();
@@ -94,13 +98,16 @@ Camera camera_on_path(PathKind kind, const MeshSet& m, double seconds, int width
   c.height = height;
   c.far_plane = 4 * std::max({w, h, tile_width * 4});
   auto place = [&](const std::vector<Key>& keys, bool above_top) {
+    // The flyover looks at the data set's centre as it circles it; the grazing path along
+    // its way.
     const Key k = along(keys, s);
     const Key next = along(keys, std::min(s + 1e-3, 0.999999));
     c.position = {k.u * w, -k.v * h, 0};
     c.position.z = above_top ? top + k.height * tile_width
                              : ground_height(m, c.position.x, c.position.y) + k.height;
     const glm::dvec2 dir(next.u * w - k.u * w, -(next.v * h - k.v * h));
-    c.yaw = std::atan2(dir.y, dir.x);
+    c.yaw = above_top ? std::atan2(-0.5 * h - c.position.y, 0.5 * w - c.position.x)
+                      : std::atan2(dir.y, dir.x);
     c.pitch = glm::radians(k.pitch);
   };
   switch (kind) {

@@ -227,20 +227,39 @@ DrawCounts Renderer::draw(const Selection& s, const std::vector<StitchVertex>& s
 }
 
 uint64_t crack_pixels(const std::vector<uint8_t>& rgba, int w, int h, const uint8_t key[3]) {
-  auto is_key = [&](int x, int y) {
-    const uint8_t* p = &rgba[(size_t(y) * w + x) * 4];
-    return p[0] == key[0] && p[1] == key[1] && p[2] == key[2];
-  };
-  uint64_t n = 0;
-  for (int y = 1; y + 1 < h; ++y) {
-    for (int x = 1; x + 1 < w; ++x) {
-      if (!is_key(x, y)) continue;
-      if ((!is_key(x - 1, y) && !is_key(x + 1, y)) || (!is_key(x, y - 1) && !is_key(x, y + 1))) {
-        ++n;
-      }
-    }
+  return crack_pixel_indices(rgba, w, h, key).size();
+}
+
+std::vector<size_t> crack_pixel_indices(const std::vector<uint8_t>& rgba, int w, int h,
+                                        const uint8_t key[3]) {
+  // Key pixels that the background reaching the picture's edge does not reach (4-connected):
+  // holes enclosed by terrain. A dip in the silhouette is open to the sky and not counted.
+  const size_t n = size_t(w) * h;
+  std::vector<uint8_t> state(n, 0);  // 1: key, 2: key reached from the edge
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* p = &rgba[i * 4];
+    state[i] = p[0] == key[0] && p[1] == key[1] && p[2] == key[2];
   }
-  return n;
+  std::vector<size_t> stack;
+  auto reach = [&](size_t i) {
+    if (state[i] == 1) state[i] = 2, stack.push_back(i);
+  };
+  for (int x = 0; x < w; ++x) reach(size_t(x)), reach(size_t(h - 1) * w + x);
+  for (int y = 0; y < h; ++y) reach(size_t(y) * w), reach(size_t(y) * w + w - 1);
+  while (!stack.empty()) {
+    const size_t i = stack.back();
+    stack.pop_back();
+    const int x = int(i % w), y = int(i / w);
+    if (x > 0) reach(i - 1);
+    if (x + 1 < w) reach(i + 1);
+    if (y > 0) reach(i - w);
+    if (y + 1 < h) reach(i + w);
+  }
+  std::vector<size_t> holes;
+  for (size_t i = 0; i < n; ++i) {
+    if (state[i] == 1) holes.push_back(i);
+  }
+  return holes;
 }
 
 }  // namespace terrain::render

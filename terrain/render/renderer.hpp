@@ -54,10 +54,12 @@ class Renderer {
   std::vector<float> table_;
 };
 
-// Pixels of `key` (RGBA8 rows, bottom-up as glReadPixels gives them) that have terrain on both
-// sides in their row or in their column: the holes a crack leaves in a picture drawn over a
-// background of a colour the terrain never has.
+// Pixels of `key` (RGBA8 rows) in a picture drawn over a background of a colour the terrain
+// never has, enclosed by terrain: not 4-connected to the background at the picture's edge (the
+// holes a crack leaves; terrain-anchors.md §6.2 item 3 without the reference render).
 uint64_t crack_pixels(const std::vector<uint8_t>& rgba, int width, int height,
                       const uint8_t key[3]);
+std::vector<size_t> crack_pixel_indices(const std::vector<uint8_t>& rgba, int width, int height,
+                                        const uint8_t key[3]);
 
 }  // namespace terrain::render

@@ -19,9 +19,10 @@ gtest_discover_tests(terrain_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 P
 add_executable(terrain_render_tests
   terrain_test_support.cpp
   render_gates_test.cpp
+  render_command_test.cpp
 )
-target_link_libraries(terrain_render_tests PRIVATE terrain_render terrain PkgConfig::STB
-                      GTest::gtest_main)
+target_link_libraries(terrain_render_tests PRIVATE terrain_render terrain tonemap_files
+                      PkgConfig::STB GTest::gtest_main)
 target_compile_definitions(terrain_render_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")

@@ -229,15 +229,28 @@ TEST(RenderGates, G5PoppingWithinTheMorphBound) {
       const double bound = popping_bound(nested(), a, b, c1);
       EXPECT_LE(pop, bound + 1e-6) << path_name(path) << " frame " << frame;
       moved += pop > 0;
-      // Without geomorphs the same frames pop by up to a whole level's error.
-      const Selection na = without_geomorph(a), nb = without_geomorph(b);
-      popped_without += popping(nested(), na, nb, c1) > bound + 1e-6;
       std::printf("G5 %-8s frame %3d: popping %.5f px, bound %.5f px\n", path_name(path), frame,
                   pop, bound);
     }
   }
-  EXPECT_GT(moved, 5);           // the levels did change between frames
-  EXPECT_GT(popped_without, 0);  // and the bound is one that discrete levels break
+  EXPECT_GT(moved, 5);  // the levels did change between frames
+  // Without geomorphs a tile pops by up to a whole level's error when its level changes, beyond
+  // the bound: the first such frame of the zoom (whose levels change all the way).
+  for (int frame = 0; frame < 600 && popped_without == 0; ++frame) {
+    const Camera c0 =
+        camera_on_path(PathKind::zoom, nested(), frame * kFrameSeconds, kWidth, kHeight);
+    const Camera c1 =
+        camera_on_path(PathKind::zoom, nested(), (frame + 1) * kFrameSeconds, kWidth, kHeight);
+    const Selection a = select_tiles(nested(), c0, 1.0), b = select_tiles(nested(), c1, 1.0);
+    const double bound = popping_bound(nested(), a, b, c1);
+    const double pop = popping(nested(), without_geomorph(a), without_geomorph(b), c1);
+    if (pop > bound + 1e-6) {
+      std::printf("G5 without geomorphs, zoom frame %d: popping %.4f px, bound %.4f px\n", frame,
+                  pop, bound);
+      ++popped_without;
+    }
+  }
+  EXPECT_GT(popped_without, 0);
 }
 
 // The morphed surface's error at every sample is within the bound of the levels it blends.

@@ -58,6 +58,8 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_option("--crack-every", a.crack_every, "count crack pixels on every Nth frame (0: never)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  c->add_option("--crack-png", a.crack_png,
+                "write the last crack check's picture (terrain over magenta, cracks marked)");
   c->add_option("--png", a.png, "write the last frame's picture (what the buffer holds)");
   c->add_option("--sheet", a.sheet, "write a contact sheet of every --sheet-every'th frame");
   c->add_option("--sheet-every", a.sheet_every, "frames between the sheet's pictures")
@@ -197,6 +199,7 @@ int run_render(const RenderArgs& a) {
   double worst_sse = 0, worst_pop = 0, triangles = 0;
   uint64_t cracks = 0, crack_frames = 0;
   std::vector<double> frame_ms;
+  std::vector<uint8_t> crack_rgba;
   for (int i = 0; i < a.frames; ++i) {
     const int frame = a.start_frame + i;
     const double seconds = frame * kFrameSeconds;
@@ -224,6 +227,7 @@ int run_render(const RenderArgs& a) {
       gl.ReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
       crack = (long long)crack_pixels(rgba, a.width, a.height, key_rgb);
+      crack_rgba = std::move(rgba);
       cracks += uint64_t(crack);
       ++crack_frames;
     }
@@ -282,6 +286,14 @@ int run_render(const RenderArgs& a) {
   }
   if (!a.png.empty()) tonemap::write_png(a.png, picture(window.pixels, a.width, a.height));
   if (!a.sheet.empty()) tonemap::write_png(a.sheet, sheet);
+  if (!a.crack_png.empty() && !crack_rgba.empty()) {
+    // The crack pixels in yellow, so that a reader finds them.
+    std::vector<uint8_t> marked = crack_rgba;
+    for (const size_t i : crack_pixel_indices(crack_rgba, a.width, a.height, key_rgb)) {
+      marked[i * 4 + 0] = 255, marked[i * 4 + 1] = 255, marked[i * 4 + 2] = 0;
+    }
+    tonemap::write_png(a.crack_png, picture(marked, a.width, a.height));
+  }
   std::sort(frame_ms.begin(), frame_ms.end());
   const double median = frame_ms[frame_ms.size() / 2];
   std::printf(
