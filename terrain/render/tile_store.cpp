@@ -1,5 +1,6 @@
 #include "render/tile_store.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -89,7 +90,11 @@ ResidentTileStore::ResidentTileStore(const GladGLContext& gl, const MeshSet& m) 
                             layers, 0, GLsizei(all.size()), all.data());
     counters_.upload_bytes += all.size();
   }
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, GLint(m.texture_levels() - 1));
+  // The pre-processor's tiles agree across their sides down to 8² (its margin); the 4², 2²
+  // and 1² levels clamp at the tile's edge and would show the tiles' seams where a grazing view
+  // minifies the texture that far.
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL,
+                   GLint(std::min(m.texture_levels() - 1, 5u)));
   gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -4,7 +4,9 @@
 #include <glad/gl.h>
 // clang-format off
 #include <GL/osmesa.h>
+#include <GL/glx.h>
 // clang-format on
+#include <X11/Xlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -65,6 +67,7 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_option("--sheet-every", a.sheet_every, "frames between the sheet's pictures")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  c->add_flag("--window", a.window, "draw into a GLX window (DISPLAY) instead of OSMesa");
   c->add_flag("--no-geomorph", a.no_geomorph, "every vertex at its tile's level (pops)");
   c->add_flag("--no-stitch", a.no_stitch, "leave out the stitch triangles (cracks)");
   c->add_option("--sun-radiance", a.sun_radiance, "radiance of a sunlit texel of 1.0")
@@ -106,6 +109,74 @@ struct OsMesaWindow {
   }
   ~OsMesaWindow() { OSMesaDestroyContext(context); }
 };
+
+// A GLX window of the picture's size, OpenGL 3.3 core, double-buffered: a frame ends at the
+// swap.
+struct GlxWindow {
+  Display* display = nullptr;
+  Window window = 0;
+  GLXContext context = nullptr;
+  GlxWindow(int w, int h) {
+    display = XOpenDisplay(nullptr);
+    if (!display) throw std::runtime_error("--window: cannot open the X display (DISPLAY)");
+    const int config_attributes[] = {GLX_RENDER_TYPE,
+                                     GLX_RGBA_BIT,
+                                     GLX_DRAWABLE_TYPE,
+                                     GLX_WINDOW_BIT,
+                                     GLX_DOUBLEBUFFER,
+                                     True,
+                                     GLX_RED_SIZE,
+                                     8,
+                                     GLX_GREEN_SIZE,
+                                     8,
+                                     GLX_BLUE_SIZE,
+                                     8,
+                                     GLX_DEPTH_SIZE,
+                                     24,
+                                     None};
+    int count = 0;
+    GLXFBConfig* configs =
+        glXChooseFBConfig(display, DefaultScreen(display), config_attributes, &count);
+    if (!configs || count == 0) throw std::runtime_error("--window: no GLX RGBA8 + depth config");
+    const GLXFBConfig config = configs[0];
+    XFree(configs);
+    XVisualInfo* visual = glXGetVisualFromFBConfig(display, config);
+    XSetWindowAttributes wa{};
+    wa.colormap =
+        XCreateColormap(display, RootWindow(display, visual->screen), visual->visual, AllocNone);
+    wa.event_mask = StructureNotifyMask;
+    window =
+        XCreateWindow(display, RootWindow(display, visual->screen), 0, 0, unsigned(w), unsigned(h),
+                      0, visual->depth, InputOutput, visual->visual, CWColormap | CWEventMask, &wa);
+    XFree(visual);
+    XStoreName(display, window, "hdrterrain");
+    XMapWindow(display, window);
+    using Create = GLXContext (*)(Display*, GLXFBConfig, GLXContext, Bool, const int*);
+    const auto create = reinterpret_cast<Create>(
+        glXGetProcAddress(reinterpret_cast<const GLubyte*>("glXCreateContextAttribsARB")));
+    const int context_attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
+                                      3,
+                                      GLX_CONTEXT_MINOR_VERSION_ARB,
+                                      3,
+                                      GLX_CONTEXT_PROFILE_MASK_ARB,
+                                      GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
+                                      None};
+    context = create ? create(display, config, nullptr, True, context_attributes) : nullptr;
+    if (!context || !glXMakeCurrent(display, window, context)) {
+      throw std::runtime_error("--window: cannot make a GLX OpenGL 3.3 core context current");
+    }
+  }
+  ~GlxWindow() {
+    glXMakeCurrent(display, None, nullptr);
+    if (context) glXDestroyContext(display, context);
+    XDestroyWindow(display, window);
+    XCloseDisplay(display);
+  }
+};
+
+GLADapiproc glx_proc(const char* name) {
+  return reinterpret_cast<GLADapiproc>(glXGetProcAddress(reinterpret_cast<const GLubyte*>(name)));
+}
 
 GLADapiproc osmesa_proc(const char* name) {
   return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name));
@@ -159,9 +230,28 @@ int run_render(const RenderArgs& a) {
   const MeshSet meshes(dataset, a.mode == "nested" ? Hierarchy::nested : Hierarchy::grid);
   const PathKind kind = *path_named(a.path);
 
-  OsMesaWindow window(a.width, a.height);
+  std::unique_ptr<OsMesaWindow> headless;
+  std::unique_ptr<GlxWindow> glx;
+  if (a.window) {
+    glx = std::make_unique<GlxWindow>(a.width, a.height);
+  } else {
+    headless = std::make_unique<OsMesaWindow>(a.width, a.height);
+  }
   GladGLContext gl{};
-  if (!gladLoadGLContext(&gl, osmesa_proc)) throw std::runtime_error("cannot load OpenGL");
+  if (!gladLoadGLContext(&gl, a.window ? glx_proc : osmesa_proc)) {
+    throw std::runtime_error("cannot load OpenGL");
+  }
+  // What the program's buffer holds after a frame: OSMesa's memory, or the window read back.
+  std::vector<uint8_t> window_pixels;
+  auto frame_pixels = [&]() -> std::vector<uint8_t> {
+    std::vector<uint8_t> out(size_t(a.width) * a.height * 4);
+    gl.ReadBuffer(GL_BACK);
+    gl.ReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+    return out;
+  };
+  auto shown = [&]() -> const std::vector<uint8_t>& {
+    return headless ? headless->pixels : window_pixels;
+  };
   ResidentTileStore store(gl, meshes);
   Renderer renderer(gl, meshes, store);
   std::unique_ptr<CrackTarget> crack_target;
@@ -234,6 +324,12 @@ int run_render(const RenderArgs& a) {
     const auto t_draw = std::chrono::steady_clock::now();
     const DrawCounts counts = renderer.draw(s, stitches, camera, lighting);
     gl.Finish();  // the frame is done: the buffer holds what a viewer sees
+    if (glx) {    // the back buffer read before the swap (what the program drew)
+      if ((!a.png.empty() && i + 1 == a.frames) || (!a.sheet.empty() && i % a.sheet_every == 0)) {
+        window_pixels = frame_pixels();
+      }
+      glXSwapBuffers(glx->display, glx->window);
+    }
     const double draw_ms = ms_since(t_draw);
     frame_ms.push_back(draw_ms + select_ms + stitch_ms);
     triangles += double(counts.triangles + counts.stitch_triangles);
@@ -253,7 +349,7 @@ int run_render(const RenderArgs& a) {
     have_previous = true;
 
     if (!a.sheet.empty() && i % a.sheet_every == 0) {
-      const tonemap::Image8 p = picture(window.pixels, a.width, a.height);
+      const tonemap::Image8 p = picture(shown(), a.width, a.height);
       const int k = i / a.sheet_every, ox = (k % sheet_columns) * a.width,
                 oy = (k / sheet_columns) * a.height;
       for (int y = 0; y < a.height; ++y) {
@@ -284,7 +380,7 @@ int run_render(const RenderArgs& a) {
           << draw_ms << '\n';
     }
   }
-  if (!a.png.empty()) tonemap::write_png(a.png, picture(window.pixels, a.width, a.height));
+  if (!a.png.empty()) tonemap::write_png(a.png, picture(shown(), a.width, a.height));
   if (!a.sheet.empty()) tonemap::write_png(a.sheet, sheet);
   if (!a.crack_png.empty() && !crack_rgba.empty()) {
     // The crack pixels in yellow, so that a reader finds them.

@@ -12,7 +12,7 @@ struct RenderArgs {
   double tau = 1.0;
   std::string path = "flyover", mode = "nested", csv, png, sheet, crack_png;
   int frames = 600, start_frame = 0, measure_every = 1, crack_every = 0, sheet_every = 60;
-  bool no_geomorph = false, no_stitch = false;
+  bool no_geomorph = false, no_stitch = false, window = false;
   double sun_radiance = 5000, sky_radiance = 8000;
 };
 
