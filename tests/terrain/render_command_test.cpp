@@ -41,7 +41,8 @@ const std::string& data() {
   return dir;
 }
 
-// One column of a CSV file by its header's name, a row a frame.
+// One column of a CSV file by its header's name, a row a frame (not the last column: a
+// trailing empty cell would be missed).
 std::vector<std::string> column(const std::string& path, const std::string& name) {
   std::ifstream in(path);
   std::string line, cell;
@@ -58,7 +59,6 @@ std::vector<std::string> column(const std::string& path, const std::string& name
     for (int i = 0; std::getline(row, cell, ',') && i <= index; ++i) {
       if (i == index) out.push_back(cell);
     }
-    if (line.back() == ',' && int(out.size()) < 1) out.push_back("");
   }
   return out;
 }
