@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -110,6 +112,31 @@ TEST(HdrterrainRender, WritesThePictureAndTheColumns) {
   const std::vector<std::string> sse = column(dir + "/f.csv", "sse_max_px");
   EXPECT_LE(std::stod(sse[0]), 1.0 + 1e-3);
   EXPECT_GT(std::stod(column(dir + "/f.csv", "triangles")[1]), 0);
+}
+
+// The same frames in a GLX window (on an Xvfb server of its own) as through OSMesa.
+TEST(HdrterrainRender, WindowDrawsWhatOsMesaDraws) {
+  if (std::system("command -v xvfb-run > /dev/null") != 0) GTEST_SKIP() << "no xvfb-run";
+  const std::string dir = temp_dir("window");
+  const std::string args =
+      " --frames 2 --width 160 --height 120 --sun-radiance 1 "
+      "--sky-radiance 0.25 --measure-every 0 --png ";
+  Result r = run("render " + data() + args + dir + "/osmesa.png");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string command = "xvfb-run -a -s '-screen 0 320x240x24' " +
+                              std::string(HDRTERRAIN_PATH) + " render " + data() + " --window" +
+                              args + dir + "/window.png 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const tonemap::Image a = tonemap::read_png(dir + "/osmesa.png");
+  const tonemap::Image b = tonemap::read_png(dir + "/window.png");
+  ASSERT_EQ(b.width, 160);
+  ASSERT_EQ(b.height, 120);
+  // Both llvmpipe, the same draw calls: the pictures agree but for rasterisation order noise.
+  double mean = 0;
+  for (size_t i = 0; i < a.data.size(); ++i) mean += std::abs(a.data[i] - b.data[i]);
+  mean /= double(a.data.size());
+  EXPECT_LT(mean, 1e-3);
+  EXPECT_GT(b.at(80, 119, 1), 0.0f);
 }
 
 TEST(HdrterrainRender, BadInputAndUsage) {
