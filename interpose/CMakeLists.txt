@@ -73,9 +73,21 @@ add_library(hdrshim_impl_code STATIC
   impl/gl_hooks.cpp
   impl/window_reads.cpp
   impl/hud.cpp
+  impl/texture_upload.cpp
+  impl/texture_dump.cpp
+  impl/texture_pack.cpp
+  impl/texture_hooks.cpp
   "${hud_font}"
 )
 target_include_directories(hdrshim_impl_code PUBLIC . impl)
+# Texture packs: xxHash's XXH3 inlined (header only: nothing of it is exported or loaded), and
+# libsquish for the S3TC textures a dump decodes. Debian's libsquish.pc names an include
+# directory of /include, which CMake refuses: found by hand (as terrain/ does).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET GLOBAL libxxhash)  # the tests link its library
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(SQUISH_LIBRARY squish REQUIRED)
+target_include_directories(hdrshim_impl_code PRIVATE ${XXHASH_INCLUDE_DIRS} ${SQUISH_INCLUDE_DIR})
+target_link_libraries(hdrshim_impl_code PRIVATE ${SQUISH_LIBRARY})
 target_link_libraries(hdrshim_impl_code PUBLIC hdrshim_settings tonemap_gpu tonemap_io glad_mx
                                                nlohmann_json::nlohmann_json)
 set_target_properties(hdrshim_impl_code PROPERTIES CXX_VISIBILITY_PRESET hidden

@@ -244,13 +244,44 @@
              GLsizei w, GLsizei h),                                                                \
             (u, t, l, xo, yo, zo, x, y, w, h))
 
+/* Texture uploads, for texture packs (HDRSHIM_TEXTURE_DUMP, HDRSHIM_TEXTURE_PACK): the
+ * implementation hooks them only when one of the two is set, and otherwise they resolve to the
+ * real functions at their first call. */
+#define HDRSHIM_TEXTURE_HOOKS(HOOK, HOOK_VOID)                                                \
+  HOOK_VOID(glTexImage2D,                                                                     \
+            (GLenum t, GLint l, GLint i, GLsizei w, GLsizei h, GLint b, GLenum f, GLenum y,   \
+             const void* p),                                                                  \
+            (t, l, i, w, h, b, f, y, p))                                                      \
+  HOOK_VOID(glTexSubImage2D,                                                                  \
+            (GLenum t, GLint l, GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum ty,  \
+             const void* p),                                                                  \
+            (t, l, x, y, w, h, f, ty, p))                                                     \
+  HOOK_VOID(                                                                                  \
+      glCompressedTexImage2D,                                                                 \
+      (GLenum t, GLint l, GLenum i, GLsizei w, GLsizei h, GLint b, GLsizei s, const void* p), \
+      (t, l, i, w, h, b, s, p))                                                               \
+  HOOK_VOID(                                                                                  \
+      glCompressedTexImage2DARB,                                                              \
+      (GLenum t, GLint l, GLenum i, GLsizei w, GLsizei h, GLint b, GLsizei s, const void* p), \
+      (t, l, i, w, h, b, s, p))                                                               \
+  HOOK_VOID(glCompressedTexSubImage2D,                                                        \
+            (GLenum t, GLint l, GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLsizei s,  \
+             const void* p),                                                                  \
+            (t, l, x, y, w, h, f, s, p))                                                      \
+  HOOK_VOID(glCompressedTexSubImage2DARB,                                                     \
+            (GLenum t, GLint l, GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLsizei s,  \
+             const void* p),                                                                  \
+            (t, l, x, y, w, h, f, s, p))                                                      \
+  HOOK_VOID(glDeleteTextures, (GLsizei n, const GLuint* t), (n, t))
+
 #define HDRSHIM_HOOKS(HOOK, HOOK_VOID)       \
   HDRSHIM_GLX_HOOKS(HOOK, HOOK_VOID)         \
   HDRSHIM_EGL_HOOKS(HOOK, HOOK_VOID)         \
   HDRSHIM_OSMESA_HOOKS(HOOK, HOOK_VOID)      \
   HDRSHIM_GL_HOOKS(HOOK, HOOK_VOID)          \
   HDRSHIM_WINDOW_READ_HOOKS(HOOK, HOOK_VOID) \
-  HDRSHIM_GAMMA_HOOKS(HOOK, HOOK_VOID)
+  HDRSHIM_GAMMA_HOOKS(HOOK, HOOK_VOID)       \
+  HDRSHIM_TEXTURE_HOOKS(HOOK, HOOK_VOID)
 
 /* What the front library hands the implementation: how to find the real functions. */
 struct hdrshim_front {

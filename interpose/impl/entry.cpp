@@ -6,6 +6,7 @@
 #include "log.hpp"
 #include "real.hpp"
 #include "settings.hpp"
+#include "texture_hooks.hpp"
 
 namespace hdrshim {
 
@@ -24,6 +25,8 @@ const Hook hooks[] = {HDRSHIM_HOOKS(HDRSHIM_ENTRY, HDRSHIM_ENTRY_VOID)};
 
 void* hook_for(const char* name) {
   if (!name) return nullptr;
+  // Off, texture uploads go to GL directly: the front binds the real function at the first call.
+  if (!texture_hooks_on() && is_texture_hook(name)) return nullptr;
   for (const Hook& h : hooks) {
     if (std::strcmp(h.name, name) == 0) return h.address;
   }

@@ -208,6 +208,10 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   });
   r.read(Id::HudScale,
          [&](const std::string& v) { s.hud.scale = tm::parse_number(Id::HudScale, v); });
+  r.read(Id::TextureDump,
+         [&](const std::string& v) { s.texture_dump_dir = tm::parse_text(Id::TextureDump, v); });
+  r.read(Id::TexturePack,
+         [&](const std::string& v) { s.texture_pack_dir = tm::parse_text(Id::TexturePack, v); });
   return s;
 }
 

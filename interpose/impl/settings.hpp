@@ -80,6 +80,8 @@ struct Settings {
   LogLevel log_level = LogLevel::Warn;
   std::string log_path;  // "": stderr
   HudSettings hud;
+  // Texture packs (texture_packs.hpp): "" for off. Start-time only: the hooks are chosen once.
+  std::string texture_dump_dir, texture_pack_dir;
 };
 
 // The variables, by name (only HDRSHIM_* ones matter).

@@ -6,8 +6,10 @@ add_subdirectory(programs)
 
 # The implementation's pieces without the front or GL, from its static library (unit/).
 find_package(Threads REQUIRED)
-add_executable(shim_unit_tests unit/context_registry_test.cpp unit/redirected_framebuffer_test.cpp)
-target_link_libraries(shim_unit_tests PRIVATE hdrshim_impl_code GTest::gtest_main Threads::Threads)
+add_executable(shim_unit_tests unit/context_registry_test.cpp unit/redirected_framebuffer_test.cpp
+                               unit/texture_upload_test.cpp)
+target_link_libraries(shim_unit_tests PRIVATE hdrshim_impl_code GTest::gtest_main Threads::Threads
+                                              PkgConfig::XXHASH)
 gtest_discover_tests(shim_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 set(XVFB_STATE "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
@@ -17,14 +19,14 @@ set_tests_properties(xvfb_start PROPERTIES FIXTURES_SETUP xvfb)
 set_tests_properties(xvfb_stop PROPERTIES FIXTURES_CLEANUP xvfb)
 
 add_executable(interpose_tests interpose_test.cpp ioquake3_test.cpp hdr_scene_test.cpp hud_test.cpp
-                               operator_test.cpp
+                               operator_test.cpp texture_pack_test.cpp
                                shim_test_support.cpp fixed_function_lighting.cpp)
 target_include_directories(interpose_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpose)
 target_link_libraries(interpose_tests PRIVATE tonemap test_support GTest::gtest_main PkgConfig::STB
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 add_dependencies(interpose_tests hdrshim hdrshim_impl hdrshim_launcher hdr_scene other_interposer
                  osmesa_scene glx_scene egl_scene dlopen_scene sdl_scene state_probe fb0_probe
-                 window_reads_probe lit_sphere gamma_ramp_probe)
+                 window_reads_probe lit_sphere gamma_ramp_probe textured_quad)
 target_compile_definitions(interpose_tests PRIVATE
   ${HDRSHIM_TEST_DEFINITIONS}
   SHIM_PATH="$<TARGET_FILE:hdrshim>"

@@ -55,7 +55,8 @@ std::string describe(const Settings& s) {
   out << ' ' << s.min_width << 'x' << s.min_height << ' ' << s.window_title << '|'
       << static_cast<int>(s.log_level) << ' ' << s.log_path << ' ' << s.hud.on
       << static_cast<int>(s.hud.corner) << s.hud.operator_line << s.hud.key << s.hud.zones
-      << s.hud.luminance << s.hud.plot << s.hud.ms << ' ' << s.hud.scale;
+      << s.hud.luminance << s.hud.plot << s.hud.ms << ' ' << s.hud.scale << ' '
+      << s.texture_dump_dir << '|' << s.texture_pack_dir;
   return out.str();
 }
 
@@ -172,6 +173,8 @@ TEST(Settings, EveryVariableTakesItsValues) {
       {"HDRSHIM_CYCLE_KEY", "none", [](S s) { return s.cycle_key == "none"; }},
       {"HDRSHIM_DITHER", "0", [](S s) { return !s.dither; }},
       {"HDRSHIM_CAPTURE_DIR", "/tmp/c d", [](S s) { return s.capture_dir == "/tmp/c d"; }},
+      {"HDRSHIM_TEXTURE_DUMP", "/tmp/d", [](S s) { return s.texture_dump_dir == "/tmp/d"; }},
+      {"HDRSHIM_TEXTURE_PACK", "pack", [](S s) { return s.texture_pack_dir == "pack"; }},
       {"HDRSHIM_CAPTURE_FRAMES", "1,3-",
        [](S s) {
          return !s.capture_frames.contains(0) && s.capture_frames.contains(1) &&
@@ -248,6 +251,8 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_INPUT", "rgb"},
       {"HDRSHIM_DITHER", "2"},
       {"HDRSHIM_CAPTURE_DIR", ""},
+      {"HDRSHIM_TEXTURE_DUMP", ""},
+      {"HDRSHIM_TEXTURE_PACK", ""},
       {"HDRSHIM_STATS", ""},
       {"HDRSHIM_LOG", "loud"},
       {"HDRSHIM_EXCLUDE", ","},

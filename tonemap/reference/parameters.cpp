@@ -399,6 +399,24 @@ constexpr std::array kTable = {
               .bounds = {0.5, 4},
               .default_text = "1",
               .doc = "the HUD's size: 1 is 16-pixel text"},
+    Parameter{.id = Id::TextureDump,
+              .name = "texture_dump",
+              .variable = "HDRSHIM_TEXTURE_DUMP",
+              .launcher = "--texture-dump",
+              .type = Type::Text,
+              .what = "a folder (created)",
+              .default_text = "none",
+              .doc = "write each texture the program uploads here once, as <hash>.png "
+                     "(docs/shim.md, \"Texture packs\"); read at start only"},
+    Parameter{.id = Id::TexturePack,
+              .name = "texture_pack",
+              .variable = "HDRSHIM_TEXTURE_PACK",
+              .launcher = "--texture-pack",
+              .type = Type::Text,
+              .what = "a folder of <hash>.exr or <hash>.hdr",
+              .default_text = "none",
+              .doc = "replace each uploaded texture whose hash names an image here by that "
+                     "image, as RGBA16F (docs/shim.md, \"Texture packs\"); read at start only"},
 };
 
 [[noreturn]] void fail(const std::string& reason, const Parameter& p) {

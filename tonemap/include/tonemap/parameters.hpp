@@ -59,6 +59,8 @@ enum class ParameterId {
   HudPosition,
   HudContents,
   HudScale,
+  TextureDump,
+  TexturePack,
 };
 
 enum class ParameterType {
