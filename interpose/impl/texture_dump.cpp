@@ -1,8 +1,13 @@
 #include "texture_dump.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <unordered_set>
@@ -17,6 +22,8 @@ namespace {
 // What the queue may hold at once: a game's level load uploads far more than this within
 // seconds, and the worker (PNG encoding, about 100 MB/s) would otherwise let memory grow.
 constexpr size_t kBudgetBytes = size_t{256} << 20;
+// Buffers kept for reuse once written (below).
+constexpr size_t kSpareBytes = size_t{64} << 20;
 
 struct Job {
   std::uint64_t hash;
@@ -27,16 +34,22 @@ struct Job {
 class DumpQueue {
  public:
   ~DumpQueue() {  // at exit: what is queued is written, then the worker ends
+    if (!worker_) return;
+    if (getpid() != owner_) {  // a forked child: the worker is the parent's, not to be joined
+      (void)worker_.release();
+      return;
+    }
     {
       const std::lock_guard lock(mutex_);
-      if (!worker_.joinable()) return;
       stop_ = true;
     }
     ready_.notify_one();
-    worker_.join();
+    worker_->join();
   }
 
   void add(const std::string& dir, std::uint64_t hash, const TextureUpload& upload) {
+    // A forked child (without exec) dumps nothing: the parent's worker and lock are not its own.
+    if (owner_ != 0 && getpid() != owner_) return;
     const size_t size = packed_size(upload);
     const std::lock_guard lock(mutex_);
     if (stop_ || seen_.contains(hash)) return;
@@ -46,10 +59,11 @@ class DumpQueue {
                "beyond that are not dumped until the queue drains");
       return;
     }
-    if (!worker_.joinable()) {
+    if (!worker_) {
       dir_ = dir;
       try {
-        worker_ = std::thread([this] { run(); });
+        owner_ = getpid();
+        worker_ = std::make_unique<std::thread>([this] { run(); });
       } catch (const std::exception& e) {
         stop_ = true;
         log_once(LogLevel::Warn, "texture-dump-thread",
@@ -58,7 +72,9 @@ class DumpQueue {
         return;
       }
     }
-    Job job{hash, upload, packed_bytes(upload)};
+    Job job{hash, upload, spare(size)};
+    job.bytes.resize(size);
+    copy_packed_bytes(upload, job.bytes.data());
     job.shape.pixels = nullptr;
     seen_.insert(hash);
     queued_bytes_ += size;
@@ -68,6 +84,9 @@ class DumpQueue {
 
  private:
   void run() {
+    // The lowest priority (Linux's nice is per thread): encoding PNGs must not take a core's
+    // time from the program's threads when the machine has none to spare.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 19);
     std::unique_lock lock(mutex_);
     for (;;) {
       ready_.wait(lock, [&] { return stop_ || !jobs_.empty(); });
@@ -78,7 +97,29 @@ class DumpQueue {
       write(job);
       lock.lock();
       queued_bytes_ -= job.bytes.size();
+      if (spare_bytes_ + job.bytes.capacity() <= kSpareBytes) {
+        spare_bytes_ += job.bytes.capacity();
+        job.bytes.clear();
+        spares_.push_back(std::move(job.bytes));
+      }
     }
+  }
+
+  // A buffer for `size` bytes, empty: one the writer is done with where one is large enough.
+  // Fresh memory is the copy's main cost (the kernel makes each page on first touch: on the
+  // virtual machine of docs/shim.md's numbers, most of a dump's cost in a burst of uploads,
+  // where the writer has returned none yet).
+  std::vector<unsigned char> spare(size_t size) {
+    for (auto it = spares_.begin(); it != spares_.end(); ++it) {
+      if (it->capacity() < size) continue;
+      std::vector<unsigned char> out = std::move(*it);
+      spares_.erase(it);
+      spare_bytes_ -= out.capacity();
+      return out;
+    }
+    std::vector<unsigned char> out;
+    out.reserve(size);
+    return out;
   }
 
   void write(const Job& job) {
@@ -88,7 +129,7 @@ class DumpQueue {
     try {
       std::error_code ignored;
       if (std::filesystem::exists(path, ignored)) return;  // from an earlier run
-      if (!decode_rgba8(job.shape, job.bytes, rgba, why)) {
+      if (!decode_rgba8(job.shape, job.bytes.data(), job.bytes.size(), rgba, why)) {
         log_once(LogLevel::Info, "texture-dump-format " + why,
                  "HDRSHIM_TEXTURE_DUMP: textures of " + why + " are not dumped");
         return;
@@ -108,10 +149,13 @@ class DumpQueue {
   std::condition_variable ready_;
   std::deque<Job> jobs_;
   std::unordered_set<std::uint64_t> seen_;
+  std::deque<std::vector<unsigned char>> spares_;
+  size_t spare_bytes_ = 0;
   size_t queued_bytes_ = 0;
   bool stop_ = false;
   std::string dir_;
-  std::thread worker_;
+  std::atomic<pid_t> owner_{0};  // the process that started the worker
+  std::unique_ptr<std::thread> worker_;
 };
 
 DumpQueue& queue() {

@@ -186,13 +186,19 @@ std::string hash_name(std::uint64_t hash) {
 }
 
 std::vector<unsigned char> packed_bytes(const TextureUpload& u) {
-  std::vector<unsigned char> out;
-  out.reserve(packed_size(u));
-  each_row(u, [&](const unsigned char* p, size_t n) { out.insert(out.end(), p, p + n); });
+  std::vector<unsigned char> out(packed_size(u));
+  copy_packed_bytes(u, out.data());
   return out;
 }
 
-bool decode_rgba8(const TextureUpload& u, const std::vector<unsigned char>& packed,
+void copy_packed_bytes(const TextureUpload& u, unsigned char* out) {
+  each_row(u, [&](const unsigned char* p, size_t n) {
+    std::memcpy(out, p, n);
+    out += n;
+  });
+}
+
+bool decode_rgba8(const TextureUpload& u, const unsigned char* packed, size_t size,
                   std::vector<unsigned char>& rgba, std::string& why) {
   const size_t pixels = static_cast<size_t>(u.width) * u.height;
   rgba.assign(pixels * 4, 255);
@@ -203,17 +209,21 @@ bool decode_rgba8(const TextureUpload& u, const std::vector<unsigned char>& pack
       return false;
     }
     const size_t blocks = static_cast<size_t>((u.width + 3) / 4) * ((u.height + 3) / 4);
-    if (packed.size() < blocks * (flags == squish::kDxt1 ? 8 : 16)) {
+    if (size < blocks * (flags == squish::kDxt1 ? 8 : 16)) {
       why = "fewer bytes than its size needs";
       return false;
     }
-    squish::DecompressImage(rgba.data(), u.width, u.height, packed.data(), flags);
+    squish::DecompressImage(rgba.data(), u.width, u.height, packed, flags);
     if (u.format == kDxt1Rgb || u.format == kSrgbDxt1Rgb) {
       for (size_t i = 0; i < pixels; ++i) rgba[i * 4 + 3] = 255;  // no alpha in the format
     }
     return true;
   }
-  const unsigned char* p = packed.data();
+  const unsigned char* p = packed;
+  if (size < pixels * bytes_per_pixel(u.format, u.type)) {
+    why = "fewer bytes than its size needs";
+    return false;
+  }
   auto each = [&](size_t size, auto&& pixel) {
     for (size_t i = 0; i < pixels; ++i) pixel(p + i * size, &rgba[i * 4]);
   };

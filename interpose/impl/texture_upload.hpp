@@ -40,12 +40,14 @@ std::uint64_t upload_hash(const TextureUpload& upload);
 // "0123456789abcdef": the hash as the file names write it.
 std::string hash_name(std::uint64_t hash);
 
-// The packed bytes themselves (what a dump keeps until it is written).
+// The packed bytes themselves (what a dump keeps until it is written), or copied to `out`
+// (packed_size bytes).
 std::vector<unsigned char> packed_bytes(const TextureUpload& upload);
+void copy_packed_bytes(const TextureUpload& upload, unsigned char* out);
 
 // The packed bytes of an upload described by `upload` (its pointer unused) as 8-bit RGBA, rows
 // in upload order; false with `why` when the format is not one the dumps decode.
-bool decode_rgba8(const TextureUpload& upload, const std::vector<unsigned char>& packed,
+bool decode_rgba8(const TextureUpload& upload, const unsigned char* packed, size_t size,
                   std::vector<unsigned char>& rgba, std::string& why);
 
 }  // namespace hdrshim

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """shim_bench.py (tools/shim_bench) runs every section at small sizes, in one round, and its
 JSON holds every row docs/shim.md's Cost section prints: each configuration and input at each
-size, timed with and without the shim and alone, glmark2's scenes, the breakdown and the fits.
+size, timed with and without the shim and alone, glmark2's scenes, the breakdown and the fits;
+and the texture uploads' rows of its Texture packs section.
 Timings are not asserted, only that they were taken (positive, finite).
 
   shim_bench_smoke.py SHIM_BENCH BUILD_DIR
@@ -17,6 +18,10 @@ SIZES = ["96x64"]
 SCALING_SIZES = ["96x64", "128x96"]
 CONFIGS = ["global", "zones auto, flat frame", "8 zones, multiscale", "8 zones, pyramid"]
 SRGB, LINEAR = "sRGB-encoded (auto)", "linear"
+TEXTURE_ROWS = ["without the shim", "shim, texture variables unset",
+                "HDRSHIM_TEXTURE_PACK, texture not in it", "HDRSHIM_TEXTURE_DUMP",
+                "a copy into newly allocated memory (no GL, no shim)",
+                "HDRSHIM_TEXTURE_PACK, texture replaced"]
 GLMARK2 = ["build", "texture", "shading:shading=phong", "bump:bump-render=normals"]
 
 
@@ -33,14 +38,15 @@ def main():
         path = os.path.join(tmp, "out.json")
         command = [sys.executable, shim_bench, "--build", build, "--sizes", *SIZES,
                    "--fps-sizes", *SIZES, "--scaling-sizes", *SCALING_SIZES, "--rounds", "1",
-                   "--json", path]
+                   "--texture-sizes", "64", "--json", path]
         result = subprocess.run(command, capture_output=True, text=True, timeout=240)
         if result.returncode != 0:
             sys.exit(f"{' '.join(command)} exited {result.returncode}:\n{result.stderr}")
         with open(path) as f:
             out = json.load(f)
     for heading in ("Added inside the shim", "Where the global operator's time goes",
-                    "Frame rates with and without the shim", "Cost against size", "The HUD"):
+                    "Frame rates with and without the shim", "Cost against size", "The HUD",
+                    "Texture uploads"):
         if f"#### {heading}" not in result.stdout:
             sys.exit(f"the Markdown has no table '{heading}':\n{result.stdout}")
 
@@ -72,6 +78,10 @@ def main():
     if [r["size"] for r in out["hud"]] != SIZES:
         sys.exit(f"hud rows: {out['hud']}")
     positive(out["hud"][0], ("shim_ms", "hud_ms", "copy_ms"), "hud")
+    if [r["row"] for r in out["textures"]] != TEXTURE_ROWS:
+        sys.exit(f"texture rows: {out['textures']}")
+    for row in out["textures"]:
+        positive(row, ("mb", "upload_ms", "ms_per_mb"), row["row"])
     print("shim_bench printed every table")
 
 

@@ -17,6 +17,9 @@ Sections (the tables printed, in Markdown):
   scaling  global and 8 pyramid zones at --scaling-sizes: linear in pixels?
   hud      global at --sizes with and without HDRSHIM_HUD=1 (every line and the plot): the
            HUD's milliseconds a frame, in copies
+  textures texture uploads (upload_loop, RGBA8 at --texture-sizes) without the shim, under it
+           with the texture variables unset, with a texture pack that lacks them, with a dump,
+           with a pack that replaces them: ms per MB uploaded (textures.py)
 
 All sections run in one loop of --rounds rounds, so that a change of the machine's load falls
 on every row alike; within a round, the runs with and without the shim and the pipeline alone
@@ -33,6 +36,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from runs import Build, frame_loop, glmark2_fps, pipeline_alone, start_xvfb  # noqa: E402
+from textures import measure_textures, texture_table  # noqa: E402
 from tables import (GLMARK2_SCENES, CONFIGS, GLOBAL, INPUTS, PYRAMID, cost_table,  # noqa: E402
                     fps_table, hud_table, in_copies, scaling_table, targets, where_table)
 
@@ -144,13 +148,15 @@ def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default="build", help="the build tree")
     parser.add_argument("--sections", nargs="+",
-                        default=["cost", "where", "fps", "scaling", "hud"],
-                        choices=["cost", "where", "fps", "scaling", "hud"])
+                        default=["cost", "where", "fps", "scaling", "hud", "textures"],
+                        choices=["cost", "where", "fps", "scaling", "hud", "textures"])
     parser.add_argument("--sizes", nargs="+", default=["640x360", "1280x720", "1920x1080"],
                         help="the cost and where sections' window sizes")
     parser.add_argument("--fps-sizes", nargs="+", default=["640x360", "1920x1080"])
     parser.add_argument("--scaling-sizes", nargs="+",
                         default=["1280x720", "1920x1080", "2560x1440", "3840x2160"])
+    parser.add_argument("--texture-sizes", nargs="+", type=int, default=[256, 1024],
+                        help="the textures section's texture sides")
     parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds (medians)")
     parser.add_argument("--heavy-rounds", type=int, default=1,
                         help="the rounds (the first ones) that time the 8-zone configurations")
@@ -174,7 +180,7 @@ def main():
     server, display = start_xvfb(max(int(s.split("x")[0]) for s in sizes),
                                  max(int(s.split("x")[1]) for s in sizes))
     load_start = os.getloadavg()
-    cost, where, fps, hud = {}, {}, {}, {}
+    cost, where, fps, hud, textures = {}, {}, {}, {}, {}
     try:
         for r in range(args.rounds):
             for size in sizes:
@@ -187,6 +193,10 @@ def main():
                     measure_fps(build, display, size, fps)
                 if "hud" in args.sections and size in args.sizes:
                     measure_hud(build, display, size, hud)
+            if "textures" in args.sections:
+                for side in args.texture_sizes:
+                    progress(f"round {r + 1}/{args.rounds}, textures {side}x{side}")
+                    measure_textures(build, display, side, textures)
         switches = {size: context_switch_ms(build, display, size) for size in args.sizes} \
             if "where" in args.sections else {}
     finally:
@@ -217,6 +227,9 @@ def main():
     if "hud" in args.sections:
         print("\n#### The HUD\n")
         result["hud"] = hud_table(hud)
+    if "textures" in args.sections:
+        print("\n#### Texture uploads\n")
+        result["textures"] = texture_table(textures, args.texture_sizes)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(result, f, indent=1)

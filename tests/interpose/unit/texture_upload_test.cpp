@@ -92,24 +92,26 @@ TEST(TextureUpload, DecodesDxt1AndPackedTypes) {
   u.compressed_size = 8;
   std::vector<unsigned char> rgba;
   std::string why;
-  ASSERT_TRUE(decode_rgba8(u, green, rgba, why)) << why;
+  ASSERT_TRUE(decode_rgba8(u, green.data(), green.size(), rgba, why)) << why;
   for (int i = 0; i < 16; ++i) {
     EXPECT_EQ(rgba[i * 4 + 0], 0);
     EXPECT_EQ(rgba[i * 4 + 1], 255);
     EXPECT_EQ(rgba[i * 4 + 3], 255);
   }
-  ASSERT_TRUE(decode_rgba8(u, black, rgba, why)) << why;
+  ASSERT_TRUE(decode_rgba8(u, black.data(), black.size(), rgba, why)) << why;
   EXPECT_EQ(rgba[1], 0);
 
   TextureUpload v;  // 5-6-5: 0xF81F is magenta
   v.width = v.height = 1;
   v.format = GL_RGB;
   v.type = GL_UNSIGNED_SHORT_5_6_5;
-  ASSERT_TRUE(decode_rgba8(v, {0x1F, 0xF8}, rgba, why)) << why;
+  const unsigned char magenta[] = {0x1F, 0xF8};
+  ASSERT_TRUE(decode_rgba8(v, magenta, 2, rgba, why)) << why;
   EXPECT_EQ(rgba, (std::vector<unsigned char>{255, 0, 255, 255}));
 
   v.type = GL_UNSIGNED_INT_2_10_10_10_REV;
-  EXPECT_FALSE(decode_rgba8(v, {0, 0, 0, 0}, rgba, why));
+  const unsigned char zero[4] = {};
+  EXPECT_FALSE(decode_rgba8(v, zero, 4, rgba, why));
   EXPECT_NE(why.find("0x8368"), std::string::npos) << why;
 }
 
