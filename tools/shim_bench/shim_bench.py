@@ -21,6 +21,9 @@ Sections (the tables printed, in Markdown):
            _CYCLE_KEY none, no config folder: no X connection, no inotify descriptor) and on
            (both keys, a watched hdrshim.conf), in copies; and their primitives alone
            (controls_cost: an XQueryKeymap round trip, an empty inotify read), in µs
+  textures texture uploads (upload_loop, RGBA8 at --texture-sizes) without the shim, under it
+           with the texture variables unset, with a texture pack that lacks them, with a dump,
+           with a pack that replaces them: ms per MB uploaded (textures.py)
 
 All sections run in one loop of --rounds rounds, so that a change of the machine's load falls
 on every row alike; within a round, the runs with and without the shim and the pipeline alone
@@ -40,6 +43,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from runs import (Build, clean_environment, frame_loop, glmark2_fps, pipeline_alone,  # noqa: E402
                   start_xvfb)
+from textures import measure_textures, texture_table  # noqa: E402
 from tables import (GLMARK2_SCENES, CONFIGS, GLOBAL, INPUTS, PYRAMID, controls_table,  # noqa: E402
                     cost_table, fps_table, hud_table, in_copies, scaling_table, targets,
                     where_table)
@@ -178,13 +182,15 @@ def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default="build", help="the build tree")
     parser.add_argument("--sections", nargs="+",
-                        default=["cost", "where", "fps", "scaling", "hud", "controls"],
-                        choices=["cost", "where", "fps", "scaling", "hud", "controls"])
+                        default=["cost", "where", "fps", "scaling", "hud", "controls", "textures"],
+                        choices=["cost", "where", "fps", "scaling", "hud", "controls", "textures"])
     parser.add_argument("--sizes", nargs="+", default=["640x360", "1280x720", "1920x1080"],
                         help="the cost and where sections' window sizes")
     parser.add_argument("--fps-sizes", nargs="+", default=["640x360", "1920x1080"])
     parser.add_argument("--scaling-sizes", nargs="+",
                         default=["1280x720", "1920x1080", "2560x1440", "3840x2160"])
+    parser.add_argument("--texture-sizes", nargs="+", type=int, default=[256, 1024],
+                        help="the textures section's texture sides")
     parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds (medians)")
     parser.add_argument("--heavy-rounds", type=int, default=1,
                         help="the rounds (the first ones) that time the 8-zone configurations")
@@ -208,7 +214,7 @@ def main():
     server, display = start_xvfb(max(int(s.split("x")[0]) for s in sizes),
                                  max(int(s.split("x")[1]) for s in sizes))
     load_start = os.getloadavg()
-    cost, where, fps, hud, controls, primitives = {}, {}, {}, {}, {}, []
+    cost, where, fps, hud, controls, primitives, textures = {}, {}, {}, {}, {}, [], {}
     try:
         for r in range(args.rounds):
             for size in sizes:
@@ -225,6 +231,10 @@ def main():
                     measure_controls(build, display, size, controls)
             if "controls" in args.sections:
                 primitives.append(controls_primitives(build, display))
+            if "textures" in args.sections:
+                for side in args.texture_sizes:
+                    progress(f"round {r + 1}/{args.rounds}, textures {side}x{side}")
+                    measure_textures(build, display, side, textures)
         switches = {size: context_switch_ms(build, display, size) for size in args.sizes} \
             if "where" in args.sections else {}
     finally:
@@ -258,6 +268,9 @@ def main():
     if "controls" in args.sections:
         print("\n#### The keys and live reload\n")
         result["controls"] = controls_table(controls, primitives)
+    if "textures" in args.sections:
+        print("\n#### Texture uploads\n")
+        result["textures"] = texture_table(textures, args.texture_sizes)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(result, f, indent=1)
