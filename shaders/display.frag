@@ -13,13 +13,19 @@
 //   SATURATION  0: grey Ld; 1: chromaticity kept (C / Lw Ld); 2: (C / Lw)^u_saturation Ld
 //   OUTPUT      0: linear; 1: sRGB 8-bit; 2: the same dithered; 3: (Ld, Lw, 0, 1)
 //   INPUT_SRGB  1: the frame holds sRGB-encoded display values, decoded first
+//   GAMUT       0: channels past 1 left to the encoding (clipped); 1: scaled; 2: desaturated
+//               (gamut.glsl)
 #include "luminance.glsl"
 #include "global_operator.glsl"
 #include "color_recovery.glsl"
 #include "encode.glsl"
+#if GAMUT
+#include "gamut.glsl"
+#endif
 uniform sampler2D u_input;
 uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
 uniform float u_key;
+uniform float u_max_lift;  // the largest a / L̄w
 uniform float u_largest_finite;
 #if LOCAL == 1
 uniform sampler2D u_selection;  // (V_m, 1)
@@ -124,7 +130,7 @@ void main() {
   vec3 c = sanitize_rgb(texel.rgb, u_largest_finite);
 #endif
   vec4 state = texelFetch(u_state, ivec2(0), 0);
-  float scale = u_key / state.y;
+  float scale = min(u_key / state.y, u_max_lift);
   float lw = luminance(c);
   float l = scale * lw;
 #if CURVE
@@ -158,6 +164,9 @@ void main() {
   vec3 rgb = color_recovery_linear(c, lw, ld, u_largest_finite);
 #else
   vec3 rgb = color_recovery(c, lw, ld, u_saturation, u_largest_finite);
+#endif
+#if GAMUT && OUTPUT != 3
+  rgb = fit_gamut(rgb);
 #endif
   float alpha = sanitize_sample(texel.a, u_largest_finite);
 #if OUTPUT == 0

@@ -7,6 +7,7 @@
 uniform sampler2D u_input;
 uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
 uniform float u_key;
+uniform float u_max_lift;  // the largest a / L̄w
 uniform float u_largest_finite;
 uniform float u_storage_max;
 layout(location = 0) out vec4 o_scaled;
@@ -18,6 +19,6 @@ void main() {
 #else
   vec3 c = sanitize_rgb(raw, u_largest_finite);
 #endif
-  float l = u_key / texelFetch(u_state, ivec2(0), 0).y * luminance(c);
+  float l = min(u_key / texelFetch(u_state, ivec2(0), 0).y, u_max_lift) * luminance(c);
   o_scaled = vec4(storage_round(min(l, u_storage_max)), 0.0, 0.0, 0.0);
 }

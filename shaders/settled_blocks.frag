@@ -10,6 +10,7 @@ uniform sampler2D u_state;   // adaptation output: (l, exp(l), max Lw, l*)
 uniform int u_reach;
 uniform float u_mean_offset;  // largest sum_k w_k (|kx| + |ky|) of the blurs
 uniform float u_key;
+uniform float u_max_lift;  // the largest a / L̄w
 uniform float u_saturation;
 uniform float u_tolerance;
 uniform float u_storage_max;    // L as the blurs store it
@@ -25,7 +26,7 @@ void main() {
     window = vec3(min(window.x, w.x), max(window.y, w.y), max(window.z, w.z));
   }
   vec4 own = texelFetch(u_stats, b, 0);
-  float scale = u_key / texelFetch(u_state, ivec2(0), 0).y;
+  float scale = min(u_key / texelFetch(u_state, ivec2(0), 0).y, u_max_lift);
   // C_d (1 + V) = scale C^a Lw^(1-a): bounded by the block's largest channel and luminance
   // (a <= 1), or through C / Lw <= 1 / 0.0722 (a > 1). Black blocks stay black.
   float n = 0.0;

@@ -26,6 +26,8 @@ hdrshim_test(reference_tests
   reference/local_operator_test.cpp
   reference/settled_blocks_test.cpp
   reference/color_recovery_test.cpp
+  reference/gamut_test.cpp
+  reference/expand_test.cpp
   reference/adaptation_test.cpp
   reference/encode_test.cpp
   reference/metrics_test.cpp
@@ -90,6 +92,8 @@ hdrshim_test(gpu_tests
   gpu/color_recovery_test.cpp
   gpu/encode_test.cpp
   gpu/gamma_ramp_test.cpp
+  gpu/expand_test.cpp
+  gpu/gamut_test.cpp
   gpu/sampled_operator_test.cpp
   gpu/pipeline_test.cpp
   gpu/state_guard_test.cpp

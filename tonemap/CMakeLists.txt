@@ -19,6 +19,8 @@ add_library(tonemap_reference STATIC
   reference/local_operator.cpp
   reference/settled_blocks.cpp
   reference/color_recovery.cpp
+  reference/gamut.cpp
+  reference/expand.cpp
   reference/adaptation.cpp
   reference/encode.cpp
   reference/metrics.cpp
@@ -67,6 +69,7 @@ add_library(tonemap_gpu STATIC
   gpu/local_operator.cpp
   gpu/display.cpp
   gpu/gamma_ramp.cpp
+  gpu/expand.cpp
   gpu/sampled_operator.cpp
   gpu/statistics_readback.cpp
   gpu/pipeline.cpp
@@ -112,6 +115,7 @@ add_library(tonemap_cpu STATIC
   cpu/settled_blocks.cpp
   cpu/local_operator.cpp
   cpu/color_recovery.cpp
+  cpu/gamut.cpp
   cpu/encode.cpp
   cpu/pipeline.cpp
 )

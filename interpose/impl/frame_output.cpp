@@ -47,7 +47,9 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
       {"dt", dt},
       {"width", c.framebuffer.width()},
       {"height", c.framebuffer.height()},
-      {"input", srgb_input ? "srgb" : "linear"},
+      {"input", settings().input == InputEncoding::Expand ? "expand"
+                : srgb_input                              ? "srgb"
+                                                          : "linear"},
       {"operator", c.tone_operator},
       {"zones", settings().params.auto_zones ? nlohmann::json("auto")
                                              : nlohmann::json(settings().params.zones)},

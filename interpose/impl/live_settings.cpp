@@ -171,6 +171,8 @@ void reload_settings_if_changed() {
   next.operator_values = fresh.operator_values;
   next.input = fresh.input;
   next.input_scale = fresh.input_scale;
+  next.expansion = fresh.expansion;
+  next.expand_lift = fresh.expand_lift;
   next.gamma_ramp = fresh.gamma_ramp;
   next.dither = fresh.dither;
   next.hud = fresh.hud;  // shown, hidden, moved or changed from the next frame

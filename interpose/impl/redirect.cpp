@@ -155,6 +155,12 @@ bool timed(double& ms, F f) {
 tonemap::ToneMapParams scaled_params(const Settings& s) {
   tonemap::ToneMapParams params = s.params;
   params.delta /= s.input_scale;
+  // a / L̄w of the scaled frame is the pipeline's (on unscaled values) over the scale.
+  params.max_lift *= s.input_scale;
+  // An expanded frame comes back to the program's own picture at a / L̄w = white / peak.
+  if (s.input == InputEncoding::Expand)
+    params.max_lift =
+        std::min(params.max_lift, s.expand_lift * s.expansion.white / s.expansion.peak);
   return params;
 }
 
@@ -227,6 +233,9 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     if (s.gamma_ramp != GammaRampMode::Input) c.pipeline->set_gamma_ramp({});
   }
   c.pipeline->set_input_encoding(srgb);
+  c.pipeline->set_expansion(s.input == InputEncoding::Expand
+                                ? std::optional<tonemap::Expansion>(s.expansion)
+                                : std::nullopt);
   if (s.gamma_ramp == GammaRampMode::Input && program_ramp_generation() != c.ramp_generation) {
     c.ramp_generation = program_ramp_generation();
     c.pipeline->set_gamma_ramp(program_ramp());

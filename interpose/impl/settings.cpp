@@ -84,6 +84,7 @@ GammaRampMode gamma_ramp_named(const std::string& mode) {
 InputEncoding input_named(const std::string& input) {
   if (input == "linear") return InputEncoding::Linear;
   if (input == "srgb") return InputEncoding::Srgb;
+  if (input == "expand") return InputEncoding::Expand;
   return InputEncoding::Auto;
 }
 
@@ -130,6 +131,9 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   r.read(Id::Phi, [&](const std::string& v) { s.params.phi = tm::parse_number(Id::Phi, v); });
   r.read(Id::Saturation,
          [&](const std::string& v) { s.params.saturation = tm::parse_number(Id::Saturation, v); });
+  r.read(Id::MaxLift,
+         [&](const std::string& v) { s.params.max_lift = tm::parse_number(Id::MaxLift, v); });
+  r.read(Id::Gamut, [&](const std::string& v) { s.params.gamut = tm::parse_gamut(v); });
   r.read(Id::White, [&](const std::string& v) { s.params.white = tm::parse_white(v); });
   r.read(Id::TauUp,
          [&](const std::string& v) { s.adaptation.tau_up = tm::parse_number(Id::TauUp, v); });
@@ -168,6 +172,12 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
          [&](const std::string& v) { s.input = input_named(tm::parse_word(Id::Input, v)); });
   r.read(Id::InputScale,
          [&](const std::string& v) { s.input_scale = tm::parse_number(Id::InputScale, v); });
+  r.read(Id::ExpandWhite,
+         [&](const std::string& v) { s.expansion.white = tm::parse_number(Id::ExpandWhite, v); });
+  r.read(Id::ExpandPeak,
+         [&](const std::string& v) { s.expansion.peak = tm::parse_number(Id::ExpandPeak, v); });
+  r.read(Id::ExpandLift,
+         [&](const std::string& v) { s.expand_lift = tm::parse_number(Id::ExpandLift, v); });
   r.read(Id::GammaRamp, [&](const std::string& v) {
     s.gamma_ramp = gamma_ramp_named(tm::parse_word(Id::GammaRamp, v));
   });

@@ -13,13 +13,15 @@
 
 #include "log.hpp"
 #include "tonemap/adaptation.hpp"
+#include "tonemap/expand.hpp"
 #include "tonemap/frame_set.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/params.hpp"
 
 namespace hdrshim {
 
-enum class InputEncoding { Auto, Linear, Srgb };
+// Expand: 8-bit display values (encoded as Auto decides), expanded to radiance first.
+enum class InputEncoding { Auto, Linear, Srgb, Expand };
 
 // What becomes of a gamma ramp the program sets (gamma_ramp.cpp).
 enum class GammaRampMode { Input, Ignore, Pass };
@@ -62,7 +64,9 @@ struct Settings {
   int segments = 32;                           // HDRSHIM_SEGMENTS
   tonemap::operators::OperatorValues operator_values;
   InputEncoding input = InputEncoding::Auto;
-  double input_scale = 1.0;  // the luminance of the program's 1 (HDRSHIM_INPUT_SCALE)
+  double input_scale = 1.0;      // the luminance of the program's 1 (HDRSHIM_INPUT_SCALE)
+  tonemap::Expansion expansion;  // with input = Expand (HDRSHIM_EXPAND_WHITE, _PEAK)
+  double expand_lift = 1.0;      // HDRSHIM_EXPAND_LIFT
   GammaRampMode gamma_ramp = GammaRampMode::Input;
   // X key names (XStringToKeysym), "none" for no key (keys.cpp).
   std::string toggle_key = "Home", cycle_key = "End";

@@ -82,6 +82,8 @@ TEST(ParameterTable, DefaultsAreTheStructsDefaults) {
   EXPECT_EQ(zones.zones, params.zones);
   EXPECT_EQ(zones.automatic, params.auto_zones);
   EXPECT_EQ(tonemap::parse_white(parameter(Id::White).default_text).mode, params.white.mode);
+  EXPECT_EQ(number(Id::MaxLift), params.max_lift);
+  EXPECT_EQ(tonemap::parse_gamut(std::string(parameter(Id::Gamut).default_text)), params.gamut);
 }
 
 TEST(ParameterGrammar, NumbersAreDecimalAndFinite) {
@@ -273,7 +275,8 @@ TEST(ParameterGrammar, WordsAndSwitches) {
   EXPECT_EQ(verdict(Id::Precision, "FP16"), "not one of the choices; expected fp16 or fp32");
   EXPECT_EQ(verdict(Id::Precision, " fp16"), "contains white space; expected fp16 or fp32");
   EXPECT_EQ(verdict(Id::Precision, ""), "is empty; expected fp16 or fp32");
-  EXPECT_EQ(verdict(Id::Input, "rgb"), "not one of the choices; expected auto, linear or srgb");
+  EXPECT_EQ(verdict(Id::Input, "rgb"),
+            "not one of the choices; expected auto, linear, srgb or expand");
   EXPECT_EQ(verdict(Id::Fault, "none"), "ok");
   for (const char* on : {"1", "on", "yes", "true"})
     EXPECT_TRUE(tonemap::parse_switch(Id::Dither, on));

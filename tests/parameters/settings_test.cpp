@@ -45,12 +45,13 @@ std::string describe(const Settings& s) {
       << static_cast<int>(s.sampling.strategy) << ' ' << s.sampling.samples << ' '
       << s.sampling.refresh << ' ' << s.segments << ' ';
   for (const auto& [key, value] : s.operator_values) out << key << '=' << value << ',';
-  out << ' ' << static_cast<int>(s.input) << ' ' << s.input_scale << ' '
-      << static_cast<int>(s.gamma_ramp) << ' ' << s.toggle_key << '|' << s.cycle_key << ' '
-      << s.dither << ' ' << s.capture_dir << '|' << s.capture_frames.contains(0)
-      << s.capture_frames.contains(1) << s.capture_frames.contains(1LL << 50) << ' ' << s.stats_path
-      << '|' << s.osmesa.finish << s.osmesa.flush << s.osmesa.make_current << ' '
-      << static_cast<int>(s.fault) << ' ';
+  out << ' ' << static_cast<int>(s.input) << ' ' << s.input_scale << ' ' << s.expansion.white << ' '
+      << s.expansion.peak << ' ' << s.expand_lift << ' ' << static_cast<int>(p.gamut) << ' '
+      << p.max_lift << ' ' << static_cast<int>(s.gamma_ramp) << ' ' << s.toggle_key << '|'
+      << s.cycle_key << ' ' << s.dither << ' ' << s.capture_dir << '|'
+      << s.capture_frames.contains(0) << s.capture_frames.contains(1)
+      << s.capture_frames.contains(1LL << 50) << ' ' << s.stats_path << '|' << s.osmesa.finish
+      << s.osmesa.flush << s.osmesa.make_current << ' ' << static_cast<int>(s.fault) << ' ';
   for (const std::string& e : s.exclude) out << e << ',';
   out << ' ' << s.min_width << 'x' << s.min_height << ' ' << s.window_title << '|'
       << static_cast<int>(s.log_level) << ' ' << s.log_path << ' ' << s.hud.on
@@ -74,6 +75,18 @@ TEST(Settings, NoVariablesAreTheDefaults) {
   EXPECT_EQ(s.statistics_samples, 1);
   EXPECT_EQ(s.input, hdrshim::InputEncoding::Auto);
   EXPECT_EQ(s.input_scale, 1.0);
+  EXPECT_EQ(
+      s.expansion.white,
+      tonemap::parse_number(tonemap::ParameterId::ExpandWhite,
+                            tonemap::parameter(tonemap::ParameterId::ExpandWhite).default_text));
+  EXPECT_EQ(
+      s.expansion.peak,
+      tonemap::parse_number(tonemap::ParameterId::ExpandPeak,
+                            tonemap::parameter(tonemap::ParameterId::ExpandPeak).default_text));
+  EXPECT_EQ(s.expand_lift, 1.0);
+  EXPECT_EQ(tonemap::parameter(tonemap::ParameterId::ExpandLift).default_text, "1");
+  EXPECT_EQ(tonemap::gamut_name(s.params.gamut),
+            tonemap::parameter(tonemap::ParameterId::Gamut).default_text);
   EXPECT_EQ(s.gamma_ramp, hdrshim::GammaRampMode::Input);
   EXPECT_EQ(s.toggle_key, "Home");
   EXPECT_EQ(s.cycle_key, "End");
@@ -164,6 +177,18 @@ TEST(Settings, EveryVariableTakesItsValues) {
       {"HDRSHIM_INPUT", "srgb", [](S s) { return s.input == hdrshim::InputEncoding::Srgb; }},
       {"HDRSHIM_INPUT", "linear", [](S s) { return s.input == hdrshim::InputEncoding::Linear; }},
       {"HDRSHIM_INPUT_SCALE", "250", [](S s) { return s.input_scale == 250; }},
+      {"HDRSHIM_INPUT", "expand", [](S s) { return s.input == hdrshim::InputEncoding::Expand; }},
+      {"HDRSHIM_EXPAND_WHITE", "32", [](S s) { return s.expansion.white == 32; }},
+      {"HDRSHIM_EXPAND_WHITE", "1", [](S s) { return s.expansion.white == 1; }},
+      {"HDRSHIM_EXPAND_PEAK", "1000", [](S s) { return s.expansion.peak == 1000; }},
+      {"HDRSHIM_EXPAND_LIFT", "inf", [](S s) { return std::isinf(s.expand_lift); }},
+      {"HDRSHIM_EXPAND_LIFT", "2", [](S s) { return s.expand_lift == 2; }},
+      {"HDRSHIM_MAX_LIFT", "1", [](S s) { return s.params.max_lift == 1; }},
+      {"HDRSHIM_MAX_LIFT", "inf", [](S s) { return std::isinf(s.params.max_lift); }},
+      {"HDRSHIM_GAMUT", "scale", [](S s) { return s.params.gamut == tonemap::Gamut::Scale; }},
+      {"HDRSHIM_GAMUT", "desaturate",
+       [](S s) { return s.params.gamut == tonemap::Gamut::Desaturate; }},
+      {"HDRSHIM_GAMUT", "clip", [](S s) { return s.params.gamut == tonemap::Gamut::Clip; }},
       {"HDRSHIM_GAMMA_RAMP", "ignore",
        [](S s) { return s.gamma_ramp == hdrshim::GammaRampMode::Ignore; }},
       {"HDRSHIM_GAMMA_RAMP", "pass",
@@ -258,6 +283,14 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_OSMESA_FRAME", "finish,swap"},
       {"HDRSHIM_FAULT", "gpu"},
       {"HDRSHIM_INPUT_SCALE", "0"},
+      {"HDRSHIM_EXPAND_WHITE", "0.5"},
+      {"HDRSHIM_EXPAND_WHITE", "1e5"},
+      {"HDRSHIM_EXPAND_PEAK", "0"},
+      {"HDRSHIM_EXPAND_LIFT", "0"},
+      {"HDRSHIM_EXPAND_LIFT", "0"},
+      {"HDRSHIM_EXPAND_PEAK", "70000"},
+      {"HDRSHIM_GAMUT", "hue"},
+      {"HDRSHIM_MAX_LIFT", "0"},
       {"HDRSHIM_GAMMA_RAMP", "screen"},
       {"HDRSHIM_TOGGLE_KEY", ""},
       {"HDRSHIM_CYCLE_KEY", ""},

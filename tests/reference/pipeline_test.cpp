@@ -26,6 +26,28 @@ TEST(ToneMap, ConstantImageHasTheClosedFormResult) {
   for (double v : tonemap::tone_map(image, params).image.data) EXPECT_NEAR(v, 1.0, 1e-15);
 }
 
+// max_lift: a constant frame of 0.01 has a / L̄w = 0.18 / (0.01 + delta), about 18; capped at
+// 1 it keeps L = Lw, Ld = 0.01 / 1.01, in the reference and its row form;
+// a cap above the frame's own scale changes nothing.
+TEST(ToneMap, MaxLiftCapsTheScaleOfADarkFrame) {
+  const double c = 0.01;
+  const tonemap::Image image(16, 16, 3, static_cast<float>(c));
+  tonemap::ToneMapParams params;
+  params.saturation = 1.0;
+  params.max_lift = 1.0;
+  const double stored = static_cast<float>(c);  // the image's value
+  const double expected = stored / (1 + stored);
+  for (double v : tonemap::tone_map(image, params).image.data) EXPECT_NEAR(v, expected, 1e-15);
+  tonemap::tone_map_global_rows(image, params, {}, [&](int, const double* row) {
+    for (int i = 0; i < 16 * 3; ++i) EXPECT_NEAR(row[i], expected, 1e-15);
+  });
+  const tonemap::ImageD free = tonemap::tone_map(image, {}).image;
+  params.max_lift = 100.0;
+  params.saturation = tonemap::ToneMapParams{}.saturation;
+  EXPECT_EQ(tonemap::tone_map(image, params).image.data, free.data);
+  EXPECT_GT(free.data[0], 0.9 * 18 * c / (1 + 18 * c)) << "uncapped, the frame is lifted";
+}
+
 TEST(ToneMap, KeyLuminanceOverridesTheFrameAverage) {
   const tonemap::Image image(4, 4, 3, 2.0f);
   tonemap::ToneMapParams params;

@@ -50,9 +50,10 @@ FrameResult tone_map_global(Image& image, const ToneMapParams& params,
   const size_t n = image.pixels();
   result.log_average = n == 0 ? 1.0 : std::exp2(sum.total() / static_cast<double>(n));
   result.key_luminance = checked_key_luminance(key_luminance, result.log_average);
-  const double scale = params.key / result.key_luminance;
+  const double scale = params.key / params.lifted_key_luminance(result.key_luminance);
   result.white = resolve_white(params.white, Plane(1, 1, 1, largest_lw * scale));
   global_operator(image, scale, result.white, params.saturation, options);
+  fit_gamut(image, params.gamut, options);
   return result;
 }
 
@@ -74,16 +75,19 @@ FrameResult tone_map(Image& image, const ToneMapParams& params, const KeyLuminan
   result.white = std::numeric_limits<double>::infinity();  // burn-out is the global operator's
   SettledBlocks settled;
   if (params.auto_zones) {
-    settled = settled_blocks(image, lw, params.key / result.key_luminance, params.saturation,
-                             params.zone_tolerance, params.zones, options);
+    settled =
+        settled_blocks(image, lw, params.key / params.lifted_key_luminance(result.key_luminance),
+                       params.saturation, params.zone_tolerance, params.zones, options);
   }
   FloatPlane display(image.width, image.height);
-  const LocalResult local = local_operator(
-      lw, result.key_luminance, params, params.auto_zones ? &settled : nullptr, display, options);
+  const LocalResult local =
+      local_operator(lw, params.lifted_key_luminance(result.key_luminance), params,
+                     params.auto_zones ? &settled : nullptr, display, options);
   result.zone_counts = local.zone_counts;
   result.zones_run = local.zones_run;
   result.settled_pixels = local.settled_pixels;
   color_recovery(image, display, params.saturation, options);
+  fit_gamut(image, params.gamut, options);
   return result;
 }
 

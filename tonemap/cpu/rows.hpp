@@ -20,6 +20,9 @@ double largest_luminance(const float* pixels, int channels, int width);
 // log_average.cpp: the sum of log2(delta + Lw) over a row.
 double log2_sum_row(const float* lw, int width, double delta, Math math);
 
+// gamut.cpp: the reference's fit_gamut over the whole image in place (Clip: nothing), each
+// pixel in double as the reference computes it, rounded to float once.
+void fit_gamut(Image& image, Gamut gamut, const Options& options);
 // color_recovery.cpp: Eq. 6 in place over a row, Ld given per pixel.
 void recover_color_row(float* pixels, int channels, const float* display, int width,
                        float saturation, Math math, float* scratch);

@@ -1,5 +1,6 @@
 #include "gpu/display.hpp"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -17,7 +18,7 @@ DisplayStage::DisplayStage(Passes& passes)
   // fails here.
   programs_.get(
       "#define LOCAL 0\n#define BLOCKS 0\n#define WHITE_MODE 0\n#define SATURATION 2\n"
-      "#define OUTPUT 2\n#define INPUT_SRGB 0\n#define CURVE 0\n");
+      "#define OUTPUT 2\n#define INPUT_SRGB 0\n#define CURVE 0\n#define GAMUT 0\n");
 }
 
 void DisplayStage::draw(const FrameInput& input, const Target& state, const Local* local,
@@ -39,12 +40,13 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
     else
       defines += "#define MANUAL_BILINEAR 0\n";
   }
-  defines +=
-      "#define LOCAL " + std::to_string(packed ? 2 : local != nullptr) + "\n#define BLOCKS " +
-      std::to_string(local && local->unsettled) + "\n#define WHITE_MODE " +
-      std::to_string(white_mode) + "\n#define SATURATION " + std::to_string(saturation) +
-      "\n#define OUTPUT " + std::to_string(static_cast<int>(output)) + "\n#define INPUT_SRGB " +
-      std::to_string(input.srgb) + "\n#define CURVE " + std::to_string(curve != nullptr) + "\n";
+  defines += "#define LOCAL " + std::to_string(packed ? 2 : local != nullptr) +
+             "\n#define BLOCKS " + std::to_string(local && local->unsettled) +
+             "\n#define WHITE_MODE " + std::to_string(white_mode) + "\n#define SATURATION " +
+             std::to_string(saturation) + "\n#define OUTPUT " +
+             std::to_string(static_cast<int>(output)) + "\n#define INPUT_SRGB " +
+             std::to_string(input.srgb) + "\n#define CURVE " + std::to_string(curve != nullptr) +
+             "\n#define GAMUT " + std::to_string(static_cast<int>(params.gamut)) + "\n";
   const GLuint p = programs_.get(defines);
   passes_.use(p);
   passes_.bind_texture(0, input.texture);
@@ -56,6 +58,8 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
   gl_.Uniform1i(passes_.uniform(p, "u_selection"), 2);
   gl_.Uniform1i(passes_.uniform(p, "u_unsettled"), 3);
   gl_.Uniform1f(passes_.uniform(p, "u_key"), static_cast<float>(params.key));
+  gl_.Uniform1f(passes_.uniform(p, "u_max_lift"),
+                static_cast<float>(std::min(params.max_lift, double{FLT_MAX})));
   gl_.Uniform1f(passes_.uniform(p, "u_white"), static_cast<float>(params.white.value));
   gl_.Uniform1f(passes_.uniform(p, "u_saturation"), static_cast<float>(params.saturation));
   gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);

@@ -126,6 +126,8 @@ void LocalOperatorStage::scale(const FrameInput& input, const Target& state) {
   gl_.Uniform1i(passes_.uniform(p, "u_input"), 0);
   gl_.Uniform1i(passes_.uniform(p, "u_state"), 1);
   gl_.Uniform1f(passes_.uniform(p, "u_key"), static_cast<float>(params_.key));
+  gl_.Uniform1f(passes_.uniform(p, "u_max_lift"),
+                static_cast<float>(std::min(params_.max_lift, double{FLT_MAX})));
   gl_.Uniform1f(passes_.uniform(p, "u_largest_finite"), FLT_MAX);
   gl_.Uniform1f(passes_.uniform(p, "u_storage_max"), storage_max());
   passes_.draw_into(scaled_);

@@ -13,6 +13,7 @@
 
 #include "gpu/adaptation.hpp"
 #include "gpu/display.hpp"
+#include "gpu/expand.hpp"
 #include "gpu/gamma_ramp.hpp"
 #include "gpu/gl_loader.hpp"
 #include "gpu/hex_code.hpp"
@@ -72,6 +73,8 @@ struct Pipeline::Impl {
   std::optional<StatisticsReadback> readback;
   std::optional<GammaRampStage> gamma_ramp;  // made when a program first sets a ramp
   bool ramp_active = false;
+  std::optional<ExpandStage> expand;  // made when an expansion is first set
+  std::optional<Expansion> expansion;
   std::optional<SampledOperatorStage> sampled;  // made when an operator is first set
   SampledOperator op;                           // name "": Reinhard's operators
   bool op_changed = false;                      // configure `sampled` before the next frame
@@ -183,8 +186,10 @@ struct Pipeline::Impl {
     p.forget_passes();
     if (!p.timer.per_stage()) p.timer.begin("frame");
     // Where the program set a gamma ramp, every pass reads its frame through it.
-    const FrameInput frame =
+    const FrameInput ramped =
         ramp_active ? gamma_ramp->apply(program_frame, precision) : program_frame;
+    // An 8-bit program's display values expanded: every later pass reads radiance.
+    const FrameInput frame = expansion ? expand->apply(ramped, *expansion, precision) : ramped;
 
     // Burn-out to the frame's largest luminance needs every pixel's.
     // So do the sampled operators, for the frame's mean and its darkest non-black pixel.
@@ -293,8 +298,9 @@ Plane Pipeline::read_stage(Stage stage) {
       throw GpuError("read_stage: no process_linear or process_srgb8 frame has run");
     // The display pass again, writing (Ld, Lw): it depends on nothing the frame changed since.
     const FrameInput frame =
-        p.ramp_active ? p.gamma_ramp->last()
-                      : FrameInput{p.input, p.uploaded_width, p.uploaded_height, p.input_srgb};
+        p.expansion     ? p.expand->last()
+        : p.ramp_active ? p.gamma_ramp->last()
+                        : FrameInput{p.input, p.uploaded_width, p.uploaded_height, p.input_srgb};
     Target scratch = make_float_target(p.gl, frame.width, frame.height);
     p.passes->bind_vertex_array();
     const DisplayStage::Local results = p.local_results();
@@ -437,6 +443,15 @@ void Pipeline::set_gamma_ramp(const GammaRamp& ramp) {
   const StateGuard guard(p.gl, p.gles);
   if (!p.gamma_ramp) p.gamma_ramp.emplace(*p.passes);
   p.gamma_ramp->set_ramp(ramp);
+}
+
+void Pipeline::set_expansion(const std::optional<Expansion>& expansion) {
+  Impl& p = *impl_;
+  if (expansion && !p.expand) {
+    const StateGuard guard(p.gl, p.gles);
+    p.expand.emplace(*p.passes);
+  }
+  p.expansion = expansion;
 }
 
 void Pipeline::set_operator(const SampledOperator& op) {

@@ -1,6 +1,7 @@
 #include "gpu/settled_blocks.hpp"
 
 #include <algorithm>
+#include <cfloat>
 
 #include "gpu/gaussian.hpp"
 #include "gpu/program.hpp"
@@ -48,6 +49,7 @@ void SettledBlocksStage::set_parameters(const ToneMapParams& params, BlurMethod 
   reach_ = (reach + kSettleBlock - 1) / kSettleBlock;
   mean_offset_ = mean_offset;
   key_ = static_cast<float>(params.key);
+  max_lift_ = static_cast<float>(std::min(params.max_lift, double{FLT_MAX}));
   saturation_ = static_cast<float>(params.saturation);
   tolerance_ = static_cast<float>(params.zone_tolerance);
   storage_max_ = precision == Precision::Fp16 ? 65504.0f : 0x1p120f;
@@ -76,6 +78,7 @@ GLuint SettledBlocksStage::run(const LogAverageStage& log_average, const Target&
   gl_.Uniform1i(passes_.uniform(p, "u_reach"), reach_);
   gl_.Uniform1f(passes_.uniform(p, "u_mean_offset"), static_cast<float>(mean_offset_));
   gl_.Uniform1f(passes_.uniform(p, "u_key"), key_);
+  gl_.Uniform1f(passes_.uniform(p, "u_max_lift"), max_lift_);
   gl_.Uniform1f(passes_.uniform(p, "u_saturation"), saturation_);
   gl_.Uniform1f(passes_.uniform(p, "u_tolerance"), tolerance_);
   gl_.Uniform1f(passes_.uniform(p, "u_storage_max"), storage_max_);

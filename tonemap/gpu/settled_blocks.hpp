@@ -48,7 +48,8 @@ class SettledBlocksStage {
   Target window_tmp_, unsettled_;
   int reach_ = 0;  // the largest blur's reach in blocks
   double mean_offset_ = 0;
-  float key_ = 0, saturation_ = 0, tolerance_ = 0, storage_max_ = 0, storage_slack_ = 0;
+  float key_ = 0, max_lift_ = 0, saturation_ = 0, tolerance_ = 0, storage_max_ = 0,
+        storage_slack_ = 0;
 };
 
 }  // namespace tonemap::gpu

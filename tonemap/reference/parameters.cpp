@@ -84,6 +84,30 @@ constexpr std::array kTable = {
               .bounds = {0, 4},
               .default_text = "0.6",
               .doc = "colour saturation α (Eq. 6); 1 keeps the chromaticity"},
+    Parameter{.id = Id::Gamut,
+              .name = "gamut",
+              .variable = "HDRSHIM_GAMUT",
+              .launcher = "--gamut",
+              .hdrtm = "--gamut",
+              .type = Type::Word,
+              .words = "clip scale desaturate",
+              .default_text = "clip",
+              .doc = "a colour with a channel past 1 after colour recovery: clip each channel "
+                     "(the hue shifts), scale the three by the largest (hue kept, darker), or "
+                     "desaturate at constant luminance (hue kept, paler; docs/shim.md, \"8-bit "
+                     "programs\")"},
+    Parameter{.id = Id::MaxLift,
+              .name = "max_lift",
+              .variable = "HDRSHIM_MAX_LIFT",
+              .launcher = "--max-lift",
+              .hdrtm = "--max-lift",
+              .type = Type::Number,
+              .bounds = {0, kInf, true, false},
+              .default_text = "inf",
+              .doc = "the most the key scales a frame's luminance up: a / L̄w (Eq. 2) is capped "
+                     "at this, so a dark frame is not lifted past it; inf: no cap. With input "
+                     "expand and expand_peak = expand_white, 1 keeps an 8-bit program's own "
+                     "picture where nothing is bright (docs/shim.md, \"8-bit programs\")"},
     Parameter{.id = Id::White,
               .name = "white",
               .variable = "HDRSHIM_WHITE",
@@ -241,10 +265,12 @@ constexpr std::array kTable = {
               .variable = "HDRSHIM_INPUT",
               .launcher = "--input",
               .type = Type::Word,
-              .words = "auto linear srgb",
+              .words = "auto linear srgb expand",
               .default_text = "auto",
               .doc = "what the program writes: linear radiance, or sRGB display values (decoded "
-                     "first); auto: linear if it enabled GL_FRAMEBUFFER_SRGB"},
+                     "first); auto: linear if it enabled GL_FRAMEBUFFER_SRGB; expand: 8-bit "
+                     "display values (encoded as auto decides) expanded to radiance first "
+                     "(expand_white, expand_peak)"},
     Parameter{.id = Id::InputScale,
               .name = "input_scale",
               .variable = "HDRSHIM_INPUT_SCALE",
@@ -255,6 +281,38 @@ constexpr std::array kTable = {
               .doc = "the luminance of the program's value 1, in the pipeline's units (a "
                      "legacy program's 1 is display white): what it writes is read as that "
                      "many times brighter (docs/shim.md, \"Input scale\")"},
+    Parameter{.id = Id::ExpandWhite,
+              .name = "expand_white",
+              .variable = "HDRSHIM_EXPAND_WHITE",
+              .launcher = "--expand-white",
+              .type = Type::Number,
+              .bounds = {1, 1e4},
+              .default_text = "8",
+              .doc = "with input expand: L_white of the Reinhard curve the expansion inverts "
+                     "(Banterle et al. 2006), the ratio display white is stretched to over "
+                     "mid-grey's; 1: no expansion (docs/shim.md, \"8-bit programs\")"},
+    Parameter{.id = Id::ExpandPeak,
+              .name = "expand_peak",
+              .variable = "HDRSHIM_EXPAND_PEAK",
+              .launcher = "--expand-peak",
+              .type = Type::Number,
+              .bounds = {0, 65504, true, false},
+              .default_text = "8",
+              .doc = "with input expand: L_max, what display white becomes (in the program's "
+                     "units; input_scale applies on top); equal to expand_white, dark values "
+                     "keep theirs"},
+    Parameter{.id = Id::ExpandLift,
+              .name = "expand_lift",
+              .variable = "HDRSHIM_EXPAND_LIFT",
+              .launcher = "--expand-lift",
+              .type = Type::Number,
+              .bounds = {0, kInf, true, false},
+              .default_text = "1",
+              .doc = "with input expand: the most the key lifts an expanded frame, as a multiple "
+                     "of the scale that gives the program's own picture back (max_lift = this "
+                     "times expand_white / expand_peak, if lower): 1 never brightens a dark "
+                     "frame past its own look; inf: the key alone (docs/shim.md, \"8-bit "
+                     "programs\")"},
     Parameter{.id = Id::GammaRamp,
               .name = "gamma_ramp",
               .variable = "HDRSHIM_GAMMA_RAMP",

@@ -34,6 +34,25 @@ std::string White::to_string() const {
   return out.str();
 }
 
+Gamut parse_gamut(const std::string& text) {
+  const std::string word = parse_word(ParameterId::Gamut, text);
+  if (word == "scale") return Gamut::Scale;
+  if (word == "desaturate") return Gamut::Desaturate;
+  return Gamut::Clip;
+}
+
+const char* gamut_name(Gamut gamut) {
+  switch (gamut) {
+    case Gamut::Scale:
+      return "scale";
+    case Gamut::Desaturate:
+      return "desaturate";
+    case Gamut::Clip:
+      break;
+  }
+  return "clip";
+}
+
 void ToneMapParams::validate() const {
   using Id = ParameterId;
   require(Id::Key, check_number(Id::Key, key));
@@ -44,6 +63,7 @@ void ToneMapParams::validate() const {
   require(Id::Saturation, check_number(Id::Saturation, saturation));
   require(Id::Delta, check_number(Id::Delta, delta));
   require(Id::White, check_white(white));
+  require(Id::MaxLift, check_number(Id::MaxLift, max_lift));
 }
 
 void ToneMapParams::set_zones(const std::string& text) {

@@ -32,7 +32,8 @@ FrameResult tone_map(const Image& image, const ToneMapParams& params,
   const Plane lw = luminance(image, &result.sanitized);
   result.log_average = log_average(lw, params.delta);
   result.key_luminance = checked_key_luminance(key_luminance, result.log_average);
-  const Plane scaled = scale_luminance(lw, params.key, result.key_luminance);
+  const double lifted = params.lifted_key_luminance(result.key_luminance);
+  const Plane scaled = scale_luminance(lw, params.key, lifted);
   Plane display;
   if (params.zones == 0) {
     result.white = resolve_white(params.white, scaled);
@@ -41,7 +42,7 @@ FrameResult tone_map(const Image& image, const ToneMapParams& params,
     result.white = std::numeric_limits<double>::infinity();
     SettledBlocks settled;
     if (params.auto_zones) {
-      settled = settled_blocks(image, lw, params.key / result.key_luminance, params.saturation,
+      settled = settled_blocks(image, lw, params.key / lifted, params.saturation,
                                params.zone_tolerance, gaussian_radius(zone_scale(params.zones - 1)),
                                kernel_mean_offset(params.zones));
     }
@@ -54,6 +55,7 @@ FrameResult tone_map(const Image& image, const ToneMapParams& params,
     result.settled_pixels = local.settled_pixels;
   }
   result.image = color_recovery(image, lw, display, params.saturation);
+  fit_gamut(result.image, params.gamut);
   return result;
 }
 
@@ -76,7 +78,7 @@ FrameResult tone_map_global_rows(const Image& image, const ToneMapParams& params
   }
   result.log_average = n == 0 ? 1.0 : std::exp(sum.total() / static_cast<double>(n));
   result.key_luminance = checked_key_luminance(key_luminance, result.log_average);
-  const double factor = params.key / result.key_luminance;
+  const double factor = params.key / params.lifted_key_luminance(result.key_luminance);
   Plane largest(1, 1, 1, max_lw * factor);
   result.white = resolve_white(params.white, largest);
 
@@ -88,6 +90,7 @@ FrameResult tone_map_global_rows(const Image& image, const ToneMapParams& params
       const double ld = global_display(lw * factor, result.white);
       recover_color(p, image.channels, lw, ld, params.saturation,
                     &samples[static_cast<size_t>(x) * image.channels]);
+      fit_gamut(&samples[static_cast<size_t>(x) * image.channels], params.gamut);
     }
     row(y, samples.data());
   }

@@ -342,6 +342,11 @@ Action add_map_command(CLI::App& app) {
   add_parameter_option(*cmd, Id::Saturation, [&p](const std::string& v) {
     p.saturation = tonemap::parse_number(Id::Saturation, v);
   });
+  add_parameter_option(*cmd, Id::MaxLift, [&p](const std::string& v) {
+    p.max_lift = tonemap::parse_number(Id::MaxLift, v);
+  });
+  add_parameter_option(*cmd, Id::Gamut,
+                       [&p](const std::string& v) { p.gamut = tonemap::parse_gamut(v); });
   add_parameter_option(*cmd, Id::White,
                        [&p](const std::string& v) { p.white = tonemap::parse_white(v); });
   add_parameter_option(*cmd, Id::Delta, [&p](const std::string& v) {

@@ -5,11 +5,13 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "tonemap/adaptation.hpp"
 #include "tonemap/curve.hpp"
+#include "tonemap/expand.hpp"
 #include "tonemap/gamma_ramp.hpp"
 #include "tonemap/operators.hpp"
 #include "tonemap/params.hpp"
@@ -189,6 +191,11 @@ class Pipeline {
   // frame through it first, in its encoding (tonemap::apply_gamma_ramp, one pass more). An
   // empty or identity ramp: none, and no pass.
   void set_gamma_ramp(const GammaRamp& ramp);
+
+  // From the next frame, the frame (after the gamma ramp) is taken as 8-bit display values in
+  // the input encoding and expanded into radiance first (tonemap::expand, one pass more);
+  // nullopt: none, and no pass. The parameters are the caller's to check (the table's bounds).
+  void set_expansion(const std::optional<Expansion>& expansion);
 
   // After process_linear / process_srgb8: this frame's statistics. After process_texture: the
   // newest that have reached the CPU without a stall (pixel-pack buffers and fences), usually

@@ -144,4 +144,11 @@ ImageD color_recovery(const Image& image, const Plane& world_luminance,
 void recover_color(const float* in, int channels, double world_luminance, double display_luminance,
                    double saturation, double* out);
 
+// The gamut stage (Gamut): a linear display colour with a channel past 1 brought into [0, 1]^3
+// by scaling (divided by its largest channel) or by desaturating at constant Rec. 709
+// luminance (C' = Y + t (C - Y), t = (1 - Y) / (max - Y); white where Y >= 1). Clip, and
+// colours that fit, are left as they are. Alpha is not touched.
+void fit_gamut(double* rgb, Gamut gamut);
+void fit_gamut(ImageD& image, Gamut gamut);
+
 }  // namespace tonemap
