@@ -14,6 +14,7 @@ add_executable(hdrtm
   frame_pattern.cpp
   operator_options.cpp
   operators_command.cpp
+  look_command.cpp
 )
 target_link_libraries(hdrtm PRIVATE tonemap CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hdrtm PRIVATE HDRSHIM_VERSION="${PROJECT_VERSION}")

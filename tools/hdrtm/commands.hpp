@@ -26,5 +26,6 @@ Action add_bench_command(CLI::App& app);
 Action add_report_command(CLI::App& app);
 Action add_parameters_command(CLI::App& app);
 Action add_operators_command(CLI::App& app);
+Action add_look_command(CLI::App& app);
 
 }  // namespace hdrtm

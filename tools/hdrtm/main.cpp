@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(hdrtm::add_report_command);
   add(hdrtm::add_parameters_command);
   add(hdrtm::add_operators_command);
+  add(hdrtm::add_look_command);
 
   if (const auto exit_code = hdrtm::parse_command_line(app, argc, argv, "hdrtm")) return *exit_code;
   try {
