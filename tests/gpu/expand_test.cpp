@@ -47,7 +47,8 @@ tonemap::Image display_frame() {
 
 // fp32: the sRGB decode's pow (a few ulp of log2 times 2.4 |log2 v|, v >= 2^-12 in this
 // frame: below 1e-5), the ratio's sqrt and division and the luminance (a few ulp): 2e-5.
-// fp16: the expanded channels stored to half (2^-11 relative, 2^-25 absolute below 2^-14).
+// fp16: the expanded channels stored to half, which llvmpipe rounds towards zero (2^-10
+// relative; its subnormals, 2^-24 apart below 2^-14, as much absolute).
 TEST_P(GpuExpand, LuminanceOfTheExpandedFrameEqualsTheReference) {
   const tonemap::Image image = display_frame();
   for (const tonemap::Expansion e : {tonemap::Expansion{8, 8}, tonemap::Expansion{1e4, 5e4},
@@ -60,9 +61,10 @@ TEST_P(GpuExpand, LuminanceOfTheExpandedFrameEqualsTheReference) {
           reference, expanded_luminance(image, e, srgb, Precision::Fp32), 2e-5, 0);
       EXPECT_LE(fp32.relative, 1.0) << what << " fp32, pixel " << fp32.pixel;
       const auto fp16 = gpu_test::max_error_over_bound(
-          reference, expanded_luminance(image, e, srgb, Precision::Fp16), 0x1p-11 + 2e-5,
-          3 * gpu_test::kHalfSubnormalRounding * e.peak / e.white);
-      EXPECT_LE(fp16.relative, 1.0) << what << " fp16, pixel " << fp16.pixel;
+          reference, expanded_luminance(image, e, srgb, Precision::Fp16), 0x1p-10 + 2e-5,
+          2 * gpu_test::kHalfSubnormalRounding);
+      EXPECT_LE(fp16.relative, 1.0)
+          << what << " fp16, pixel " << fp16.pixel << ": " << fp16.relative;
     }
   }
 }
