@@ -23,6 +23,7 @@
 #include "shim_test_support.hpp"
 #include "test_support.hpp"
 #include "tonemap/encode.hpp"
+#include "tonemap/expand.hpp"
 #include "tonemap/gamma_ramp.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
@@ -661,27 +662,78 @@ void expect_real_program_frames(const std::string& dir, int frame) {
   EXPECT_GT(max_difference(as_window_bytes(input), output), 16);
 }
 
-TEST_F(Window, Glxgears) {
-  if (!test::have_program("glxgears") || !test::have_program("xdotool"))
-    GTEST_SKIP() << "glxgears or xdotool missing";
-  const std::string stats = dir.file("stats.jsonl");
-  std::string line = "env DISPLAY=" + test::quote(x_display()) +
-                     " LD_PRELOAD=" + test::quote(SHIM_PATH) +
-                     " HDRSHIM_STATS=" + test::quote(stats) +
-                     " HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) +
-                     " HDRSHIM_CAPTURE_FRAMES=10 glxgears";
+// glxgears (an 8-bit program: display values, no GL_FRAMEBUFFER_SRGB) under the shim with
+// `variables`, until it has drawn 30 frames.
+test::CommandResult run_glxgears(const std::string& display, const std::string& stats,
+                                 const std::string& variables) {
+  const std::string line = "env DISPLAY=" + test::quote(display) +
+                           " LD_PRELOAD=" + test::quote(SHIM_PATH) +
+                           " HDRSHIM_STATS=" + test::quote(stats) + " " + variables + " glxgears";
   // glxgears runs until Escape: send it once it has drawn 30 frames.
   std::thread stopper([&] {
     for (int i = 0; i < 600 && lines_of(stats).size() < 30; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    test::run("env DISPLAY=" + test::quote(x_display()) +
+    test::run("env DISPLAY=" + test::quote(display) +
               " xdotool search --sync --name glxgears key Escape");
   });
   const auto r = test::run("timeout 120 " + line);
   stopper.join();
+  return r;
+}
+
+TEST_F(Window, Glxgears) {
+  if (!test::have_program("glxgears") || !test::have_program("xdotool"))
+    GTEST_SKIP() << "glxgears or xdotool missing";
+  const std::string stats = dir.file("stats.jsonl");
+  const auto r = run_glxgears(
+      x_display(), stats,
+      "HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) + " HDRSHIM_CAPTURE_FRAMES=10");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GE(lines_of(stats).size(), 30u);
   expect_real_program_frames(dir.file("capture"), 10);
+}
+
+// HDRSHIM_INPUT=expand on glxgears: frame 10 is the reference's expansion of what the program
+// drew (tonemap::expand), tone-mapped with the adaptation frame 0 set (HDRSHIM_DT=0 holds it;
+// every pixel in the statistics) and the default lift cap, within a code; and not what
+// decoding alone gives.
+TEST_F(Window, GlxgearsExpanded) {
+  if (!test::have_program("glxgears") || !test::have_program("xdotool"))
+    GTEST_SKIP() << "glxgears or xdotool missing";
+  const std::string stats = dir.file("stats.jsonl"), capture = dir.file("capture");
+  const auto r = run_glxgears(x_display(), stats,
+                              "HDRSHIM_INPUT=expand HDRSHIM_EXPAND_WHITE=1.5 "
+                              "HDRSHIM_EXPAND_PEAK=3 HDRSHIM_DT=0 HDRSHIM_DITHER=0 "
+                              "HDRSHIM_STATISTICS=all HDRSHIM_CAPTURE_FRAMES=0,10 "
+                              "HDRSHIM_CAPTURE_DIR=" +
+                                  test::quote(capture));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const std::string first = capture_base(capture, 0), tenth = capture_base(capture, 10);
+  ASSERT_FALSE(first.empty() || tenth.empty()) << "no captures";
+  EXPECT_EQ(nlohmann::json::parse(test::read_text(tenth + "-stats.json")).at("input"), "expand");
+  // A white of 1.5: the curve bends where glxgears' colours are (Ld <= 0.3), so that the
+  // picture shows its shape; the peak, twice the white, halves the lift cap.
+  const tonemap::Expansion expansion{.white = 1.5, .peak = 3};
+  const auto expanded = [&](const std::string& base) {
+    return tonemap::expand(tonemap::read_image(base + "-input.exr"), expansion, true);
+  };
+  tonemap::ToneMapParams params;
+  // HDRSHIM_EXPAND_LIFT's 1: a / L̄w at most white / peak, the program's own picture.
+  params.max_lift = expansion.white / expansion.peak;
+  const double key = tonemap::log_average(tonemap::luminance(expanded(first)), params.delta);
+  ASSERT_GT(params.key / key, params.max_lift) << "glxgears is dark: the cap applies";
+  const tonemap::Image8 reference = tonemap::encode_srgb8(
+      tonemap::tone_map(expanded(tenth), params, [key](double) { return key; }).image);
+  Rgb8 expected{reference.width, reference.height, {}};
+  for (size_t i = 0; i < reference.pixels(); ++i)
+    for (int c = 0; c < 3; ++c) expected.data.push_back(reference.pixel(i)[c]);
+  const Rgb8 output = read_image8(tenth + "-output.png");
+  EXPECT_LE(max_difference(expected, output), 1);
+  tonemap::Image decoded = tonemap::read_image(tenth + "-input.exr");
+  for (size_t i = 0; i < decoded.pixels(); ++i)
+    for (int c = 0; c < 3; ++c)
+      decoded.pixel(i)[c] = static_cast<float>(tonemap::srgb_decode(decoded.pixel(i)[c]));
+  EXPECT_GE(max_difference(reference_of(decoded, 0, 0), output), 3) << "nothing was expanded";
 }
 
 TEST_F(Window, Glmark2Scenes) {
