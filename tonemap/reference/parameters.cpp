@@ -105,9 +105,8 @@ constexpr std::array kTable = {
               .bounds = {0, kInf, true, false},
               .default_text = "inf",
               .doc = "the most the key scales a frame's luminance up: a / L̄w (Eq. 2) is capped "
-                     "at this, so a dark frame is not lifted past it; inf: no cap. With input "
-                     "expand and expand_peak = expand_white, 1 keeps an 8-bit program's own "
-                     "picture where nothing is bright (docs/shim.md, \"8-bit programs\")"},
+                     "at this, so a dark frame is not lifted past it; inf: no cap; under input "
+                     "expand, expand_lift sets it (docs/shim.md, \"8-bit programs\")"},
     Parameter{.id = Id::White,
               .name = "white",
               .variable = "HDRSHIM_WHITE",
@@ -289,8 +288,9 @@ constexpr std::array kTable = {
               .bounds = {1, 1e4},
               .default_text = "8",
               .doc = "with input expand: L_white of the Reinhard curve the expansion inverts "
-                     "(Banterle et al. 2006), the ratio display white is stretched to over "
-                     "mid-grey's; 1: no expansion (docs/shim.md, \"8-bit programs\")"},
+                     "(Banterle et al. 2006): display white becomes L = this, larger values "
+                     "stretch the highlights more; 1: no expansion (docs/shim.md, \"8-bit "
+                     "programs\")"},
     Parameter{.id = Id::ExpandPeak,
               .name = "expand_peak",
               .variable = "HDRSHIM_EXPAND_PEAK",
