@@ -12,6 +12,7 @@
 #include "tonemap/encode.hpp"
 #include "tonemap/metrics.hpp"
 #include "tonemap/pipeline.hpp"
+#include "tonemap/reference.hpp"
 
 namespace {
 
@@ -80,6 +81,33 @@ TEST(CpuToneMap, RealImagesAgreeWithTheReferenceAtEveryZoneCount) {
         EXPECT_NEAR(r.log_average, want.log_average, 3e-7 * want.log_average);
         EXPECT_EQ(r.zones_run, want.zones_run);
         EXPECT_EQ(r.settled_pixels, want.settled_pixels);
+      }
+    }
+  }
+}
+
+// The gamut stage (cpu/gamut.cpp) and the lift cap: the reference's fit_gamut in double on the
+// fast path's colours, so within the same bounds, globally and locally; saturation 1 takes
+// bright colours past 1, and a cap at half the image's own a / L̄w binds.
+TEST(CpuToneMap, GamutAndMaxLiftAgreeWithTheReference) {
+  for (const std::string& name : cpu_test::real_images()) {
+    const tonemap::Image image = cpu_test::real_image(name);
+    for (tonemap::Gamut g : {tonemap::Gamut::Scale, tonemap::Gamut::Desaturate}) {
+      for (const char* zones : {"0", "4"}) {
+        SCOPED_TRACE(name + ", " + tonemap::gamut_name(g) + ", zones " + zones);
+        tonemap::ToneMapParams p;
+        p.set_zones(zones);
+        p.saturation = 1.0;
+        p.gamut = g;
+        p.max_lift = 0.5 * p.key / tonemap::log_average(tonemap::luminance(image), p.delta);
+        const tonemap::FrameResult want = tonemap::tone_map(image, p);
+        tonemap::Image got = image;
+        tonemap::cpu::tone_map(got, p);
+        const Agreement a = agreement(want.image, got);
+        EXPECT_GE(a.within_one_code, kWithinOneCode);
+        EXPECT_LE(a.rms_percent, kRmsPercent);
+        p.max_lift = std::numeric_limits<double>::infinity();
+        EXPECT_NE(tonemap::tone_map(image, p).image.data, want.image.data) << "the cap binds";
       }
     }
   }
