@@ -23,3 +23,15 @@ add_library(terrain STATIC
 )
 target_include_directories(terrain PUBLIC include PRIVATE build ${SQUISH_INCLUDE_DIR})
 target_link_libraries(terrain PRIVATE PkgConfig::GDAL ${SQUISH_LIBRARY} PkgConfig::DEFLATE Threads::Threads)
+
+# The renderer's memory manager (render/: chunk_pool, pager, gl_tile_pool; docs/terrain.md
+# "Memory manager"): the pool's bookkeeping and the paging thread are GL-free, the GL layer is
+# one file on the caller's glad context.
+find_package(Threads REQUIRED)
+add_library(terrain_paging STATIC
+  render/chunk_pool.cpp
+  render/pager.cpp
+  render/gl_tile_pool.cpp
+)
+target_include_directories(terrain_paging PUBLIC include)
+target_link_libraries(terrain_paging PUBLIC terrain Threads::Threads PRIVATE glad_mx)

@@ -14,3 +14,12 @@ target_compile_definitions(terrain_tests PRIVATE
   HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")
 add_dependencies(terrain_tests hdrterrain)
 gtest_discover_tests(terrain_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The renderer's memory manager (G7): the pool, the pager, its GL layer.
+add_executable(terrain_paging_tests
+  paging_test_support.cpp
+  chunk_pool_test.cpp
+  pager_test.cpp
+)
+target_link_libraries(terrain_paging_tests PRIVATE terrain_paging GTest::gtest_main)
+gtest_discover_tests(terrain_paging_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
