@@ -20,6 +20,8 @@ add_executable(terrain_paging_tests
   paging_test_support.cpp
   chunk_pool_test.cpp
   pager_test.cpp
+  gl_tile_pool_test.cpp
+  egl_test_context.cpp
 )
-target_link_libraries(terrain_paging_tests PRIVATE terrain_paging GTest::gtest_main)
+target_link_libraries(terrain_paging_tests PRIVATE terrain_paging glad_mx OpenGL::EGL GTest::gtest_main)
 gtest_discover_tests(terrain_paging_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
