@@ -1,8 +1,14 @@
 # Embeds the GLSL files of shaders/ into a C++ source: shader_source("name.frag") returns the
 # text. Configure-time, with the files as configure dependencies, so an edit re-embeds them.
+# embed_shaders(output [NAMESPACE ns] files...): the function is ns::shader_source
+# (tonemap::gpu by default; the terrain's shaders/terrain/ are terrain::shader_source).
 function(embed_shaders output)
+  cmake_parse_arguments(PARSE_ARGV 1 EMBED "" "NAMESPACE" "")
+  if(NOT EMBED_NAMESPACE)
+    set(EMBED_NAMESPACE tonemap::gpu)
+  endif()
   set(entries "")
-  foreach(path IN LISTS ARGN)
+  foreach(path IN LISTS EMBED_UNPARSED_ARGUMENTS)
     get_filename_component(name "${path}" NAME)
     file(READ "${path}" text)
     string(APPEND entries "    {\"${name}\", R\"glsl(${text})glsl\"},\n")
@@ -13,7 +19,7 @@ function(embed_shaders output)
 #include <string>
 #include <string_view>
 
-namespace tonemap::gpu {
+namespace @EMBED_NAMESPACE@ {
 
 std::string_view shader_source(std::string_view name) {
   static const std::map<std::string_view, std::string_view> sources = {
@@ -22,6 +28,6 @@ std::string_view shader_source(std::string_view name) {
   return it == sources.end() ? std::string_view() : it->second;
 }
 
-}  // namespace tonemap::gpu
+}  // namespace @EMBED_NAMESPACE@
 ]==] @ONLY)
 endfunction()

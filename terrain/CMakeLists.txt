@@ -35,3 +35,19 @@ add_library(terrain_paging STATIC
 )
 target_include_directories(terrain_paging PUBLIC include)
 target_link_libraries(terrain_paging PUBLIC terrain Threads::Threads PRIVATE glad_mx)
+
+# The renderer's light (render/sky*.cpp, shaders/terrain/sky.*; docs/terrain.md "Sky and sun"):
+# the double-precision Preetham sky and sun, and its GPU twin. shaders/terrain/ is embedded as
+# terrain::shader_source, apart from libtonemap's shaders/.
+file(GLOB TERRAIN_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/terrain/*.vert"
+     "${PROJECT_SOURCE_DIR}/shaders/terrain/*.frag" "${PROJECT_SOURCE_DIR}/shaders/terrain/*.glsl")
+embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp" NAMESPACE terrain
+              ${TERRAIN_SHADER_FILES})
+add_library(terrain_sky STATIC
+  render/sky.cpp
+  render/sky_gl.cpp
+  render/shader_program.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp
+)
+target_include_directories(terrain_sky PUBLIC include)
+target_link_libraries(terrain_sky PRIVATE glad_mx)
