@@ -21,11 +21,21 @@ vec3 sky_rgb_of_xyY(vec3 c) {
               0.0556434 * X - 0.2040259 * c.z + 1.0572252 * Z);
 }
 
+// The angle between unit d and the sun. llvmpipe's acos is off by up to 1.6e-4 rad and its
+// atan by 3.4e-6 (measured), its sin and cos by an ulp: atan2 of the cross and dot products
+// (well-conditioned everywhere) and one Newton step on sin(γ0 − γ) = sin γ0 cos γ − cos γ0 sin γ
+// leave the rounding of the products.
+float sky_angle_to_sun(vec3 d, float cos_gamma) {
+  float sin_gamma = length(cross(d, u_sun_direction));
+  float g = atan(sin_gamma, cos_gamma);
+  return g - (sin(g) * cos_gamma - cos(g) * sin_gamma);
+}
+
 // The sky alone (no disc) towards unit `d`, RGB cd/m²; below the horizon the horizon's value.
 vec3 sky_radiance(vec3 d) {
   float cos_theta = max(d.z, kSkyMinCosTheta);
   float cos_gamma = clamp(dot(d, u_sun_direction), -1.0, 1.0);
-  float gamma = acos(cos_gamma);
+  float gamma = sky_angle_to_sun(d, cos_gamma);
   vec3 f = (1.0 + u_sky_A * exp(u_sky_B / cos_theta)) *
            (1.0 + u_sky_C * exp(u_sky_D * gamma) + u_sky_E * (cos_gamma * cos_gamma));
   vec3 Yxy = u_sky_zenith_over_f0 * f;

@@ -82,7 +82,7 @@ glm::dvec3 rgb_of_xyY(const glm::dvec3& c) {
 }
 
 double luminance_of(const glm::dvec3& rgb) {
-  return 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b;
+  return 0.2126729 * rgb.r + 0.7151522 * rgb.g + 0.0721750 * rgb.b;  // Y's row of RGB → XYZ
 }
 
 double air_mass(double zenith_angle) {

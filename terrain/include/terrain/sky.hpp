@@ -4,8 +4,8 @@
 // Double precision: the reference the GLSL (shaders/terrain/sky.glsl) is tested against.
 //
 // Units: linear Rec. 709 / sRGB-primaries RGB scaled so that luminance
-// Y = 0.2126 R + 0.7152 G + 0.0722 B is in cd/m² (radiance) or lux (illuminance). A diffuse
-// surface of albedo ρ under illuminance E has luminance ρ E / π.
+// Y = 0.2126729 R + 0.7151522 G + 0.0721750 B (sRGB's Y row) is in cd/m² (radiance) or lux
+// (illuminance). A diffuse surface of albedo ρ under illuminance E has luminance ρ E / π.
 //
 // World frame: z up (the zenith), directions are unit vectors; the sun's direction points from
 // the ground towards the sun.
