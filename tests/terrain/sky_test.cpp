@@ -136,7 +136,7 @@ TEST(Sky, IrradianceIsTheCosineWeightedIntegral) {
 
 // The GPU's SH irradiance against the quadrature over a sphere of normals: order-2 SH of the
 // clamped cosine leave at most a few per cent (Ramamoorthi & Hanrahan 2001 find under 3 % on
-// average for their maps); the bound here is 1.5 × the largest error measured, 4 % (below).
+// average for their maps); the bound here is 3 %, 1.3 × the largest error measured (2.27 %).
 TEST(Sky, ShIrradianceIsCloseToTheIntegral) {
   const Sky sky = sky_t2_45();
   double worst = 0;
@@ -147,7 +147,7 @@ TEST(Sky, ShIrradianceIsCloseToTheIntegral) {
       worst = std::max(worst, std::abs(terrain::luminance_of(b) / terrain::luminance_of(a) - 1));
     }
   std::printf("SH irradiance, largest relative luminance error over 48 normals: %.4f\n", worst);
-  EXPECT_LT(worst, 0.04);
+  EXPECT_LT(worst, 0.03);
 }
 
 // The anchors of the issue: the sun disc against a slope in shadow lit by the sky alone
