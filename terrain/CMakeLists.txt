@@ -24,7 +24,7 @@ add_library(terrain STATIC
 target_include_directories(terrain PUBLIC include PRIVATE build ${SQUISH_INCLUDE_DIR})
 target_link_libraries(terrain PRIVATE PkgConfig::GDAL ${SQUISH_LIBRARY} PkgConfig::DEFLATE Threads::Threads)
 
-# The renderer's memory manager (render/: chunk_pool, pager, gl_tile_pool; docs/terrain.md
+# The renderer's memory manager (render/: chunk_pool, pager, gl_tile_pool; docs/terrain_runtime.md
 # "Memory manager"): the pool's bookkeeping and the paging thread are GL-free, the GL layer is
 # one file on the caller's glad context.
 find_package(Threads REQUIRED)
@@ -36,7 +36,7 @@ add_library(terrain_paging STATIC
 target_include_directories(terrain_paging PUBLIC include)
 target_link_libraries(terrain_paging PUBLIC terrain Threads::Threads PRIVATE glad_mx)
 
-# The renderer's light (render/sky*.cpp, shaders/terrain/sky.*; docs/terrain.md "Sky and sun"):
+# The renderer's light (render/sky*.cpp, shaders/terrain/sky.*; docs/terrain_runtime.md):
 # the double-precision Preetham sky and sun, and its GPU twin. shaders/terrain/ is embedded as
 # terrain::shader_source, apart from libtonemap's shaders/.
 file(GLOB TERRAIN_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/terrain/*.vert"

@@ -75,7 +75,7 @@ TEST(GlTilePool, TheBufferHoldsTheFilesBytes) {
   terrain::GlTilePool gpu(gl, o.pool_bytes);
   paging_test::Mirror mirror(o.pool_bytes);
 
-  uint64_t evictions = 0, moved = 0, checked = 0;
+  uint64_t evictions = 0, moved = 0, checked = 0, uploaded = 0;
   std::vector<terrain::TileDraw> last;
   for (uint64_t f = 1; f <= 400; ++f) {
     std::vector<TileRequest> asks;
@@ -93,9 +93,15 @@ TEST(GlTilePool, TheBufferHoldsTheFilesBytes) {
       }
     evictions += plan.stats.evictions;
     moved += plan.stats.moved_bytes;
+    uploaded += plan.stats.upload_bytes;
     last = plan.draws;
     pager.wait_idle();
   }
+  std::printf(
+      "400 frames: %llu tile draws checked, %llu evictions, %llu bytes moved, %llu bytes "
+      "uploaded (cap %llu a frame)\n",
+      (unsigned long long)checked, (unsigned long long)evictions, (unsigned long long)moved,
+      (unsigned long long)uploaded, (unsigned long long)o.upload_cap);
   EXPECT_GT(evictions, 0u);
   EXPECT_GT(moved, 0u);
   EXPECT_GT(checked, 1000u);
