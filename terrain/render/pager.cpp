@@ -118,7 +118,8 @@ std::shared_ptr<const LevelPiece> Pager::take_piece(uint32_t tile, uint32_t leve
   std::lock_guard lock(mutex_);
   const auto it = ready_.find({tile, level});
   if (it == ready_.end()) return nullptr;
-  auto piece = it->second;
+  auto piece = it->second.piece;
+  ready_order_.erase(it->second.order);
   ready_.erase(it);
   ready_bytes_ -= piece->bytes();
   taken_[tile] = level;
@@ -319,9 +320,14 @@ void Pager::read_one(std::unique_lock<std::mutex>& lock, uint32_t tile, uint32_t
     return;
   }
   if (ready_.count({tile, level})) return;
-  ready_.emplace(std::make_pair(tile, level), piece);
-  ready_order_.push_back({tile, level});
+  ready_.emplace(std::make_pair(tile, level), Staged{piece, staged_count_});
+  ready_order_.emplace(staged_count_++, std::make_pair(tile, level));
   ready_bytes_ += piece->bytes();
+}
+
+uint64_t Pager::staged_bytes() {
+  std::lock_guard lock(mutex_);
+  return ready_bytes_;
 }
 
 void Pager::wait_idle() {
@@ -358,11 +364,9 @@ void Pager::paging_thread() {
     if (fresher) continue;
     // Staging holds what the frame has not taken; the oldest of it goes first when full.
     while (ready_bytes_ > options_.staging_bytes && !ready_order_.empty()) {
-      const auto key = ready_order_.front();
-      ready_order_.pop_front();
-      const auto it = ready_.find(key);
-      if (it == ready_.end()) continue;
-      ready_bytes_ -= it->second->bytes();
+      const auto it = ready_.find(ready_order_.begin()->second);
+      ready_order_.erase(ready_order_.begin());
+      ready_bytes_ -= it->second.piece->bytes();
       ready_.erase(it);
     }
     if (!prefetch_ || options_.prefetch_horizons.empty()) continue;
@@ -382,6 +386,22 @@ void Pager::paging_thread() {
     }
     lock.lock();
     prefetched_ = predicted;
+    // A full staging of pieces for tiles neither asked for nor predicted any more (the camera
+    // went elsewhere) would starve the prediction: the oldest of those go.
+    std::unordered_map<uint32_t, bool> current;
+    for (const TileRequest& r : predicted) current[r.tile] = true;
+    for (const TileRequest& r : demand_) current[r.tile] = true;
+    for (auto it = ready_order_.begin();
+         ready_bytes_ >= options_.staging_bytes && it != ready_order_.end();) {
+      if (current.count(it->second.first)) {
+        ++it;
+        continue;
+      }
+      const auto staged = ready_.find(it->second);
+      ready_bytes_ -= staged->second.piece->bytes();
+      ready_.erase(staged);
+      it = ready_order_.erase(it);
+    }
     for (const TileRequest& r : predicted) {
       const auto t = taken_.find(r.tile);
       if (t != taken_.end() && t->second == 0) continue;  // the finest is the frame's already

@@ -200,4 +200,33 @@ TEST(Pager, PrefetchAlongThePathTurnsMissesIntoHits) {
       (unsigned long long)without.prefetch_misses, (unsigned long long)without.missing_levels);
 }
 
+// Prefetch of tiles the frame never asks for stops at the staging budget: what is read and not
+// taken stays within it and one piece (the largest here: 3 K vertices × 8 B + 3 × 3 K × 4 B);
+// when the prediction moves on, the stale pieces make room for the new ones.
+TEST(Pager, StagingStaysWithinItsBudget) {
+  auto source = std::make_shared<SyntheticSource>(64, 4, 16);
+  PagerOptions o;
+  o.staging_bytes = 256 * KiB;
+  o.upload_cap = 1;  // the frame takes almost nothing from staging
+  uint32_t shift = 0;
+  auto elsewhere = [&shift](const CameraSample&) {
+    std::vector<TileRequest> r;
+    for (uint32_t t = 0; t < 16; ++t) r.push_back({(t + shift) % 64, 0});
+    return r;
+  };
+  Pager pager(source, o, elsewhere);
+  const uint64_t largest_piece = 3 * 1024 * 8 + 3 * 3 * 1024 * 4;
+  uint64_t most = 0, reads_before_last_move = 0;
+  for (uint64_t f = 1; f <= 200; ++f) {
+    shift = static_cast<uint32_t>(f / 10 * 16);  // the thread is idle: no race on shift
+    if (f == 190) reads_before_last_move = source->reads;
+    pager.frame(f, {}, at(f / 60.0, {double(f), 0, 0}));
+    pager.wait_idle();
+    most = std::max(most, pager.staged_bytes());
+    ASSERT_LE(pager.staged_bytes(), o.staging_bytes + largest_piece) << "frame " << f;
+  }
+  EXPECT_GT(most, o.staging_bytes / 2);  // prefetch did fill it
+  EXPECT_GT(source->reads, reads_before_last_move);
+}
+
 }  // namespace

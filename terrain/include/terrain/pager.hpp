@@ -11,7 +11,6 @@
 
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <glm/vec3.hpp>
 #include <map>
@@ -179,6 +178,10 @@ class Pager {
   // a renderer never calls it.
   void wait_idle();
 
+  // Bytes of pieces read and not yet taken by the frame (≤ staging_bytes + one piece once
+  // the thread is idle).
+  uint64_t staged_bytes();
+
   const PagerOptions& options() const { return options_; }
   const TileCache& cache() const { return cache_; }
   // The cameras prefetch would look at after the given history (oldest first): quadratic
@@ -222,8 +225,13 @@ class Pager {
   uint64_t generation_ = 0;            // bumps with each frame
   uint64_t idle_generation_ = 0;       // the last generation the thread finished
   std::condition_variable idle_;
-  std::map<std::pair<uint32_t, uint32_t>, std::shared_ptr<const LevelPiece>> ready_;
-  std::deque<std::pair<uint32_t, uint32_t>> ready_order_;  // oldest staged first
+  struct Staged {
+    std::shared_ptr<const LevelPiece> piece;
+    uint64_t order;  // its key in ready_order_
+  };
+  std::map<std::pair<uint32_t, uint32_t>, Staged> ready_;          // (tile, level)
+  std::map<uint64_t, std::pair<uint32_t, uint32_t>> ready_order_;  // oldest staged first
+  uint64_t staged_count_ = 0;
   uint64_t ready_bytes_ = 0;
   std::unordered_map<uint32_t, uint32_t> taken_;  // tile -> finest piece the frame took
   std::unordered_map<uint32_t, bool> failed_;     // tiles the source could not read
