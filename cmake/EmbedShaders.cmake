@@ -1,11 +1,11 @@
 # Embeds the GLSL files of shaders/ into a C++ source: shader_source("name.frag") returns the
 # text. Configure-time, with the files as configure dependencies, so an edit re-embeds them.
-# embed_shaders(OUTPUT [NAMESPACE ns] FILES...): the function lives in `ns` (tonemap::gpu by
-# default), so that another library (the terrain renderer) embeds its own shaders beside it.
+# embed_shaders(output [NAMESPACE ns] files...): the function is ns::shader_source
+# (tonemap::gpu by default; the terrain's shaders/terrain/ are terrain::shader_source).
 function(embed_shaders output)
   cmake_parse_arguments(PARSE_ARGV 1 EMBED "" "NAMESPACE" "")
   if(NOT EMBED_NAMESPACE)
-    set(EMBED_NAMESPACE "tonemap::gpu")
+    set(EMBED_NAMESPACE tonemap::gpu)
   endif()
   set(entries "")
   foreach(path IN LISTS EMBED_UNPARSED_ARGUMENTS)

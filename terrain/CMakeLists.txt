@@ -24,12 +24,42 @@ add_library(terrain STATIC
 target_include_directories(terrain PUBLIC include PRIVATE build ${SQUISH_INCLUDE_DIR})
 target_link_libraries(terrain PRIVATE PkgConfig::GDAL ${SQUISH_LIBRARY} PkgConfig::DEFLATE Threads::Threads)
 
-# libterrain_render: the renderer (selection, geomorphs, stitching, drawing), shaders/terrain.
-find_package(glm REQUIRED CONFIG)
+# shaders/terrain/, embedded as terrain::shader_source (terrain/shader_program.hpp), apart from
+# libtonemap's shaders/; the renderer and the sky both read it.
 file(GLOB TERRAIN_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/terrain/*.vert"
      "${PROJECT_SOURCE_DIR}/shaders/terrain/*.frag" "${PROJECT_SOURCE_DIR}/shaders/terrain/*.glsl")
-embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp" NAMESPACE terrain::render
+embed_shaders("${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp" NAMESPACE terrain
               ${TERRAIN_SHADER_FILES})
+add_library(terrain_shaders STATIC
+  render/shader_program.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp
+)
+target_include_directories(terrain_shaders PUBLIC include)
+target_link_libraries(terrain_shaders PRIVATE glad_mx)
+
+# The renderer's light (render/sky*.cpp, shaders/terrain/sky.*; docs/terrain_runtime.md):
+# the double-precision Preetham sky and sun, and its GPU twin.
+add_library(terrain_sky STATIC
+  render/sky.cpp
+  render/sky_gl.cpp
+)
+target_include_directories(terrain_sky PUBLIC include)
+target_link_libraries(terrain_sky PUBLIC terrain_shaders PRIVATE glad_mx)
+
+# The renderer's memory manager (render/: chunk_pool, pager, gl_tile_pool; docs/terrain_runtime.md
+# "Memory manager"): the pool's bookkeeping and the paging thread are GL-free, the GL layer is
+# one file on the caller's glad context.
+find_package(Threads REQUIRED)
+add_library(terrain_paging STATIC
+  render/chunk_pool.cpp
+  render/pager.cpp
+  render/gl_tile_pool.cpp
+)
+target_include_directories(terrain_paging PUBLIC include)
+target_link_libraries(terrain_paging PUBLIC terrain Threads::Threads PRIVATE glad_mx)
+
+# libterrain_render: the renderer (selection, geomorphs, stitching, drawing), shaders/terrain.
+find_package(glm REQUIRED CONFIG)
 add_library(terrain_render STATIC
   render/camera.cpp
   render/camera_path.cpp
@@ -40,7 +70,6 @@ add_library(terrain_render STATIC
   render/surface_error.cpp
   render/tile_store.cpp
   render/renderer.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/terrain_shader_sources.cpp
 )
 target_include_directories(terrain_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(terrain_render PUBLIC terrain glad_mx glm::glm)
+target_link_libraries(terrain_render PUBLIC terrain terrain_shaders glad_mx glm::glm)

@@ -7,9 +7,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-namespace terrain::render {
+#include "terrain/shader_program.hpp"
 
-std::string_view shader_source(std::string_view name);  // generated from shaders/terrain
+namespace terrain::render {
 
 namespace {
 
