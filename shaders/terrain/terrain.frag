@@ -1,7 +1,6 @@
 // Terrain radiance: the pre-lit texture (display-referred sRGB in the DXT1 tiles) decoded to
 // linear reflectance-times-light and scaled by the sun's radiance. This is the one place where
 // the sky and sun model plugs in (terrain/render/README.md).
-#version 330 core
 
 in vec2 v_uv;
 flat in float v_layer;

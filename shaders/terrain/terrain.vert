@@ -5,7 +5,6 @@
 // the camera: whole samples (exact in float) first, the camera's fraction of a sample last, so
 // that a vertex two tiles share lands on the same bits from either, and precision does not
 // depend on the distance from the data set's origin.
-#version 330 core
 
 invariant gl_Position;
 

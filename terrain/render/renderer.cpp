@@ -13,24 +13,6 @@ namespace terrain::render {
 
 namespace {
 
-GLuint compile(const GladGLContext& gl, GLenum type, std::string_view name) {
-  const std::string_view text = shader_source(name);
-  if (text.empty()) throw std::runtime_error("no shader " + std::string(name));
-  const GLuint s = gl.CreateShader(type);
-  const char* source = text.data();
-  const GLint length = GLint(text.size());
-  gl.ShaderSource(s, 1, &source, &length);
-  gl.CompileShader(s);
-  GLint ok = 0;
-  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string(name) + ": " + log);
-  }
-  return s;
-}
-
 struct StitchGpuVertex {
   PackedVertex packed;
   uint32_t tile, owner;
@@ -50,21 +32,7 @@ void morph_attributes(const GladGLContext& gl, GLsizei stride, size_t first) {
 
 Renderer::Renderer(const GladGLContext& gl, const MeshSet& meshes, TileStore& store)
     : gl_(gl), meshes_(meshes), store_(store) {
-  const GLuint vs = compile(gl, GL_VERTEX_SHADER, "terrain.vert");
-  const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, "terrain.frag");
-  program_ = gl.CreateProgram();
-  gl.AttachShader(program_, vs);
-  gl.AttachShader(program_, fs);
-  gl.LinkProgram(program_);
-  gl.DeleteShader(vs);
-  gl.DeleteShader(fs);
-  GLint ok = 0;
-  gl.GetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    gl.GetProgramInfoLog(program_, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("terrain program: ") + log);
-  }
+  program_ = build_program(gl, "terrain.vert", "terrain.frag");
 
   // Tiles: the store's buffers, the tile and owner as constant attributes set per draw.
   gl.GenVertexArrays(1, &tile_vao_);
