@@ -629,7 +629,9 @@ TEST(GammaRamp, KeptOffTheScreenAndAppliedToThePicture) {
 // The toggle and cycle keys, pressed with xdotool while glx_scene runs (paced at 5 ms a frame):
 // End cycles the zones 0 -> auto, Home switches to pass-through (frames the shim does not
 // see) and back (the first frame after it comes a pause later). On an X server of its own: the
-// keyboard's state is every client's.
+// keyboard's state is every client's. The pass-through lasts a second: on a loaded machine a
+// tone-mapped frame takes far longer than its 5 ms, and half a second of pass-through had
+// passed only ~25 frames.
 TEST_F(Window, ToggleAndCycleKeysWhileTheProgramRuns) {
   if (!test::have_program("xdotool")) GTEST_SKIP() << "xdotool missing";
   const OwnXvfb xvfb;
@@ -641,13 +643,13 @@ TEST_F(Window, ToggleAndCycleKeysWhileTheProgramRuns) {
   };
   const std::string script = "env DISPLAY=" + display + " HDRSHIM_STATS=" + test::quote(stats) +
                              " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + program("glx_scene") +
-                             " legacy 250 0 1 5 & pid=$!; " + shell_wait_for_lines(stats) +
+                             " legacy 600 0 1 5 & pid=$!; " + shell_wait_for_lines(stats) +
                              "lines 5; " + pressing("End") + "lines 20; " + pressing("Home") +
-                             "sleep 0.4; " + pressing("Home") + "wait $pid";
+                             "sleep 1; " + pressing("Home") + "wait $pid";
   const auto r = test::run("sh -c " + test::quote(script));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::vector<std::string> lines = lines_of(stats);
-  EXPECT_LT(lines.size(), 250u - 30) << "the frames of the pass-through are not the shim's";
+  EXPECT_LT(lines.size(), 600u - 30) << "the frames of the pass-through are not the shim's";
   bool cycled = false;
   size_t resumed = 0;
   for (size_t i = 0; i < lines.size(); ++i) {
