@@ -19,13 +19,7 @@ ExpandStage::~ExpandStage() {
 FrameInput ExpandStage::apply(const FrameInput& frame, const Expansion& expansion,
                               Precision precision) {
   const GLenum format = precision == Precision::Fp16 ? GL_RGBA16F : GL_RGBA32F;
-  if (target_.texture &&
-      (target_.width != frame.width || target_.height != frame.height || target_format_ != format))
-    release(gl_, target_);
-  if (!target_.texture) {
-    target_ = make_target(gl_, frame.width, frame.height, format, GL_RGBA, GL_FLOAT);
-    target_format_ = format;
-  }
+  fit_float_target(gl_, target_, target_format_, frame.width, frame.height, format);
   passes_.timer.begin(kName);
   const GLuint program =
       programs_.get(std::string("#define INPUT_SRGB ") + (frame.srgb ? "1" : "0") + "\n");

@@ -50,6 +50,17 @@ Target make_float_target(const GladGLContext& gl, int width, int height) {
   return make_target(gl, width, height, GL_RGBA32F, GL_RGBA, GL_FLOAT);
 }
 
+void fit_float_target(const GladGLContext& gl, Target& target, GLenum& made_format, int width,
+                      int height, GLenum internal_format) {
+  if (target.texture &&
+      (target.width != width || target.height != height || made_format != internal_format))
+    release(gl, target);
+  if (!target.texture) {
+    target = make_target(gl, width, height, internal_format, GL_RGBA, GL_FLOAT);
+    made_format = internal_format;
+  }
+}
+
 void attach_color(const GladGLContext& gl, const Target& target, int index, GLuint texture,
                   const char* what) {
   gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);

@@ -29,6 +29,11 @@ Target make_float_target(const GladGLContext& gl, int width, int height);  // RG
 void attach_color(const GladGLContext& gl, const Target& target, int index, GLuint texture,
                   const char* what);
 
+// Makes `target` a width x height RGBA float target of `internal_format` where it is not one
+// already (none yet, another size or precision); `made_format` holds the format it has.
+void fit_float_target(const GladGLContext& gl, Target& target, GLenum& made_format, int width,
+                      int height, GLenum internal_format);
+
 // Frees the framebuffer and its texture (textures attached beyond 0 are their owner's).
 void release(const GladGLContext& gl, Target& target);
 
