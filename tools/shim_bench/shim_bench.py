@@ -50,7 +50,7 @@ from tables import (GLMARK2_SCENES, CONFIGS, GLOBAL, INPUTS, PYRAMID, controls_t
 
 PLAIN_FRAMES = 15  # frame_loop's timed frames without the shim
 GLMARK2_SECONDS = 2
-HUD_FRAMES = 36  # the HUD's cost is small beside the frames' spread: more frames a run
+SIDE_BY_SIDE_FRAMES = 36  # small costs beside the frames' spread: more frames a run
 
 
 def progress(message):
@@ -122,20 +122,25 @@ def measure_where(build, display, size, runs, samples):
         "resolve_ms": (shim_msaa["frame_ms"] - plain_msaa["frame_ms"]) - added})
 
 
-def measure_hud(build, display, size, samples):
-    """The HUD's added time at `size`: the global operator with and without it, side by side,
-    in the copies both runs measured."""
-    env, n = GLOBAL.env_dict, HUD_FRAMES
-    shim = frame_loop(build, display, size, n, env)
-    hud = frame_loop(build, display, size, n, {**env, "HDRSHIM_HUD": "1"})
-    added, copy, copies = in_copies(shim, hud)
-    samples.setdefault(size, []).append({"shim_ms": shim["frame_ms"], "hud_ms": hud["frame_ms"],
+def side_by_side(build, display, size, env_a, env_b, keys, samples):
+    """frame_loop under the shim with `env_a` and with `env_b`, one after the other, their
+    frame ms under `keys`, and the second's added ms in the copies both runs measured."""
+    a = frame_loop(build, display, size, SIDE_BY_SIDE_FRAMES, env_a)
+    b = frame_loop(build, display, size, SIDE_BY_SIDE_FRAMES, env_b)
+    added, copy, copies = in_copies(a, b)
+    samples.setdefault(size, []).append({keys[0]: a["frame_ms"], keys[1]: b["frame_ms"],
                                          "added_ms": added, "copy_ms": copy, "copies": copies})
+
+
+def measure_hud(build, display, size, samples):
+    """The HUD's added time at `size`: the global operator with and without it."""
+    side_by_side(build, display, size, GLOBAL.env_dict, {**GLOBAL.env_dict, "HDRSHIM_HUD": "1"},
+                 ("shim_ms", "hud_ms"), samples)
 
 
 def measure_controls(build, display, size, samples):
     """The keys' and live reload's added time at `size`: the global operator with both off
-    and with both on, side by side, in the copies both runs measured."""
+    and with both on."""
     with tempfile.TemporaryDirectory() as tmp:
         watched = os.path.join(tmp, "watched")
         os.makedirs(os.path.join(watched, "hdrshim"))
@@ -144,12 +149,7 @@ def measure_controls(build, display, size, samples):
         off = {**GLOBAL.env_dict, "HDRSHIM_TOGGLE_KEY": "none", "HDRSHIM_CYCLE_KEY": "none",
                "XDG_CONFIG_HOME": os.path.join(tmp, "none")}
         on = {**GLOBAL.env_dict, "XDG_CONFIG_HOME": watched}
-        without = frame_loop(build, display, size, HUD_FRAMES, off)
-        with_controls = frame_loop(build, display, size, HUD_FRAMES, on)
-    added, copy, copies = in_copies(without, with_controls)
-    samples.setdefault(size, []).append({"off_ms": without["frame_ms"],
-                                         "on_ms": with_controls["frame_ms"], "added_ms": added,
-                                         "copy_ms": copy, "copies": copies})
+        side_by_side(build, display, size, off, on, ("off_ms", "on_ms"), samples)
 
 
 def controls_primitives(build, display):

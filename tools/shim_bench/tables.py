@@ -122,29 +122,29 @@ def where_table(samples, switches):
     return rows
 
 
-def hud_table(samples):
+def side_by_side_table(samples, keys, heading_a, heading_b, added):
+    """The rows of two runs timed side by side (side_by_side in shim_bench.py), their frame
+    ms under `keys`: each frame's ms, the difference, the copy and the difference in copies."""
     rows = [{"size": size, **summary(v)} for size, v in samples.items()]
-    print("| size | frame with the shim, global (ms) | with HDRSHIM_HUD=1 (ms) | HUD (ms) "
-          "| copy (ms) | HUD in copies (range) |")
+    print(f"| size | {heading_a} (ms) | {heading_b} (ms) | {added} (ms) | copy (ms) "
+          f"| {added} in copies (range) |")
     print("| --- | ---: | ---: | ---: | ---: | ---: |")
     for r in rows:
         lo, hi = r["copies_range"]
         spread = f" ({lo:.2f}–{hi:.2f})" if len(r["rounds"]) > 1 else ""
-        print(f"| {r['size']} | {r['shim_ms']:.2f} | {r['hud_ms']:.2f} | {r['added_ms']:.2f} | "
+        print(f"| {r['size']} | {r[keys[0]]:.2f} | {r[keys[1]]:.2f} | {r['added_ms']:.2f} | "
               f"{r['copy_ms']:.2f} | {r['copies']:.2f}{spread} |")
     return rows
 
 
+def hud_table(samples):
+    return side_by_side_table(samples, ("shim_ms", "hud_ms"), "frame with the shim, global",
+                              "with HDRSHIM_HUD=1", "HUD")
+
+
 def controls_table(samples, primitives):
-    rows = [{"size": size, **summary(v)} for size, v in samples.items()]
-    print("| size | keys and reload off (ms) | both on (ms) | added (ms) | copy (ms) "
-          "| added in copies (range) |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: |")
-    for r in rows:
-        lo, hi = r["copies_range"]
-        spread = f" ({lo:.2f}–{hi:.2f})" if len(r["rounds"]) > 1 else ""
-        print(f"| {r['size']} | {r['off_ms']:.2f} | {r['on_ms']:.2f} | {r['added_ms']:.2f} | "
-              f"{r['copy_ms']:.2f} | {r['copies']:.2f}{spread} |")
+    rows = side_by_side_table(samples, ("off_ms", "on_ms"), "keys and reload off", "both on",
+                              "added")
     keymap = median([p["keymap_us"] for p in primitives])
     inotify = median([p["inotify_us"] for p in primitives])
     print(f"\nTheir primitives alone (controls_cost, medians of {len(primitives)} runs of "
