@@ -14,21 +14,6 @@ namespace {
 
 using namespace terrain_test;
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string command = std::string(HDRTERRAIN_PATH) + " " + args + " 2>&1";
-  FILE* p = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
 TEST(HdrterrainCli, UsageErrorsExit2) {
   EXPECT_EQ(run("").code, 2);
   EXPECT_EQ(run("build " + jacksboro_path()).code, 2);  // no -o

@@ -15,22 +15,9 @@
 
 namespace {
 
+using terrain_test::Result;
+using terrain_test::run;
 using terrain_test::temp_dir;
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string command = std::string(HDRTERRAIN_PATH) + " " + args + " 2>&1";
-  FILE* p = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 // A generated 1025² data set (4 × 4 tiles) with textures, built once.
 const std::string& data() {

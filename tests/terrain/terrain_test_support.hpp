@@ -20,6 +20,14 @@ std::string temp_dir(const std::string& name);
 std::vector<unsigned char> file_bytes(const std::string& path);
 void write_bytes(const std::string& path, const void* data, size_t bytes);
 
+// hdrterrain (HDRTERRAIN_PATH) run with `args` (a shell command line's words), its exit code
+// (-1 if it did not exit) and its stdout and stderr together.
+struct Result {
+  int code;
+  std::string output;
+};
+Result run(const std::string& args);
+
 // The message of the `Error` that `f` throws, or "(no error)".
 template <typename Error>
 std::string message_of(const std::function<void()>& f) {
