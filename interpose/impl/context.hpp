@@ -17,6 +17,7 @@
 #include "hud.hpp"
 #include "program_state.hpp"
 #include "redirected_framebuffer.hpp"
+#include "settings.hpp"
 #include "tonemap/gpu.hpp"
 
 namespace hdrshim {
@@ -72,6 +73,7 @@ struct ContextRecord {
   std::unique_ptr<tonemap::gpu::Pipeline> pipeline;
   std::uint64_t ramp_generation = 0;      // the program's gamma ramp the pipeline reads through
   std::uint64_t settings_generation = 0;  // the settings the pipeline runs on (live reload)
+  InputDecision configured_input;         // the input its parameters are for
   std::unique_ptr<Hud> hud;               // made by the first frame HDRSHIM_HUD shows it on
   bool hud_failed = false;                // it failed once: this context runs without it
   long long hud_frame = -1;               // the last frame it was drawn on

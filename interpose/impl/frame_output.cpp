@@ -37,7 +37,7 @@ void copy_flipped(const std::vector<Pixel>& rgba, int width, int height, tonemap
 
 }  // namespace
 
-nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_input) {
+nlohmann::json frame_statistics(const ContextRecord& c, double dt, const InputDecision& input) {
   const tonemap::gpu::FrameStatistics s = c.pipeline->last_statistics();
   const double scale = settings().input_scale;  // in the units HDRSHIM_INPUT_SCALE gives
   nlohmann::json j = {
@@ -47,9 +47,9 @@ nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_inp
       {"dt", dt},
       {"width", c.framebuffer.width()},
       {"height", c.framebuffer.height()},
-      {"input", settings().input == InputEncoding::Expand ? "expand"
-                : srgb_input                              ? "srgb"
-                                                          : "linear"},
+      {"input", input.expand ? "expand"
+                : input.srgb ? "srgb"
+                             : "linear"},
       {"operator", c.tone_operator},
       {"zones", settings().params.auto_zones ? nlohmann::json("auto")
                                              : nlohmann::json(settings().params.zones)},

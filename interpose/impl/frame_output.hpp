@@ -9,7 +9,7 @@
 
 namespace hdrshim {
 
-nlohmann::json frame_statistics(const ContextRecord& c, double dt, bool srgb_input);
+nlohmann::json frame_statistics(const ContextRecord& c, double dt, const InputDecision& input);
 void write_statistics_line(const nlohmann::json& statistics);
 bool capture_wanted(const ContextRecord& c);
 // Reads the program's frame (our colour buffer) and what we drew into the drawable back, and writes

@@ -182,6 +182,8 @@ void reload_settings_if_changed() {
   next.input_scale = fresh.input_scale;
   next.expansion = fresh.expansion;
   next.expand_lift = fresh.expand_lift;
+  next.saturation_given = fresh.saturation_given;
+  next.gamut_given = fresh.gamut_given;
   next.gamma_ramp = fresh.gamma_ramp;
   next.dither = fresh.dither;
   next.hud = fresh.hud;  // shown, hidden, moved or changed from the next frame

@@ -117,20 +117,15 @@ void unredirect(ContextRecord& c) {
   c.redirected = false;
 }
 
-bool srgb_input(ContextRecord& c) {
-  switch (settings().input) {
-    case InputEncoding::Linear:
-      return false;
-    case InputEncoding::Srgb:
-      return true;
-    default:
-      break;
-  }
+InputDecision input_of(ContextRecord& c) {
+  const InputEncoding input = settings().input;
+  if (input == InputEncoding::Linear || input == InputEncoding::Srgb)
+    return decide_input(input, false);
   // A program that enabled GL_FRAMEBUFFER_SRGB writes linear values for the hardware to
   // encode; one that did not writes display values.
-  if (c.gles) return !c.format.srgb_surface;
+  if (c.gles) return decide_input(input, !c.format.srgb_surface);
   ErrorStash stash(c);
-  return !c.app_gl.IsEnabled(GL_FRAMEBUFFER_SRGB);
+  return decide_input(input, !c.app_gl.IsEnabled(GL_FRAMEBUFFER_SRGB));
 }
 
 double seconds_between(std::chrono::steady_clock::time_point a,
@@ -152,13 +147,13 @@ bool timed(double& ms, F f) {
 // log-average's guard delta, which is absolute: log(delta + s Lw) = log s + log(delta / s + Lw)
 // (the key's normalisation takes the log s away), so the frame is left as it is and delta
 // divided instead; the statistics report luminances times s (frame_output.cpp).
-tonemap::ToneMapParams scaled_params(const Settings& s) {
-  tonemap::ToneMapParams params = s.params;
+tonemap::ToneMapParams scaled_params(const Settings& s, const InputDecision& input) {
+  tonemap::ToneMapParams params = params_for(s, input);
   params.delta /= s.input_scale;
   // a / L̄w of the scaled frame is the pipeline's (on unscaled values) over the scale.
   params.max_lift *= s.input_scale;
   // An expanded frame comes back to the program's own picture at a / L̄w = white / peak.
-  if (s.input == InputEncoding::Expand)
+  if (input.expand)
     params.max_lift =
         std::min(params.max_lift, s.expand_lift * s.expansion.white / s.expansion.peak);
   return params;
@@ -167,9 +162,10 @@ tonemap::ToneMapParams scaled_params(const Settings& s) {
 // The pipeline's parameters from the settings, at its creation and after each reload. An
 // operator the pipeline refuses (values each valid alone that it cannot take together) leaves
 // Reinhard's operator, with one warning: the program runs on.
-void configure_pipeline(ContextRecord& c, const Settings& s) {
+void configure_pipeline(ContextRecord& c, const Settings& s, const InputDecision& input) {
   c.settings_generation = settings_generation();
-  c.pipeline->set_parameters(scaled_params(s), s.adaptation, s.precision, s.blur);
+  c.configured_input = input;
+  c.pipeline->set_parameters(scaled_params(s, input), s.adaptation, s.precision, s.blur);
   c.pipeline->set_statistics_sampling(s.statistics_samples);
   try {
     if (s.fault == Fault::Operator && !s.operator_name.empty())
@@ -201,7 +197,7 @@ namespace {
 
 // The frame in the private context: the pipeline into the drawable, captures, statistics,
 // then the real swap.
-void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
+void run_private(ContextRecord& c, GLsync fence, const InputDecision& input, bool front) {
   reload_settings_if_changed();
   const Settings& s = settings();
   if (!c.private_gl.Finish) {
@@ -215,21 +211,22 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
     if (s.fault == Fault::Pipeline)
       throw tonemap::gpu::GpuError("forced failure (HDRSHIM_FAULT=pipeline)");
     c.pipeline = tonemap::gpu::Pipeline::create(c.system->loader());
-    configure_pipeline(c, s);
+    configure_pipeline(c, s, input);
     if (!s.stats_path.empty() || !s.capture_dir.empty()) c.pipeline->set_timing(true);
     log(LogLevel::Info,
         context_label(c) + ": tone mapping " + std::to_string(c.framebuffer.width()) + "x" +
             std::to_string(c.framebuffer.height()) + ", " + tone_operator_text(c, s));
   }
   if (c.settings_generation != settings_generation()) {  // a config file changed
-    configure_pipeline(c, s);
+    configure_pipeline(c, s, input);
     c.ramp_generation = 0;  // HDRSHIM_GAMMA_RAMP may have changed
     if (s.gamma_ramp != GammaRampMode::Input) c.pipeline->set_gamma_ramp({});
+  } else if (c.configured_input != input) {  // the program switched GL_FRAMEBUFFER_SRGB
+    configure_pipeline(c, s, input);
   }
-  c.pipeline->set_input_encoding(srgb);
-  c.pipeline->set_expansion(s.input == InputEncoding::Expand
-                                ? std::optional<tonemap::Expansion>(s.expansion)
-                                : std::nullopt);
+  c.pipeline->set_input_encoding(input.srgb);
+  c.pipeline->set_expansion(input.expand ? std::optional<tonemap::Expansion>(s.expansion)
+                                         : std::nullopt);
   if (s.gamma_ramp == GammaRampMode::Input && program_ramp_generation() != c.ramp_generation) {
     c.ramp_generation = program_ramp_generation();
     c.pipeline->set_gamma_ramp(program_ramp());
@@ -246,7 +243,7 @@ void run_private(ContextRecord& c, GLsync fence, bool srgb, bool front) {
       static_cast<unsigned>(c.timing.frames));
   draw_hud(c, s);  // HDRSHIM_HUD: over the tone-mapped picture, before captures and the swap
   if (!s.stats_path.empty() || capture_wanted(c)) {
-    const nlohmann::json statistics = frame_statistics(c, dt, srgb);
+    const nlohmann::json statistics = frame_statistics(c, dt, input);
     write_statistics_line(statistics);
     if (capture_wanted(c)) capture_frame(c, statistics, front);
   }
@@ -403,7 +400,7 @@ bool present_frame(ContextRecord& c, bool front) {
     }
   } elapsed{c, start};
   const Settings& s = settings();
-  const bool srgb = srgb_input(c);
+  const InputDecision input = input_of(c);
   // The drawable now: after a resize the frame was drawn at the old size (ours follows from
   // the next frame), and only what overlaps shows.
   int width = c.framebuffer.width(), height = c.framebuffer.height();
@@ -425,7 +422,7 @@ bool present_frame(ContextRecord& c, bool front) {
     failure = "cannot make the private context current on the drawable";
   } else {
     try {
-      run_private(c, fence, srgb, front);
+      run_private(c, fence, input, front);
       presented = true;
     } catch (const std::exception& e) {
       failure = e.what();

@@ -129,11 +129,16 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   r.read(Id::Epsilon,
          [&](const std::string& v) { s.params.epsilon = tm::parse_number(Id::Epsilon, v); });
   r.read(Id::Phi, [&](const std::string& v) { s.params.phi = tm::parse_number(Id::Phi, v); });
-  r.read(Id::Saturation,
-         [&](const std::string& v) { s.params.saturation = tm::parse_number(Id::Saturation, v); });
+  r.read(Id::Saturation, [&](const std::string& v) {
+    s.params.saturation = tm::parse_number(Id::Saturation, v);
+    s.saturation_given = true;
+  });
   r.read(Id::MaxLift,
          [&](const std::string& v) { s.params.max_lift = tm::parse_number(Id::MaxLift, v); });
-  r.read(Id::Gamut, [&](const std::string& v) { s.params.gamut = tm::parse_gamut(v); });
+  r.read(Id::Gamut, [&](const std::string& v) {
+    s.params.gamut = tm::parse_gamut(v);
+    s.gamut_given = true;
+  });
   r.read(Id::White, [&](const std::string& v) { s.params.white = tm::parse_white(v); });
   r.read(Id::TauUp,
          [&](const std::string& v) { s.adaptation.tau_up = tm::parse_number(Id::TauUp, v); });
@@ -223,6 +228,31 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
   r.read(Id::TexturePack,
          [&](const std::string& v) { s.texture_pack_dir = tm::parse_text(Id::TexturePack, v); });
   return s;
+}
+
+InputDecision decide_input(InputEncoding input, bool display_values) {
+  switch (input) {
+    case InputEncoding::Linear:
+      return {};
+    case InputEncoding::Srgb:
+      return {.srgb = true};
+    case InputEncoding::Expand:
+      return {.srgb = display_values, .expand = true};
+    case InputEncoding::Auto:
+      break;
+  }
+  return {.srgb = display_values, .expand = display_values};
+}
+
+tonemap::ToneMapParams params_for(const Settings& settings, const InputDecision& input) {
+  tonemap::ToneMapParams params = settings.params;
+  if (input.expand) {
+    // Reinhard's 0.6 is for radiance; an 8-bit picture loses a third of its chroma to it, and
+    // clipping a channel past 1 turns its hue (docs/shim.md "8-bit programs", measured).
+    if (!settings.saturation_given) params.saturation = 1.0;
+    if (!settings.gamut_given) params.gamut = tonemap::Gamut::Scale;
+  }
+  return params;
 }
 
 bool excluded(const Settings& settings, const std::string& program) {

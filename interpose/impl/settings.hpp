@@ -20,8 +20,19 @@
 
 namespace hdrshim {
 
-// Expand: 8-bit display values (encoded as Auto decides), expanded to radiance first.
+// Auto: linear where the program enabled GL_FRAMEBUFFER_SRGB (GLES: an sRGB surface), else
+// 8-bit display values in sRGB, expanded. Expand: display values (encoded as Auto decides),
+// expanded to radiance first. Srgb: display values decoded and tone-mapped as radiance.
 enum class InputEncoding { Auto, Linear, Srgb, Expand };
+
+// What a context's frame is, decided at each frame boundary.
+struct InputDecision {
+  bool srgb = false;    // sRGB-encoded: decoded first
+  bool expand = false;  // 8-bit display values: expanded to radiance (tonemap/expand.hpp)
+  bool operator==(const InputDecision&) const = default;
+};
+// `display_values`: the program did not ask for linear output (no GL_FRAMEBUFFER_SRGB).
+InputDecision decide_input(InputEncoding input, bool display_values);
 
 // What becomes of a gamma ramp the program sets (gamma_ramp.cpp).
 enum class GammaRampMode { Input, Ignore, Pass };
@@ -67,6 +78,9 @@ struct Settings {
   double input_scale = 1.0;      // the luminance of the program's 1 (HDRSHIM_INPUT_SCALE)
   tonemap::Expansion expansion;  // with input = Expand (HDRSHIM_EXPAND_WHITE, _PEAK)
   double expand_lift = 1.0;      // HDRSHIM_EXPAND_LIFT
+  // Whether HDRSHIM_SATURATION and HDRSHIM_GAMUT were given (a valid value, in the
+  // environment or a config file): expanded frames have defaults of their own (params_for).
+  bool saturation_given = false, gamut_given = false;
   GammaRampMode gamma_ramp = GammaRampMode::Input;
   // X key names (XStringToKeysym), "none" for no key (keys.cpp).
   std::string toggle_key = "Home", cycle_key = "End";
@@ -95,6 +109,11 @@ using Environment = std::map<std::string, std::string, std::less<>>;
 // and adds one line to `warnings`, naming the variable, the value, what is wrong and what is
 // used instead.
 Settings parse_settings(const Environment& environment, std::vector<std::string>& warnings);
+
+// The tone-mapping parameters a frame runs on: `settings.params`, and for an expanded frame
+// the 8-bit defaults where a parameter was not given: saturation 1 and gamut scale, so that a
+// frame with nothing bright in it keeps the program's own look (docs/shim.md "8-bit programs").
+tonemap::ToneMapParams params_for(const Settings& settings, const InputDecision& input);
 
 // Whether HDRSHIM_EXCLUDE names `program` (a /proc/self/comm name: at most 15 characters, to
 // which longer names in the list are cut).

@@ -54,7 +54,7 @@ def main():
             sys.exit(f"{len(lines)} frames went through the shim, not {WARM_UP + FRAMES}")
         for line in lines:
             if (line["api"], line["width"], line["height"], line["input"]) != \
-                    ("glx", 96, 64, "srgb"):
+                    ("glx", 96, 64, "expand"):
                 sys.exit(f"a frame the shim saw is not frame_loop's as counted: {line}")
         run(frame_loop, dict(shim_env, HDRSHIM_ZONES="8"), "--split")
     print("frame_loop ran with and without the shim")

@@ -663,7 +663,9 @@ TEST_F(Window, ToggleAndCycleKeysWhileTheProgramRuns) {
 }
 
 // Debian's programs: they exit 0, frames are tone-mapped, captures are finite and differ from
-// what the program drew.
+// what the program drew. The tests run them with HDRSHIM_INPUT=srgb, tone-mapped as radiance:
+// by default an 8-bit program's dark frames keep their own look
+// (GlxgearsKeepsItsOwnLookByDefault).
 void expect_real_program_frames(const std::string& dir, int frame) {
   const std::string base = capture_base(dir, frame);
   if (base.empty()) return;
@@ -696,9 +698,10 @@ TEST_F(Window, Glxgears) {
   if (!test::have_program("glxgears") || !test::have_program("xdotool"))
     GTEST_SKIP() << "glxgears or xdotool missing";
   const std::string stats = dir.file("stats.jsonl");
-  const auto r = run_glxgears(
-      x_display(), stats,
-      "HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) + " HDRSHIM_CAPTURE_FRAMES=10");
+  const auto r =
+      run_glxgears(x_display(), stats,
+                   "HDRSHIM_INPUT=srgb HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) +
+                       " HDRSHIM_CAPTURE_FRAMES=10");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GE(lines_of(stats).size(), 30u);
   expect_real_program_frames(dir.file("capture"), 10);
@@ -729,8 +732,11 @@ TEST_F(Window, GlxgearsExpanded) {
     return tonemap::expand(tonemap::read_image(base + "-input.exr"), expansion, true);
   };
   tonemap::ToneMapParams params;
-  // HDRSHIM_EXPAND_LIFT's 1: a / L̄w at most white / peak, the program's own picture.
+  // HDRSHIM_EXPAND_LIFT's 1: a / L̄w at most white / peak, the program's own picture; and the
+  // 8-bit defaults of an expanded frame.
   params.max_lift = expansion.white / expansion.peak;
+  params.saturation = 1;
+  params.gamut = tonemap::Gamut::Scale;
   const double key = tonemap::log_average(tonemap::luminance(expanded(first)), params.delta);
   ASSERT_GT(params.key / key, params.max_lift) << "glxgears is dark: the cap applies";
   const tonemap::Image8 reference = tonemap::encode_srgb8(
@@ -747,9 +753,40 @@ TEST_F(Window, GlxgearsExpanded) {
   EXPECT_GE(max_difference(reference_of(decoded, 0, 0), output), 3) << "nothing was expanded";
 }
 
+// By default an 8-bit program (glxgears writes display values) keeps its own look where
+// nothing in it is bright: expanded, its dark frame lifted no further than the expansion's
+// inverse, saturation 1, so the output is what the program's window would show without the
+// shim, to a code (the curve and its inverse in float); decoding alone (HDRSHIM_INPUT=srgb,
+// the HDR defaults) lifts and pales it.
+TEST_F(Window, GlxgearsKeepsItsOwnLookByDefault) {
+  if (!test::have_program("glxgears") || !test::have_program("xdotool"))
+    GTEST_SKIP() << "glxgears or xdotool missing";
+  const auto output_and_window = [&](const std::string& name, const std::string& env) {
+    const std::string capture = dir.file(name);
+    const auto r = run_glxgears(x_display(), dir.file(name + ".jsonl"),
+                                env +
+                                    " HDRSHIM_DT=0 HDRSHIM_DITHER=0 HDRSHIM_CAPTURE_FRAMES=10 "
+                                    "HDRSHIM_CAPTURE_DIR=" +
+                                    test::quote(capture));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const std::string base = capture_base(capture, 10);
+    EXPECT_FALSE(base.empty()) << "no capture";
+    if (base.empty()) return std::pair<Rgb8, Rgb8>{};
+    const auto statistics = nlohmann::json::parse(test::read_text(base + "-stats.json"));
+    EXPECT_EQ(statistics.at("input"), env.empty() ? "expand" : "srgb") << name;
+    return std::pair{read_image8(base + "-output.png"),
+                     as_window_bytes(tonemap::read_image(base + "-input.exr"))};
+  };
+  const auto [output, window] = output_and_window("defaults", "");
+  EXPECT_LE(max_difference(output, window), 1);
+  const auto [decoded, decoded_window] = output_and_window("srgb", "HDRSHIM_INPUT=srgb");
+  EXPECT_GE(max_difference(decoded, decoded_window), 10) << "decoding alone kept the look too";
+}
+
 TEST_F(Window, Glmark2Scenes) {
   if (!test::have_program("glmark2")) GTEST_SKIP() << "glmark2 missing";
   const auto r = run_with({{"HDRSHIM_STATS", dir.file("stats.jsonl")},
+                           {"HDRSHIM_INPUT", "srgb"},
                            {"HDRSHIM_CAPTURE_DIR", dir.file("capture")},
                            {"HDRSHIM_CAPTURE_FRAMES", "20"}},
                           "timeout 300 glmark2 -s 320x240 -b build:duration=1 "
@@ -763,6 +800,7 @@ TEST_F(Window, Glmark2Scenes) {
 TEST_F(Window, Glmark2Es2OverEgl) {
   if (!test::have_program("glmark2-es2")) GTEST_SKIP() << "glmark2-es2 missing";
   const auto r = run_with({{"HDRSHIM_STATS", dir.file("stats.jsonl")},
+                           {"HDRSHIM_INPUT", "srgb"},
                            {"HDRSHIM_CAPTURE_DIR", dir.file("capture")},
                            {"HDRSHIM_CAPTURE_FRAMES", "20"}},
                           "timeout 300 glmark2-es2 -s 320x240 -b build:duration=1 "

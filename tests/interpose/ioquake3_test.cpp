@@ -105,8 +105,9 @@ TEST_F(Ioquake3, BothRenderersAreToneMappedAndReadBackWhatTheyDrew) {
     ASSERT_EQ(shim.exit_code, 0) << renderer << ": " << shim.output;
     const std::vector<std::string> frames = lines_of(stats);
     ASSERT_GE(frames.size(), static_cast<size_t>(kFirst + kCount)) << renderer;
-    // The engine writes display values (no GL_FRAMEBUFFER_SRGB): the shim takes them so.
-    EXPECT_EQ(nlohmann::json::parse(frames.back())["input"], "srgb") << renderer;
+    // The engine writes display values (no GL_FRAMEBUFFER_SRGB): the shim takes them so and
+    // expands them (HDRSHIM_INPUT=auto).
+    EXPECT_EQ(nlohmann::json::parse(frames.back())["input"], "expand") << renderer;
     expect_capture_matches_reference(captures, kFirst + kCount / 2);
     EXPECT_LE(max_difference(read_image8(screenshot(shim_home)), plain_screenshot), 1)
         << renderer << ": the engine read back of its window what it does not read without us";

@@ -17,7 +17,7 @@ import tempfile
 SIZES = ["96x64"]
 SCALING_SIZES = ["96x64", "128x96"]
 CONFIGS = ["global", "zones auto, flat frame", "8 zones, multiscale", "8 zones, pyramid"]
-SRGB, LINEAR = "sRGB-encoded (auto)", "linear"
+SRGB, LINEAR = "sRGB-encoded", "linear"
 TEXTURE_ROWS = ["without the shim", "shim, texture variables unset",
                 "HDRSHIM_TEXTURE_PACK, texture not in it", "HDRSHIM_TEXTURE_DUMP",
                 "a copy into newly allocated memory (no GL, no shim)",

@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "tonemap/encode.hpp"
+#include "tonemap/expand.hpp"
 #include "tonemap/io.hpp"
 #include "tonemap/pipeline.hpp"
 
@@ -87,6 +88,10 @@ Rgb8 read_image8(const std::string& path) {
 Rgb8 reference_of(const tonemap::Image& input, int zones, double key) {
   tonemap::ToneMapParams params;
   params.zones = zones;
+  return reference_of(input, params, key);
+}
+
+Rgb8 reference_of(const tonemap::Image& input, const tonemap::ToneMapParams& params, double key) {
   tonemap::KeyLuminance key_luminance;
   if (key > 0) key_luminance = [key](double) { return key; };
   const tonemap::Image8 encoded =
@@ -143,17 +148,26 @@ void expect_capture_matches_reference(const std::string& dir, int frame, int zon
   if (base.empty()) return;
   tonemap::Image input = tonemap::read_image(base + "-input.exr");
   for (float v : input.data) ASSERT_TRUE(std::isfinite(v)) << base << ": non-finite input";
-  // A program that writes display values (no GL_FRAMEBUFFER_SRGB) is tone-mapped from their
-  // linear radiance: the capture holds what it wrote.
+  // The capture holds what the program wrote. A program that writes display values (no
+  // GL_FRAMEBUFFER_SRGB) is tone-mapped from their linear radiance (HDRSHIM_INPUT=srgb) or,
+  // by default, from their expansion with the 8-bit defaults (settings.hpp, params_for).
   const auto statistics = nlohmann::json::parse(test::read_text(base + "-stats.json"));
+  tonemap::ToneMapParams params;
+  params.zones = zones;
   if (statistics.at("input") == "srgb") {
     for (size_t i = 0; i < input.pixels(); ++i) {
       for (int c = 0; c < std::min(input.channels, 3); ++c)
         input.pixel(i)[c] = static_cast<float>(tonemap::srgb_decode(input.pixel(i)[c]));
     }
+  } else if (statistics.at("input") == "expand") {
+    const tonemap::Expansion expansion;  // HDRSHIM_EXPAND_WHITE, _PEAK, _LIFT at their defaults
+    input = tonemap::expand(input, expansion, true);
+    params.saturation = 1;
+    params.gamut = tonemap::Gamut::Scale;
+    params.max_lift = expansion.white / expansion.peak;
   }
   const Rgb8 output = read_image8(base + "-output.png");
-  EXPECT_LE(max_difference(reference_of(input, zones), output), 1) << base;
+  EXPECT_LE(max_difference(reference_of(input, params), output), 1) << base;
 }
 
 std::vector<std::string> lines_of(const std::string& path) {

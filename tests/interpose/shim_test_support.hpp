@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "tonemap/params.hpp"
 #include "tonemap/raster.hpp"
 
 namespace shim_test {
@@ -56,6 +57,8 @@ Rgb8 read_image8(const std::string& path);
 // operator with the frame's own log-average as the key luminance (the adaptation has converged
 // on a still scene), or with `key` when given, and sRGB 8-bit encoding without dither.
 Rgb8 reference_of(const tonemap::Image& input, int zones = 0, double key = 0);
+Rgb8 reference_of(const tonemap::Image& input, const tonemap::ToneMapParams& params,
+                  double key = 0);
 
 // A captured input as the program's 8-bit window would hold it without the shim: its values,
 // clamped (programs without GL_FRAMEBUFFER_SRGB write display values).
@@ -68,7 +71,8 @@ int max_difference(const Rgb8& a, const Rgb8& b);
 // SDL create a context of their own first); the newest context wins.
 std::string capture_base(const std::string& dir, int frame);
 
-// Checks a captured frame: the output is the reference tone mapping of the input (to one
+// Checks a captured frame: the output is the reference tone mapping of the input, decoded or
+// expanded as its statistics say with the parameters' defaults otherwise (to one
 // 8-bit step: GPU float against CPU double at rounding boundaries) and the input is finite.
 void expect_capture_matches_reference(const std::string& dir, int frame, int zones = 0);
 

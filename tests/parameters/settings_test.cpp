@@ -427,4 +427,36 @@ TEST(Settings, ExcludedNamesAreCutAsTheKernelCutsThem) {
   EXPECT_FALSE(hdrshim::excluded(Settings{}, "steam"));
 }
 
+// HDRSHIM_INPUT against what the program asked for: auto expands display values and leaves
+// linear output linear; expand keeps the encoding auto decides; linear and srgb are fixed.
+TEST(Settings, InputDecisionsFollowTheProgramUnderAutoAlone) {
+  using hdrshim::decide_input;
+  using hdrshim::InputDecision;
+  using hdrshim::InputEncoding;
+  EXPECT_EQ(decide_input(InputEncoding::Auto, true), (InputDecision{true, true}));
+  EXPECT_EQ(decide_input(InputEncoding::Auto, false), (InputDecision{false, false}));
+  EXPECT_EQ(decide_input(InputEncoding::Expand, true), (InputDecision{true, true}));
+  EXPECT_EQ(decide_input(InputEncoding::Expand, false), (InputDecision{false, true}));
+  EXPECT_EQ(decide_input(InputEncoding::Srgb, false), (InputDecision{true, false}));
+  EXPECT_EQ(decide_input(InputEncoding::Linear, true), (InputDecision{false, false}));
+}
+
+// An expanded frame takes saturation 1 and gamut scale unless they were given; a frame of
+// radiance keeps the table's defaults; a bad value is not "given".
+TEST(Settings, ExpandedFramesHaveTheirOwnDefaultsUnlessGiven) {
+  const hdrshim::InputDecision expanded{true, true}, linear{false, false};
+  const Settings defaults = parse({}).settings;
+  EXPECT_EQ(hdrshim::params_for(defaults, expanded).saturation, 1.0);
+  EXPECT_EQ(hdrshim::params_for(defaults, expanded).gamut, tonemap::Gamut::Scale);
+  EXPECT_EQ(hdrshim::params_for(defaults, linear).saturation, defaults.params.saturation);
+  EXPECT_EQ(hdrshim::params_for(defaults, linear).gamut, tonemap::Gamut::Clip);
+  const Settings given = parse({{"HDRSHIM_SATURATION", "0.6"}, {"HDRSHIM_GAMUT", "clip"}}).settings;
+  EXPECT_EQ(hdrshim::params_for(given, expanded).saturation, 0.6);
+  EXPECT_EQ(hdrshim::params_for(given, expanded).gamut, tonemap::Gamut::Clip);
+  const Parsed bad = parse({{"HDRSHIM_SATURATION", "-1"}, {"HDRSHIM_GAMUT", "hue"}});
+  EXPECT_EQ(bad.warnings.size(), 2u);
+  EXPECT_EQ(hdrshim::params_for(bad.settings, expanded).saturation, 1.0);
+  EXPECT_EQ(hdrshim::params_for(bad.settings, expanded).gamut, tonemap::Gamut::Scale);
+}
+
 }  // namespace

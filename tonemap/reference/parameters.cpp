@@ -267,9 +267,10 @@ constexpr std::array kTable = {
               .words = "auto linear srgb expand",
               .default_text = "auto",
               .doc = "what the program writes: linear radiance, or sRGB display values (decoded "
-                     "first); auto: linear if it enabled GL_FRAMEBUFFER_SRGB; expand: 8-bit "
-                     "display values (encoded as auto decides) expanded to radiance first "
-                     "(expand_white, expand_peak)"},
+                     "first); auto: linear if it enabled GL_FRAMEBUFFER_SRGB, else 8-bit "
+                     "display values, expanded; expand: 8-bit display values (encoded as auto "
+                     "decides) expanded to radiance first (expand_white, expand_peak), with "
+                     "saturation 1 and gamut scale unless given"},
     Parameter{.id = Id::InputScale,
               .name = "input_scale",
               .variable = "HDRSHIM_INPUT_SCALE",

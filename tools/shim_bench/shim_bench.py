@@ -98,7 +98,7 @@ def measure_cost(build, display, size, pairs, samples):
 def measure_where(build, display, size, runs, samples):
     """The global operator's added time at `size`, taken apart: each part a difference of two
     runs of this round (the plain and global runs of the cost section where it ran them)."""
-    env, n = GLOBAL.env_dict, GLOBAL.frames
+    env, n = {**GLOBAL.env_dict, **dict(INPUTS[0][1])}, GLOBAL.frames
 
     def run(shim_env=None, **kw):
         return frame_loop(build, display, size, n, shim_env, **kw)

@@ -34,8 +34,11 @@ CONFIGS = [
     PYRAMID,
 ]
 # (label, the shim's variables, hdrtm bench --input): frame_loop never enables
-# GL_FRAMEBUFFER_SRGB, so HDRSHIM_INPUT=auto reads its output as sRGB-encoded and decodes it.
-INPUTS = [("sRGB-encoded (auto)", (), "srgb"), ("linear", (("HDRSHIM_INPUT", "linear"),), "linear")]
+# GL_FRAMEBUFFER_SRGB, so it writes sRGB-encoded display values, decoded first. The rows pin
+# HDRSHIM_INPUT=srgb: HDRSHIM_INPUT=auto would also expand them (one pass more, "8-bit
+# programs" in docs/shim.md), and issue 13's targets are of the decoded frame.
+SRGB = (("HDRSHIM_INPUT", "srgb"),)
+INPUTS = [("sRGB-encoded", SRGB, "srgb"), ("linear", (("HDRSHIM_INPUT", "linear"),), "linear")]
 GLMARK2_SCENES = ["build", "texture", "shading:shading=phong", "bump:bump-render=normals"]
 TARGETS = {"1280x720": None, "1920x1080": None}  # the sizes of issue 13's targets
 SHIM_TARGET, ALONE_TARGET = 3.5, 2.5  # copies, global operator
