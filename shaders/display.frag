@@ -13,9 +13,10 @@
 //   SATURATION  0: grey Ld; 1: chromaticity kept (C / Lw Ld); 2: (C / Lw)^u_saturation Ld
 //   OUTPUT      0: linear; 1: sRGB 8-bit; 2: the same dithered; 3: (Ld, Lw, 0, 1)
 //   INPUT_SRGB  1: the frame holds sRGB-encoded display values, decoded first
+//   INPUT_EXPAND 1: 8-bit display values, expanded to radiance (frame_input.glsl)
 //   GAMUT       0: channels past 1 left to the encoding (clipped); 1: scaled; 2: desaturated
 //               (gamut.glsl)
-#include "luminance.glsl"
+#include "frame_input.glsl"
 #include "global_operator.glsl"
 #include "color_recovery.glsl"
 #include "encode.glsl"
@@ -124,11 +125,7 @@ void select_zone(ivec2 p, out float vm, out float largest) {
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 texel = texelFetch(u_input, p, 0);
-#if INPUT_SRGB
-  vec3 c = srgb_decoded_input(texel.rgb, u_largest_finite);
-#else
-  vec3 c = sanitize_rgb(texel.rgb, u_largest_finite);
-#endif
+  vec3 c = frame_input(texel.rgb, u_largest_finite);
   vec4 state = texelFetch(u_state, ivec2(0), 0);
   float scale = min(u_key / state.y, u_max_lift);
   float lw = luminance(c);

@@ -1,8 +1,8 @@
 // The local operator's first pass, Eq. 2 for its blurs: L = key / L̄w * Lw, in the storage precision.
 // L is clamped to u_storage_max (fp16: the largest half, 65504; fp32: 2^120, so that sums in
-// the blurs stay finite) instead of becoming +Inf. Compiled per input encoding (INPUT_SRGB) and
+// the blurs stay finite) instead of becoming +Inf. Compiled per input (INPUT_SRGB, INPUT_EXPAND) and
 // storage (ROUND_TO_HALF).
-#include "luminance.glsl"
+#include "frame_input.glsl"
 #include "storage.glsl"
 uniform sampler2D u_input;
 uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
@@ -14,11 +14,7 @@ layout(location = 0) out vec4 o_scaled;
 
 void main() {
   vec3 raw = texelFetch(u_input, ivec2(gl_FragCoord.xy), 0).rgb;
-#if INPUT_SRGB
-  vec3 c = srgb_decoded_input(raw, u_largest_finite);
-#else
-  vec3 c = sanitize_rgb(raw, u_largest_finite);
-#endif
+  vec3 c = frame_input(raw, u_largest_finite);
   float l = min(u_key / texelFetch(u_state, ivec2(0), 0).y, u_max_lift) * luminance(c);
   o_scaled = vec4(storage_round(min(l, u_storage_max)), 0.0, 0.0, 0.0);
 }

@@ -3,7 +3,7 @@
 // blocks, summed in shared memory instead of by one fragment's 64 fetches. The same outputs
 // as log_average.frag: (sum of log(delta + Lw), min, max, max channel) and the sanitising
 // counts.
-#include "luminance.glsl"
+#include "frame_input.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 uniform sampler2D u_input;
 uniform ivec2 u_size;  // input size
@@ -18,7 +18,7 @@ shared uvec4 s_counts[64];
 shared float s_step[64];
 
 float input_luminance(ivec2 p) {
-  return luminance(linear_input(texelFetch(u_input, p, 0).rgb, u_largest_finite));
+  return luminance(frame_input(texelFetch(u_input, p, 0).rgb, u_largest_finite));
 }
 
 void main() {
@@ -30,7 +30,7 @@ void main() {
   if (p.x < u_size.x && p.y < u_size.y) {
     vec3 raw = texelFetch(u_input, p, 0).rgb;
     counts = classify(raw.r) + classify(raw.g) + classify(raw.b);
-    vec3 c = linear_input(raw, u_largest_finite);
+    vec3 c = frame_input(raw, u_largest_finite);
     float lw = luminance(c);
     stats = vec4(log(u_delta + lw), lw, lw, max(c.r, max(c.g, c.b)));
     if (u_step) {

@@ -12,7 +12,8 @@
 //   MOMENTS     1 (the sampled operators, never with STEPS): a third output holds the block's
 //               (sum of Lw, smallest positive Lw), for the operators' mean and range
 //   INPUT_SRGB  1: the frame holds sRGB-encoded display values, decoded first
-#include "luminance.glsl"
+//   INPUT_EXPAND 1: 8-bit display values, expanded to radiance (frame_input.glsl)
+#include "frame_input.glsl"
 #include "hash.glsl"
 uniform sampler2D u_input;
 uniform ivec2 u_size;  // input size
@@ -31,13 +32,7 @@ vec2 moments = vec2(0.0, 3.402823466e38);
 #endif
 const int kBlock = 8;  // the pipeline's LogAverageStage::kBlock
 
-vec3 input_rgb(vec3 raw) {
-#if INPUT_SRGB
-  return srgb_decoded_input(raw, u_largest_finite);
-#else
-  return sanitize_rgb(raw, u_largest_finite);
-#endif
-}
+vec3 input_rgb(vec3 raw) { return frame_input(raw, u_largest_finite); }
 
 // One pixel of the block into (sum of log(delta + Lw), min Lw, max Lw, largest channel) and
 // the sanitising counts.

@@ -5,7 +5,8 @@
 // written (u_first, u_count, modulo u_slots); the others keep earlier frames' values, which is
 // the temporal reuse. Compiled per configuration:
 //   INPUT_SRGB  1: the frame holds sRGB-encoded display values, decoded first
-#include "luminance.glsl"
+//   INPUT_EXPAND 1: 8-bit display values, expanded to radiance (frame_input.glsl)
+#include "frame_input.glsl"
 uniform sampler2D u_input;
 uniform highp isampler2D u_rects;  // per slot: (x0, y0, x1, y1), [x0, x1) x [y0, y1)
 uniform int u_row;                 // slots a row of this target and of u_rects
@@ -17,11 +18,7 @@ layout(location = 0) out vec4 o_sample;
 
 float input_luminance(ivec2 p) {
   vec3 raw = texelFetch(u_input, p, 0).rgb;
-#if INPUT_SRGB
-  return luminance(srgb_decoded_input(raw, u_largest_finite));
-#else
-  return luminance(sanitize_rgb(raw, u_largest_finite));
-#endif
+  return luminance(frame_input(raw, u_largest_finite));
 }
 
 void main() {

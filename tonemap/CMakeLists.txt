@@ -69,7 +69,6 @@ add_library(tonemap_gpu STATIC
   gpu/local_operator.cpp
   gpu/display.cpp
   gpu/gamma_ramp.cpp
-  gpu/expand.cpp
   gpu/sampled_operator.cpp
   gpu/statistics_readback.cpp
   gpu/pipeline.cpp

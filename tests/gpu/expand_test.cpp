@@ -80,7 +80,9 @@ TEST_P(GpuExpand, WhiteBecomesThePeakAndBlackAndNanStayBlack) {
   EXPECT_EQ(lw.data[2], 0.0);
 }
 
-TEST_P(GpuExpand, OnePassWhileSetNoneAfter) {
+// The passes that read the frame expand it as they read: no pass of its own, and the picture
+// as before once it is unset.
+TEST_P(GpuExpand, NoPassOfItsOwnAndNoneAfter) {
   const tonemap::Image image = display_frame();
   pipeline_->set_parameters({});
   pipeline_->set_input_encoding(true);
@@ -88,8 +90,8 @@ TEST_P(GpuExpand, OnePassWhileSetNoneAfter) {
   const tonemap::ImageD plain = pipeline_->process_linear(image, 0.0, true);
   const int passes = pipeline_->last_statistics().passes;
   pipeline_->set_expansion(tonemap::Expansion{});
-  pipeline_->process_linear(image, 0.0, true);
-  EXPECT_EQ(pipeline_->last_statistics().passes, passes + 1);
+  EXPECT_NE(pipeline_->process_linear(image, 0.0, true).data, plain.data);
+  EXPECT_EQ(pipeline_->last_statistics().passes, passes);
   pipeline_->set_expansion(std::nullopt);
   EXPECT_EQ(pipeline_->process_linear(image, 0.0, true).data, plain.data);
   EXPECT_EQ(pipeline_->last_statistics().passes, passes);

@@ -18,7 +18,8 @@ DisplayStage::DisplayStage(Passes& passes)
   // fails here.
   programs_.get(
       "#define LOCAL 0\n#define BLOCKS 0\n#define WHITE_MODE 0\n#define SATURATION 2\n"
-      "#define OUTPUT 2\n#define INPUT_SRGB 0\n#define CURVE 0\n#define GAMUT 0\n");
+      "#define OUTPUT 2\n#define INPUT_SRGB 0\n#define INPUT_EXPAND 0\n#define CURVE 0\n#define "
+      "GAMUT 0\n");
 }
 
 void DisplayStage::draw(const FrameInput& input, const Target& state, const Local* local,
@@ -44,11 +45,12 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
              "\n#define BLOCKS " + std::to_string(local && local->unsettled) +
              "\n#define WHITE_MODE " + std::to_string(white_mode) + "\n#define SATURATION " +
              std::to_string(saturation) + "\n#define OUTPUT " +
-             std::to_string(static_cast<int>(output)) + "\n#define INPUT_SRGB " +
-             std::to_string(input.srgb) + "\n#define CURVE " + std::to_string(curve != nullptr) +
-             "\n#define GAMUT " + std::to_string(static_cast<int>(params.gamut)) + "\n";
+             std::to_string(static_cast<int>(output)) + "\n" + input_defines(input) +
+             "#define CURVE " + std::to_string(curve != nullptr) + "\n#define GAMUT " +
+             std::to_string(static_cast<int>(params.gamut)) + "\n";
   const GLuint p = programs_.get(defines);
   passes_.use(p);
+  passes_.set_input_uniforms(p, input);
   passes_.bind_texture(0, input.texture);
   passes_.bind_texture(1, state.texture);
   passes_.bind_texture(2, local ? local->selection : 0);

@@ -46,7 +46,7 @@ FrameInput GammaRampStage::apply(const FrameInput& frame, Precision precision) {
   gl_.Uniform1i(passes_.uniform(program, "u_size"), size_);
   passes_.draw_into(target_);
   programs_.end_frame();
-  last_ = {target_.texture, frame.width, frame.height, frame.srgb};
+  last_ = {target_.texture, frame.width, frame.height, frame.srgb, std::nullopt};
   return last_;
 }
 

@@ -20,7 +20,7 @@ void LocalOperatorStage::release_all() {
   for (Target* t : {&scaled_, &blurred_[0], &blurred_[1], &selection_}) release(gl_, *t);
   gl_.DeleteRenderbuffers(1, &stencil_);
   stencil_ = 0;
-  for (GLuint* p : {&scale_[0], &scale_[1], &select_}) {
+  for (GLuint* p : {&scale_[0], &scale_[1], &scale_[2], &scale_[3], &select_}) {
     gl_.DeleteProgram(*p);
     *p = 0;
   }
@@ -112,15 +112,15 @@ void LocalOperatorStage::select(int zone, bool last) {
 // L = key / L̄w * Lw into the storage precision.
 void LocalOperatorStage::scale(const FrameInput& input, const Target& state) {
   passes_.timer.begin(kName);
-  GLuint& p = scale_[input.srgb];
+  GLuint& p = scale_[input.srgb + 2 * input.expansion.has_value()];
   if (!p) {
     p = build_program(gl_,
-                      version_header(passes_.gles) + "#define INPUT_SRGB " +
-                          std::to_string(input.srgb) + "\n#define ROUND_TO_HALF " +
-                          std::to_string(storage_ == GL_R16F) + "\n",
+                      version_header(passes_.gles) + input_defines(input) +
+                          "#define ROUND_TO_HALF " + std::to_string(storage_ == GL_R16F) + "\n",
                       "local_operator_scale.frag");
   }
   passes_.use(p);
+  passes_.set_input_uniforms(p, input);
   passes_.bind_texture(0, input.texture);
   passes_.bind_texture(1, state.texture);
   gl_.Uniform1i(passes_.uniform(p, "u_input"), 0);

@@ -66,7 +66,8 @@ class LocalOperatorStage {
   GaussianStage gaussian_;
   PackedGaussians packed_;
   bool multiscale_ = false;
-  GLuint scale_[2] = {0, 0};  // local_operator_scale.frag for linear and sRGB input, when used
+  // local_operator_scale.frag for linear and sRGB input, each plain and expanded, when used
+  GLuint scale_[4] = {0, 0, 0, 0};
   GLuint select_ = 0;
   GLenum storage_ = 0;  // GL_R16F or GL_R32F; 0 while there are no buffers
   Precision precision_ = Precision::Fp16;

@@ -14,8 +14,7 @@ LogAverageStage::LogAverageStage(Passes& passes)
       gl_(passes.gl),
       first_(passes.gl, version_header(passes.gles), "log_average.frag"),
       level_programs_(passes.gl, version_header(passes.gles), "log_average_levels.frag") {
-  first_program(false,
-                false);  // every pixel, linear input: a shader that does not build fails here
+  first_program(false, {});  // every pixel, linear input: a shader that does not build fails here
   level_programs_.get("#define MOMENTS 0\n");
   if (passes.compute) {
     try {
@@ -33,11 +32,11 @@ LogAverageStage::~LogAverageStage() {
   gl_.DeleteProgram(compute_);
 }
 
-GLuint LogAverageStage::first_program(bool sampled, bool srgb) {
+GLuint LogAverageStage::first_program(bool sampled, const FrameInput& input) {
   const std::string defines = "#define SAMPLES " + std::to_string(sampled ? samples_ : 0) +
                               "\n#define STEPS " + std::to_string(steps_ != 0) +
-                              "\n#define MOMENTS " + std::to_string(moments_) +
-                              "\n#define INPUT_SRGB " + std::to_string(srgb) + "\n";
+                              "\n#define MOMENTS " + std::to_string(moments_) + "\n" +
+                              input_defines(input);
   return first_.get(defines);
 }
 
@@ -162,12 +161,12 @@ void LogAverageStage::use_first(GLuint program, const FrameInput& input, float d
   gl_.Uniform1i(passes_.uniform(program, "u_block"), kBlock);
   gl_.Uniform1f(passes_.uniform(program, "u_delta"), delta);
   gl_.Uniform1f(passes_.uniform(program, "u_largest_finite"), FLT_MAX);
-  gl_.Uniform1i(passes_.uniform(program, "u_input_srgb"), input.srgb);
+  passes_.set_input_uniforms(program, input);
   gl_.Uniform1i(passes_.uniform(program, "u_step"), steps_ != 0);
 }
 
 void LogAverageStage::first_level_by_fragments(const FrameInput& input, float delta, bool sampled) {
-  const GLuint program = first_program(sampled, input.srgb);
+  const GLuint program = first_program(sampled, input);
   use_first(program, input, delta);
   gl_.Uniform1ui(passes_.uniform(program, "u_frame"), frame_);
   passes_.draw_into(blocks());

@@ -78,7 +78,7 @@ class LogAverageStage {
   Level make_level(int width, int height);
   void release_levels();
   void use_first(GLuint program, const FrameInput& input, float delta);
-  GLuint first_program(bool sampled, bool srgb);
+  GLuint first_program(bool sampled, const FrameInput& input);
   void first_level_by_fragments(const FrameInput& input, float delta, bool sampled);
   void first_level_by_compute(const FrameInput& input, float delta);
 

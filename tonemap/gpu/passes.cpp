@@ -4,6 +4,20 @@
 
 namespace tonemap::gpu {
 
+std::string input_defines(const FrameInput& frame) {
+  return "#define INPUT_SRGB " + std::to_string(frame.srgb) + "\n#define INPUT_EXPAND " +
+         std::to_string(frame.expansion.has_value()) + "\n";
+}
+
+void Passes::set_input_uniforms(GLuint program, const FrameInput& frame) const {
+  const Expansion e = frame.expansion.value_or(Expansion{});
+  gl.Uniform1f(uniform(program, "u_peak_over_white"), static_cast<float>(e.peak / e.white));
+  gl.Uniform1f(uniform(program, "u_inverse_white_squared"),
+               static_cast<float>(1.0 / (e.white * e.white)));
+  gl.Uniform1i(uniform(program, "u_input_srgb"), frame.srgb);  // the compute pass's
+  gl.Uniform1i(uniform(program, "u_input_expand"), frame.expansion.has_value());
+}
+
 GLuint OcclusionQueries::begin(const GladGLContext& gl, bool gles) {
   if (used_ == static_cast<int>(queries_.size())) {
     GLuint q = 0;

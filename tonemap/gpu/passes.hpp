@@ -5,10 +5,13 @@
 
 #include <glad/gl.h>
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "gpu/stage_timer.hpp"
 #include "gpu/targets.hpp"
+#include "tonemap/expand.hpp"
 
 namespace tonemap::gpu {
 
@@ -30,12 +33,17 @@ class OcclusionQueries {
 };
 
 // What a frame's passes read: the program's frame or our upload, linear radiance or
-// sRGB-encoded display values (decoded by luminance.glsl's linear_input).
+// sRGB-encoded display values, which each pass that reads it decodes, and expands where
+// `expansion` is set (shaders/frame_input.glsl).
 struct FrameInput {
   GLuint texture = 0;
   int width = 0, height = 0;
   bool srgb = false;
+  std::optional<Expansion> expansion;  // 8-bit display values expanded to radiance
 };
+
+// frame_input.glsl's defines for `frame`: INPUT_SRGB and INPUT_EXPAND.
+std::string input_defines(const FrameInput& frame);
 
 class Passes {
  public:
@@ -66,6 +74,8 @@ class Passes {
     return gl.GetUniformLocation(program, name);
   }
   void bind_texture(int unit, GLuint texture) const;
+  // frame_input.glsl's uniforms for `frame` into `program`, in use.
+  void set_input_uniforms(GLuint program, const FrameInput& frame) const;
   // One full-screen triangle into `target` (its whole size), counted.
   void draw_into(const Target& target);
   // A pass drawn or dispatched otherwise (compute), counted.

@@ -13,7 +13,6 @@
 
 #include "gpu/adaptation.hpp"
 #include "gpu/display.hpp"
-#include "gpu/expand.hpp"
 #include "gpu/gamma_ramp.hpp"
 #include "gpu/gl_loader.hpp"
 #include "gpu/hex_code.hpp"
@@ -73,7 +72,6 @@ struct Pipeline::Impl {
   std::optional<StatisticsReadback> readback;
   std::optional<GammaRampStage> gamma_ramp;  // made when a program first sets a ramp
   bool ramp_active = false;
-  std::optional<ExpandStage> expand;  // made when an expansion is first set
   std::optional<Expansion> expansion;
   std::optional<SampledOperatorStage> sampled;  // made when an operator is first set
   SampledOperator op;                           // name "": Reinhard's operators
@@ -163,7 +161,7 @@ struct Pipeline::Impl {
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
     gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT,
                      rgba.data());
-    return {input, image.width, image.height, input_srgb};
+    return {input, image.width, image.height, input_srgb, std::nullopt};
   }
 
   // The local operator's results for the display pass, where it ran.
@@ -186,10 +184,9 @@ struct Pipeline::Impl {
     p.forget_passes();
     if (!p.timer.per_stage()) p.timer.begin("frame");
     // Where the program set a gamma ramp, every pass reads its frame through it.
-    const FrameInput ramped =
-        ramp_active ? gamma_ramp->apply(program_frame, precision) : program_frame;
-    // An 8-bit program's display values expanded: every later pass reads radiance.
-    const FrameInput frame = expansion ? expand->apply(ramped, *expansion, precision) : ramped;
+    FrameInput frame = ramp_active ? gamma_ramp->apply(program_frame, precision) : program_frame;
+    // An 8-bit program's display values: every pass expands them as it reads them.
+    frame.expansion = expansion;
 
     // Burn-out to the frame's largest luminance needs every pixel's.
     // So do the sampled operators, for the frame's mean and its darkest non-black pixel.
@@ -297,10 +294,10 @@ Plane Pipeline::read_stage(Stage stage) {
     if (!p.output.texture)
       throw GpuError("read_stage: no process_linear or process_srgb8 frame has run");
     // The display pass again, writing (Ld, Lw): it depends on nothing the frame changed since.
-    const FrameInput frame =
-        p.expansion     ? p.expand->last()
-        : p.ramp_active ? p.gamma_ramp->last()
-                        : FrameInput{p.input, p.uploaded_width, p.uploaded_height, p.input_srgb};
+    FrameInput frame = p.ramp_active ? p.gamma_ramp->last()
+                                     : FrameInput{p.input, p.uploaded_width, p.uploaded_height,
+                                                  p.input_srgb, std::nullopt};
+    frame.expansion = p.expansion;
     Target scratch = make_float_target(p.gl, frame.width, frame.height);
     p.passes->bind_vertex_array();
     const DisplayStage::Local results = p.local_results();
@@ -386,7 +383,7 @@ void Pipeline::process_texture(unsigned texture, int width, int height, double d
   p.prepare(width, height);
   p.readback->poll();
   p.last_frame_uploaded = false;
-  p.run({texture, width, height, p.input_srgb}, dt, reset,
+  p.run({texture, width, height, p.input_srgb, std::nullopt}, dt, reset,
         static_cast<DisplayStage::Output>(encoding), seed, Target{0, framebuffer, width, height},
         false);
 }
@@ -446,12 +443,7 @@ void Pipeline::set_gamma_ramp(const GammaRamp& ramp) {
 }
 
 void Pipeline::set_expansion(const std::optional<Expansion>& expansion) {
-  Impl& p = *impl_;
-  if (expansion && !p.expand) {
-    const StateGuard guard(p.gl, p.gles);
-    p.expand.emplace(*p.passes);
-  }
-  p.expansion = expansion;
+  impl_->expansion = expansion;
 }
 
 void Pipeline::set_operator(const SampledOperator& op) {

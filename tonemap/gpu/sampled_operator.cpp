@@ -64,7 +64,7 @@ SampledOperatorStage::SampledOperatorStage(Passes& passes)
     : passes_(passes),
       gl_(passes.gl),
       programs_(passes.gl, version_header(passes.gles), "sample_luminance.frag") {
-  programs_.get("#define INPUT_SRGB 0\n");  // a shader that does not build fails here
+  programs_.get(input_defines({}));  // a shader that does not build fails here
   lookup_.table = make_texture(gl_, kTableSide, kTableSide, GL_R32F, GL_RED, GL_FLOAT);
 }
 
@@ -142,8 +142,9 @@ void SampledOperatorStage::gather(const FrameInput& frame, const Target& state,
   if (slot.fence) collect(true);
   next_ = 1 - next_;
 
-  const GLuint program = programs_.get("#define INPUT_SRGB " + std::to_string(frame.srgb) + "\n");
+  const GLuint program = programs_.get(input_defines(frame));
   passes_.use(program);
+  passes_.set_input_uniforms(program, frame);
   passes_.bind_texture(0, frame.texture);
   passes_.bind_texture(1, rect_texture_);
   gl_.Uniform1i(passes_.uniform(program, "u_input"), 0);

@@ -66,7 +66,7 @@ class SampledOperatorStage {
 
   Passes& passes_;
   const GladGLContext& gl_;
-  ProgramVariants programs_;  // sample_luminance.frag, by INPUT_SRGB
+  ProgramVariants programs_;  // sample_luminance.frag, by INPUT_SRGB and INPUT_EXPAND
   SampledOperator op_;
   std::unique_ptr<operators::GlobalOperator> operator_;
   // Operators with an adaptation model of their own read the frame's log-average; the others

@@ -199,8 +199,9 @@ class Pipeline {
   void set_gamma_ramp(const GammaRamp& ramp);
 
   // From the next frame, the frame (after the gamma ramp) is taken as 8-bit display values in
-  // the input encoding and expanded into radiance first (tonemap::expand, one pass more);
-  // nullopt: none, and no pass. The parameters are the caller's to check (the table's bounds).
+  // the input encoding and expanded into radiance (tonemap::expand) by every pass as it reads
+  // the frame, with no pass of its own; nullopt: none. The parameters are the caller's to check
+  // (the table's bounds).
   void set_expansion(const std::optional<Expansion>& expansion);
 
   // After process_linear / process_srgb8: this frame's statistics. After process_texture: the
