@@ -277,6 +277,8 @@ int main(int argc, char** argv) {
     }
   } catch (const UsageError& e) {
     return hdrtm::usage_error("hdrterrain", e.what());
+  } catch (const std::invalid_argument& e) {  // render's checks across options
+    return hdrtm::usage_error("hdrterrain", e.what());
   } catch (const std::exception& e) {
     std::cerr << "hdrterrain: error: " << e.what() << '\n';
     return 1;

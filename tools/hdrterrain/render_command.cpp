@@ -1,12 +1,6 @@
 #include "render_command.hpp"
 
-// glad first: OSMesa's header brings GL/gl.h, which glad replaces.
 #include <glad/gl.h>
-// clang-format off
-#include <GL/osmesa.h>
-#include <GL/glx.h>
-// clang-format on
-#include <X11/Xlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +12,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "frame_selection.hpp"
+#include "gl_context.hpp"
 #include "render/camera_path.hpp"
 #include "render/mesh_set.hpp"
 #include "render/renderer.hpp"
@@ -83,103 +79,6 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-// An OSMesa context drawing into memory the program owns: its default framebuffer, which the
-// shim (if it runs under it) tone-maps at every glFinish.
-struct OsMesaWindow {
-  OSMesaContext context = nullptr;
-  std::vector<uint8_t> pixels;
-  OsMesaWindow(int w, int h) : pixels(size_t(w) * h * 4) {
-    const int attributes[] = {OSMESA_FORMAT,
-                              OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,
-                              24,
-                              OSMESA_PROFILE,
-                              OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION,
-                              3,
-                              OSMESA_CONTEXT_MINOR_VERSION,
-                              3,
-                              0};
-    context = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (!context || !OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, w, h)) {
-      throw std::runtime_error("cannot make an OSMesa OpenGL 3.3 core context current");
-    }
-  }
-  ~OsMesaWindow() { OSMesaDestroyContext(context); }
-};
-
-// A GLX window of the picture's size, OpenGL 3.3 core, double-buffered: a frame ends at the
-// swap.
-struct GlxWindow {
-  Display* display = nullptr;
-  Window window = 0;
-  GLXContext context = nullptr;
-  GlxWindow(int w, int h) {
-    display = XOpenDisplay(nullptr);
-    if (!display) throw std::runtime_error("--window: cannot open the X display (DISPLAY)");
-    const int config_attributes[] = {GLX_RENDER_TYPE,
-                                     GLX_RGBA_BIT,
-                                     GLX_DRAWABLE_TYPE,
-                                     GLX_WINDOW_BIT,
-                                     GLX_DOUBLEBUFFER,
-                                     True,
-                                     GLX_RED_SIZE,
-                                     8,
-                                     GLX_GREEN_SIZE,
-                                     8,
-                                     GLX_BLUE_SIZE,
-                                     8,
-                                     GLX_DEPTH_SIZE,
-                                     24,
-                                     None};
-    int count = 0;
-    GLXFBConfig* configs =
-        glXChooseFBConfig(display, DefaultScreen(display), config_attributes, &count);
-    if (!configs || count == 0) throw std::runtime_error("--window: no GLX RGBA8 + depth config");
-    const GLXFBConfig config = configs[0];
-    XFree(configs);
-    XVisualInfo* visual = glXGetVisualFromFBConfig(display, config);
-    XSetWindowAttributes wa{};
-    wa.colormap =
-        XCreateColormap(display, RootWindow(display, visual->screen), visual->visual, AllocNone);
-    wa.event_mask = StructureNotifyMask;
-    window =
-        XCreateWindow(display, RootWindow(display, visual->screen), 0, 0, unsigned(w), unsigned(h),
-                      0, visual->depth, InputOutput, visual->visual, CWColormap | CWEventMask, &wa);
-    XFree(visual);
-    XStoreName(display, window, "hdrterrain");
-    XMapWindow(display, window);
-    using Create = GLXContext (*)(Display*, GLXFBConfig, GLXContext, Bool, const int*);
-    const auto create = reinterpret_cast<Create>(
-        glXGetProcAddress(reinterpret_cast<const GLubyte*>("glXCreateContextAttribsARB")));
-    const int context_attributes[] = {GLX_CONTEXT_MAJOR_VERSION_ARB,
-                                      3,
-                                      GLX_CONTEXT_MINOR_VERSION_ARB,
-                                      3,
-                                      GLX_CONTEXT_PROFILE_MASK_ARB,
-                                      GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
-                                      None};
-    context = create ? create(display, config, nullptr, True, context_attributes) : nullptr;
-    if (!context || !glXMakeCurrent(display, window, context)) {
-      throw std::runtime_error("--window: cannot make a GLX OpenGL 3.3 core context current");
-    }
-  }
-  ~GlxWindow() {
-    glXMakeCurrent(display, None, nullptr);
-    if (context) glXDestroyContext(display, context);
-    XDestroyWindow(display, window);
-    XCloseDisplay(display);
-  }
-};
-
-GLADapiproc glx_proc(const char* name) {
-  return reinterpret_cast<GLADapiproc>(glXGetProcAddress(reinterpret_cast<const GLubyte*>(name)));
-}
-
-GLADapiproc osmesa_proc(const char* name) {
-  return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name));
 }
 
 // A private RGBA8 + depth framebuffer for the crack check, so that the program's own frames
@@ -295,11 +194,7 @@ int run_render(const RenderArgs& a) {
     const double seconds = frame * kFrameSeconds;
     const Camera camera = camera_on_path(kind, meshes, seconds, a.width, a.height);
     const auto t_select = std::chrono::steady_clock::now();
-    Selection s = select_tiles(meshes, camera, a.tau);
-    if (a.mode == "full") {
-      for (TileChoice& c : s.tiles) c.level = 0;
-    }
-    if (a.no_geomorph || a.mode == "full") s = without_geomorph(std::move(s));
+    Selection s = select_for_mode(meshes, camera, a.tau, a.mode, !a.no_geomorph);
     const double select_ms = ms_since(t_select);
     const auto t_stitch = std::chrono::steady_clock::now();
     const std::vector<StitchVertex> stitches =
@@ -328,7 +223,7 @@ int run_render(const RenderArgs& a) {
       if ((!a.png.empty() && i + 1 == a.frames) || (!a.sheet.empty() && i % a.sheet_every == 0)) {
         window_pixels = frame_pixels();
       }
-      glXSwapBuffers(glx->display, glx->window);
+      glx->swap();
     }
     const double draw_ms = ms_since(t_draw);
     frame_ms.push_back(draw_ms + select_ms + stitch_ms);
