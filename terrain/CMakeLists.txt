@@ -63,6 +63,7 @@ find_package(glm REQUIRED CONFIG)
 add_library(terrain_render STATIC
   render/camera.cpp
   render/camera_path.cpp
+  render/flight.cpp
   render/mesh_set.cpp
   render/geomorph.cpp
   render/selection.cpp

@@ -20,6 +20,7 @@ add_executable(terrain_render_tests
   terrain_test_support.cpp
   render_gates_test.cpp
   render_command_test.cpp
+  flight_test.cpp
 )
 target_link_libraries(terrain_render_tests PRIVATE terrain_render terrain tonemap_files
                       PkgConfig::STB GTest::gtest_main)
