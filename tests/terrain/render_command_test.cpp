@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "terrain_test_support.hpp"
@@ -50,6 +51,13 @@ std::vector<std::string> column(const std::string& path, const std::string& name
     }
   }
   return out;
+}
+
+// One word for sh, whatever `s` holds.
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
 }
 
 long long crack_total(const std::string& path) {
@@ -126,6 +134,71 @@ TEST(HdrterrainRender, WindowDrawsWhatOsMesaDraws) {
   EXPECT_GT(b.at(80, 119, 1), 0.0f);
 }
 
+// Interactive flight in a window on an Xvfb server of its own, driven by xdotool: keys sent to
+// the window (XSendEvent), a mouse drag through XTEST. The printed keyframes show the camera
+// moved along its heading by whole steps of the fixed dt, turned by the drag's share of the field
+// of view, sped up; Esc ends it (else the frame cap would not be reached within the timeout).
+TEST(HdrterrainRender, InteractiveFlightByKeysAndMouse) {
+  if (std::system("command -v xvfb-run > /dev/null && command -v xdotool > /dev/null") != 0) {
+    GTEST_SKIP() << "no xvfb-run or xdotool";
+  }
+  const std::string dir = temp_dir("flight"), out = dir + "/out.txt";
+  // Each keyframe printed before the next input is sent, so that the inputs fall on frames of
+  // their own (the first frame, uploading the tiles, takes long). Every wait is bounded; exit
+  // status 3: Esc did not end the program.
+  const std::string send = "xdotool key --window $w ";
+  const std::string script =
+      "printed() { for i in $(seq 600); do [ $(grep -c \"$1\" " + out +
+      ") -ge $2 ] && return; sleep 0.1; done; }; " + std::string(HDRTERRAIN_PATH) + " render " +
+      data() +
+      " --window --path interactive --width 160 --height 120 --measure-every 0 --flight-dt 0.02 "
+      "--frames 1000000 > " +
+      out + " 2>&1 & pid=$!; printed '^interactive flight' 1; " +
+      "w=$(xdotool search --sync --name '^hdrterrain$' | head -n 1); " + send +
+      "p; printed '^keyframe' 1; "
+      "xdotool keydown --window $w w; sleep 0.5; xdotool keyup --window $w w; " +
+      send +
+      "p; printed '^keyframe' 2; "
+      "xdotool mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1; " +
+      send + "p; printed '^keyframe' 3; " + send + "plus; " + send + "p; printed '^keyframe' 4; " +
+      send +
+      "Escape; for i in $(seq 600); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done; "
+      "kill $pid 2>/dev/null && exit 3; wait $pid";
+  const std::string command = "timeout 300 xvfb-run -a -s '-screen 0 320x240x24' sh -c " +
+                              shell_quote(script) + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(out);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << text;
+  struct Key {
+    double u, v, agl, yaw, pitch, speed;
+  };
+  std::vector<Key> keys;
+  std::stringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    Key k;
+    if (std::sscanf(line.c_str(), "keyframe {%lf, %lf, %lf, %lf, %lf} speed %lf", &k.u, &k.v,
+                    &k.agl, &k.yaw, &k.pitch, &k.speed) == 6) {
+      keys.push_back(k);
+    }
+  }
+  ASSERT_EQ(keys.size(), 4u) << text;
+  // W: forward along the heading (v counts southwards), n steps of 0.02 s at 0.05 extents/s.
+  const double du = keys[1].u - keys[0].u, dv = -(keys[1].v - keys[0].v);
+  const double heading = std::atan2(dv, du) * 180 / M_PI;
+  EXPECT_NEAR(std::remainder(heading - keys[0].yaw, 360.0), 0, 0.5) << text;
+  const double steps = std::hypot(du, dv) / (0.02 * 0.05 * std::cos(keys[0].pitch * M_PI / 180));
+  EXPECT_GE(steps, 0.5) << text;
+  EXPECT_NEAR(steps, std::round(steps), 0.05) << text;
+  // The drag: 60 pixels right of a 120-pixel-high window turn right by half of 50°.
+  EXPECT_NEAR(std::remainder(keys[2].yaw - keys[1].yaw, 360.0), -25.0, 0.02) << text;
+  EXPECT_EQ(keys[2].pitch, keys[1].pitch);
+  EXPECT_EQ(keys[2].u, keys[1].u);
+  EXPECT_EQ(keys[1].speed, 0.05);
+  EXPECT_EQ(keys[3].speed, 0.1);
+  EXPECT_NE(text.find("nested interactive, tau 1 px"), std::string::npos) << text;
+}
+
 TEST(HdrterrainRender, BadInputAndUsage) {
   Result r = run("render /nonexistent/terrain.hdrt");
   EXPECT_EQ(r.code, 1);
@@ -134,4 +207,5 @@ TEST(HdrterrainRender, BadInputAndUsage) {
   EXPECT_EQ(run("render " + data() + " --path nowhere").code, 2);
   EXPECT_EQ(run("render " + data() + " --mode wireframe").code, 2);
   EXPECT_EQ(run("render").code, 2);
+  EXPECT_EQ(run("render " + data() + " --path interactive").code, 2);  // needs --window
 }

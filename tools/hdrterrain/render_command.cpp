@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
+#include "flight_window.hpp"
 #include "frame_selection.hpp"
 #include "gl_context.hpp"
 #include "render/camera_path.hpp"
@@ -35,11 +37,21 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_option("--tau", a.tau, "the screen-space error bound, pixels")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
-  c->add_option("--path", a.path, "camera path: flyover, grazing, zoom or yaw")
-      ->check(CLI::IsMember({"flyover", "grazing", "zoom", "yaw"}))
+  c->add_option("--path", a.path,
+                "camera path: flyover, grazing, zoom or yaw; interactive: keys and mouse fly "
+                "(with --window)")
+      ->check(CLI::IsMember({"flyover", "grazing", "zoom", "yaw", "interactive"}))
       ->capture_default_str();
-  c->add_option("--frames", a.frames, "frames, 1/60 s apart")
+  c->add_option("--frames", a.frames, "frames, 1/60 s apart (interactive: until Esc, or N)")
       ->check(CLI::Range(1, 1000000))
+      ->each([&a](const std::string&) { a.frames_given = true; })
+      ->capture_default_str();
+  c->add_option("--speed", a.speed, "interactive flight's speed, extents a second")
+      ->check(CLI::Range(1e-5, 10.0))
+      ->capture_default_str();
+  c->add_option("--flight-dt", a.flight_dt,
+                "interactive flight's seconds a frame (0: the wall clock's)")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   c->add_option("--start-frame", a.start_frame, "the path's first frame")
       ->check(CLI::NonNegativeNumber)
@@ -127,7 +139,12 @@ tonemap::Image8 picture(const std::vector<uint8_t>& rgba, int w, int h) {
 int run_render(const RenderArgs& a) {
   const terrain::Dataset dataset = terrain::Dataset::open(dataset_path(a.data));
   const MeshSet meshes(dataset, a.mode == "nested" ? Hierarchy::nested : Hierarchy::grid);
-  const PathKind kind = *path_named(a.path);
+  const bool interactive = a.path == "interactive";
+  if (interactive && !a.window) throw std::invalid_argument("--path interactive needs --window");
+  if (interactive && !a.sheet.empty() && !a.frames_given) {
+    throw std::invalid_argument("--sheet with --path interactive needs --frames");
+  }
+  const PathKind kind = interactive ? PathKind::flyover : *path_named(a.path);
 
   std::unique_ptr<OsMesaWindow> headless;
   std::unique_ptr<GlxWindow> glx;
@@ -151,6 +168,14 @@ int run_render(const RenderArgs& a) {
   auto shown = [&]() -> const std::vector<uint8_t>& {
     return headless ? headless->pixels : window_pixels;
   };
+  std::unique_ptr<FlightWindow> flight;
+  if (interactive) {  // from the flyover's camera at the start frame
+    const Camera start =
+        camera_on_path(kind, meshes, a.start_frame * kFrameSeconds, a.width, a.height);
+    flight = std::make_unique<FlightWindow>(glx->display, glx->window,
+                                            Flight(meshes, start, a.speed), a.flight_dt);
+    print_flight_controls();
+  }
   ResidentTileStore store(gl, meshes);
   Renderer renderer(gl, meshes, store);
   std::unique_ptr<CrackTarget> crack_target;
@@ -189,10 +214,15 @@ int run_render(const RenderArgs& a) {
   uint64_t cracks = 0, crack_frames = 0;
   std::vector<double> frame_ms;
   std::vector<uint8_t> crack_rgba;
-  for (int i = 0; i < a.frames; ++i) {
+  int frames = 0;
+  for (int i = 0; i < a.frames || (flight && !a.frames_given); ++i) {
     const int frame = a.start_frame + i;
     const double seconds = frame * kFrameSeconds;
-    const Camera camera = camera_on_path(kind, meshes, seconds, a.width, a.height);
+    const std::optional<Camera> next =
+        flight ? flight->next() : camera_on_path(kind, meshes, seconds, a.width, a.height);
+    if (!next) break;
+    const Camera& camera = *next;
+    ++frames;
     const auto t_select = std::chrono::steady_clock::now();
     Selection s = select_for_mode(meshes, camera, a.tau, a.mode, !a.no_geomorph);
     const double select_ms = ms_since(t_select);
@@ -220,7 +250,8 @@ int run_render(const RenderArgs& a) {
     const DrawCounts counts = renderer.draw(s, stitches, camera, lighting);
     gl.Finish();  // the frame is done: the buffer holds what a viewer sees
     if (glx) {    // the back buffer read before the swap (what the program drew)
-      if ((!a.png.empty() && i + 1 == a.frames) || (!a.sheet.empty() && i % a.sheet_every == 0)) {
+      if ((!a.png.empty() && (flight || i + 1 == a.frames)) ||
+          (!a.sheet.empty() && i % a.sheet_every == 0)) {
         window_pixels = frame_pixels();
       }
       glx->swap();
@@ -275,6 +306,10 @@ int run_render(const RenderArgs& a) {
           << draw_ms << '\n';
     }
   }
+  if (frames == 0) {  // the flight ended before its first frame
+    std::printf("no frames drawn\n");
+    return 0;
+  }
   if (!a.png.empty()) tonemap::write_png(a.png, picture(shown(), a.width, a.height));
   if (!a.sheet.empty()) tonemap::write_png(a.sheet, sheet);
   if (!a.crack_png.empty() && !crack_rgba.empty()) {
@@ -290,8 +325,8 @@ int run_render(const RenderArgs& a) {
   std::printf(
       "%s %s, tau %g px, %dx%d, %d frames: median %.1f ms a frame (%.1f fps), "
       "%.0f triangles a frame\n",
-      a.mode.c_str(), a.path.c_str(), a.tau, a.width, a.height, a.frames, median, 1000.0 / median,
-      triangles / a.frames);
+      a.mode.c_str(), a.path.c_str(), a.tau, a.width, a.height, frames, median, 1000.0 / median,
+      triangles / frames);
   if (a.measure_every > 0) {
     std::printf("largest screen-space error %.4f px, largest popping %.4f px\n", worst_sse,
                 std::max(0.0, worst_pop));

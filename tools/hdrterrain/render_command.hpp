@@ -13,6 +13,8 @@ struct RenderArgs {
   std::string path = "flyover", mode = "nested", csv, png, sheet, crack_png;
   int frames = 600, start_frame = 0, measure_every = 1, crack_every = 0, sheet_every = 60;
   bool no_geomorph = false, no_stitch = false, window = false;
+  bool frames_given = false;           // --frames on the command line (interactive: a cap)
+  double speed = 0.05, flight_dt = 0;  // --path interactive
   double sun_radiance = 5000, sky_radiance = 8000;
 };
 
