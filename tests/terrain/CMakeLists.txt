@@ -23,7 +23,7 @@ add_executable(terrain_render_tests
   flight_test.cpp
 )
 target_link_libraries(terrain_render_tests PRIVATE terrain_render terrain tonemap_files
-                      PkgConfig::STB GTest::gtest_main)
+                      PkgConfig::STB nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(terrain_render_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")

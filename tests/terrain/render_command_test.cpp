@@ -11,6 +11,8 @@
 #include <iterator>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "terrain_test_support.hpp"
 #include "tonemap/io.hpp"
 
@@ -197,6 +199,43 @@ TEST(HdrterrainRender, InteractiveFlightByKeysAndMouse) {
   EXPECT_EQ(keys[1].speed, 0.05);
   EXPECT_EQ(keys[3].speed, 0.1);
   EXPECT_NE(text.find("nested interactive, tau 1 px"), std::string::npos) << text;
+}
+
+// hdrterrain render-bench: a row a size and mode, the GL strings, every frame in the JSON; the
+// brute force draws more than the uniform grids it shares its meshes and culling with. No time
+// is checked.
+TEST(HdrterrainRender, BenchPrintsTheSpeedTable) {
+  const std::string dir = temp_dir("bench");
+  const Result r =
+      run("render-bench " + data() + " --frames 2 --sizes 128x96,64x48 --json " + dir + "/b.json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* size : {"128 × 96", "64 × 48"}) {
+    for (const char* mode : {"nested", "grid", "full"}) {
+      EXPECT_NE(r.output.find("| " + std::string(size) + " | " + mode + " | 8 |"),
+                std::string::npos)
+          << size << " " << mode << "\n"
+          << r.output;
+    }
+  }
+  EXPECT_NE(r.output.find("GL_RENDERER "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("LP_NUM_THREADS "), std::string::npos) << r.output;
+  std::ifstream in(dir + "/b.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* path : {"flyover", "grazing", "zoom", "yaw"}) {
+    const nlohmann::json& full = j["128x96"]["full"][path];
+    const nlohmann::json& grid = j["128x96"]["grid"][path];
+    ASSERT_EQ(full.size(), 2u) << path;
+    double full_triangles = 0, grid_triangles = 0;
+    for (size_t i = 0; i < 2; ++i) {
+      full_triangles += full[i]["triangles"].get<double>();
+      grid_triangles += grid[i]["triangles"].get<double>();
+      EXPECT_GT(full[i]["ms"].get<double>(), 0);
+    }
+    EXPECT_GT(full_triangles, grid_triangles) << path;
+  }
+  EXPECT_EQ(run("render-bench " + data() + " --frames 0").code, 2);
+  EXPECT_EQ(run("render-bench " + data() + " --sizes 10x10").code, 2);
+  EXPECT_EQ(run("render-bench /nonexistent").code, 1);
 }
 
 TEST(HdrterrainRender, BadInputAndUsage) {

@@ -1,5 +1,5 @@
 // hdrterrain: the terrain pre-processor's and renderer's command (build, merge, info, bench,
-// render).
+// render, render-bench).
 #include <malloc.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "command_line.hpp"
+#include "render_bench.hpp"
 #include "render_command.hpp"
 #include "terrain/build.hpp"
 #include "terrain/dem.hpp"
@@ -161,6 +162,8 @@ int main(int argc, char** argv) {
 
   hdrterrain::RenderArgs render_args;
   CLI::App* render = hdrterrain::add_render_command(app, render_args);
+  hdrterrain::RenderBenchArgs render_bench_args;
+  CLI::App* render_bench = hdrterrain::add_render_bench_command(app, render_bench_args);
 
   if (const auto exit_code = hdrtm::parse_command_line(app, argc, argv, "hdrterrain"))
     return *exit_code;
@@ -232,6 +235,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (render->parsed()) return hdrterrain::run_render(render_args);
+    if (render_bench->parsed()) return hdrterrain::run_render_bench(render_bench_args);
     if (bench->parsed()) {
       // The DEM is generated into memory first, so the figure is the mesh hierarchy's alone.
       const auto t0 = std::chrono::steady_clock::now();
