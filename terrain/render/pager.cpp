@@ -185,7 +185,7 @@ bool Pager::grow(uint32_t tile, uint32_t level, uint64_t frame, uint64_t protect
       st.partial = 0;
       chunk = cache_.chunk_of(tile);
     }
-    const uint64_t left = options_.upload_cap - plan.stats.upload_bytes;
+    const uint64_t left = frame_cap_ - plan.stats.upload_bytes;
     if (left == 0) return false;
     const LevelPiece& piece = *st.pending;
     const uint64_t vdst = chunk->offset + uint64_t{shape.first_new_vertex(l)} * shape.stride;
@@ -213,8 +213,9 @@ bool Pager::grow(uint32_t tile, uint32_t level, uint64_t frame, uint64_t protect
 }
 
 FramePlan Pager::frame(uint64_t frame, std::span<const TileRequest> wanted,
-                       const CameraSample& camera) {
+                       const CameraSample& camera, uint64_t cap) {
   FramePlan plan;
+  frame_cap_ = std::min(cap, options_.upload_cap);
   std::vector<TileRequest> prefetched;
   std::unordered_map<uint32_t, bool> failed;
   {
@@ -263,6 +264,7 @@ FramePlan Pager::frame(uint64_t frame, std::span<const TileRequest> wanted,
       const Chunk* chunk = cache_.chunk_of(r.tile);
       const uint32_t l = std::max(st.resident, std::min(r.level, levels_ - 1));
       d.level = static_cast<int32_t>(l);
+      d.resident = static_cast<int32_t>(st.resident);
       d.chunk_offset = chunk->offset;
       d.stride = st.shape->stride;
       d.index_offset = chunk->offset + chunk->bytes - st.shape->index_bytes_before_end(l);

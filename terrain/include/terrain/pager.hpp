@@ -54,6 +54,7 @@ struct TileDraw {
   uint32_t tile = 0;
   uint32_t wanted_level = 0;  // what selection asked for
   int32_t level = -1;         // what is resident and is to be drawn; -1: nothing yet
+  int32_t resident = -1;      // the finest level resident (finer than `level` when not wanted)
   uint64_t chunk_offset = 0;  // bytes into the pool buffer
   uint32_t stride = 0;
   uint64_t index_offset = 0;  // bytes into the pool buffer, of `level`'s indices
@@ -170,8 +171,10 @@ class Pager {
   Pager& operator=(const Pager&) = delete;
 
   // The frame thread, once a frame: `wanted` in priority order (front to back). Never waits
-  // on the paging thread (a mutex held only for queue and hand-over bookkeeping).
-  FramePlan frame(uint64_t frame, std::span<const TileRequest> wanted, const CameraSample& camera);
+  // on the paging thread (a mutex held only for queue and hand-over bookkeeping). `cap` lowers
+  // this frame's upload cap (a caller that spends part of it on other uploads, as textures).
+  FramePlan frame(uint64_t frame, std::span<const TileRequest> wanted, const CameraSample& camera,
+                  uint64_t cap = UINT64_MAX);
 
   // Waits until the paging thread has done all it can for the last frame (its reads and its
   // prefetch). For tests and benchmarks that need runs that do not depend on thread timing;
@@ -215,6 +218,7 @@ class Pager {
   TileCache cache_;
   std::unordered_map<uint32_t, TileState> tiles_;  // frame thread only
   std::vector<uint32_t> evicted_;                  // this frame's, for the thread
+  uint64_t frame_cap_ = 0;                         // this frame's upload cap
 
   // Shared with the paging thread, under mutex_.
   std::mutex mutex_;
