@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -37,11 +38,7 @@ Renderer::Renderer(const GladGLContext& gl, const MeshSet& meshes, TileStore& st
   // Tiles: the store's buffers, the tile and owner as constant attributes set per draw.
   gl.GenVertexArrays(1, &tile_vao_);
   gl.BindVertexArray(tile_vao_);
-  gl.BindBuffer(GL_ARRAY_BUFFER, store.vertex_buffer());
-  gl.EnableVertexAttribArray(0);
-  gl.VertexAttribIPointer(0, 2, GL_UNSIGNED_SHORT, sizeof(PackedVertex), nullptr);
-  gl.BindBuffer(GL_ARRAY_BUFFER, store.morph_buffer());
-  morph_attributes(gl, GLsizei(store.morph_stride()), 0);
+  point_tile_attributes(0, 0);
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, store.index_buffer());
 
   gl.GenBuffers(1, &stitch_buffer_);
@@ -84,6 +81,19 @@ Renderer::~Renderer() {
   gl_.DeleteBuffers(1, &stitch_buffer_);
   gl_.DeleteBuffers(1, &table_buffer_);
   gl_.DeleteTextures(1, &table_texture_);
+}
+
+// The tile vertex array's attributes at a tile's bytes (a paged store's chunks), where the last
+// tile's were not (the resident store's tiles share offset 0 and differ in base vertex).
+void Renderer::point_tile_attributes(size_t vertex_offset, size_t morph_offset) {
+  gl_.BindBuffer(GL_ARRAY_BUFFER, store_.vertex_buffer());
+  gl_.EnableVertexAttribArray(0);
+  gl_.VertexAttribIPointer(0, 2, GL_UNSIGNED_SHORT, GLsizei(store_.vertex_stride()),
+                           reinterpret_cast<const void*>(vertex_offset));
+  gl_.BindBuffer(GL_ARRAY_BUFFER, store_.morph_buffer());
+  morph_attributes(gl_, GLsizei(store_.morph_stride()), morph_offset);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
+  pointed_at_ = {vertex_offset, morph_offset};
 }
 
 void Renderer::upload_tile_table(const Selection& s, const Camera& camera) {
@@ -157,6 +167,8 @@ DrawCounts Renderer::draw(const Selection& s, const std::vector<StitchVertex>& s
       ++counts.missing_levels;
     }
     const TileLocation& loc = store_.location(c.tile);
+    if (pointed_at_ != std::pair(loc.vertex_offset, loc.morph_offset))
+      point_tile_attributes(loc.vertex_offset, loc.morph_offset);
     const MeshLevel& l = meshes_.tile(c.tile).levels[level];
     gl_.VertexAttribI1ui(5, c.tile);
     gl_.VertexAttribI1ui(6, c.tile);

@@ -7,6 +7,7 @@
 #include <glad/gl.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "render/camera.hpp"
@@ -45,6 +46,7 @@ class Renderer {
 
  private:
   void upload_tile_table(const Selection& s, const Camera& camera);
+  void point_tile_attributes(size_t vertex_offset, size_t morph_offset);
   const GladGLContext& gl_;
   const MeshSet& meshes_;
   TileStore& store_;
@@ -52,6 +54,7 @@ class Renderer {
          table_texture_ = 0;
   GLint tile_at_ = -1;
   std::vector<float> table_;
+  std::pair<size_t, size_t> pointed_at_{0, 0};  // the tile attributes' vertex and morph offsets
 };
 
 // Pixels of `key` (RGBA8 rows) in a picture drawn over a background of a colour the terrain

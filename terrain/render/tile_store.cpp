@@ -22,6 +22,53 @@ bool has_extension(const GladGLContext& gl, const char* name) {
   return false;
 }
 
+GLenum require_dxt1(const GladGLContext& gl) {
+  if (!has_extension(gl, "GL_EXT_texture_compression_s3tc")) {
+    throw std::runtime_error("the OpenGL driver lacks GL_EXT_texture_compression_s3tc (DXT1)");
+  }
+  return kDxt1;
+}
+
+float set_tile_texture_filtering(const GladGLContext& gl, const MeshSet& m) {
+  // The pre-processor's tiles agree across their sides down to 8² (its margin); the 4², 2²
+  // and 1² levels clamp at the tile's edge and would show the tiles' seams where a grazing view
+  // minifies the texture that far.
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL,
+                   GLint(std::min(m.texture_levels() - 1, 5u)));
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  float anisotropy = 1;
+  if (has_extension(gl, "GL_EXT_texture_filter_anisotropic") ||
+      has_extension(gl, "GL_ARB_texture_filter_anisotropic")) {
+    gl.GetFloatv(kMaxAnisotropyMax, &anisotropy);
+    anisotropy = std::min(anisotropy, 8.0f);
+    gl.TexParameterf(GL_TEXTURE_2D_ARRAY, kMaxAnisotropy, anisotropy);
+  }
+  return anisotropy;
+}
+
+uint32_t clamp_to_resident(Selection& s, const TileStore& store) {
+  uint32_t missing = 0;
+  std::vector<TileChoice> kept;
+  kept.reserve(s.tiles.size());
+  for (TileChoice c : s.tiles) {
+    const int resident = store.finest_resident(c.tile);
+    if (resident < 0 || uint32_t(resident) > c.level) ++missing;
+    if (resident < 0) continue;
+    if (uint32_t(resident) > c.level) {
+      c.level = uint32_t(resident);
+      for (float& k : c.corner) k = std::max(k, float(resident));
+    }
+    kept.push_back(c);
+  }
+  s.tiles = std::move(kept);
+  std::fill(s.choice_of.begin(), s.choice_of.end(), -1);
+  for (size_t i = 0; i < s.tiles.size(); ++i) s.choice_of[s.tiles[i].tile] = int32_t(i);
+  return missing;
+}
+
 ResidentTileStore::ResidentTileStore(const GladGLContext& gl, const MeshSet& m) : gl_(gl) {
   morph_stride_ = m.levels() > 1 ? m.levels() - 1 : 1;
   size_t vertex_count = 0, index_count = 0;
@@ -69,11 +116,10 @@ ResidentTileStore::ResidentTileStore(const GladGLContext& gl, const MeshSet& m) 
   counters_.resident_vertices = vertices.size();
   counters_.upload_bytes =
       vertices.size() * sizeof(PackedVertex) + morph.size() + indices.size() * sizeof(uint32_t);
+  initial_upload_ = counters_.upload_bytes;
 
   if (m.texture_size() == 0 || m.tile_count() == 0) return;
-  if (!has_extension(gl, "GL_EXT_texture_compression_s3tc")) {
-    throw std::runtime_error("the OpenGL driver lacks GL_EXT_texture_compression_s3tc (DXT1)");
-  }
+  const GLenum dxt1 = require_dxt1(gl);
   const GLsizei layers = GLsizei(m.tile_count());
   gl.GenTextures(1, &texture_);
   gl.BindTexture(GL_TEXTURE_2D_ARRAY, texture_);
@@ -86,25 +132,12 @@ ResidentTileStore::ResidentTileStore(const GladGLContext& gl, const MeshSet& m) 
       std::memcpy(all.data() + t * bytes,
                   tile.texture.data() + dxt1_chain_bytes(m.texture_size(), level), bytes);
     }
-    gl.CompressedTexImage3D(GL_TEXTURE_2D_ARRAY, GLint(level), kDxt1, GLsizei(size), GLsizei(size),
+    gl.CompressedTexImage3D(GL_TEXTURE_2D_ARRAY, GLint(level), dxt1, GLsizei(size), GLsizei(size),
                             layers, 0, GLsizei(all.size()), all.data());
     counters_.upload_bytes += all.size();
   }
-  // The pre-processor's tiles agree across their sides down to 8² (its margin); the 4², 2²
-  // and 1² levels clamp at the tile's edge and would show the tiles' seams where a grazing view
-  // minifies the texture that far.
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL,
-                   GLint(std::min(m.texture_levels() - 1, 5u)));
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  if (has_extension(gl, "GL_EXT_texture_filter_anisotropic") ||
-      has_extension(gl, "GL_ARB_texture_filter_anisotropic")) {
-    gl.GetFloatv(kMaxAnisotropyMax, &anisotropy_);
-    anisotropy_ = std::min(anisotropy_, 8.0f);
-    gl.TexParameterf(GL_TEXTURE_2D_ARRAY, kMaxAnisotropy, anisotropy_);
-  }
+  anisotropy_ = set_tile_texture_filtering(gl, m);
+  initial_upload_ = counters_.upload_bytes;
   gl.BindTexture(GL_TEXTURE_2D_ARRAY, 0);
   if (GLenum e = gl.GetError(); e != GL_NO_ERROR) {
     throw std::runtime_error("uploading the tiles failed (GL error " + std::to_string(e) + ")");
