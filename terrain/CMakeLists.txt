@@ -69,7 +69,8 @@ add_library(terrain_render STATIC
   render/stitching.cpp
   render/surface_error.cpp
   render/tile_store.cpp
+  render/paged_tile_store.cpp
   render/renderer.cpp
 )
 target_include_directories(terrain_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(terrain_render PUBLIC terrain terrain_shaders glad_mx glm::glm)
+target_link_libraries(terrain_render PUBLIC terrain terrain_paging terrain_shaders glad_mx glm::glm)
