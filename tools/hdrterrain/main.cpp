@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <thread>
 
 #include "command_line.hpp"
@@ -231,7 +232,13 @@ int main(int argc, char** argv) {
         std::printf("%5u %4d %10llu %9llu %10.3f\n", l, (1 << l) - 1, tris[l], verts[l], err[l]);
       return 0;
     }
-    if (render->parsed()) return hdrterrain::run_render(render_args);
+    if (render->parsed()) {
+      try {
+        return hdrterrain::run_render(render_args);
+      } catch (const std::invalid_argument& e) {  // run_render's bad command lines
+        throw UsageError(e.what());
+      }
+    }
     if (bench->parsed()) {
       // The DEM is generated into memory first, so the figure is the mesh hierarchy's alone.
       const auto t0 = std::chrono::steady_clock::now();

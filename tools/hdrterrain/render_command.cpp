@@ -7,6 +7,8 @@
 #include <GL/glx.h>
 // clang-format on
 #include <X11/Xlib.h>
+// X.h's query class of XQueryBestSize, unused here, would rename the pager's struct TileShape.
+#undef TileShape
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +22,7 @@
 
 #include "render/camera_path.hpp"
 #include "render/mesh_set.hpp"
+#include "render/paged_tile_store.hpp"
 #include "render/renderer.hpp"
 #include "render/selection.hpp"
 #include "render/stitching.hpp"
@@ -76,6 +79,19 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_option("--sky-radiance", a.sky_radiance, "the background's radiance")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  c->add_option("--store", a.store,
+                "resident (every tile uploaded at the start) or paged (the memory manager); "
+                "default: paged when --pool, --upload-cap or --texture-layers is given")
+      ->check(CLI::IsMember({"resident", "paged"}));
+  c->add_option("--pool", a.pool_mb, "paged: the vertex and index pool, MB (default 64)")
+      ->check(CLI::Range(0.03125, 65536.0));
+  c->add_option("--upload-cap", a.upload_cap_kb,
+                "paged: bytes uploaded a frame, vertices, indices and textures, KB (default 1024)")
+      ->check(CLI::Range(1.0, 4194304.0));
+  c->add_option("--texture-layers", a.texture_layers,
+                "paged: tile textures cached on the GPU (default 256)")
+      ->check(CLI::Range(1, 65536));
+  c->add_flag("--no-prefetch", a.no_prefetch, "paged: no prefetch along the camera's path");
   return c;
 }
 
@@ -223,12 +239,49 @@ tonemap::Image8 picture(const std::vector<uint8_t>& rgba, int w, int h) {
   return out;
 }
 
+// The paged store's run in one line: what docs/terrain_runtime.md's table lists.
+struct StoreTotals {
+  uint64_t upload = 0, largest_upload = 0, evictions = 0, texture_evictions = 0, high_water = 0;
+  uint64_t missing_frames = 0, hits = 0, misses = 0;
+  long long last_missing = -1;
+  void add(int frame, const StoreCounters& c, uint32_t missing) {
+    upload += c.upload_bytes;
+    largest_upload = std::max(largest_upload, c.upload_bytes);
+    evictions += c.evictions;
+    texture_evictions += c.texture_evictions;
+    high_water = std::max(high_water, c.high_water);
+    hits += c.prefetch_hits;
+    misses += c.prefetch_misses;
+    if (missing > 0) ++missing_frames, last_missing = frame;
+  }
+  void print(double pool_mb, double cap_kb) const {
+    std::printf(
+        "paged store, pool %g MB, upload cap %g KB: %llu frames with missing levels (the last "
+        "%lld), %llu + %llu texture evictions, %.2f MB uploaded (at most %llu bytes a frame), "
+        "pool high water %llu bytes, prefetch hits %llu, misses %llu\n",
+        pool_mb > 0 ? pool_mb : 64.0, cap_kb > 0 ? cap_kb : 1024.0,
+        (unsigned long long)missing_frames, last_missing, (unsigned long long)evictions,
+        (unsigned long long)texture_evictions, double(upload) / (1 << 20),
+        (unsigned long long)largest_upload, (unsigned long long)high_water,
+        (unsigned long long)hits, (unsigned long long)misses);
+  }
+};
+
 }  // namespace
 
 int run_render(const RenderArgs& a) {
   const terrain::Dataset dataset = terrain::Dataset::open(dataset_path(a.data));
   const MeshSet meshes(dataset, a.mode == "nested" ? Hierarchy::nested : Hierarchy::grid);
   const PathKind kind = *path_named(a.path);
+  const bool paging_options = a.pool_mb > 0 || a.upload_cap_kb > 0 || a.texture_layers > 0;
+  const bool paged = a.store.empty() ? paging_options : a.store == "paged";
+  if (!paged && paging_options) {
+    throw std::invalid_argument("--pool, --upload-cap and --texture-layers need --store paged");
+  }
+  if (paged && a.mode != "nested") {
+    throw std::invalid_argument("--store paged pages the data set's own (nested) meshes; --mode " +
+                                a.mode + " builds its meshes in memory");
+  }
 
   std::unique_ptr<OsMesaWindow> headless;
   std::unique_ptr<GlxWindow> glx;
@@ -252,7 +305,19 @@ int run_render(const RenderArgs& a) {
   auto shown = [&]() -> const std::vector<uint8_t>& {
     return headless ? headless->pixels : window_pixels;
   };
-  ResidentTileStore store(gl, meshes);
+  std::unique_ptr<TileStore> store_owner;
+  if (paged) {
+    PagedStoreOptions o;
+    if (a.pool_mb > 0) o.pool_bytes = uint64_t(a.pool_mb * (1 << 20));
+    if (a.upload_cap_kb > 0) o.upload_cap = uint64_t(a.upload_cap_kb * 1024);
+    if (a.texture_layers > 0) o.texture_layers = uint32_t(a.texture_layers);
+    o.tau = a.tau;
+    o.prefetch = !a.no_prefetch;
+    store_owner = std::make_unique<PagedTileStore>(gl, dataset, meshes, o);
+  } else {
+    store_owner = std::make_unique<ResidentTileStore>(gl, meshes);
+  }
+  TileStore& store = *store_owner;
   Renderer renderer(gl, meshes, store);
   std::unique_ptr<CrackTarget> crack_target;
   if (a.crack_every > 0) crack_target = std::make_unique<CrackTarget>(gl, a.width, a.height);
@@ -264,7 +329,8 @@ int run_render(const RenderArgs& a) {
     csv << "frame,time_s,tiles";
     for (uint32_t l = 0; l < meshes.levels(); ++l) csv << ",tiles_L" << l;
     csv << ",triangles,stitch_triangles,resident_vertices,upload_bytes,pool_used_bytes,"
-           "pool_free_bytes,largest_free_bytes,evictions,prefetch_hits,prefetch_misses,"
+           "pool_free_bytes,largest_free_bytes,pool_high_water_bytes,evictions,"
+           "texture_evictions,prefetch_hits,prefetch_misses,"
            "missing_levels,sse_max_px,sse_p99_px,sse_mean_px,sse_bound_px,pop_px,crack_pixels,"
            "cpu_select_ms,cpu_stitch_ms,cpu_paging_ms,cpu_measure_ms,draw_ms\n";
   }
@@ -290,6 +356,7 @@ int run_render(const RenderArgs& a) {
   uint64_t cracks = 0, crack_frames = 0;
   std::vector<double> frame_ms;
   std::vector<uint8_t> crack_rgba;
+  StoreTotals paging;
   for (int i = 0; i < a.frames; ++i) {
     const int frame = a.start_frame + i;
     const double seconds = frame * kFrameSeconds;
@@ -301,13 +368,15 @@ int run_render(const RenderArgs& a) {
     }
     if (a.no_geomorph || a.mode == "full") s = without_geomorph(std::move(s));
     const double select_ms = ms_since(t_select);
+    const auto t_paging = std::chrono::steady_clock::now();
+    store.begin_frame(s, camera, seconds);
+    const uint32_t missing_levels = clamp_to_resident(s, store);  // what is drawn, from here on
+    const double paging_ms = ms_since(t_paging);
+    paging.add(frame, store.counters(), missing_levels);
     const auto t_stitch = std::chrono::steady_clock::now();
     const std::vector<StitchVertex> stitches =
         a.no_stitch ? std::vector<StitchVertex>{} : stitch(meshes, s);
     const double stitch_ms = ms_since(t_stitch);
-    const auto t_paging = std::chrono::steady_clock::now();
-    store.begin_frame(s);
-    const double paging_ms = ms_since(t_paging);
 
     long long crack = -1;
     if (crack_target && frame % a.crack_every == 0) {
@@ -363,10 +432,10 @@ int run_render(const RenderArgs& a) {
       csv << frame << ',' << seconds << ',' << s.tiles.size();
       for (uint32_t n : counts.tiles_per_level) csv << ',' << n;
       csv << ',' << counts.triangles << ',' << counts.stitch_triangles << ','
-          << st.resident_vertices << ',' << (frame == a.start_frame ? st.upload_bytes : 0) << ','
-          << st.pool_used << ',' << st.pool_free << ',' << st.largest_free << ',' << st.evictions
-          << ',' << st.prefetch_hits << ',' << st.prefetch_misses << ',' << counts.missing_levels
-          << ',';
+          << st.resident_vertices << ',' << st.upload_bytes << ',' << st.pool_used << ','
+          << st.pool_free << ',' << st.largest_free << ',' << st.high_water << ',' << st.evictions
+          << ',' << st.texture_evictions << ',' << st.prefetch_hits << ',' << st.prefetch_misses
+          << ',' << missing_levels << ',';
       if (measure) {
         csv << sse.max_px << ',' << sse.p99_px << ',' << sse.mean_px << ',' << s.predicted_px;
       } else {
@@ -401,6 +470,7 @@ int run_render(const RenderArgs& a) {
     std::printf("largest screen-space error %.4f px, largest popping %.4f px\n", worst_sse,
                 std::max(0.0, worst_pop));
   }
+  if (paged) paging.print(a.pool_mb, a.upload_cap_kb);
   if (crack_frames > 0) {
     std::printf("crack pixels %llu over %llu checked frames\n", (unsigned long long)cracks,
                 (unsigned long long)crack_frames);

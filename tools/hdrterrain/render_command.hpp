@@ -14,6 +14,12 @@ struct RenderArgs {
   int frames = 600, start_frame = 0, measure_every = 1, crack_every = 0, sheet_every = 60;
   bool no_geomorph = false, no_stitch = false, window = false;
   double sun_radiance = 5000, sky_radiance = 8000;
+  // Where the tiles live: "resident" (all uploaded at the start) or "paged" (the memory
+  // manager); empty: paged when a paging option is given, resident otherwise.
+  std::string store;
+  double pool_mb = 0, upload_cap_kb = 0;  // 0: not given (64 MB, 1024 KB when paged)
+  int texture_layers = 0;                 // 0: not given (256)
+  bool no_prefetch = false;
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderArgs& args);
