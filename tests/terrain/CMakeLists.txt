@@ -41,6 +41,12 @@ add_executable(terrain_paging_tests
 target_link_libraries(terrain_paging_tests PRIVATE terrain_paging glad_mx OpenGL::EGL GTest::gtest_main)
 gtest_discover_tests(terrain_paging_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The renderer on the memory manager (G7 in the renderer): PagedTileStore on EGL (llvmpipe).
+add_executable(terrain_paged_store_tests paged_store_test.cpp egl_test_context.cpp)
+target_link_libraries(terrain_paged_store_tests PRIVATE terrain_render OpenGL::EGL GTest::gtest_main)
+gtest_discover_tests(terrain_paged_store_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600)
+
 # The renderer's sky and sun: the reference against Preetham's formulas, the GLSL against it.
 add_executable(terrain_sky_tests sky_test.cpp sky_gl_test.cpp egl_test_context.cpp)
 target_link_libraries(terrain_sky_tests PRIVATE terrain_sky glad_mx OpenGL::EGL GTest::gtest_main)

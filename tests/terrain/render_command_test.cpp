@@ -135,3 +135,42 @@ TEST(HdrterrainRender, BadInputAndUsage) {
   EXPECT_EQ(run("render " + data() + " --mode wireframe").code, 2);
   EXPECT_EQ(run("render").code, 2);
 }
+
+// --store paged as a user runs it: the CSV's paging columns a frame each, within the cap and
+// the pool; the first frame has nothing read yet (the frame does not wait), so it counts its
+// tiles missing; the resident store uploads once. Options that cannot go together exit 2.
+TEST(HdrterrainRender, PagedStoreColumnsAndUsage) {
+  const std::string dir = temp_dir("paged");
+  const std::string common = " --path yaw --frames 30 --width 160 --height 120 --measure-every 0";
+  Result r =
+      run("render " + data() + common + " --pool 16 --upload-cap 256 --csv " + dir + "/p.csv");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("paged store, pool 16 MB, upload cap 256 KB"), std::string::npos)
+      << r.output;
+  const std::vector<std::string> upload = column(dir + "/p.csv", "upload_bytes");
+  const std::vector<std::string> high = column(dir + "/p.csv", "pool_high_water_bytes");
+  const std::vector<std::string> missing = column(dir + "/p.csv", "missing_levels");
+  ASSERT_EQ(upload.size(), 30u);
+  ASSERT_EQ(high.size(), 30u);
+  for (size_t i = 0; i < upload.size(); ++i) {
+    EXPECT_LE(std::stoll(upload[i]), 256 * 1024) << "frame " << i;
+    EXPECT_LE(std::stoll(high[i]), 16ll << 20) << "frame " << i;
+  }
+  EXPECT_GT(std::stoll(missing[0]), 0);
+  EXPECT_EQ(column(dir + "/p.csv", "tiles")[0], "0");
+
+  r = run("render " + data() + common + " --csv " + dir + "/r.csv");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::vector<std::string> resident = column(dir + "/r.csv", "upload_bytes");
+  EXPECT_GT(std::stoll(resident[0]), 0);
+  EXPECT_EQ(std::stoll(resident[1]), 0);
+  EXPECT_EQ(column(dir + "/r.csv", "missing_levels")[0], "0");
+  EXPECT_EQ(column(dir + "/r.csv", "pool_used_bytes")[0], "0");
+
+  EXPECT_EQ(run("render " + data() + " --store resident --pool 4").code, 2);
+  EXPECT_EQ(run("render " + data() + " --store paged --mode grid").code, 2);
+  r = run("render " + data() + " --upload-cap 16");  // below two 43,704-byte textures
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("two tile textures"), std::string::npos) << r.output;
+  EXPECT_EQ(run("render " + data() + " --store somewhere").code, 2);
+}
