@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -168,16 +169,16 @@ void PagedTileStore::begin_frame(const Selection& wanted, const Camera& camera, 
     drawable_set_.push_back(d.tile);
   }
 
-  stats_ = plan.stats;
-  counters_.resident_vertices = stats_.resident_vertices;
-  counters_.upload_bytes = stats_.upload_bytes + texture_bytes;
-  counters_.pool_used = stats_.pool_used;
-  counters_.pool_free = stats_.pool_free;
-  counters_.largest_free = stats_.largest_free_chunk;
-  counters_.high_water = stats_.high_water;
-  counters_.evictions = stats_.evictions;
-  counters_.prefetch_hits = stats_.prefetch_hits;
-  counters_.prefetch_misses = stats_.prefetch_misses;
+  const PagerFrameStats& st = plan.stats;
+  counters_.resident_vertices = st.resident_vertices;
+  counters_.upload_bytes = st.upload_bytes + texture_bytes;
+  counters_.pool_used = st.pool_used;
+  counters_.pool_free = st.pool_free;
+  counters_.largest_free = st.largest_free_chunk;
+  counters_.high_water = st.high_water;
+  counters_.evictions = st.evictions;
+  counters_.prefetch_hits = st.prefetch_hits;
+  counters_.prefetch_misses = st.prefetch_misses;
 }
 
 }  // namespace terrain::render

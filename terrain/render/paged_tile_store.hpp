@@ -11,7 +11,6 @@
 #include <glad/gl.h>
 
 #include <cstdint>
-#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -41,6 +40,8 @@ class PagedTileStore final : public TileStore {
   PagedTileStore& operator=(const PagedTileStore&) = delete;
 
   void begin_frame(const Selection& wanted, const Camera& camera, double seconds) override;
+  // Answered for this frame's wanted tiles (−1 for others); a tile without its texture layer
+  // yet is not drawable.
   int finest_resident(uint32_t t) const override { return drawable_[t]; }
   const TileLocation& location(uint32_t t) const override { return locations_[t]; }
   GLuint vertex_buffer() const override { return pool_.buffer(); }
@@ -49,8 +50,6 @@ class PagedTileStore final : public TileStore {
   GLuint texture_array() const override { return texture_; }
   StoreCounters counters() const override { return counters_; }
 
-  const PagedStoreOptions& options() const { return options_; }
-  const PagerFrameStats& pager_stats() const { return stats_; }  // the last frame's
   // Waits until the paging thread has read all the last frame asked for and prefetched: for
   // tests that need runs independent of thread timing. A renderer never calls it.
   void wait_idle() { pager_.wait_idle(); }
@@ -72,7 +71,6 @@ class PagedTileStore final : public TileStore {
   std::vector<uint32_t> drawable_set_;  // the tiles drawable_ was set for
   std::vector<TileLocation> locations_;
   StoreCounters counters_;
-  PagerFrameStats stats_;
   // The texture cache: a layer per cached tile, the frame each layer was last used in.
   GLuint texture_ = 0;
   GLenum dxt1_ = 0;
