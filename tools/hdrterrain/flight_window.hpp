@@ -3,6 +3,8 @@
 #pragma once
 
 #include <X11/Xlib.h>
+// X.h names a query class of XQueryBestSize TileShape, which would rename the pager's struct.
+#undef TileShape
 
 #include <chrono>
 #include <optional>

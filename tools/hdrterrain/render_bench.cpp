@@ -115,7 +115,7 @@ int run_render_bench(const RenderBenchArgs& a) {
     const auto t0 = std::chrono::steady_clock::now();
     const Selection s = select_for_mode(m, camera, a.tau, mode, true);
     const std::vector<StitchVertex> stitches = stitch(m, s);
-    store.begin_frame(s);
+    store.begin_frame(s, camera, frame * kFrameSeconds);  // resident: nothing to do
     const auto t_draw = std::chrono::steady_clock::now();
     const DrawCounts counts = renderer.draw(s, stitches, camera, lighting);
     gl.Finish();

@@ -16,6 +16,12 @@ struct RenderArgs {
   bool frames_given = false;           // --frames on the command line (interactive: a cap)
   double speed = 0.05, flight_dt = 0;  // --path interactive
   double sun_radiance = 5000, sky_radiance = 8000;
+  // Where the tiles live: "resident" (all uploaded at the start) or "paged" (the memory
+  // manager); empty: paged when a paging option is given, resident otherwise.
+  std::string store;
+  double pool_mb = 0, upload_cap_kb = 0;  // 0: not given (64 MB, 1024 KB when paged)
+  int texture_layers = 0;                 // 0: not given (256)
+  bool no_prefetch = false;
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderArgs& args);
