@@ -145,7 +145,7 @@ MeshSet::MeshSet(const Dataset& dataset, Hierarchy hierarchy) : hierarchy_(hiera
   levels_ = hierarchy == Hierarchy::grid ? std::min<uint32_t>(h.levels, 9) : h.levels;
   tiles_.resize(h.tile_count);
   full_.resize(h.tile_count);
-  std::vector<double> error(levels_, 0.0);
+  std::vector<double> all(levels_, 0.0);
   for (uint32_t i = 0; i < h.tile_count; ++i) {
     const TileView view = dataset.tile(i);
     TileMesh& t = tiles_[i];
@@ -167,6 +167,7 @@ MeshSet::MeshSet(const Dataset& dataset, Hierarchy hierarchy) : hierarchy_(hiera
     }
     full_resolution_of(t, full_[i]);
     const auto [lo, hi] = std::minmax_element(full_[i].begin(), full_[i].end());
+    std::vector<double> error(levels_, 0.0);
     if (hierarchy == Hierarchy::grid) {
       make_grid(t, full_[i], levels_);
       std::vector<double> hv(t.vertices.size()), raster;
@@ -178,7 +179,7 @@ MeshSet::MeshSet(const Dataset& dataset, Hierarchy hierarchy) : hierarchy_(hiera
         double e = 0;
         for (size_t s = 0; s < raster.size(); ++s)
           e = std::max(e, std::abs(raster[s] - full_[i][s]));
-        error[k] = std::max(error[k], e);
+        error[k] = e;
       }
       t.min_units = *lo;
       t.max_units = *hi;
@@ -186,15 +187,19 @@ MeshSet::MeshSet(const Dataset& dataset, Hierarchy hierarchy) : hierarchy_(hiera
       float pad = 0;
       for (uint32_t j = 0; j < h.levels; ++j) {
         const double rounding = j == 0 ? 0.0 : 0.5 * t.levels[j].morph_unit;
-        error[j] = std::max(error[j], double(view.levels[j].max_error) + rounding);
+        error[j] = double(view.levels[j].max_error) + rounding;
         pad = std::max(pad, float(rounding));
       }
       t.min_units = *lo - pad;
       t.max_units = *hi + pad;
     }
+    for (uint32_t j = 0; j < levels_; ++j) {
+      error[j] *= height_unit_;
+      all[j] = std::max(all[j], error[j]);
+    }
+    t.level_error = convex(error);
   }
-  for (double& e : error) e *= height_unit_;
-  level_error_ = convex(error);
+  level_error_ = convex(all);
 }
 
 }  // namespace terrain::render

@@ -35,7 +35,10 @@ struct TileMesh {
   std::span<const int8_t> morph;  // (levels − 1) per vertex: offsets to levels 1 ..
   std::vector<MeshLevel> levels;
   double min_units = 0, max_units = 0;  // the heights any morph state can take, height units
-  std::span<const uint8_t> texture;     // DXT1 chain, empty without textures
+  // ê_j of this tile in metres: its level j's L∞ error, including the geomorph targets'
+  // rounding, raised where needed so that it is convex in j (selection relies on it).
+  std::vector<double> level_error;
+  std::span<const uint8_t> texture;  // DXT1 chain, empty without textures
   // Owned storage behind the spans (the grid hierarchy; the nested one maps the file).
   std::vector<PackedVertex> own_vertices;
   std::vector<int8_t> own_morph;
@@ -59,8 +62,8 @@ class MeshSet {
   uint32_t texture_levels() const { return texture_levels_; }
   const TileMesh& tile(uint32_t t) const { return tiles_[t]; }
   size_t tile_count() const { return tiles_.size(); }
-  // ê_j in metres: the largest L∞ error of level j over all tiles, including the geomorph
-  // targets' rounding, raised where needed so that it is convex in j (selection relies on it).
+  // ê_j in metres over all tiles: the convex hull from above of the tiles' largest ê_j (a bound
+  // for every tile's own TileMesh::level_error; the global rule selection can fall back to).
   const std::vector<double>& level_error() const { return level_error_; }
   // The full-resolution surface of tile t, 257² heights in height units, row-major.
   const std::vector<double>& full_resolution(uint32_t t) const { return full_[t]; }

@@ -11,13 +11,51 @@ namespace {
 // The screen-space factor of a vertical error at depth z: pixels = δ·k / (z − δ|d_z|).
 struct ErrorFactor {
   double k, dz;
-  ErrorFactor(const Camera& camera) {
+  explicit ErrorFactor(const Camera& camera) {
     const glm::dvec3 f = camera.forward();
     dz = std::abs(f.z);  // the world's up along the view
     const double across = std::sqrt(std::max(0.0, 1 - f.z * f.z));
     k = camera.focal_pixels() * (across + camera.max_view_tangent() * dz);
   }
 };
+
+// The same factor for the true points inside one box: δ moves a point of view tangent t by
+// f·δ·|d⊥ − t·d_z| / (z + δ·d_z) pixels, convex in t, so its largest value over the box is at a
+// corner of the tangents' rectangle: the box's corners' tangents (the box's image is their convex
+// hull) clipped to the view's.
+ErrorFactor box_factor(const Camera& camera, const glm::dvec3& lo, const glm::dvec3& hi) {
+  ErrorFactor e(camera);
+  const glm::dvec3 f = camera.forward();
+  const glm::dvec3 up = std::abs(f.z) > 0.999999
+                            ? glm::dvec3(-std::sin(camera.yaw), std::cos(camera.yaw), 0)
+                            : glm::dvec3(0, 0, 1);  // as Camera::relative_view_projection
+  const glm::dvec3 right = glm::normalize(glm::cross(f, up)), above = glm::cross(right, f);
+  const double dx = right.z, dy = above.z, dz = f.z;  // the world's up in camera axes
+  const double ty = std::tan(camera.fov_y / 2), tx = ty * camera.width / camera.height;
+  double x0 = -tx, x1 = tx, y0 = -ty, y1 = ty;
+  double cx0 = 1e300, cx1 = -1e300, cy0 = 1e300, cy1 = -1e300;
+  bool in_front = true;
+  for (int k = 0; k < 8 && in_front; ++k) {
+    const glm::dvec3 p{k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
+    const double z = glm::dot(p, f);
+    in_front = z > 1e-9;
+    const double u = glm::dot(p, right) / z, v = glm::dot(p, above) / z;
+    cx0 = std::min(cx0, u), cx1 = std::max(cx1, u), cy0 = std::min(cy0, v), cy1 = std::max(cy1, v);
+  }
+  if (in_front && cx0 <= x1 && cx1 >= x0 && cy0 <= y1 && cy1 >= y0) {
+    x0 = std::max(x0, cx0), x1 = std::min(x1, cx1), y0 = std::max(y0, cy0), y1 = std::min(y1, cy1);
+  }
+  double worst = 0;
+  for (const double u : {x0, x1}) {
+    for (const double v : {y0, y1}) worst = std::max(worst, std::hypot(dx - u * dz, dy - v * dz));
+  }
+  e.k = std::min(e.k, camera.focal_pixels() * worst);
+  return e;
+}
+
+double allowed(const ErrorFactor& e, double tau, double depth) {
+  return tau * depth / (e.k + tau * e.dz);
+}
 
 }  // namespace
 
@@ -28,8 +66,7 @@ double screen_error_px(const Camera& camera, double error, double depth) {
 }
 
 double allowed_error(const Camera& camera, double tau, double depth) {
-  const ErrorFactor e(camera);
-  return tau * depth / (e.k + tau * e.dz);
+  return allowed(ErrorFactor(camera), tau, depth);
 }
 
 float level_for_error(const std::vector<double>& e, double error) {
@@ -51,9 +88,9 @@ void tile_box(const MeshSet& m, const Camera& camera, uint32_t t, glm::dvec3& lo
        camera.position;
 }
 
-Selection select_tiles(const MeshSet& m, const Camera& camera, double tau) {
+Selection select_tiles(const MeshSet& m, const Camera& camera, double tau, BoundRule rule) {
   const PixelProjection view(camera);
-  const ErrorFactor factor(camera);
+  std::vector<ErrorFactor> factor(m.tile_count(), ErrorFactor(camera));
   const uint32_t nx = m.tiles_x() + 1;
   std::vector<float> node(size_t(nx) * (m.tiles_y() + 1), std::numeric_limits<float>::max());
   Selection s;
@@ -73,9 +110,11 @@ Selection select_tiles(const MeshSet& m, const Camera& camera, double tau) {
     }
     c.depth = nearest;
     const TileMesh& tile = m.tile(t);
+    if (rule.tile_tangents) factor[t] = box_factor(camera, lo, hi);
+    const std::vector<double>& e = rule.tile_errors ? tile.level_error : m.level_error();
     for (int k = 0; k < 4; ++k) {
       const double z = nearest < camera.near_plane ? camera.near_plane : column[k];
-      c.corner[k] = level_for_error(m.level_error(), allowed_error(camera, tau, z));
+      c.corner[k] = level_for_error(e, allowed(factor[t], tau, z));
       const uint32_t n = (tile.tile_y + (k >> 1)) * nx + tile.tile_x + (k & 1);
       node[n] = std::min(node[n], c.corner[k]);
     }
@@ -104,11 +143,11 @@ Selection select_tiles(const MeshSet& m, const Camera& camera, double tau) {
       z = std::max(z, camera.near_plane);
       const float l = c.corner[k];
       const size_t j = std::min<size_t>(size_t(l), m.levels() - 1);
-      const double e =
-          j + 1 < m.levels()
-              ? m.level_error()[j] + (l - j) * (m.level_error()[j + 1] - m.level_error()[j])
-              : m.level_error()[j];
-      s.predicted_px = std::max(s.predicted_px, e * factor.k / std::max(z - e * factor.dz, 1e-9));
+      const std::vector<double>& le =
+          rule.tile_errors ? m.tile(c.tile).level_error : m.level_error();
+      const double e = j + 1 < m.levels() ? le[j] + (l - j) * (le[j + 1] - le[j]) : le[j];
+      const ErrorFactor& f = factor[c.tile];
+      s.predicted_px = std::max(s.predicted_px, e * f.k / std::max(z - e * f.dz, 1e-9));
     }
   }
   return s;

@@ -1,17 +1,20 @@
 // Selection: which tiles are drawn, front to back, and at which levels, so that every rendered
 // sample's screen-space error is at most τ pixels.
 //
-// The bound: a vertical error δ at a point of camera depth z whose direction from the eye makes
-// x/z, y/z ≤ ρ (inside the view: ρ is the frustum's half-diagonal tangent) moves it on screen by
-// at most f·δ·(|d⊥| + ρ|d_z|) / (z − δ|d_z|) pixels, from the Jacobian of the perspective map
-// (f the focal length in pixels, d the world's up in camera axes: d_z along the view, d⊥ across
-// it). So an error of at most r(z) = τ·z / (f(|d⊥| + ρ|d_z|) + τ|d_z|) metres is within τ; it
-// grows linearly with depth. At each corner of a tile's box the depth is the smallest over the
-// tile's heights, and the level there the inverse of the convex ê_j (MeshSet::level_error): a
-// concave function of position, so the bilinear interpolation of the corner levels (the
-// geomorph's per-vertex level) never exceeds it. A box reaching in front of the near plane takes
-// the near plane's level everywhere. A corner shared by tiles takes the finest of their levels,
-// so that neighbours agree on it; a tile draws the level of its finest corner.
+// The bound: a vertical error δ at a true point of camera depth z and view tangent t = (x, y)/z
+// moves it on screen by f·δ·|d⊥ − t·d_z| / (z + δ·d_z) pixels, from the perspective map (f the
+// focal length in pixels, d the world's up in camera axes: d_z along the view, d⊥ across it).
+// Over a tile, t lies in the rectangle of its box's corners' tangents clipped to the view's, and
+// the numerator's largest value k there is at one of that rectangle's corners (it is convex in
+// t); at most f(|d⊥| + ρ|d_z|) for the whole view (ρ its half-diagonal tangent). So an error of at
+// most r(z) = τ·z / (k + τ|d_z|) metres is within τ; it grows linearly with depth. At each corner
+// of a tile's box the depth is the smallest over the tile's heights, and the level there the
+// inverse of the tile's convex ê_j (TileMesh::level_error): a concave function of position, so
+// the bilinear interpolation of the corner levels (the geomorph's per-vertex level) never exceeds
+// it. A box reaching in front of the near plane takes the near plane's level everywhere. A corner
+// shared by tiles takes the finest of their levels, so that neighbours agree on it (each tile's
+// corners are then at most its own levels, and the interpolation stays below its own concave
+// bound); a tile draws the level of its finest corner.
 #pragma once
 
 #include <array>
@@ -44,7 +47,16 @@ double allowed_error(const Camera& camera, double tau, double depth);
 // The continuous level whose ê is `error` metres (the inverse of the piecewise-linear ê).
 float level_for_error(const std::vector<double>& level_error, double error);
 
-Selection select_tiles(const MeshSet& meshes, const Camera& camera, double tau);
+// The bound's two per-tile refinements, both on by default (off: the global rule, for
+// measuring what each gains): each tile's own ê_j instead of the largest over all tiles, and the
+// view tangents of the tile's box instead of the whole view's.
+struct BoundRule {
+  bool tile_errors = true;
+  bool tile_tangents = true;
+};
+
+Selection select_tiles(const MeshSet& meshes, const Camera& camera, double tau,
+                       BoundRule rule = {});
 
 // A tile's box in camera-relative metres.
 void tile_box(const MeshSet& meshes, const Camera& camera, uint32_t t, glm::dvec3& lo,

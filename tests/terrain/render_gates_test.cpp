@@ -18,6 +18,7 @@
 #include "render/surface_error.hpp"
 #include "terrain/build.hpp"
 #include "terrain/dem.hpp"
+#include "terrain_test_support.hpp"
 
 using namespace terrain::render;
 
@@ -209,7 +210,7 @@ double popping_bound(const MeshSet& m, const Selection& a, const Selection& b, c
       rounding =
           0.5 * m.tile(t.tile).levels[std::max(t.level, old.level)].morph_unit * m.height_unit();
     }
-    const double e = delta * 2 * m.level_error()[j] + rounding;
+    const double e = delta * 2 * m.tile(t.tile).level_error[j] + rounding;
     bound = std::max(bound, screen_error_px(c, e, std::max(t.depth, c.near_plane)));
   }
   return bound;
@@ -268,28 +269,106 @@ TEST(RenderGates, G5MorphedSurfaceWithinItsLevelsError) {
       double worst = 0;
       for (size_t k = 0; k < full.size(); ++k)
         worst = std::max(worst, std::abs(drawn[k] - full[k]));
-      EXPECT_LE(worst * nested().height_unit(), nested().level_error()[j] + 1e-6)
+      EXPECT_LE(worst * nested().height_unit(), nested().tile(t.tile).level_error[j] + 1e-6)
           << path_name(path) << " tile " << t.tile;
     }
   }
 }
 
-TEST(RenderGates, G6FewerTrianglesThanTheUniformGrid) {
-  for (PathKind path : kPaths) {
-    double ours = 0, theirs = 0, sse_ours = 0, sse_theirs = 0;
-    for (int frame : sampled_frames()) {
-      const Camera c = camera_on_path(path, nested(), frame * kFrameSeconds, kWidth, kHeight);
-      const Selection a = select_tiles(nested(), c, 1.0), b = select_tiles(grid(), c, 1.0);
-      for (const TileChoice& t : a.tiles) ours += nested().tile(t.tile).levels[t.level].triangles;
-      for (const TileChoice& t : b.tiles) theirs += grid().tile(t.tile).levels[t.level].triangles;
-      sse_ours = std::max(sse_ours, screen_space_error(nested(), a, c).max_px);
-      sse_theirs = std::max(sse_theirs, screen_space_error(grid(), b, c).max_px);
-    }
-    std::printf("G6 %-8s: nested %.0f triangles (SSE %.3f px), grid %.0f (SSE %.3f px): %.3f\n",
-                path_name(path), ours, sse_ours, theirs, sse_theirs, ours / theirs);
-    EXPECT_LE(sse_theirs, 1.0 + 1e-3);  // the baseline meets the same bound
-    // The issue asks for a third; on this fBm the nested levels reach 0.47–0.96 of the grid's
-    // triangles (docs/terrain.md): asserted is what §9's G6 states, fewer than the baseline.
-    EXPECT_LT(ours, theirs) << path_name(path);
+namespace {
+
+// A path's sampled frames drawn by one hierarchy at one τ: triangles summed, the largest SSE.
+struct Tally {
+  double triangles = 0, sse = 0;
+};
+Tally tally(const MeshSet& m, PathKind path, double tau, BoundRule rule = {}) {
+  Tally t;
+  for (int frame : sampled_frames()) {
+    const Camera c = camera_on_path(path, m, frame * kFrameSeconds, kWidth, kHeight);
+    const Selection s = select_tiles(m, c, tau, rule);
+    for (const TileChoice& k : s.tiles) t.triangles += m.tile(k.tile).levels[k.level].triangles;
+    t.sse = std::max(t.sse, screen_space_error(m, s, c).max_px);
   }
+  return t;
+}
+
+// The grid at the largest τ whose SSE max on the path is still ≤ `sse` (bisection on log τ):
+// the comparison at the same measured error rather than the same bound.
+Tally grid_at_sse(const MeshSet& g, PathKind path, double sse) {
+  double lo = 1, hi = 8;
+  Tally best = tally(g, path, lo);
+  for (int i = 0; i < 7; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    const Tally t = tally(g, path, mid);
+    if (t.sse <= sse) {
+      lo = mid, best = t;
+    } else {
+      hi = mid;
+    }
+  }
+  return best;
+}
+
+// Jacksboro (D2) mirrored to size² samples (terrain-anchors.md §9), its own spacing.
+const terrain::Dataset& mirrored_jacksboro() {
+  static const terrain::Dataset d = [] {
+    const auto dem = terrain::open_pgm(terrain_test::jacksboro_path());
+    const int w = dem->width(), h = dem->height(), n = 1025;
+    std::vector<float> in(size_t(w) * h), out(size_t(n) * n);
+    dem->read(0, 0, w, h, in.data());
+    auto mirror = [](int i, int size) {
+      const int p = 2 * (size - 1), r = i % p;
+      return r < size ? r : p - r;
+    };
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x)
+        out[size_t(y) * n + x] = in[size_t(mirror(y, h)) * w + mirror(x, w)];
+    }
+    terrain::BuildOptions o;
+    o.textures = false;
+    o.spacing_x = 74;  // 3″ at 36.6° N (tests/data/dem/README.md)
+    o.spacing_y = 92.6;
+    const std::string path = terrain_test::temp_dir("g6") + "/jacksboro1025.hdrt";
+    terrain::build_dataset(*terrain::memory_dem(n, n, std::move(out)), o, path);
+    return terrain::Dataset::open(path);
+  }();
+  return d;
+}
+
+void compare_with_grid(const char* name, const MeshSet& nest, const MeshSet& g) {
+  for (PathKind path : kPaths) {
+    const Tally ours = tally(nest, path, 1.0), theirs = tally(g, path, 1.0);
+    const Tally global = tally(nest, path, 1.0, {false, false});
+    const Tally errors_only = tally(nest, path, 1.0, {true, false});
+    const Tally grid_global = tally(g, path, 1.0, {false, false});
+    const Tally matched = grid_at_sse(g, path, ours.sse);
+    std::printf(
+        "G6 %s %-8s: nested %.0f (SSE %.3f) | grid %.0f (SSE %.3f): %.3f | grid at SSE %.3f: "
+        "%.0f: %.3f | global bound: nested %.0f (SSE %.3f), +tile errors %.0f (SSE %.3f), grid "
+        "%.0f (SSE %.3f)\n",
+        name, path_name(path), ours.triangles, ours.sse, theirs.triangles, theirs.sse,
+        ours.triangles / theirs.triangles, matched.sse, matched.triangles,
+        ours.triangles / matched.triangles, global.triangles, global.sse, errors_only.triangles,
+        errors_only.sse, grid_global.triangles, grid_global.sse);
+    EXPECT_LE(theirs.sse, 1.0 + 1e-3);  // the baseline meets the same bound
+    EXPECT_LE(matched.sse, ours.sse);
+    // The issue asks for a third; measured are 0.4–0.9 (docs/terrain.md): asserted is what §9's
+    // G6 states, fewer than the baseline at the same τ.
+    EXPECT_LT(ours.triangles, theirs.triangles) << name << " " << path_name(path);
+    // Each refinement of the bound draws no more than the rule without it.
+    EXPECT_LE(ours.triangles, errors_only.triangles) << name << " " << path_name(path);
+    EXPECT_LE(errors_only.triangles, global.triangles) << name << " " << path_name(path);
+  }
+}
+
+}  // namespace
+
+TEST(RenderGates, G6FewerTrianglesThanTheUniformGrid) {
+  compare_with_grid("fbm", nested(), grid());
+}
+
+TEST(RenderGates, G6OnMirroredJacksboro) {
+  const MeshSet nest(mirrored_jacksboro(), Hierarchy::nested);
+  const MeshSet g(mirrored_jacksboro(), Hierarchy::grid);
+  compare_with_grid("jacksboro", nest, g);
 }
