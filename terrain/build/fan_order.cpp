@@ -76,13 +76,22 @@ struct Emitter {
         node(d + 1, 2 * gx + (k & 1), 2 * gy + (k >> 1));
       return;
     }
-    // A leaf, or a split 2-cell node, which is its full 9-vertex fan.
-    if (!is_split) max_error = std::max(max_error, h.error_as_leaf(level, d, gx, gy));
     const int s = static_cast<int>(kTileCells) >> d, x0 = gx * s, y0 = gy * s, x1 = x0 + s,
               y1 = y0 + s, cx = x0 + s / 2, cy = y0 + s / 2;
+    if (!out->empty()) out->push_back(kPrimitiveRestart);
+    if (const int k = is_split ? -1 : h.diagonal_leaf(level, d, gx, gy); k >= 0) {
+      // Two triangles, a fan about the diagonal's first end, in the rim's order.
+      const std::array<std::array<int, 2>, 4> rim = {{{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}}};
+      for (int i = 0; i < 4; ++i) out->push_back(vertex(rim[(i + k) % 4][0], rim[(i + k) % 4][1]));
+      max_error = std::max(max_error, static_cast<float>(h.diagonal[node_index(d, gx, gy)]) *
+                                          static_cast<float>(h.step) / static_cast<float>(s));
+      mesh.triangles[level] += 2;
+      return;
+    }
+    // A leaf, or a split 2-cell node, which is its full 9-vertex fan.
+    if (!is_split) max_error = std::max(max_error, h.error_as_leaf(level, d, gx, gy));
     const bool west = is_split || split(d, gx - 1, gy), south = is_split || split(d, gx, gy + 1),
                east = is_split || split(d, gx + 1, gy), north = is_split || split(d, gx, gy - 1);
-    if (!out->empty()) out->push_back(kPrimitiveRestart);
     out->push_back(vertex(cx, cy));
     const uint32_t first = vertex(x0, y0);
     out->push_back(first);

@@ -3,7 +3,10 @@
 // A leaf node of size s is drawn as a fan around its centre: four corners always, an edge's
 // midpoint when the same-size neighbour across that edge is split. Its error is exact: the
 // largest |mesh − sample| over every sample of its four side triangles, computed once for both
-// choices of each edge (with and without the midpoint).
+// choices of each edge (with and without the midpoint). A leaf no neighbour gives a midpoint may
+// instead be two triangles split by a diagonal, where that meets e_i (its error exact over its
+// square the same way): RTIN's coarsest state of a square, which a fan about the centre cannot
+// reach; a third fewer triangles at e >= 15 on Jacksboro.
 // A leaf's error uses the edges it is drawn with (its neighbours decide them), so refinement
 // repeats until no leaf exceeds e_i (build_hierarchy). Integer arithmetic in quantisation steps
 // throughout, so the bound is exact.
@@ -44,13 +47,40 @@ SideDeviation side_deviation(const int32_t* g, int rc, int cc, int sgn, int hs) 
   return d;
 }
 
+// The largest |s·q − s·mesh| over the square drawn as two triangles.
+int32_t diagonal_deviation(const int32_t* g, int x0, int y0, int s, int kind) {
+  int64_t dev = 0;
+  for (int v = 0; v <= s; ++v) {
+    for (int u = 0; u <= s; ++u) {
+      const int64_t h = int64_t{s} * g[(y0 + v) * kN + x0 + u];
+      dev = std::max(dev, std::abs(h - diagonal_mesh(g, x0, y0, s, kind, u, v)));
+    }
+  }
+  return static_cast<int32_t>(dev);
+}
+
 }  // namespace
+
+// With a, b, c, d the north-west, north-east, south-west and south-east corners and (u, v) the
+// offset from a, s·mesh is
+//   kind 0 (a–d): s a + u (b − a) + v (d − b) for u >= v, s a + v (c − a) + u (d − c) otherwise;
+//   kind 1 (c–b): s a + u (b − a) + v (c − a) for u + v <= s, else
+//                 s d + (s − u)(c − d) + (s − v)(b − d).
+int64_t diagonal_mesh(const int32_t* g, int x0, int y0, int s, int kind, int u, int v) {
+  const int64_t a = g[y0 * kN + x0], b = g[y0 * kN + x0 + s], c = g[(y0 + s) * kN + x0],
+                d = g[(y0 + s) * kN + x0 + s];
+  if (kind == 0)
+    return u >= v ? s * a + u * (b - a) + v * (d - b) : s * a + v * (c - a) + u * (d - c);
+  return u + v <= s ? s * a + u * (b - a) + v * (c - a)
+                    : s * d + (s - u) * (c - d) + (s - v) * (b - d);
+}
 
 Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_spacing) {
   Hierarchy h;
   h.levels = levels;
   h.step = tile.step;
   h.deviation.resize(kNodes);
+  h.diagonal.resize(kNodes);
   for (int d = 0; d < kDepths; ++d) {
     const int s = static_cast<int>(kTileCells) >> d, hs = s / 2, n = 1 << d;
     for (int gy = 0; gy < n; ++gy)
@@ -63,6 +93,8 @@ Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_
         const SideDeviation no = side_deviation(tile.q.data(), cy, cx, -1, hs);
         dev = {w.without_mid, w.with_mid, so.without_mid, so.with_mid,
                e.without_mid, e.with_mid, no.without_mid, no.with_mid};
+        h.diagonal[node_index(d, gx, gy)] =
+            diagonal_deviation(tile.q.data(), gx * s, gy * s, s, diagonal_kind(gx, gy));
       }
   }
   // The spacing rule: at level i, no refinement of a node whose vertex spacing (s/2 samples)
@@ -96,7 +128,8 @@ Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_
               stack.push_back({d + 1, 2 * gx + (k & 1), 2 * gy + (k >> 1)});
           continue;
         }
-        if (level <= spacing_cap[d] && h.error_as_leaf(level, d, gx, gy) > bound) {
+        if (level <= spacing_cap[d] && h.error_as_leaf(level, d, gx, gy) > bound &&
+            h.diagonal_leaf(level, d, gx, gy) < 0) {
           cs = static_cast<int8_t>(level);
           changed = true;
         }
@@ -137,6 +170,25 @@ float Hierarchy::error_as_leaf(int level, int d, int gx, int gy) const {
   // worst < 2^23 and the cell size a power of two: exact in float.
   return static_cast<float>(worst) * static_cast<float>(step) /
          static_cast<float>(static_cast<int>(kTileCells) >> d);
+}
+
+}  // namespace terrain::detail
+
+namespace terrain::detail {
+
+int Hierarchy::diagonal_leaf(int level, int d, int gx, int gy) const {
+  const int n = 1 << d;
+  auto split = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < n && y < n && coarsest_split[node_index(d, x, y)] >= level;
+  };
+  if (split(gx, gy) || split(gx - 1, gy) || split(gx + 1, gy) || split(gx, gy - 1) ||
+      split(gx, gy + 1)) {
+    return -1;
+  }
+  const float error = static_cast<float>(diagonal[node_index(d, gx, gy)]) *
+                      static_cast<float>(step) /
+                      static_cast<float>(static_cast<int>(kTileCells) >> d);
+  return error <= static_cast<float>((1 << level) - 1) ? diagonal_kind(gx, gy) : -1;
 }
 
 }  // namespace terrain::detail

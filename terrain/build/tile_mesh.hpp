@@ -54,10 +54,30 @@ struct Hierarchy {
   // Per node, per side (west, south, east, north), the largest |s·q − s·mesh| over the side's
   // samples without and with the edge's midpoint (steps × the node's cell size s).
   std::vector<std::array<int32_t, 8>> deviation;
+  // Per node, the largest |s·q − s·mesh| over its square drawn as two triangles split by its
+  // diagonal (diagonal_kind).
+  std::vector<int32_t> diagonal;
   // The node's L-infinity error at `level` drawn as a leaf with the midpoints its neighbours give
   // it there, in height units.
   float error_as_leaf(int level, int depth, int gx, int gy) const;
+  // Which diagonal a leaf at `level` is drawn with, as two triangles instead of a fan about its
+  // centre, or -1: only a leaf that no neighbour gives a midpoint, and only where that meets
+  // e_level. Both conditions only loosen at coarser levels, so the levels still nest.
+  int diagonal_leaf(int level, int depth, int gx, int gy) const;
 };
+
+// The diagonal a node may be split by, fixed by its place as in RTIN: from the north-west corner
+// (0) for a parent's north-west and south-east quadrants (the root too), from the south-west
+// corner (1) for the other two. Each quadrant's diagonal then lies along a line of its parent's
+// fan or diagonal, or on one side of it, so every finer level's triangles lie inside one of each
+// coarser level's, which the geomorph's error bound needs (a vertex blends M_j and M_j+1 linearly
+// over the drawn triangle).
+inline int diagonal_kind(int gx, int gy) {
+  return (gx ^ gy) & 1;
+}
+// s × the height at offset (u, v) from (x0, y0) of the square of size s on grid g (row-major,
+// quantisation steps) drawn as two triangles split by diagonal `kind`: exact.
+int64_t diagonal_mesh(const int32_t* g, int x0, int y0, int s, int kind, int u, int v);
 // antialias_spacing: the sample spacing in height units for the spacing rule, 0 for none.
 Hierarchy build_hierarchy(const TileSamples& tile, int levels, double antialias_spacing);
 

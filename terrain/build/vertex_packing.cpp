@@ -25,6 +25,9 @@ std::pair<int64_t, int> mesh_height(const TileSamples& tile, const Hierarchy& h,
   }
   if (split(d, gx, gy)) return {tile.q[y * kN + x], 1};  // a full fan: every sample a vertex
   const int s = static_cast<int>(kTileCells) >> d, hs = s / 2;
+  if (const int k = h.diagonal_leaf(level, d, gx, gy); k >= 0) {
+    return {diagonal_mesh(tile.q.data(), gx * s, gy * s, s, k, x - gx * s, y - gy * s), s};
+  }
   const int cx = gx * s + hs, cy = gy * s + hs, dx = x - cx, dy = y - cy;
   const int32_t* g;
   int rc, cc, sgn, t, u;

@@ -140,8 +140,8 @@ TEST(MeshHierarchy, AntialiasSpacingRuleCapsCoarseLevels) {
 }
 
 // Triangle counts on the Jacksboro 257² crops of terrain-anchors.md §7, beside its exact-L∞
-// RTIN counts (a bintree triangulation, which needs at most as many triangles as a restricted
-// quadtree for the same bound: ours must not land below it).
+// RTIN counts (a bintree triangulation, which needs about as many triangles as a restricted
+// quadtree for the same bound, or fewer: ours must not land far below it).
 TEST(MeshHierarchy, JacksboroCropTriangleCountsAgainstRtinBracket) {
   const std::shared_ptr<const terrain::DemSource> dem = terrain::open_pgm(jacksboro_path());
   struct Crop {
@@ -158,6 +158,11 @@ TEST(MeshHierarchy, JacksboroCropTriangleCountsAgainstRtinBracket) {
       std::printf("crop (%d,%d) e=%2d: ours %6u  exact RTIN %6u  ratio %.2f\n", c.x, c.y,
                   (1 << l) - 1, ours, c.rtin[l], double(ours) / c.rtin[l]);
       EXPECT_GE(ours, c.rtin[l] * 0.98) << "far below an exact L-infinity bintree: broken errors?";
+      // Leaves drawn as two triangles where that meets e_i bring the coarse levels to 1.31–1.44×
+      // the bracket (fans about every leaf's centre alone: 1.87–2.09× at e >= 15).
+      if (l >= 3) {
+        EXPECT_LE(ours, c.rtin[l] * 1.5) << "e = " << (1 << l) - 1;
+      }
     }
   }
 }
