@@ -292,16 +292,21 @@ Tally tally(const MeshSet& m, PathKind path, double tau, BoundRule rule = {}) {
   return t;
 }
 
-// The grid at the largest τ whose SSE max on the path is still ≤ `sse` (bisection on log τ):
-// the comparison at the same measured error rather than the same bound.
-Tally grid_at_sse(const MeshSet& g, PathKind path, double sse) {
+// The grid at the largest τ in [1/4, 8] whose SSE max on the path is at most `sse` (bisection
+// on log τ): the comparison at the same measured error rather than the same bound.
+struct Matched {
+  double tau;
+  Tally tally;
+};
+Matched grid_at_sse(const MeshSet& g, PathKind path, double sse, const Tally& at_1) {
   double lo = 1, hi = 8;
-  Tally best = tally(g, path, lo);
+  Matched best{1, at_1};
+  if (at_1.sse > sse) lo = 0.25, hi = 1, best = {lo, tally(g, path, lo)};
   for (int i = 0; i < 7; ++i) {
     const double mid = std::sqrt(lo * hi);
     const Tally t = tally(g, path, mid);
     if (t.sse <= sse) {
-      lo = mid, best = t;
+      lo = mid, best = {mid, t};
     } else {
       hi = mid;
     }
@@ -341,19 +346,19 @@ void compare_with_grid(const char* name, const MeshSet& nest, const MeshSet& g) 
     const Tally global = tally(nest, path, 1.0, {false, false});
     const Tally errors_only = tally(nest, path, 1.0, {true, false});
     const Tally grid_global = tally(g, path, 1.0, {false, false});
-    const Tally matched = grid_at_sse(g, path, ours.sse);
+    const Matched matched = grid_at_sse(g, path, ours.sse, theirs);
     std::printf(
-        "G6 %s %-8s: nested %.0f (SSE %.3f) | grid %.0f (SSE %.3f): %.3f | grid at SSE %.3f: "
-        "%.0f: %.3f | global bound: nested %.0f (SSE %.3f), +tile errors %.0f (SSE %.3f), grid "
-        "%.0f (SSE %.3f)\n",
+        "G6 %s %-8s tau 1: nested %.0f (SSE %.3f), grid %.0f (SSE %.3f): %.3f | grid at tau %.3f: "
+        "%.0f (SSE %.3f): %.3f | the whole view's bound: nested %.0f (SSE %.3f), with tile "
+        "errors %.0f (SSE %.3f), grid %.0f (SSE %.3f)\n",
         name, path_name(path), ours.triangles, ours.sse, theirs.triangles, theirs.sse,
-        ours.triangles / theirs.triangles, matched.sse, matched.triangles,
-        ours.triangles / matched.triangles, global.triangles, global.sse, errors_only.triangles,
-        errors_only.sse, grid_global.triangles, grid_global.sse);
+        ours.triangles / theirs.triangles, matched.tau, matched.tally.triangles, matched.tally.sse,
+        ours.triangles / matched.tally.triangles, global.triangles, global.sse,
+        errors_only.triangles, errors_only.sse, grid_global.triangles, grid_global.sse);
     EXPECT_LE(theirs.sse, 1.0 + 1e-3);  // the baseline meets the same bound
-    EXPECT_LE(matched.sse, ours.sse);
-    // The issue asks for a third; measured are 0.4–0.9 (docs/terrain.md): asserted is what §9's
-    // G6 states, fewer than the baseline at the same τ.
+    EXPECT_LE(matched.tally.sse, ours.sse);
+    // The issue asks for a third; measured are 0.52–0.92 (docs/terrain.md): asserted is what
+    // §9's G6 states, fewer than the baseline at the same τ.
     EXPECT_LT(ours.triangles, theirs.triangles) << name << " " << path_name(path);
     // Each refinement of the bound draws no more than the rule without it.
     EXPECT_LE(ours.triangles, errors_only.triangles) << name << " " << path_name(path);
