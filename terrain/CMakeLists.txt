@@ -70,6 +70,7 @@ add_library(terrain_render STATIC
   render/surface_error.cpp
   render/tile_store.cpp
   render/renderer.cpp
+  render/normal_map.cpp
 )
 target_include_directories(terrain_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(terrain_render PUBLIC terrain terrain_shaders glad_mx glm::glm)
+target_link_libraries(terrain_render PUBLIC terrain terrain_shaders terrain_sky glad_mx glm::glm)

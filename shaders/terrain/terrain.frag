@@ -1,14 +1,25 @@
-// Terrain radiance: the pre-lit texture (display-referred sRGB in the DXT1 tiles) decoded to
-// linear reflectance-times-light and scaled by the sun's radiance. This is the one place where
-// the sky and sun model plugs in (terrain/render/README.md).
+// Terrain radiance. The DXT1 tiles hold display-referred sRGB colours pre-lit by the build's
+// sun (texel = colour × (0.3 + 0.7 max(0, n·l_build)), docs/terrain.md "Textures"). Lit by the
+// sky (u_sky_lit): that shading is divided out with the surface's normal, and the colour,
+// as a Lambertian reflectance, takes the sun's direct light and the sky's irradiance (the nine
+// SH coefficients) through aerial perspective (sky.glsl; terrain/render/sky.cpp is its
+// reference). Otherwise (the crack check's key colours, --lighting flat) the texel times
+// u_flat_radiance.
+#include "sky.glsl"
 
 in vec2 v_uv;
+in vec3 v_relative;  // the point, camera-relative metres
 flat in float v_layer;
+flat in float v_tile;
 
 uniform sampler2DArray u_texture;
 uniform bool u_textured;
 uniform vec3 u_albedo;        // without textures
-uniform vec3 u_sun_radiance;  // what a texel of 1.0 reflects, linear
+uniform vec3 u_flat_radiance;  // flat: what a texel of 1.0 reflects, linear
+uniform bool u_sky_lit;
+uniform vec3 u_texture_sun;  // towards the sun the texture was pre-lit by, unit, z up
+uniform sampler2DArray u_normals;  // (∂z/∂x, ∂z/∂y) at the tile's 257² samples (normal_map.hpp)
+uniform bool u_normal_map;
 
 out vec4 o_radiance;
 
@@ -17,6 +28,26 @@ vec3 srgb_to_linear(vec3 c) {
 }
 
 void main() {
-  vec3 lit = u_textured ? srgb_to_linear(texture(u_texture, vec3(v_uv, v_layer)).rgb) : u_albedo;
-  o_radiance = vec4(lit * u_sun_radiance, 1.0);
+  vec3 texel = u_textured ? texture(u_texture, vec3(v_uv, v_layer)).rgb : vec3(0.0);
+  if (!u_sky_lit) {
+    o_radiance = vec4((u_textured ? srgb_to_linear(texel) : u_albedo) * u_flat_radiance, 1.0);
+    return;
+  }
+  // The full-resolution surface's normal; without the map the drawn triangle's, up-facing.
+  vec3 n;
+  if (u_normal_map) {
+    vec2 g = texture(u_normals, vec3((v_uv * 256.0 + 0.5) / 257.0, v_tile)).xy;
+    n = normalize(vec3(-g, 1.0));
+  } else {
+    n = normalize(cross(dFdx(v_relative), dFdy(v_relative)));
+    n = n.z < 0.0 ? -n : n;
+  }
+  vec3 rho = u_albedo;
+  if (u_textured) {
+    float baked = 0.3 + 0.7 * max(dot(n, u_texture_sun), 0.0);
+    rho = srgb_to_linear(min(texel / baked, vec3(1.0)));
+  }
+  vec3 lit = rho * (1.0 / 3.14159265358979) * (sun_irradiance(n) + sky_irradiance(n));
+  float distance = length(v_relative);
+  o_radiance = vec4(aerial_perspective(lit, distance, v_relative / distance), 1.0);
 }

@@ -27,7 +27,9 @@ uniform float u_height_unit;     // metres
 uniform int u_levels;
 
 out vec2 v_uv;
+out vec3 v_relative;
 flat out float v_layer;
+flat out float v_tile;  // the owner's index: its layer of the normal map
 
 float weight(float level, int j) {
   return clamp(level - float(j - 1), 0.0, 1.0) - clamp(level - float(j), 0.0, 1.0);
@@ -57,9 +59,11 @@ void main() {
                 -(samples.y * u_spacing.y - u_camera_fraction.y),
                 height * u_height_unit - u_camera_fraction.z);
   gl_Position = u_view_projection * vec4(p, 1.0);
+  v_relative = p;
 
   int o = int(a_owner) * 6;
   vec4 owner = texelFetch(u_tiles, o);
   v_uv = (samples - owner.xy) / 256.0;
   v_layer = texelFetch(u_tiles, o + 5).w;
+  v_tile = float(a_owner);
 }

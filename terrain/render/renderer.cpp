@@ -7,7 +7,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/normal_map.hpp"
 #include "terrain/shader_program.hpp"
+#include "terrain/sky_gl.hpp"
 
 namespace terrain::render {
 
@@ -33,6 +35,8 @@ void morph_attributes(const GladGLContext& gl, GLsizei stride, size_t first) {
 Renderer::Renderer(const GladGLContext& gl, const MeshSet& meshes, TileStore& store)
     : gl_(gl), meshes_(meshes), store_(store) {
   program_ = build_program(gl, "terrain.vert", "terrain.frag");
+  sky_pass_ = std::make_unique<SkyPass>(gl);
+  normal_map_ = make_normal_map(gl, meshes);
 
   // Tiles: the store's buffers, the tile and owner as constant attributes set per draw.
   gl.GenVertexArrays(1, &tile_vao_);
@@ -84,6 +88,7 @@ Renderer::~Renderer() {
   gl_.DeleteBuffers(1, &stitch_buffer_);
   gl_.DeleteBuffers(1, &table_buffer_);
   gl_.DeleteTextures(1, &table_texture_);
+  gl_.DeleteTextures(1, &normal_map_);
 }
 
 void Renderer::upload_tile_table(const Selection& s, const Camera& camera) {
@@ -136,12 +141,22 @@ DrawCounts Renderer::draw(const Selection& s, const std::vector<StitchVertex>& s
   gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_camera_fraction"), 1, glm::value_ptr(fraction));
   gl_.Uniform1f(gl_.GetUniformLocation(p, "u_height_unit"), float(meshes_.height_unit()));
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_levels"), GLint(meshes_.levels()));
-  gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_sun_radiance"), 1,
+  gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_flat_radiance"), 1,
                  glm::value_ptr(lighting.sun_radiance));
   gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_albedo"), 1, glm::value_ptr(lighting.albedo));
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_sky_lit"), lighting.sky != nullptr);
+  if (lighting.sky) {
+    set_sky_uniforms(gl_, p, *lighting.sky);
+    const glm::vec3 texture_sun(lighting.texture_sun);
+    gl_.Uniform3fv(gl_.GetUniformLocation(p, "u_texture_sun"), 1, glm::value_ptr(texture_sun));
+  }
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_textured"), store_.texture_array() != 0);
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_tiles"), 0);
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_texture"), 1);
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_normals"), 2);
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_normal_map"), normal_map_ != 0);
+  gl_.ActiveTexture(GL_TEXTURE2);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, normal_map_);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_BUFFER, table_texture_);
   gl_.ActiveTexture(GL_TEXTURE1);
@@ -190,6 +205,15 @@ DrawCounts Renderer::draw(const Selection& s, const std::vector<StitchVertex>& s
   }
   counts.stitch_triangles = stitches.size() / 3;
   gl_.BindVertexArray(0);
+  if (lighting.sky) {  // at the far plane, where no terrain is
+    sky_pass_->set_sky(*lighting.sky);
+    gl_.DepthFunc(GL_LEQUAL);
+    gl_.DepthMask(GL_FALSE);
+    const int viewport[4] = {0, 0, camera.width, camera.height};
+    sky_pass_->draw(glm::inverse(glm::dmat4(vp)), viewport);
+    gl_.DepthMask(GL_TRUE);
+    gl_.DepthFunc(GL_LESS);
+  }
   gl_.UseProgram(0);
   return counts;
 }

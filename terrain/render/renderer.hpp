@@ -7,6 +7,7 @@
 #include <glad/gl.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "render/camera.hpp"
@@ -14,16 +15,26 @@
 #include "render/selection.hpp"
 #include "render/stitching.hpp"
 #include "render/tile_store.hpp"
+#include "terrain/sky.hpp"
+
+namespace terrain {
+class SkyPass;
+}
 
 namespace terrain::render {
 
-// The radiance model the renderer draws with, the sky's and sun's interface: the terrain is its
-// pre-lit texture times sun_radiance; the background (the sky, for now one colour) fills what
-// the terrain does not cover.
+// The radiance model the renderer draws with. With a `sky`: its sky and sun disc behind the
+// terrain, the terrain's colour (the pre-lit texture with the build's sun divided out by the
+// drawn normal, `texture_sun`) lit by its sun and sky irradiance, through aerial perspective
+// (terrain.frag). Without (flat): the pre-lit texture times sun_radiance over one background
+// colour, what the crack check draws over its key colour.
 struct Lighting {
-  glm::vec3 sun_radiance{1.0e4f};  // a sunlit, pre-lit texel of 1.0; a shadowed slope's is 0.3
-  glm::vec3 background{2.0e3f};    // the sky, a key colour for the crack check
-  glm::vec3 albedo{0.5f};          // data sets without textures
+  const Sky* sky = nullptr;         // not owned; outlives the draw
+  glm::dvec3 texture_sun{0, 0, 1};  // towards the sun of the data set's pre-lit texture
+  glm::vec3 sun_radiance{
+      1.0e4f};                   // flat: a sunlit, pre-lit texel of 1.0; a shadowed slope's is 0.3
+  glm::vec3 background{2.0e3f};  // flat: the sky, a key colour for the crack check
+  glm::vec3 albedo{0.5f};        // data sets without textures
 };
 
 struct DrawCounts {
@@ -39,7 +50,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Clears to the background and draws. `stitches` as stitch() returns them.
+  // Clears (to the flat background) and draws the terrain, then the sky where depth is 1.
+  // `stitches` as stitch() returns them.
   DrawCounts draw(const Selection& s, const std::vector<StitchVertex>& stitches,
                   const Camera& camera, const Lighting& lighting);
 
@@ -49,9 +61,10 @@ class Renderer {
   const MeshSet& meshes_;
   TileStore& store_;
   GLuint program_ = 0, tile_vao_ = 0, stitch_vao_ = 0, stitch_buffer_ = 0, table_buffer_ = 0,
-         table_texture_ = 0;
+         table_texture_ = 0, normal_map_ = 0;
   GLint tile_at_ = -1;
   std::vector<float> table_;
+  std::unique_ptr<terrain::SkyPass> sky_pass_;
 };
 
 // Pixels of `key` (RGBA8 rows) in a picture drawn over a background of a colour the terrain

@@ -20,9 +20,11 @@ add_executable(terrain_render_tests
   terrain_test_support.cpp
   render_gates_test.cpp
   render_command_test.cpp
+  sky_lighting_test.cpp
+  egl_test_context.cpp
 )
 target_link_libraries(terrain_render_tests PRIVATE terrain_render terrain tonemap_files
-                      PkgConfig::STB GTest::gtest_main)
+                      OpenGL::EGL PkgConfig::STB GTest::gtest_main)
 target_compile_definitions(terrain_render_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>")
@@ -45,3 +47,4 @@ gtest_discover_tests(terrain_paging_tests TEST_PREFIX "terrain." DISCOVERY_TIMEO
 add_executable(terrain_sky_tests sky_test.cpp sky_gl_test.cpp egl_test_context.cpp)
 target_link_libraries(terrain_sky_tests PRIVATE terrain_sky glad_mx OpenGL::EGL GTest::gtest_main)
 gtest_discover_tests(terrain_sky_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
