@@ -48,10 +48,64 @@ Key along(const std::vector<Key>& keys, double s) {
           catmull_rom(a.pitch, b.pitch, c.pitch, d.pitch, t)};
 }
 
+double smoothstep(double t) {
+  return t * t * (3 - 2 * t);
+}
+
+// The sunward path. Along the line towards the sun (unit `to_sun` in x east, y north) through
+// the centre moved sideways by an eighth of the extent (off the tile borders through the
+// centre, along which the view would look), at fractions r of the half-extent from −1 (away
+// from the sun) to 1: the ridge is the highest ground on r ∈ [0.2, 0.8], the valley the lowest
+// on [−0.6, 0]. Over the ridge looking away from the sun (at the slopes facing it, the data set
+// ahead), down into the valley while turning to face the sun (the slopes seen face away from
+// it), then climbing and looking up into the sun. Keyframes (fraction of the path's time, r,
+// metres above the ground, heading from the sun's and pitch in degrees), each stretch eased by
+// smoothstep.
+void place_sunward(Camera& c, const MeshSet& m, double s, glm::dvec2 to_sun, double tile_width) {
+  const double w = m.tiles_x() * kTileCells * m.spacing_x();
+  const double h = m.tiles_y() * kTileCells * m.spacing_y();
+  const double reach = 0.5 * std::min(w, h);
+  const glm::dvec2 centre =
+      glm::dvec2(0.5 * w, -0.5 * h) + 0.25 * reach * glm::dvec2(-to_sun.y, to_sun.x);
+  auto ground = [&](double r) {
+    const glm::dvec2 p = centre + r * reach * to_sun;
+    return ground_height(m, p.x, p.y);
+  };
+  auto extreme = [&](double lo, double hi, bool highest) {
+    double best = lo, best_z = ground(lo);
+    for (int i = 1; i <= 64; ++i) {
+      const double r = lo + (hi - lo) * i / 64, z = ground(r);
+      if (highest ? z > best_z : z < best_z) best = r, best_z = z;
+    }
+    return best;
+  };
+  const double ridge = extreme(0.2, 0.8, true), valley = extreme(-0.6, 0.0, false);
+  struct SunKey {
+    double t, r, above, heading, pitch;
+  };
+  const double high = 0.5 * tile_width, low = 0.05 * tile_width;
+  const SunKey keys[] = {{0.0, ridge + 0.1, high, 180, -30},
+                         {0.3, ridge - 0.05, high, 180, -30},
+                         {0.55, valley - 0.05, low, 0, -22},
+                         {0.75, valley, low, 0, -22},
+                         {1.0, valley + 0.1, 0.3 * tile_width, 0, 8}};
+  int i = 0;
+  while (i + 2 < int(std::size(keys)) && s >= keys[i + 1].t) ++i;
+  const SunKey &a = keys[i], &b = keys[i + 1];
+  const double f = smoothstep(std::clamp((s - a.t) / (b.t - a.t), 0.0, 1.0));
+  auto mix = [f](double x, double y) { return x + (y - x) * f; };
+  const double r = mix(a.r, b.r);
+  const glm::dvec2 p = centre + r * reach * to_sun;
+  c.position = {p.x, p.y, ground(r) + mix(a.above, b.above)};
+  c.yaw = std::atan2(to_sun.y, to_sun.x) + glm::radians(mix(a.heading, b.heading));
+  c.pitch = glm::radians(mix(a.pitch, b.pitch));
+}
+
 }  // namespace
 
 std::optional<PathKind> path_named(const std::string& name) {
-  for (PathKind k : {PathKind::flyover, PathKind::grazing, PathKind::zoom, PathKind::yaw}) {
+  for (PathKind k :
+       {PathKind::flyover, PathKind::grazing, PathKind::zoom, PathKind::yaw, PathKind::sunward}) {
     if (name == path_name(k)) return k;
   }
   return std::nullopt;
@@ -67,6 +121,8 @@ const char* path_name(PathKind kind) {
       return "zoom";
     case PathKind::yaw:
       return "yaw";
+    case PathKind::sunward:
+      return "sunward";
   }
   return "?";
 }
@@ -82,7 +138,8 @@ double ground_height(const MeshSet& m, double x, double y) {
   return full[sy * kTileSamples + sx] * m.height_unit();
 }
 
-Camera camera_on_path(PathKind kind, const MeshSet& m, double seconds, int width, int height) {
+Camera camera_on_path(PathKind kind, const MeshSet& m, double seconds, int width, int height,
+                      double sun_azimuth_deg) {
   const double w = m.tiles_x() * kTileCells * m.spacing_x();
   const double h = m.tiles_y() * kTileCells * m.spacing_y();
   // The flyover's and the yaw path's unit of height: a tile width, or a tenth of a small data
@@ -132,6 +189,11 @@ Camera camera_on_path(PathKind kind, const MeshSet& m, double seconds, int width
       c.yaw = glm::radians(90.0) * seconds;  // 90°/s
       c.pitch = glm::radians(-15.0);
       break;
+    case PathKind::sunward: {
+      const double a = glm::radians(sun_azimuth_deg);
+      place_sunward(c, m, s, {std::sin(a), std::cos(a)}, tile_width);
+      break;
+    }
   }
   // The near plane a fraction of the height above the ground, so depth precision follows it.
   if (kind != PathKind::grazing) {

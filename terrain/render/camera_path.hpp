@@ -12,7 +12,11 @@
 
 namespace terrain::render {
 
-enum class PathKind { flyover, grazing, zoom, yaw };
+// sunward: the shim's demo flight (not one of P1–P4), on the data set's line through its centre
+// along the sun's azimuth: over the highest ridge on the sun's side, the sun behind, down into
+// the lowest ground on the other side while turning to face the sun (the slopes seen face away
+// from it), then climbing and looking up into the sun.
+enum class PathKind { flyover, grazing, zoom, yaw, sunward };
 
 std::optional<PathKind> path_named(const std::string& name);
 const char* path_name(PathKind kind);
@@ -20,8 +24,10 @@ const char* path_name(PathKind kind);
 inline constexpr double kFrameSeconds = 1.0 / 60.0;
 inline constexpr double kPathSeconds = 10.0;  // 600 frames; later frames loop
 
-// The camera of path `kind` at `seconds`, fitted to the data set's extent.
-Camera camera_on_path(PathKind kind, const MeshSet& meshes, double seconds, int width, int height);
+// The camera of path `kind` at `seconds`, fitted to the data set's extent; the sunward path
+// also to the sun's azimuth (degrees clockwise from north).
+Camera camera_on_path(PathKind kind, const MeshSet& meshes, double seconds, int width, int height,
+                      double sun_azimuth_deg = 315);
 
 // The full-resolution surface's height in metres at world (x, y), clamped to the data set.
 double ground_height(const MeshSet& meshes, double x, double y);

@@ -82,7 +82,7 @@ TEST(HdrterrainRender, G4NoCrackPixels) {
 TEST(HdrterrainRender, WritesThePictureAndTheColumns) {
   const std::string dir = temp_dir("picture");
   const Result r = run("render " + data() +
-                       " --frames 2 --width 160 --height 120 --sun-radiance 1 "
+                       " --frames 2 --width 160 --height 120 --lighting flat --sun-radiance 1 "
                        "--sky-radiance 0 --png " +
                        dir + "/f.png --csv " + dir + "/f.csv");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -106,7 +106,7 @@ TEST(HdrterrainRender, WindowDrawsWhatOsMesaDraws) {
   if (std::system("command -v xvfb-run > /dev/null") != 0) GTEST_SKIP() << "no xvfb-run";
   const std::string dir = temp_dir("window");
   const std::string args =
-      " --frames 2 --width 160 --height 120 --sun-radiance 1 "
+      " --frames 2 --width 160 --height 120 --lighting flat --sun-radiance 1 "
       "--sky-radiance 0.25 --measure-every 0 --png ";
   Result r = run("render " + data() + args + dir + "/osmesa.png");
   ASSERT_EQ(r.code, 0) << r.output;

@@ -25,6 +25,7 @@
 #include "render/stitching.hpp"
 #include "render/surface_error.hpp"
 #include "render/tile_store.hpp"
+#include "terrain/sky.hpp"
 #include "tonemap/io.hpp"
 
 namespace hdrterrain {
@@ -39,8 +40,8 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_option("--tau", a.tau, "the screen-space error bound, pixels")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
-  c->add_option("--path", a.path, "camera path: flyover, grazing, zoom or yaw")
-      ->check(CLI::IsMember({"flyover", "grazing", "zoom", "yaw"}))
+  c->add_option("--path", a.path, "camera path: flyover, grazing, zoom, yaw or sunward")
+      ->check(CLI::IsMember({"flyover", "grazing", "zoom", "yaw", "sunward"}))
       ->capture_default_str();
   c->add_option("--frames", a.frames, "frames, 1/60 s apart")
       ->check(CLI::Range(1, 1000000))
@@ -70,10 +71,23 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_flag("--window", a.window, "draw into a GLX window (DISPLAY) instead of OSMesa");
   c->add_flag("--no-geomorph", a.no_geomorph, "every vertex at its tile's level (pops)");
   c->add_flag("--no-stitch", a.no_stitch, "leave out the stitch triangles (cracks)");
-  c->add_option("--sun-radiance", a.sun_radiance, "radiance of a sunlit texel of 1.0")
+  c->add_option("--lighting", a.lighting,
+                "sky (Preetham's sky and sun, cd/m2) or flat (--sun-radiance, --sky-radiance)")
+      ->check(CLI::IsMember({"sky", "flat"}))
+      ->capture_default_str();
+  c->add_option("--sun-azimuth", a.sun_azimuth,
+                "the sun, degrees clockwise from north (default: the texture's)")
+      ->check(CLI::Range(0.0, 360.0));
+  c->add_option("--sun-elevation", a.sun_elevation,
+                "the sun, degrees above the horizon (default: the texture's)")
+      ->check(CLI::Range(0.0, 90.0));
+  c->add_option("--turbidity", a.turbidity, "the sky's haze, Preetham's T")
+      ->check(CLI::Range(1.7, 10.0))
+      ->capture_default_str();
+  c->add_option("--sun-radiance", a.sun_radiance, "flat: radiance of a sunlit texel of 1.0")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  c->add_option("--sky-radiance", a.sky_radiance, "the background's radiance")
+  c->add_option("--sky-radiance", a.sky_radiance, "flat: the background's radiance")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   return c;
@@ -212,6 +226,13 @@ std::string dataset_path(const std::string& data) {
   return fs::is_directory(data) ? (fs::path(data) / "terrain.hdrt").string() : data;
 }
 
+// Towards the sun at an azimuth (clockwise from north) and elevation in degrees: x east, y
+// north, z up, as the pre-processor's texture takes them.
+glm::dvec3 sun_direction(double azimuth_deg, double elevation_deg) {
+  const double az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
+  return {std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
+}
+
 // The image in the program's buffer, top row first.
 tonemap::Image8 picture(const std::vector<uint8_t>& rgba, int w, int h) {
   tonemap::Image8 out(w, h, 3, 0);
@@ -252,6 +273,9 @@ int run_render(const RenderArgs& a) {
   auto shown = [&]() -> const std::vector<uint8_t>& {
     return headless ? headless->pixels : window_pixels;
   };
+  // What the program writes is linear radiance: the shim (HDRSHIM_INPUT=auto) reads the
+  // sRGB-encode flag as saying so; an RGBA8 buffer that is not sRGB is written unchanged.
+  gl.Enable(GL_FRAMEBUFFER_SRGB);
   ResidentTileStore store(gl, meshes);
   Renderer renderer(gl, meshes, store);
   std::unique_ptr<CrackTarget> crack_target;
@@ -276,10 +300,25 @@ int run_render(const RenderArgs& a) {
                             ((sheet_count + sheet_columns - 1) / sheet_columns) * a.height, 3, 0);
   }
 
+  // The texture's sun (the data set's header; the build's defaults without textures), and the
+  // sky's: that one unless given.
+  const terrain::DatasetHeader& header = dataset.header();
+  const bool textured = header.texture_size > 0;
+  const double texture_azimuth = textured ? header.sun_azimuth : 315;
+  const double texture_elevation = textured ? header.sun_elevation : 45;
+  const double sun_azimuth = std::isnan(a.sun_azimuth) ? texture_azimuth : a.sun_azimuth;
+  const double sun_elevation = std::isnan(a.sun_elevation) ? texture_elevation : a.sun_elevation;
+  terrain::SkyParams sky_params;
+  sky_params.turbidity = a.turbidity;
+  sky_params.sun_direction = sun_direction(sun_azimuth, sun_elevation);
+  const terrain::Sky sky(sky_params);
   Lighting lighting;
   lighting.sun_radiance = glm::vec3(float(a.sun_radiance));
   lighting.background = glm::vec3(float(a.sky_radiance));
+  lighting.texture_sun = sun_direction(texture_azimuth, texture_elevation);
+  if (a.lighting == "sky") lighting.sky = &sky;
   Lighting key = lighting;  // plain reflectance over magenta, which no texel is
+  key.sky = nullptr;
   key.sun_radiance = glm::vec3(1.0f);
   key.background = glm::vec3(1.0f, 0.0f, 1.0f);
   const uint8_t key_rgb[3] = {255, 0, 255};
@@ -293,7 +332,7 @@ int run_render(const RenderArgs& a) {
   for (int i = 0; i < a.frames; ++i) {
     const int frame = a.start_frame + i;
     const double seconds = frame * kFrameSeconds;
-    const Camera camera = camera_on_path(kind, meshes, seconds, a.width, a.height);
+    const Camera camera = camera_on_path(kind, meshes, seconds, a.width, a.height, sun_azimuth);
     const auto t_select = std::chrono::steady_clock::now();
     Selection s = select_tiles(meshes, camera, a.tau);
     if (a.mode == "full") {

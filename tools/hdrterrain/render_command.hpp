@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <string>
 
 namespace hdrterrain {
@@ -13,7 +14,10 @@ struct RenderArgs {
   std::string path = "flyover", mode = "nested", csv, png, sheet, crack_png;
   int frames = 600, start_frame = 0, measure_every = 1, crack_every = 0, sheet_every = 60;
   bool no_geomorph = false, no_stitch = false, window = false;
-  double sun_radiance = 5000, sky_radiance = 8000;
+  std::string lighting = "sky";
+  double sun_radiance = 5000, sky_radiance = 8000;  // --lighting flat
+  double sun_azimuth = NAN, sun_elevation = NAN;    // NaN: the data set's texture's sun
+  double turbidity = 3;
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderArgs& args);
