@@ -196,6 +196,8 @@ TEST(SkyLighting, TerrainAndSkyPixelsAreTheReferences) {
     std::printf("%s: %d terrain pixels (largest relative error %.2g), %d sky (%.2g)\n", v.name,
                 w.terrain_pixels, w.terrain, w.sky_pixels, w.sky);
     EXPECT_GT(w.terrain_pixels, kWidth * kHeight / 10) << v.name;
-    if (v.pitch_deg > 0) EXPECT_GT(w.sky_pixels, kWidth * kHeight / 4) << v.name;
+    if (v.pitch_deg > 0) {
+      EXPECT_GT(w.sky_pixels, kWidth * kHeight / 4) << v.name;
+    }
   }
 }
