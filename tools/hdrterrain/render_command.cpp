@@ -273,9 +273,10 @@ int run_render(const RenderArgs& a) {
   auto shown = [&]() -> const std::vector<uint8_t>& {
     return headless ? headless->pixels : window_pixels;
   };
-  // What the program writes is linear radiance: the shim (HDRSHIM_INPUT=auto) reads the
-  // sRGB-encode flag as saying so; an RGBA8 buffer that is not sRGB is written unchanged.
-  gl.Enable(GL_FRAMEBUFFER_SRGB);
+  // The sky's values are linear radiance: the shim (HDRSHIM_INPUT=auto) reads the sRGB-encode
+  // flag as saying so (an sRGB-capable window then encodes them; OSMesa's buffer does not).
+  // --lighting flat keeps the earlier output, which the shim reads as display values.
+  if (a.lighting == "sky") gl.Enable(GL_FRAMEBUFFER_SRGB);
   ResidentTileStore store(gl, meshes);
   Renderer renderer(gl, meshes, store);
   std::unique_ptr<CrackTarget> crack_target;
