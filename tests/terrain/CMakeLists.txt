@@ -48,3 +48,14 @@ add_executable(terrain_sky_tests sky_test.cpp sky_gl_test.cpp egl_test_context.c
 target_link_libraries(terrain_sky_tests PRIVATE terrain_sky glad_mx OpenGL::EGL GTest::gtest_main)
 gtest_discover_tests(terrain_sky_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The renderer under the shim (OSMesa, headless): the sunward flight's adaptation.
+add_executable(terrain_shim_tests terrain_test_support.cpp shim_flight_test.cpp)
+target_link_libraries(terrain_shim_tests PRIVATE terrain tonemap_files tonemap_reference PkgConfig::STB
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(terrain_shim_tests PRIVATE
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  HDRTERRAIN_PATH="$<TARGET_FILE:hdrterrain>"
+  LAUNCHER_PATH="$<TARGET_FILE:hdrshim_launcher>")
+add_dependencies(terrain_shim_tests hdrterrain hdrshim hdrshim_impl hdrshim_launcher)
+gtest_discover_tests(terrain_shim_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600)
