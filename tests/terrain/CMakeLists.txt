@@ -50,7 +50,8 @@ gtest_discover_tests(terrain_sky_tests TEST_PREFIX "terrain." DISCOVERY_TIMEOUT 
 
 # The renderer under the shim (OSMesa, headless): the sunward flight's adaptation.
 add_executable(terrain_shim_tests terrain_test_support.cpp shim_flight_test.cpp)
-target_link_libraries(terrain_shim_tests PRIVATE terrain tonemap_files tonemap_reference PkgConfig::STB
+target_link_libraries(terrain_shim_tests PRIVATE terrain terrain_sky tonemap_files tonemap_reference
+                      PkgConfig::STB
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(terrain_shim_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"

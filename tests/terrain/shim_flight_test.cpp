@@ -13,13 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "terrain/sky.hpp"
 #include "terrain_test_support.hpp"
 #include "tonemap/adaptation.hpp"
 
 namespace {
 
 struct Frame {
-  double time, log_average, adapted;
+  double time, log_average, adapted, max_luminance;
 };
 
 std::vector<Frame> fly(const std::string& dir) {
@@ -40,15 +41,16 @@ std::vector<Frame> fly(const std::string& dir) {
   for (std::string line; std::getline(in, line);) {
     const nlohmann::json j = nlohmann::json::parse(line);
     t += j["dt"].get<double>();
-    frames.push_back({t, j["log_average"].get<double>(), j["adapted_luminance"].get<double>()});
+    frames.push_back({t, j["log_average"].get<double>(), j["adapted_luminance"].get<double>(),
+                      j["max_luminance"].get<double>()});
   }
   return frames;
 }
 
-// The mean of ln(log-average) over frames whose time is in [from, to), and the last frame's
-// adapted luminance there.
+// The mean of ln(log-average) over frames whose time is in [from, to), the last frame's
+// adapted luminance there, the largest pixel's luminance.
 struct Phase {
-  double log_scene = 0, adapted = 0;
+  double log_scene = 0, adapted = 0, brightest = 0;
 };
 Phase phase(const std::vector<Frame>& frames, double from, double to) {
   Phase p;
@@ -57,6 +59,7 @@ Phase phase(const std::vector<Frame>& frames, double from, double to) {
     if (f.time < from || f.time >= to || f.log_average <= 0) continue;
     p.log_scene += std::log(f.log_average);
     p.adapted = f.adapted;
+    p.brightest = std::max(p.brightest, f.max_luminance);
     ++n;
   }
   EXPECT_GT(n, 0);
@@ -73,13 +76,24 @@ TEST(ShimFlight, AdaptationFollowsTheRidgeTheValleyAndTheSun) {
   // the view rises, the sun coming into view towards 10 s.
   const Phase ridge = phase(frames, 1.0, 3.0), valley = phase(frames, 6.5, 8.3),
               sun = phase(frames, 9.5, 10.1);
-  std::printf("ln log-average: ridge %.3f, valley %.3f, sun %.3f; adapted %.4g, %.4g, %.4g\n",
-              ridge.log_scene, valley.log_scene, sun.log_scene, ridge.adapted, valley.adapted,
-              sun.adapted);
-  // The scene: the valley darker than the ridge, the sun brighter than the valley, each by
-  // more than a factor of 1.5 (2.2 and 3.5 in docs/terrain.md's run).
-  EXPECT_LT(valley.log_scene, ridge.log_scene - std::log(1.5));
+  std::printf(
+      "ln log-average: ridge %.3f, valley %.3f, sun %.3f; adapted %.4g, %.4g, %.4g; brightest "
+      "%.4g, %.4g, %.4g\n",
+      ridge.log_scene, valley.log_scene, sun.log_scene, ridge.adapted, valley.adapted, sun.adapted,
+      ridge.brightest, valley.brightest, sun.brightest);
+  // The scene: the valley, its slopes facing away from the sun, darker than the ridge by more
+  // than 2 (2.5 measured; 1.6 with the sun behind the camera all the way), the sun's view
+  // brighter than the valley by more than 1.5 (4.5); the sun's disc in view at its radiance
+  // (terrain::Sky's, cd/m²: the shim's luminance weights are Rec. 709's, as sky.hpp's to 10⁻⁴)
+  // only at the end.
+  EXPECT_LT(valley.log_scene, ridge.log_scene - std::log(2.0));
   EXPECT_GT(sun.log_scene, valley.log_scene + std::log(1.5));
+  terrain::SkyParams params;
+  const double az = 270 * M_PI / 180, el = 25 * M_PI / 180;
+  params.sun_direction = {std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
+  const double disc = terrain::Sky(params).sun_luminance();
+  EXPECT_NEAR(sun.brightest / disc, 1.0, 1e-3);
+  EXPECT_LT(std::max(ridge.brightest, valley.brightest), 1e-3 * disc);
   // The adaptation: down into the valley, up into the sun, each most of the scene's way.
   const double fall = ridge.log_scene - valley.log_scene, rise = sun.log_scene - valley.log_scene;
   EXPECT_LT(std::log(valley.adapted), std::log(ridge.adapted) - 0.5 * fall);
