@@ -24,6 +24,7 @@
 #include "render/stitching.hpp"
 #include "render/surface_error.hpp"
 #include "render/tile_store.hpp"
+#include "terrain/sky.hpp"
 #include "tonemap/io.hpp"
 
 namespace hdrterrain {
@@ -39,9 +40,9 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
   c->add_option("--path", a.path,
-                "camera path: flyover, grazing, zoom or yaw; interactive: keys and mouse fly "
-                "(with --window)")
-      ->check(CLI::IsMember({"flyover", "grazing", "zoom", "yaw", "interactive"}))
+                "camera path: flyover, grazing, zoom, yaw or sunward; interactive: keys and "
+                "mouse fly (with --window)")
+      ->check(CLI::IsMember({"flyover", "grazing", "zoom", "yaw", "sunward", "interactive"}))
       ->capture_default_str();
   c->add_option("--frames", a.frames, "frames, 1/60 s apart (interactive: until Esc, or N)")
       ->check(CLI::Range(1, 1000000))
@@ -79,10 +80,23 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_flag("--window", a.window, "draw into a GLX window (DISPLAY) instead of OSMesa");
   c->add_flag("--no-geomorph", a.no_geomorph, "every vertex at its tile's level (pops)");
   c->add_flag("--no-stitch", a.no_stitch, "leave out the stitch triangles (cracks)");
-  c->add_option("--sun-radiance", a.sun_radiance, "radiance of a sunlit texel of 1.0")
+  c->add_option("--lighting", a.lighting,
+                "sky (Preetham's sky and sun, cd/m2) or flat (--sun-radiance, --sky-radiance)")
+      ->check(CLI::IsMember({"sky", "flat"}))
+      ->capture_default_str();
+  c->add_option("--sun-azimuth", a.sun_azimuth,
+                "the sun, degrees clockwise from north (default: the texture's)")
+      ->check(CLI::Range(0.0, 360.0));
+  c->add_option("--sun-elevation", a.sun_elevation,
+                "the sun, degrees above the horizon (default: the texture's)")
+      ->check(CLI::Range(0.0, 90.0));
+  c->add_option("--turbidity", a.turbidity, "the sky's haze, Preetham's T")
+      ->check(CLI::Range(1.7, 10.0))
+      ->capture_default_str();
+  c->add_option("--sun-radiance", a.sun_radiance, "flat: radiance of a sunlit texel of 1.0")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  c->add_option("--sky-radiance", a.sky_radiance, "the background's radiance")
+  c->add_option("--sky-radiance", a.sky_radiance, "flat: the background's radiance")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   c->add_option("--store", a.store,
@@ -135,6 +149,13 @@ struct CrackTarget {
 std::string dataset_path(const std::string& data) {
   namespace fs = std::filesystem;
   return fs::is_directory(data) ? (fs::path(data) / "terrain.hdrt").string() : data;
+}
+
+// Towards the sun at an azimuth (clockwise from north) and elevation in degrees: x east, y
+// north, z up, as the pre-processor's texture takes them.
+glm::dvec3 sun_direction(double azimuth_deg, double elevation_deg) {
+  const double az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
+  return {std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
 }
 
 // The image in the program's buffer, top row first.
@@ -219,6 +240,10 @@ int run_render(const RenderArgs& a) {
   auto shown = [&]() -> const std::vector<uint8_t>& {
     return headless ? headless->pixels : window_pixels;
   };
+  // The frame is linear radiance, sky or flat: the shim (HDRSHIM_INPUT=auto) reads the
+  // sRGB-encode flag as saying so, where it would take a frame without it for 8-bit display
+  // values (an sRGB-capable window then encodes them; OSMesa's buffer does not).
+  gl.Enable(GL_FRAMEBUFFER_SRGB);
   std::unique_ptr<FlightWindow> flight;
   if (interactive) {  // from the flyover's camera at the start frame
     const Camera start =
@@ -264,10 +289,25 @@ int run_render(const RenderArgs& a) {
                             ((sheet_count + sheet_columns - 1) / sheet_columns) * a.height, 3, 0);
   }
 
+  // The texture's sun (the data set's header; the build's defaults without textures), and the
+  // sky's: that one unless given.
+  const terrain::DatasetHeader& header = dataset.header();
+  const bool textured = header.texture_size > 0;
+  const double texture_azimuth = textured ? header.sun_azimuth : 315;
+  const double texture_elevation = textured ? header.sun_elevation : 45;
+  const double sun_azimuth = std::isnan(a.sun_azimuth) ? texture_azimuth : a.sun_azimuth;
+  const double sun_elevation = std::isnan(a.sun_elevation) ? texture_elevation : a.sun_elevation;
+  terrain::SkyParams sky_params;
+  sky_params.turbidity = a.turbidity;
+  sky_params.sun_direction = sun_direction(sun_azimuth, sun_elevation);
+  const terrain::Sky sky(sky_params);
   Lighting lighting;
   lighting.sun_radiance = glm::vec3(float(a.sun_radiance));
   lighting.background = glm::vec3(float(a.sky_radiance));
+  lighting.texture_sun = sun_direction(texture_azimuth, texture_elevation);
+  if (a.lighting == "sky") lighting.sky = &sky;
   Lighting key = lighting;  // plain reflectance over magenta, which no texel is
+  key.sky = nullptr;
   key.sun_radiance = glm::vec3(1.0f);
   key.background = glm::vec3(1.0f, 0.0f, 1.0f);
   const uint8_t key_rgb[3] = {255, 0, 255};
@@ -284,7 +324,8 @@ int run_render(const RenderArgs& a) {
     const int frame = a.start_frame + i;
     const double seconds = frame * kFrameSeconds;
     const std::optional<Camera> next =
-        flight ? flight->next() : camera_on_path(kind, meshes, seconds, a.width, a.height);
+        flight ? flight->next()
+               : camera_on_path(kind, meshes, seconds, a.width, a.height, sun_azimuth);
     if (!next) break;
     const Camera& camera = *next;
     ++frames;

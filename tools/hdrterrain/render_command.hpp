@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <string>
 
 namespace hdrterrain {
@@ -15,13 +16,16 @@ struct RenderArgs {
   bool no_geomorph = false, no_stitch = false, window = false;
   bool frames_given = false;           // --frames on the command line (interactive: a cap)
   double speed = 0.05, flight_dt = 0;  // --path interactive
-  double sun_radiance = 5000, sky_radiance = 8000;
   // Where the tiles live: "resident" (all uploaded at the start) or "paged" (the memory
   // manager); empty: paged when a paging option is given, resident otherwise.
   std::string store;
   double pool_mb = 0, upload_cap_kb = 0;  // 0: not given (64 MB, 1024 KB when paged)
   int texture_layers = 0;                 // 0: not given (256)
   bool no_prefetch = false;
+  std::string lighting = "sky";
+  double sun_radiance = 5000, sky_radiance = 8000;  // --lighting flat
+  double sun_azimuth = NAN, sun_elevation = NAN;    // NaN: the data set's texture's sun
+  double turbidity = 3;
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderArgs& args);
