@@ -103,7 +103,7 @@ Worst compare(const GladGLContext& gl, const MeshSet& meshes, ResidentTileStore&
               Renderer& renderer, const terrain::Sky& sky, const Camera& camera) {
   const Selection s = select_tiles(meshes, camera, 1.0);
   const std::vector<StitchVertex> stitches = stitch(meshes, s);
-  store.begin_frame(s);
+  store.begin_frame(s, camera, 0.0);
   Lighting lighting;
   lighting.sky = &sky;
   lighting.albedo = glm::vec3(0.3f, 0.5f, 0.7f);
