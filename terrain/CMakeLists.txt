@@ -73,6 +73,7 @@ add_library(terrain_render STATIC
   render/paged_tile_store.cpp
   render/renderer.cpp
   render/normal_map.cpp
+  render/offscreen_target.cpp
 )
 target_include_directories(terrain_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(terrain_render PUBLIC terrain terrain_paging terrain_shaders terrain_sky glad_mx

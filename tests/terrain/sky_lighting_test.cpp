@@ -18,6 +18,7 @@
 #include "egl_test_context.hpp"
 #include "render/camera.hpp"
 #include "render/mesh_set.hpp"
+#include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "render/selection.hpp"
 #include "render/stitching.hpp"
@@ -64,29 +65,6 @@ const terrain::Dataset& dataset() {
   }();
   return d;
 }
-
-struct Target {
-  const GladGLContext& gl;
-  GLuint fbo = 0, colour = 0, depth = 0;
-  explicit Target(const GladGLContext& g) : gl(g) {
-    gl.GenFramebuffers(1, &fbo);
-    gl.GenRenderbuffers(1, &colour);
-    gl.GenRenderbuffers(1, &depth);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, colour);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, kWidth, kHeight);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, kWidth, kHeight);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-  }
-  ~Target() {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl.DeleteFramebuffers(1, &fbo);
-    gl.DeleteRenderbuffers(1, &colour);
-    gl.DeleteRenderbuffers(1, &depth);
-  }
-};
 
 struct Worst {
   double terrain = 0, sky = 0;
@@ -171,7 +149,8 @@ TEST(SkyLighting, TerrainAndSkyPixelsAreTheReferences) {
   const MeshSet meshes(dataset(), Hierarchy::nested);
   ResidentTileStore store(gl, meshes);
   Renderer renderer(gl, meshes, store);
-  Target target(gl);
+  const OffscreenTarget target(gl, kWidth, kHeight, GL_RGBA32F);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
   ASSERT_EQ(gl.CheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
 
   terrain::SkyParams params;

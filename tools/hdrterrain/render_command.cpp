@@ -18,6 +18,7 @@
 #include "gl_context.hpp"
 #include "render/camera_path.hpp"
 #include "render/mesh_set.hpp"
+#include "render/offscreen_target.hpp"
 #include "render/paged_tile_store.hpp"
 #include "render/renderer.hpp"
 #include "render/selection.hpp"
@@ -123,29 +124,6 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 
 // A private RGBA8 + depth framebuffer for the crack check, so that the program's own frames
 // (and the shim's view of them) are untouched.
-struct CrackTarget {
-  const GladGLContext& gl;
-  GLuint fbo = 0, colour = 0, depth = 0;
-  CrackTarget(const GladGLContext& g, int w, int h) : gl(g) {
-    gl.GenFramebuffers(1, &fbo);
-    gl.GenRenderbuffers(1, &colour);
-    gl.GenRenderbuffers(1, &depth);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, colour);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-  ~CrackTarget() {
-    gl.DeleteFramebuffers(1, &fbo);
-    gl.DeleteRenderbuffers(1, &colour);
-    gl.DeleteRenderbuffers(1, &depth);
-  }
-};
-
 std::string dataset_path(const std::string& data) {
   namespace fs = std::filesystem;
   return fs::is_directory(data) ? (fs::path(data) / "terrain.hdrt").string() : data;
@@ -266,8 +244,9 @@ int run_render(const RenderArgs& a) {
   }
   TileStore& store = *store_owner;
   Renderer renderer(gl, meshes, store);
-  std::unique_ptr<CrackTarget> crack_target;
-  if (a.crack_every > 0) crack_target = std::make_unique<CrackTarget>(gl, a.width, a.height);
+  std::unique_ptr<OffscreenTarget> crack_target;  // the crack check's frames, key-coloured
+  if (a.crack_every > 0)
+    crack_target = std::make_unique<OffscreenTarget>(gl, a.width, a.height, GL_RGBA8);
 
   std::ofstream csv;
   if (!a.csv.empty()) {
@@ -344,7 +323,7 @@ int run_render(const RenderArgs& a) {
 
     long long crack = -1;
     if (crack_target && frame % a.crack_every == 0) {
-      gl.BindFramebuffer(GL_FRAMEBUFFER, crack_target->fbo);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, crack_target->framebuffer());
       renderer.draw(s, stitches, camera, key);
       std::vector<uint8_t> rgba(size_t(a.width) * a.height * 4);
       gl.ReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
