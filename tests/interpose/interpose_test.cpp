@@ -603,8 +603,11 @@ TEST(GammaRamp, KeptOffTheScreenAndAppliedToThePicture) {
   ramp.green = ramp.blue = ramp.red;
   for (const std::string api : {"randr", "vidmode"}) {
     const std::string captures = dir.file("capture-" + api), during = dir.file("during-" + api);
-    const auto r = on_own_server(with(kExact, {{"HDRSHIM_CAPTURE_DIR", captures}}),
-                                 api + " " + test::quote(during), true);
+    // HDRSHIM_INPUT=srgb: the ramped display values decoded and tone-mapped as radiance, so
+    // that the ramp shows (by default the program's dark frame would keep its own look).
+    const auto r =
+        on_own_server(with(kExact, {{"HDRSHIM_CAPTURE_DIR", captures}, {"HDRSHIM_INPUT", "srgb"}}),
+                      api + " " + test::quote(during), true);
     ASSERT_EQ(r.exit_code, 0) << api << ": " << r.output;
     EXPECT_EQ(test::read_text(during), before.output) << api << ": the screen's ramp changed";
     EXPECT_EQ(on_own_server({}, "query", false).output, before.output) << api << ", after";
