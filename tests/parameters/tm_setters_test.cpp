@@ -45,6 +45,17 @@ TEST(TmSetters, RangesAndMessagesAreTheTables) {
   EXPECT_STREQ(tmGetErrorMessage(),
                "tmSetWhite: white: must be finite; expected inf, max or a number > 0");
   EXPECT_EQ(tmSetWhite(NAN), TM_ERROR_INVALID_VALUE);
+  // The cap and the gamut, as the shim and hdrtm take them; a refused one changes nothing.
+  EXPECT_EQ(tmSetMaxLift(INFINITY), TM_OK);
+  EXPECT_EQ(tmSetMaxLift(2), TM_OK);
+  EXPECT_EQ(tmSetMaxLift(0), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmSetMaxLift(NAN), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(tmSetGamut("scale"), TM_OK);
+  EXPECT_EQ(tmSetGamut("desaturate"), TM_OK);
+  EXPECT_EQ(tmSetGamut("hue"), TM_ERROR_INVALID_VALUE);
+  EXPECT_EQ(std::string(tmGetErrorMessage()).rfind("tmSetGamut: gamut: 'hue' is invalid", 0), 0u)
+      << tmGetErrorMessage();
+  EXPECT_EQ(tmSetGamut(nullptr), TM_ERROR_INVALID_VALUE);
   // The same values through the table's text check agree.
   EXPECT_TRUE(tonemap::check(Id::Saturation, "4.5"));
   EXPECT_FALSE(tonemap::check(Id::Saturation, "4"));

@@ -322,6 +322,17 @@ TMstatus tmSetWhite(double white) {
     return invalid(tonemap::ParameterId::White, *problem);
   return change([&](Settings& s) { s.params.white = w; });
 }
+TMstatus tmSetMaxLift(double max_lift) {
+  return set_number(tonemap::ParameterId::MaxLift, max_lift, &tonemap::ToneMapParams::max_lift);
+}
+TMstatus tmSetGamut(const char* gamut) {
+  const tonemap::ParameterId id = tonemap::ParameterId::Gamut;
+  if (!gamut)
+    return invalid(id, "a null pointer; expected " + tonemap::expected(tonemap::parameter(id)));
+  if (const auto problem = tonemap::check(id, gamut))
+    return invalid(id, tonemap::quoted(gamut) + " is invalid (" + *problem + ")");
+  return change([&](Settings& s) { s.params.gamut = tonemap::parse_gamut(gamut); });
+}
 TMstatus tmSetPrecision(int fp32) {
   return change([&](Settings& s) { s.fp32 = fp32 != 0; });
 }

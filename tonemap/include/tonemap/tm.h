@@ -64,6 +64,11 @@ TMstatus tmSetSaturation(double saturation);
 TMstatus tmSetTau(double tau_up, double tau_down);
 TMstatus tmSetWhite(double white); /* scaled luminance; 0 = infinite (Eq. 3), < 0 = max */
 TMstatus tmSetPrecision(int fp32); /* 0: fp16 (default), 1: fp32 */
+/* The largest a / L̄w (Eq. 2): a dark frame is lifted no further; INFINITY (default): no cap. */
+TMstatus tmSetMaxLift(double max_lift);
+/* A colour with a channel past 1 after colour recovery: "clip" (default) each channel,
+ * "scale" by the largest (hue kept), or "desaturate" at constant luminance. */
+TMstatus tmSetGamut(const char* gamut);
 /* The operator from the next tmCompress (docs/operators.md): "reinhard" (the default),
  * Reinhard's global or local operator set by the calls above; or a global operator of the
  * parameter table's list ("drago03", "ward97", ...) through the sampled path of Artusi et
