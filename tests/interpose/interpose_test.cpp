@@ -734,19 +734,10 @@ TEST_F(Window, GlxgearsExpanded) {
   const auto expanded = [&](const std::string& base) {
     return tonemap::expand(tonemap::read_image(base + "-input.exr"), expansion, true);
   };
-  tonemap::ToneMapParams params;
-  // HDRSHIM_EXPAND_LIFT's 1: a / L̄w at most white / peak, the program's own picture; and the
-  // 8-bit defaults of an expanded frame.
-  params.max_lift = expansion.white / expansion.peak;
-  params.saturation = 1;
-  params.gamut = tonemap::Gamut::Scale;
+  const tonemap::ToneMapParams params = expanded_params(expansion);
   const double key = tonemap::log_average(tonemap::luminance(expanded(first)), params.delta);
   ASSERT_GT(params.key / key, params.max_lift) << "glxgears is dark: the cap applies";
-  const tonemap::Image8 reference = tonemap::encode_srgb8(
-      tonemap::tone_map(expanded(tenth), params, [key](double) { return key; }).image);
-  Rgb8 expected{reference.width, reference.height, {}};
-  for (size_t i = 0; i < reference.pixels(); ++i)
-    for (int c = 0; c < 3; ++c) expected.data.push_back(reference.pixel(i)[c]);
+  const Rgb8 expected = reference_of(expanded(tenth), params, key);
   const Rgb8 output = read_image8(tenth + "-output.png");
   EXPECT_LE(max_difference(expected, output), 1);
   tonemap::Image decoded = tonemap::read_image(tenth + "-input.exr");

@@ -143,6 +143,14 @@ std::string capture_base(const std::string& dir, int frame) {
   return best;
 }
 
+tonemap::ToneMapParams expanded_params(const tonemap::Expansion& expansion) {
+  tonemap::ToneMapParams params;
+  params.saturation = 1;
+  params.gamut = tonemap::Gamut::Scale;
+  params.max_lift = expansion.white / expansion.peak;
+  return params;
+}
+
 void expect_capture_matches_reference(const std::string& dir, int frame, int zones) {
   const std::string base = capture_base(dir, frame);
   if (base.empty()) return;
@@ -152,7 +160,9 @@ void expect_capture_matches_reference(const std::string& dir, int frame, int zon
   // GL_FRAMEBUFFER_SRGB) is tone-mapped from their linear radiance (HDRSHIM_INPUT=srgb) or,
   // by default, from their expansion with the 8-bit defaults (settings.hpp, params_for).
   const auto statistics = nlohmann::json::parse(test::read_text(base + "-stats.json"));
-  tonemap::ToneMapParams params;
+  const tonemap::Expansion expansion;  // HDRSHIM_EXPAND_WHITE, _PEAK, _LIFT at their defaults
+  tonemap::ToneMapParams params =
+      statistics.at("input") == "expand" ? expanded_params(expansion) : tonemap::ToneMapParams{};
   params.zones = zones;
   if (statistics.at("input") == "srgb") {
     for (size_t i = 0; i < input.pixels(); ++i) {
@@ -160,11 +170,7 @@ void expect_capture_matches_reference(const std::string& dir, int frame, int zon
         input.pixel(i)[c] = static_cast<float>(tonemap::srgb_decode(input.pixel(i)[c]));
     }
   } else if (statistics.at("input") == "expand") {
-    const tonemap::Expansion expansion;  // HDRSHIM_EXPAND_WHITE, _PEAK, _LIFT at their defaults
     input = tonemap::expand(input, expansion, true);
-    params.saturation = 1;
-    params.gamut = tonemap::Gamut::Scale;
-    params.max_lift = expansion.white / expansion.peak;
   }
   const Rgb8 output = read_image8(base + "-output.png");
   EXPECT_LE(max_difference(reference_of(input, params), output), 1) << base;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "tonemap/expand.hpp"
 #include "tonemap/params.hpp"
 #include "tonemap/raster.hpp"
 
@@ -70,6 +71,11 @@ int max_difference(const Rgb8& a, const Rgb8& b);
 // The capture of `frame` ("DIR/ctxN-frameF"), of whichever context drew it (programs such as
 // SDL create a context of their own first); the newest context wins.
 std::string capture_base(const std::string& dir, int frame);
+
+// What the shim tone-maps an expanded frame with, the other parameters at their defaults: the
+// 8-bit defaults (saturation 1, gamut scale; settings.hpp's params_for) and HDRSHIM_EXPAND_LIFT's
+// 1, a / L̄w at most white / peak (the program's own picture).
+tonemap::ToneMapParams expanded_params(const tonemap::Expansion& expansion);
 
 // Checks a captured frame: the output is the reference tone mapping of the input, decoded or
 // expanded as its statistics say with the parameters' defaults otherwise (to one
