@@ -35,15 +35,6 @@ static void band_colour(int b, float rgb[3]) {
   rgb[2] = v * 0.6f;
 }
 
-static GLuint compile(GLenum type, const char* source) {
-  GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, NULL);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  return ok ? s : 0;
-}
-
 static const char* vertex_source =
     "#version 330 core\n"
     "layout(location = 0) in vec2 p;\n"
@@ -92,10 +83,7 @@ int main(int argc, char** argv) {
     GLuint program = 0, vao = 0, vbo = 0;
     GLint colour_at = -1;
     if (core) {
-      program = glCreateProgram();
-      glAttachShader(program, compile(GL_VERTEX_SHADER, vertex_source));
-      glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_source));
-      glLinkProgram(program);
+      program = glx_window_shader_program(vertex_source, fragment_source);
       colour_at = glGetUniformLocation(program, "colour");
       glGenVertexArrays(1, &vao);
       glBindVertexArray(vao);

@@ -1,4 +1,7 @@
+#define GL_GLEXT_PROTOTYPES
 #include "glx_window.h"
+
+#include <GL/glext.h>
 
 #include <stdio.h>
 #include <string.h>
@@ -58,4 +61,21 @@ void glx_window_close(struct glx_window* w) {
   if (w->visual) XFree(w->visual);
   XCloseDisplay(w->display);
   memset(w, 0, sizeof *w);
+}
+
+static GLuint compile(GLenum type, const char* source) {
+  GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, NULL);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  return ok ? s : 0;
+}
+
+GLuint glx_window_shader_program(const char* vertex_source, const char* fragment_source) {
+  GLuint program = glCreateProgram();
+  glAttachShader(program, compile(GL_VERTEX_SHADER, vertex_source));
+  glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_source));
+  glLinkProgram(program);
+  return program;
 }

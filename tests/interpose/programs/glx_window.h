@@ -29,6 +29,10 @@ int glx_window_open(struct glx_window* w, const char* program, const int* attrib
  * function is missing or the context cannot be made. */
 GLXContext glx_window_context(const struct glx_window* w, int major, int minor, int profile);
 
+/* The two shaders' sources compiled, attached and linked into a program of the current
+ * context (a shader that does not compile attaches as 0, and the link fails). */
+GLuint glx_window_shader_program(const char* vertex_source, const char* fragment_source);
+
 /* Destroys the window and closes the display. */
 void glx_window_close(struct glx_window* w);
 

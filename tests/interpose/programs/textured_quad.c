@@ -24,15 +24,6 @@ static int fail(const char* what) {
   return 1;
 }
 
-static GLuint compile(GLenum type, const char* source) {
-  GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, NULL);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  return ok ? s : 0;
-}
-
 static const char* vertex_source =
     "#version 330 core\n"
     "layout(location = 0) in vec2 p;\n"
@@ -114,10 +105,7 @@ int main(int argc, char** argv) {
   if (!glXMakeContextCurrent(window.display, window.window, window.window, ctx))
     return fail("MakeCurrent failed");
 
-  GLuint program = glCreateProgram();
-  glAttachShader(program, compile(GL_VERTEX_SHADER, vertex_source));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment_source));
-  glLinkProgram(program);
+  GLuint program = glx_window_shader_program(vertex_source, fragment_source);
   glUseProgram(program);
   GLuint vao = 0, vbo = 0, texture = 0;
   glGenVertexArrays(1, &vao);
