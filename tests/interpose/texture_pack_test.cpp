@@ -121,15 +121,9 @@ class TexturePacks : public ::testing::Test {
   }
 };
 
-TEST_F(TexturePacks, DumpWritesTheUploadOnceUnderItsHash) {
-  const tonemap::Image capture = run_captured("rgba", {{"HDRSHIM_TEXTURE_DUMP", dir.file("dump")}});
-  expect_pattern(capture);  // the dump changes nothing the program draws
-  EXPECT_EQ(files_in(dir.file("dump")), std::vector<std::string>{rgba_name() + ".png"})
-      << "the one texture, under the hash of what GL read (not of the wider buffer)";
-  const Rgb8 png = read_image8(dir.file("dump/" + rgba_name() + ".png"));
-  ASSERT_EQ(png.width, kPatternSize);
-  ASSERT_EQ(png.height, kPatternSize);
-  for (int row = 0; row < kPatternSize; ++row) {  // the PNG's top row is the upload's row 0
+// A dumped PNG holds texture_pattern.h's texels, its top row the upload's row 0.
+void expect_dumped_pattern(const Rgb8& png) {
+  for (int row = 0; row < kPatternSize; ++row) {
     for (int x = 0; x < kPatternSize; ++x) {
       unsigned char rgba[4];
       pattern_quadrant_rgba(pattern_quadrant(x, row), rgba);
@@ -140,20 +134,23 @@ TEST_F(TexturePacks, DumpWritesTheUploadOnceUnderItsHash) {
   }
 }
 
+TEST_F(TexturePacks, DumpWritesTheUploadOnceUnderItsHash) {
+  const tonemap::Image capture = run_captured("rgba", {{"HDRSHIM_TEXTURE_DUMP", dir.file("dump")}});
+  expect_pattern(capture);  // the dump changes nothing the program draws
+  EXPECT_EQ(files_in(dir.file("dump")), std::vector<std::string>{rgba_name() + ".png"})
+      << "the one texture, under the hash of what GL read (not of the wider buffer)";
+  const Rgb8 png = read_image8(dir.file("dump/" + rgba_name() + ".png"));
+  ASSERT_EQ(png.width, kPatternSize);
+  ASSERT_EQ(png.height, kPatternSize);
+  expect_dumped_pattern(png);
+}
+
 TEST_F(TexturePacks, DumpDecodesDxt1) {
   run_captured("dxt1", {{"HDRSHIM_TEXTURE_DUMP", dir.file("dump")}});
   EXPECT_EQ(files_in(dir.file("dump")), std::vector<std::string>{dxt1_name() + ".png"});
   const Rgb8 png = read_image8(dir.file("dump/" + dxt1_name() + ".png"));
   ASSERT_EQ(png.width, kPatternSize);
-  for (int row = 0; row < kPatternSize; ++row) {
-    for (int x = 0; x < kPatternSize; ++x) {
-      unsigned char rgba[4];
-      pattern_quadrant_rgba(pattern_quadrant(x, row), rgba);
-      for (int k = 0; k < 3; ++k)
-        ASSERT_EQ(png.data[(static_cast<size_t>(row) * kPatternSize + x) * 3 + k], rgba[k])
-            << x << "," << row;
-    }
-  }
+  expect_dumped_pattern(png);
 }
 
 // Every upload path: the capture holds the pack's radiance, at the pack's 4x resolution (each
