@@ -77,6 +77,7 @@ add_library(hdrshim_impl_code STATIC
   impl/texture_dump.cpp
   impl/texture_pack.cpp
   impl/texture_hooks.cpp
+  impl/texture_storage.cpp
   "${hud_font}"
 )
 target_include_directories(hdrshim_impl_code PUBLIC . impl)

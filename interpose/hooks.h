@@ -272,6 +272,18 @@
             (GLenum t, GLint l, GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLsizei s,  \
              const void* p),                                                                  \
             (t, l, x, y, w, h, f, s, p))                                                      \
+  HOOK_VOID(glTexStorage2D, (GLenum t, GLsizei l, GLenum i, GLsizei w, GLsizei h),            \
+            (t, l, i, w, h))                                                                  \
+  HOOK_VOID(glTextureStorage2D, (GLuint t, GLsizei l, GLenum i, GLsizei w, GLsizei h),        \
+            (t, l, i, w, h))                                                                  \
+  HOOK_VOID(glTextureSubImage2D,                                                              \
+            (GLuint t, GLint l, GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum ty,  \
+             const void* p),                                                                  \
+            (t, l, x, y, w, h, f, ty, p))                                                     \
+  HOOK_VOID(glCompressedTextureSubImage2D,                                                    \
+            (GLuint t, GLint l, GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLsizei s,  \
+             const void* p),                                                                  \
+            (t, l, x, y, w, h, f, s, p))                                                      \
   HOOK_VOID(glDeleteTextures, (GLsizei n, const GLuint* t), (n, t))
 
 #define HDRSHIM_HOOKS(HOOK, HOOK_VOID)       \

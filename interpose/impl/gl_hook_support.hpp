@@ -14,6 +14,25 @@ inline ContextRecord* redirected() {
   return c && c->redirected && !RealCall::active() ? c : nullptr;
 }
 
+// Binds no pixel unpack buffer in the program's context while it lives, so that our uploads
+// from memory are read from memory (a pointer would be an offset into the program's buffer).
+class UnpackBufferOff {
+ public:
+  explicit UnpackBufferOff(ContextRecord& c) : c_(c) {
+    c_.app_gl.GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &buffer_);
+    if (buffer_) c_.app_gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  }
+  ~UnpackBufferOff() {
+    if (buffer_) c_.app_gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, static_cast<GLuint>(buffer_));
+  }
+  UnpackBufferOff(const UnpackBufferOff&) = delete;
+  UnpackBufferOff& operator=(const UnpackBufferOff&) = delete;
+
+ private:
+  ContextRecord& c_;
+  GLint buffer_ = 0;
+};
+
 }  // namespace hdrshim
 
 // The real entry point: the record's when a tracked context is current (OSMesa and libGL

@@ -227,6 +227,9 @@ Settings parse_settings(const Environment& environment, std::vector<std::string>
          [&](const std::string& v) { s.texture_dump_dir = tm::parse_text(Id::TextureDump, v); });
   r.read(Id::TexturePack,
          [&](const std::string& v) { s.texture_pack_dir = tm::parse_text(Id::TexturePack, v); });
+  r.read(Id::TextureStorage, [&](const std::string& v) {
+    s.texture_storage_mutable = tm::parse_word(Id::TextureStorage, v) == "mutable";
+  });
   return s;
 }
 

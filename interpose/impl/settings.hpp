@@ -100,6 +100,7 @@ struct Settings {
   HudSettings hud;
   // Texture packs (texture_packs.hpp): "" for off. Start-time only: the hooks are chosen once.
   std::string texture_dump_dir, texture_pack_dir;
+  bool texture_storage_mutable = true;  // texture_storage.hpp
 };
 
 // The variables, by name (only HDRSHIM_* ones matter).

@@ -5,10 +5,12 @@
 // the same image.
 #include "texture_hooks.hpp"
 
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include "context.hpp"
 #include "gl_hook_support.hpp"
@@ -18,6 +20,7 @@
 #include "settings.hpp"
 #include "texture_dump.hpp"
 #include "texture_pack.hpp"
+#include "texture_storage.hpp"
 #include "texture_upload.hpp"
 
 namespace hdrshim {
@@ -28,6 +31,7 @@ struct TextureSettings {
   bool on = false;
   std::string dump_dir;
   bool pack = false;
+  bool mutable_storage = false;  // glTexStorage2D made replaceable (texture_storage.hpp)
 };
 
 // Read once: these settings are not live (a reload cannot add hooks already resolved).
@@ -38,6 +42,7 @@ const TextureSettings& texture_settings() {
     if (!all.enabled) return t;
     t.dump_dir = all.texture_dump_dir;
     t.pack = pack_has_entries();
+    t.mutable_storage = t.pack && all.texture_storage_mutable;
     t.on = !t.dump_dir.empty() || t.pack;
     return t;
   }();
@@ -70,16 +75,8 @@ GLuint bound_texture(ContextRecord& c, GLenum target) {
   return static_cast<GLuint>(name);
 }
 
-// The unpack state of the program's context; false when the pixels come from a buffer
-// object (not read here: mapping it would stall the program).
-bool read_unpack(ContextRecord& c, UnpackLayout& u) {
-  GLint buffer = 0;
-  c.app_gl.GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &buffer);
-  if (buffer != 0) {
-    log_once(LogLevel::Info, "texture-unpack-buffer",
-             "texture packs: uploads from a pixel unpack buffer are neither dumped nor replaced");
-    return false;
-  }
+// The unpack state of the program's context.
+void read_unpack(ContextRecord& c, UnpackLayout& u) {
   c.app_gl.GetIntegerv(GL_UNPACK_ROW_LENGTH, &u.row_length);
   c.app_gl.GetIntegerv(GL_UNPACK_ALIGNMENT, &u.alignment);
   c.app_gl.GetIntegerv(GL_UNPACK_SKIP_PIXELS, &u.skip_pixels);
@@ -89,6 +86,46 @@ bool read_unpack(ContextRecord& c, UnpackLayout& u) {
     c.app_gl.GetIntegerv(GL_UNPACK_SWAP_BYTES, &swap);
     u.swap_bytes = swap != 0;
   }
+}
+
+GLuint unpack_buffer(ContextRecord& c) {
+  GLint buffer = 0;
+  if (c.app_gl.BindBuffer) c.app_gl.GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &buffer);
+  return static_cast<GLuint>(buffer);
+}
+
+// An upload from the program's pixel unpack buffer: `upload.pixels` is an offset into it. The
+// bytes GL will read are copied out into `staged` and the upload pointed there; false when
+// they cannot be (the range is outside the buffer, or it is mapped without
+// GL_MAP_PERSISTENT_BIT: GL refuses the upload then too). The copy waits for the program's
+// earlier writes into the buffer, as its upload itself does.
+bool stage_from_buffer(ContextRecord& c, TextureUpload& upload,
+                       std::vector<unsigned char>& staged) {
+  const size_t offset = reinterpret_cast<std::uintptr_t>(upload.pixels);
+  const size_t extent = unpack_extent(upload);
+  if (extent == 0) return false;
+  ErrorStash stash(c);
+  GLint64 size = 0;
+  c.app_gl.GetBufferParameteri64v(GL_PIXEL_UNPACK_BUFFER, GL_BUFFER_SIZE, &size);
+  if (stash.failed() || size < 0 || offset > static_cast<size_t>(size) ||
+      extent > static_cast<size_t>(size) - offset)
+    return false;
+  staged.resize(extent);
+  if (c.app_gl.GetBufferSubData) {
+    c.app_gl.GetBufferSubData(GL_PIXEL_UNPACK_BUFFER, static_cast<GLintptr>(offset),
+                              static_cast<GLsizeiptr>(extent), staged.data());
+  } else {  // ES has no glGetBufferSubData
+    GLint mapped = 0;
+    c.app_gl.GetBufferParameteriv(GL_PIXEL_UNPACK_BUFFER, GL_BUFFER_MAPPED, &mapped);
+    if (mapped) return false;
+    const void* p = c.app_gl.MapBufferRange(GL_PIXEL_UNPACK_BUFFER, static_cast<GLintptr>(offset),
+                                            static_cast<GLsizeiptr>(extent), GL_MAP_READ_BIT);
+    if (!p) return false;
+    std::memcpy(staged.data(), p, extent);
+    c.app_gl.UnmapBuffer(GL_PIXEL_UNPACK_BUFFER);
+  }
+  if (stash.failed()) return false;
+  upload.pixels = staged.data();
   return true;
 }
 
@@ -97,6 +134,7 @@ bool read_unpack(ContextRecord& c, UnpackLayout& u) {
 // error is taken off, the program's own kept).
 bool upload_float(ContextRecord& c, GLenum target, GLint level, const PackImage& image) {
   ErrorStash stash(c);
+  const UnpackBufferOff no_buffer(c);
   GLint row_length = 0, skip_pixels = 0, skip_rows = 0, alignment = 4;
   c.app_gl.GetIntegerv(GL_UNPACK_ROW_LENGTH, &row_length);
   c.app_gl.GetIntegerv(GL_UNPACK_SKIP_PIXELS, &skip_pixels);
@@ -219,8 +257,12 @@ bool on_upload(ContextRecord* c, Call call, GLenum target, GLint level, TextureU
     if (found != packed().textures.end() && call == Call::Image && level == 0)
       packed().textures.erase(found);
   }
-  if (!upload.pixels || !read_unpack(*c, upload.unpack) || packed_size(upload) == 0) {
-    // Nothing to read (storage only, a buffer object): a packed texture keeps the pack's picture.
+  read_unpack(*c, upload.unpack);
+  std::vector<unsigned char> staged;  // the bytes of an upload from a buffer object
+  const bool from_buffer = unpack_buffer(*c) != 0;
+  if (from_buffer && !stage_from_buffer(*c, upload, staged)) upload.pixels = nullptr;
+  if (!upload.pixels || packed_size(upload) == 0) {
+    // Nothing to read (storage only): a packed texture keeps the pack's picture.
     return packed_hash && level > 0 && call == Call::Image &&
            replace_level(*c, target, level, *packed_hash, upload);
   }
@@ -364,6 +406,106 @@ void hook_glCompressedTexSubImage2DARB(GLenum target, GLint level, GLint x, GLin
   ContextRecord* c = current_context();
   compressed_sub_image(GL_EXT_REAL(PFNGLCOMPRESSEDTEXSUBIMAGE2DPROC, glCompressedTexSubImage2DARB),
                        c, target, level, x, y, width, height, format, size, data);
+}
+
+// glTexStorage2D while a pack may replace the texture: allocated mutable (texture_storage.hpp),
+// else the program's own call.
+void hook_glTexStorage2D(GLenum target, GLsizei levels, GLenum internal_format, GLsizei width,
+                         GLsizei height) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, TexStorage2D, PFNGLTEXSTORAGE2DPROC, glTexStorage2D);
+  if (!real) return;
+  if (c && ours_to_watch() && texture_settings().mutable_storage &&
+      allocate_mutable_storage(*c, target, levels, internal_format, width, height)) {
+    log_once(LogLevel::Info, "texture-storage-mutable",
+             "texture packs: textures of glTexStorage2D are allocated mutable, so that pack "
+             "images can replace them (HDRSHIM_TEXTURE_STORAGE=keep: as the program asks)");
+    return;
+  }
+  real(target, levels, internal_format, width, height);
+}
+
+namespace {
+
+// A direct-state-access call's 2-D texture, bound to GL_TEXTURE_2D of the active unit while
+// this lives, so that the hooks' bind-based paths see it; the program's binding is put back.
+// Not ok() for other targets (cube faces go through glTextureSubImage3D, not seen) or
+// without GL 4.5.
+class BoundForDsa {
+ public:
+  BoundForDsa(ContextRecord* c, GLuint texture) : c_(c) {
+    if (!c_ || !c_->app_gl_loaded || !c_->app_gl.GetTextureParameteriv || texture == 0) return;
+    ErrorStash stash(*c_);
+    GLint target = 0;
+    c_->app_gl.GetTextureParameteriv(texture, GL_TEXTURE_TARGET, &target);
+    c_->app_gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &previous_);
+    if (stash.failed() || target != GL_TEXTURE_2D) return;
+    c_->app_gl.BindTexture(GL_TEXTURE_2D, texture);
+    ok_ = !stash.failed();
+  }
+  ~BoundForDsa() {
+    if (!ok_) return;
+    ErrorStash stash(*c_);
+    c_->app_gl.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous_));
+  }
+  BoundForDsa(const BoundForDsa&) = delete;
+  BoundForDsa& operator=(const BoundForDsa&) = delete;
+  bool ok() const { return ok_; }
+
+ private:
+  ContextRecord* c_;
+  GLint previous_ = 0;
+  bool ok_ = false;
+};
+
+}  // namespace
+
+void hook_glTextureStorage2D(GLuint texture, GLsizei levels, GLenum internal_format, GLsizei width,
+                             GLsizei height) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, TextureStorage2D, PFNGLTEXTURESTORAGE2DPROC, glTextureStorage2D);
+  if (!real) return;
+  if (ours_to_watch() && texture_settings().mutable_storage) {
+    const BoundForDsa bound(c, texture);
+    if (bound.ok() &&
+        allocate_mutable_storage(*c, GL_TEXTURE_2D, levels, internal_format, width, height))
+      return;
+  }
+  real(texture, levels, internal_format, width, height);
+}
+
+void hook_glTextureSubImage2D(GLuint texture, GLint level, GLint x, GLint y, GLsizei width,
+                              GLsizei height, GLenum format, GLenum type, const void* pixels) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, TextureSubImage2D, PFNGLTEXTURESUBIMAGE2DPROC, glTextureSubImage2D);
+  if (!real) return;
+  if (ours_to_watch()) {
+    TextureUpload upload;
+    upload.width = width, upload.height = height, upload.format = format, upload.type = type;
+    upload.pixels = static_cast<const unsigned char*>(pixels);
+    const BoundForDsa bound(c, texture);
+    if (bound.ok() && handled(c, Call::SubImage, GL_TEXTURE_2D, level, upload, x, y)) return;
+  }
+  real(texture, level, x, y, width, height, format, type, pixels);
+}
+
+void hook_glCompressedTextureSubImage2D(GLuint texture, GLint level, GLint x, GLint y,
+                                        GLsizei width, GLsizei height, GLenum format, GLsizei size,
+                                        const void* data) {
+  ContextRecord* c = current_context();
+  auto real = GL_REAL(c, CompressedTextureSubImage2D, PFNGLCOMPRESSEDTEXTURESUBIMAGE2DPROC,
+                      glCompressedTextureSubImage2D);
+  if (!real) return;
+  if (ours_to_watch()) {
+    TextureUpload upload;
+    upload.width = width, upload.height = height, upload.format = format;
+    upload.compressed = true;
+    upload.compressed_size = size > 0 ? static_cast<size_t>(size) : 0;
+    upload.pixels = static_cast<const unsigned char*>(data);
+    const BoundForDsa bound(c, texture);
+    if (bound.ok() && handled(c, Call::SubImage, GL_TEXTURE_2D, level, upload, x, y)) return;
+  }
+  real(texture, level, x, y, width, height, format, size, data);
 }
 
 // Deleted names are free for new textures, which are not the pack's until uploaded from it.

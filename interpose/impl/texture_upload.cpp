@@ -116,15 +116,23 @@ size_t row_bytes(const TextureUpload& u) {
   return static_cast<size_t>(u.width) * bytes_per_pixel(u.format, u.type);
 }
 
-// Where row y starts in the program's memory, under its unpack state.
-const unsigned char* row_start(const TextureUpload& u, GLsizei y) {
+// Bytes from one row's start to the next's in the program's memory, under its unpack state.
+size_t row_pitch(const TextureUpload& u) {
   const size_t pixel = bytes_per_pixel(u.format, u.type);
   const size_t length =
       static_cast<size_t>(u.unpack.row_length > 0 ? u.unpack.row_length : u.width);
   const size_t a = static_cast<size_t>(std::max(u.unpack.alignment, 1));
-  const size_t pitch = (length * pixel + a - 1) / a * a;
-  return u.pixels + (static_cast<size_t>(u.unpack.skip_rows) + y) * pitch +
-         static_cast<size_t>(u.unpack.skip_pixels) * pixel;
+  return (length * pixel + a - 1) / a * a;
+}
+
+// Where row y starts, from the program's pointer.
+size_t row_offset(const TextureUpload& u, GLsizei y) {
+  return (static_cast<size_t>(u.unpack.skip_rows) + y) * row_pitch(u) +
+         static_cast<size_t>(u.unpack.skip_pixels) * bytes_per_pixel(u.format, u.type);
+}
+
+const unsigned char* row_start(const TextureUpload& u, GLsizei y) {
+  return u.pixels + row_offset(u, y);
 }
 
 template <typename Each>
@@ -162,6 +170,13 @@ size_t packed_size(const TextureUpload& u) {
   if (u.compressed) return u.compressed_size;
   if (u.unpack.swap_bytes) return 0;  // rare: left alone
   return row_bytes(u) * static_cast<size_t>(u.height);
+}
+
+size_t unpack_extent(const TextureUpload& u) {
+  if (u.width <= 0 || u.height <= 0) return 0;
+  if (u.compressed) return u.compressed_size;
+  if (u.unpack.swap_bytes || bytes_per_pixel(u.format, u.type) == 0) return 0;
+  return row_offset(u, u.height - 1) + row_bytes(u);
 }
 
 std::uint64_t upload_hash(const TextureUpload& u) {

@@ -34,6 +34,10 @@ size_t bytes_per_pixel(GLenum format, GLenum type);
 // The tightly packed size of the upload (rows without padding), 0 when it cannot be read.
 size_t packed_size(const TextureUpload& upload);
 
+// Bytes from the program's pointer (or offset into its unpack buffer) to the end of the last
+// one GL reads: what must be readable there. 0 when the upload cannot be read.
+size_t unpack_extent(const TextureUpload& upload);
+
 // XXH3-64 of the packed bytes, rows in the order GL reads them, then width, height, format and
 // type as four little-endian 32-bit words (docs/shim.md, "Texture packs"). Needs packed_size > 0.
 std::uint64_t upload_hash(const TextureUpload& upload);

@@ -7,6 +7,7 @@
 
 #include <xxhash.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -134,15 +135,20 @@ void expect_dumped_pattern(const Rgb8& png) {
   }
 }
 
+// From memory and from a pixel unpack buffer (whose bytes the shim copies out): the same name.
 TEST_F(TexturePacks, DumpWritesTheUploadOnceUnderItsHash) {
-  const tonemap::Image capture = run_captured("rgba", {{"HDRSHIM_TEXTURE_DUMP", dir.file("dump")}});
-  expect_pattern(capture);  // the dump changes nothing the program draws
-  EXPECT_EQ(files_in(dir.file("dump")), std::vector<std::string>{rgba_name() + ".png"})
-      << "the one texture, under the hash of what GL read (not of the wider buffer)";
-  const Rgb8 png = read_image8(dir.file("dump/" + rgba_name() + ".png"));
-  ASSERT_EQ(png.width, kPatternSize);
-  ASSERT_EQ(png.height, kPatternSize);
-  expect_dumped_pattern(png);
+  for (const std::string mode : {"rgba", "pbo"}) {
+    SCOPED_TRACE(mode);
+    const std::string dump = dir.file("dump-" + mode);
+    const tonemap::Image capture = run_captured(mode, {{"HDRSHIM_TEXTURE_DUMP", dump}});
+    expect_pattern(capture);  // the dump changes nothing the program draws
+    EXPECT_EQ(files_in(dump), std::vector<std::string>{rgba_name() + ".png"})
+        << "the one texture, under the hash of what GL read (not of the wider buffer)";
+    const Rgb8 png = read_image8(dump + "/" + rgba_name() + ".png");
+    ASSERT_EQ(png.width, kPatternSize);
+    ASSERT_EQ(png.height, kPatternSize);
+    expect_dumped_pattern(png);
+  }
 }
 
 TEST_F(TexturePacks, DumpDecodesDxt1) {
@@ -155,16 +161,31 @@ TEST_F(TexturePacks, DumpDecodesDxt1) {
 
 // Every upload path: the capture holds the pack's radiance, at the pack's 4x resolution (each
 // quadrant's middle), instead of the 8-bit texels; with the mipmap chain the texture stays
-// complete (an RGBA8 level under an RGBA16F level 0 would sample black).
+// complete (an RGBA8 level under an RGBA16F level 0 would sample black). glTexStorage2D's
+// textures (storage, dxt1-storage, dsa) are allocated mutable for it; pbo's bytes come from
+// its buffer object.
 TEST_F(TexturePacks, PackReplacesTheTextureWithItsRadiance) {
-  for (const std::string mode : {"rgba", "subimage", "mipmaps", "dxt1"}) {
+  for (const std::string mode :
+       {"rgba", "subimage", "mipmaps", "dxt1", "storage", "dxt1-storage", "pbo", "dsa"}) {
     SCOPED_TRACE(mode);
     const std::string pack = dir.file("pack-" + mode);
     std::filesystem::create_directories(pack);
-    write_pack_image(pack + "/" + (mode == "dxt1" ? dxt1_name() : rgba_name()) + ".exr");
+    write_pack_image(pack + "/" + (mode.starts_with("dxt1") ? dxt1_name() : rgba_name()) + ".exr");
     expect_pattern(run_captured(mode, {}));
     expect_pack(run_captured(mode, {{"HDRSHIM_TEXTURE_PACK", pack}}));
   }
+}
+
+// HDRSHIM_TEXTURE_STORAGE=keep: glTexStorage2D's texture stays immutable, so the pack cannot
+// replace it; it is said once and the program's texture is drawn.
+TEST_F(TexturePacks, KeptImmutableStorageIsNotReplaced) {
+  const std::string pack = dir.file("pack");
+  std::filesystem::create_directories(pack);
+  write_pack_image(pack + "/" + rgba_name() + ".exr");
+  std::string output;
+  expect_pattern(run_captured(
+      "storage", {{"HDRSHIM_TEXTURE_PACK", pack}, {"HDRSHIM_TEXTURE_STORAGE", "keep"}}, &output));
+  EXPECT_NE(output.find("goes into a texture of glTexStorage2D"), std::string::npos) << output;
 }
 
 TEST_F(TexturePacks, MalformedPackFileIsReportedOnceAndSkipped) {
@@ -177,6 +198,58 @@ TEST_F(TexturePacks, MalformedPackFileIsReportedOnceAndSkipped) {
   const size_t first = output.find("HDRSHIM_TEXTURE_PACK: " + path);
   EXPECT_NE(first, std::string::npos) << output;
   EXPECT_EQ(output.find("HDRSHIM_TEXTURE_PACK: " + path, first + 1), std::string::npos) << output;
+}
+
+// A real program: glmark2's texture scene uploads one texture, its crate (Debian's
+// crate-base.png, decoded by glmark2 itself); the dump holds exactly that picture, in the rows
+// glmark2 uploads (either way up), and a pack of radiance 40 under its name reaches the float
+// buffer, where the program's own texels never pass display white.
+TEST_F(TexturePacks, Glmark2sCrateIsDumpedAndReplaced) {
+  const std::string crate = "/usr/share/glmark2/textures/crate-base.png";
+  if (!test::have_program("glmark2") || !std::filesystem::exists(crate))
+    GTEST_SKIP() << "glmark2 missing";
+  auto captured_input = [&](const std::string& name, const Env& more) {
+    const std::string capture = dir.file(name);
+    const auto r = run_with(
+        with(with(kExact, {{"HDRSHIM_CAPTURE_DIR", capture}, {"HDRSHIM_CAPTURE_FRAMES", "10"}}),
+             more),
+        "timeout 300 glmark2 -s 160x120 -b texture:duration=0.5");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const std::string base = capture_base(capture, 10);
+    EXPECT_FALSE(base.empty()) << r.output;
+    return base.empty() ? tonemap::Image{} : tonemap::read_exr(base + "-input.exr");
+  };
+  auto brightest = [](const tonemap::Image& image) {
+    float most = 0;
+    for (size_t i = 0; i < image.pixels(); ++i)
+      for (int c = 0; c < 3; ++c) most = std::max(most, image.pixel(i)[c]);
+    return most;
+  };
+  const std::string dump = dir.file("dump");
+  const float own = brightest(captured_input("own", {{"HDRSHIM_TEXTURE_DUMP", dump}}));
+  const std::vector<std::string> dumped = files_in(dump);
+  ASSERT_EQ(dumped.size(), 1u) << "the crate alone";
+  const Rgb8 png = read_image8(dump + "/" + dumped[0]);
+  const Rgb8 original = read_image8(crate);
+  ASSERT_EQ(png.width, original.width);
+  ASSERT_EQ(png.height, original.height);
+  Rgb8 flipped = original;
+  const size_t row = static_cast<size_t>(original.width) * 3;
+  for (int y = 0; y < original.height; ++y)
+    std::copy_n(&original.data[y * row], row, &flipped.data[(original.height - 1 - y) * row]);
+  EXPECT_TRUE(png.data == original.data || png.data == flipped.data)
+      << "the dump is the crate's picture";
+  EXPECT_GT(own, 0.05f) << "the crate is drawn";
+  EXPECT_LE(own, 1.0f) << "8-bit texels, lit: never past white";
+
+  const std::string pack = dir.file("pack");
+  std::filesystem::create_directories(pack);
+  tonemap::Image radiance(64, 64, 3, 40.0f);
+  tonemap::write_exr(pack + "/" + dumped[0].substr(0, 16) + ".exr", radiance);
+  const float packed = brightest(captured_input("packed", {{"HDRSHIM_TEXTURE_PACK", pack}}));
+  // glmark2 lights the crate: its texels times a diffuse factor of at most 1.
+  EXPECT_GT(packed, 40.0f * own * 0.5f) << "the pack's radiance, lit as the crate was";
+  EXPECT_LE(packed, 40.0f * 1.001f);
 }
 
 }  // namespace

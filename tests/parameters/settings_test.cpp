@@ -57,7 +57,7 @@ std::string describe(const Settings& s) {
       << static_cast<int>(s.log_level) << ' ' << s.log_path << ' ' << s.hud.on
       << static_cast<int>(s.hud.corner) << s.hud.operator_line << s.hud.key << s.hud.zones
       << s.hud.luminance << s.hud.plot << s.hud.ms << ' ' << s.hud.scale << ' '
-      << s.texture_dump_dir << '|' << s.texture_pack_dir;
+      << s.texture_dump_dir << '|' << s.texture_pack_dir << ' ' << s.texture_storage_mutable;
   return out.str();
 }
 
@@ -199,6 +199,7 @@ TEST(Settings, EveryVariableTakesItsValues) {
       {"HDRSHIM_CAPTURE_DIR", "/tmp/c d", [](S s) { return s.capture_dir == "/tmp/c d"; }},
       {"HDRSHIM_TEXTURE_DUMP", "/tmp/d", [](S s) { return s.texture_dump_dir == "/tmp/d"; }},
       {"HDRSHIM_TEXTURE_PACK", "pack", [](S s) { return s.texture_pack_dir == "pack"; }},
+      {"HDRSHIM_TEXTURE_STORAGE", "keep", [](S s) { return !s.texture_storage_mutable; }},
       {"HDRSHIM_CAPTURE_FRAMES", "1,3-",
        [](S s) {
          return !s.capture_frames.contains(0) && s.capture_frames.contains(1) &&
@@ -310,6 +311,7 @@ TEST(Settings, BadValuesKeepTheDefaultWithOneWarning) {
       {"HDRSHIM_SAMPLE_REFRESH", "1.5"},
       {"HDRSHIM_HUD", "yes please"},
       {"HDRSHIM_HUD_POSITION", "centre"},
+      {"HDRSHIM_TEXTURE_STORAGE", "immutable"},
       {"HDRSHIM_HUD_CONTENTS", "key,fps"},
       {"HDRSHIM_HUD_CONTENTS", "key,,ms"},
       {"HDRSHIM_HUD_SCALE", "0.25"},

@@ -478,6 +478,17 @@ constexpr std::array kTable = {
               .default_text = "none",
               .doc = "replace each uploaded texture whose hash names an image here by that "
                      "image, as RGBA16F (docs/shim.md, \"Texture packs\"); read at start only"},
+    Parameter{.id = Id::TextureStorage,
+              .name = "texture_storage",
+              .variable = "HDRSHIM_TEXTURE_STORAGE",
+              .launcher = "--texture-storage",
+              .type = Type::Word,
+              .words = "mutable keep",
+              .default_text = "mutable",
+              .doc = "with texture_pack: mutable allocates the 2-D and cube textures of "
+                     "glTexStorage2D level by level so that pack images can replace them (GL "
+                     "then calls them mutable: glTextureView refuses them); keep allocates "
+                     "them as the program asks, and the pack skips them; read at start only"},
 };
 
 [[noreturn]] void fail(const std::string& reason, const Parameter& p) {

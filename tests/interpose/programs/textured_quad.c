@@ -7,7 +7,12 @@
  *   mipmaps   rgba's level 0 and every level below it (its own halvings, to 1x1), sampled
  *             with GL_LINEAR_MIPMAP_LINEAR: a mismatched level would leave it incomplete (black)
  *   dxt1      glCompressedTexImage2D of the pattern's DXT1 blocks
- *   textured_quad rgba|subimage|mipmaps|dxt1 [frames] */
+ *   storage   glTexStorage2D of every level (immutable), then glTexSubImage2D of level 0 and
+ *             of each level below it (mipmaps' levels), sampled as mipmaps is
+ *   dxt1-storage  glTexStorage2D of DXT1 (one level), then glCompressedTexSubImage2D
+ *   pbo       rgba's upload from a pixel unpack buffer, at an offset into it
+ *   dsa       glCreateTextures, glTextureStorage2D, glTextureSubImage2D (GL 4.5)
+ *   textured_quad MODE [frames] */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -36,44 +41,88 @@ static const char* fragment_source =
     "out vec4 o;\n"
     "void main() { o = texture(picture, uv); }\n";
 
-/* The pattern as rgba8 rows inside a buffer 20 texels wide, 2 in. */
-static void upload_from_wider_buffer(void) {
+enum { kBufferOffset = 64 }; /* where pbo's rows start in its buffer */
+
+/* The pattern as rgba8 rows inside a buffer 20 texels wide, 2 in; from a pixel unpack buffer
+ * holding the same bytes at kBufferOffset when `from_buffer`. */
+static void upload_from_wider_buffer(int from_buffer) {
   static unsigned char tight[kPatternSize * kPatternSize * 4];
-  static unsigned char wide[kPatternSize * 20 * 4];
+  static unsigned char wide[kBufferOffset + kPatternSize * 20 * 4];
   pattern_rgba8(tight);
   memset(wide, 0x5A, sizeof wide);
+  unsigned char* rows = from_buffer ? wide + kBufferOffset : wide;
   for (int row = 0; row < kPatternSize; ++row)
-    memcpy(&wide[(row * 20 + 2) * 4], &tight[row * kPatternSize * 4], kPatternSize * 4);
+    memcpy(&rows[(row * 20 + 2) * 4], &tight[row * kPatternSize * 4], kPatternSize * 4);
+  GLuint buffer = 0;
+  if (from_buffer) {
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer);
+    glBufferData(GL_PIXEL_UNPACK_BUFFER, sizeof wide, wide, GL_STATIC_DRAW);
+  }
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 20);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 2);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kPatternSize, kPatternSize, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-               wide);
+               from_buffer ? (const void*)(size_t)kBufferOffset : wide);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  if (from_buffer) {
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glDeleteBuffers(1, &buffer);
+  }
+}
+
+/* Each level below 0: the level above's top-left texel, everywhere (the program's own data),
+ * by glTexImage2D or, into allocated storage, glTexSubImage2D. */
+static void upload_lower_levels(const unsigned char* tight, int sub_image) {
+  static unsigned char level[kPatternSize * kPatternSize * 4];
+  for (int l = 1, size = kPatternSize / 2; size >= 1; ++l, size /= 2) {
+    for (int i = 0; i < size * size; ++i) memcpy(&level[i * 4], tight, 4);
+    if (sub_image)
+      glTexSubImage2D(GL_TEXTURE_2D, l, 0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, level);
+    else
+      glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, level);
+  }
 }
 
 static int upload(const char* mode) {
   static unsigned char tight[kPatternSize * kPatternSize * 4];
   pattern_rgba8(tight);
   GLint min_filter = GL_LINEAR;
-  if (strcmp(mode, "rgba") == 0) {
-    upload_from_wider_buffer();
+  if (strcmp(mode, "rgba") == 0 || strcmp(mode, "pbo") == 0) {
+    upload_from_wider_buffer(strcmp(mode, "pbo") == 0);
   } else if (strcmp(mode, "subimage") == 0) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kPatternSize, kPatternSize, 0, GL_RGBA,
                  GL_UNSIGNED_BYTE, NULL);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kPatternSize, kPatternSize, GL_RGBA, GL_UNSIGNED_BYTE,
                     tight);
   } else if (strcmp(mode, "mipmaps") == 0) {
-    upload_from_wider_buffer();
-    /* Each level: the level above's top-left texel, everywhere (the program's own data). */
-    static unsigned char level[kPatternSize * kPatternSize * 4];
-    for (int l = 1, size = kPatternSize / 2; size >= 1; ++l, size /= 2) {
-      for (int i = 0; i < size * size; ++i) memcpy(&level[i * 4], tight, 4);
-      glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, level);
-    }
+    upload_from_wider_buffer(0);
+    upload_lower_levels(tight, 0);
     min_filter = GL_LINEAR_MIPMAP_LINEAR;
+  } else if (strcmp(mode, "storage") == 0) {
+    int levels = 1;
+    for (int size = kPatternSize; size > 1; size /= 2) ++levels;
+    glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGBA8, kPatternSize, kPatternSize);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kPatternSize, kPatternSize, GL_RGBA, GL_UNSIGNED_BYTE,
+                    tight);
+    upload_lower_levels(tight, 1);
+    min_filter = GL_LINEAR_MIPMAP_LINEAR;
+  } else if (strcmp(mode, "dxt1-storage") == 0) {
+    static unsigned char blocks[kPatternDxt1Bytes];
+    pattern_dxt1(blocks);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, kPatternSize, kPatternSize);
+    glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kPatternSize, kPatternSize,
+                              GL_COMPRESSED_RGB_S3TC_DXT1_EXT, kPatternDxt1Bytes, blocks);
+  } else if (strcmp(mode, "dsa") == 0) {
+    /* A texture of its own, never bound to a target by the program: unit 0 samples it. */
+    GLuint texture = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, 1, GL_RGBA8, kPatternSize, kPatternSize);
+    glTextureSubImage2D(texture, 0, 0, 0, kPatternSize, kPatternSize, GL_RGBA, GL_UNSIGNED_BYTE,
+                        tight);
+    glBindTextureUnit(0, texture);
   } else if (strcmp(mode, "dxt1") == 0) {
     static unsigned char blocks[kPatternDxt1Bytes];
     pattern_dxt1(blocks);
@@ -90,7 +139,9 @@ static int upload(const char* mode) {
 }
 
 int main(int argc, char** argv) {
-  if (argc < 2) return fail("usage: textured_quad rgba|subimage|mipmaps|dxt1 [frames]");
+  if (argc < 2)
+    return fail(
+        "usage: textured_quad rgba|subimage|mipmaps|dxt1|storage|dxt1-storage|pbo|dsa [frames]");
   const int frames = argc > 2 ? atoi(argv[2]) : 3;
   const int size = 64;
   /* clang-format off */

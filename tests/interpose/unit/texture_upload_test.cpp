@@ -62,6 +62,25 @@ TEST(TextureUpload, ReadsTheRowsTheUnpackStateNames) {
   EXPECT_EQ(packed_bytes(u), tight());
 }
 
+// What must be readable from the pointer (or offset into an unpack buffer): up to the last
+// byte of the last row GL reads, counted by hand for each layout.
+TEST(TextureUpload, ExtentEndsAtTheLastByteGlReads) {
+  TextureUpload u = rgb_upload(rgb_rows(12));
+  EXPECT_EQ(unpack_extent(u), 12u + 9u) << "alignment 4: one padded row, then 9 bytes";
+  u.unpack.alignment = 1;
+  EXPECT_EQ(unpack_extent(u), 18u);
+  u.unpack.row_length = 5, u.unpack.skip_pixels = 1, u.unpack.skip_rows = 2;
+  EXPECT_EQ(unpack_extent(u), (2u + 1u) * 15u + 3u + 9u);
+  u.pixels = nullptr;  // an offset of 0 into a buffer: the same extent
+  EXPECT_EQ(unpack_extent(u), (2u + 1u) * 15u + 3u + 9u);
+  u.unpack.swap_bytes = true;
+  EXPECT_EQ(unpack_extent(u), 0u) << "not read";
+  TextureUpload compressed;
+  compressed.width = compressed.height = 4, compressed.compressed = true;
+  compressed.compressed_size = 8;
+  EXPECT_EQ(unpack_extent(compressed), 8u);
+}
+
 TEST(TextureUpload, HashIsXxh3OfTheBytesAndTheShape) {
   const std::vector<unsigned char> aligned = rgb_rows(12);
   std::vector<unsigned char> named = tight();

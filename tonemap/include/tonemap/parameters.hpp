@@ -66,6 +66,7 @@ enum class ParameterId {
   HudScale,
   TextureDump,
   TexturePack,
+  TextureStorage,
 };
 
 enum class ParameterType {
