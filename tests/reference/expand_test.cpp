@@ -55,7 +55,7 @@ TEST(Expand, IsStableAtItsEnds) {
   for (double ld : {0.0, 1e-9, 0.3, 0.999, 1.0}) EXPECT_EQ(tonemap::inverse_reinhard(ld, 1.0), ld);
 }
 
-TEST(Expand, FrameIsDecodedClampedAndScaledByTheRatioOfItsLuminance) {
+TEST(Expand, FrameIsDecodedExtendedPastWhiteAndScaledByTheRatioOfItsLuminance) {
   const float kNan = std::numeric_limits<float>::quiet_NaN();
   const float kInf = std::numeric_limits<float>::infinity();
   tonemap::Image display(5, 1, 4);
@@ -73,7 +73,11 @@ TEST(Expand, FrameIsDecodedClampedAndScaledByTheRatioOfItsLuminance) {
   for (int c = 0; c < 3; ++c) EXPECT_EQ(out.at(1, 0, c), 0.0f) << "black stays black";
   EXPECT_EQ(out.at(2, 0, 0), 0.0f) << "NaN: 0";
   EXPECT_EQ(out.at(2, 0, 1), 0.0f) << "negative: 0";
-  EXPECT_NEAR(out.at(3, 0, 0), out.at(3, 0, 1), 1e-6 * out.at(3, 0, 0)) << "+Inf and 2: 1";
+  // +Inf is display white; 2 is white and one more white past it, added linearly: the pixel
+  // (1, 2, decode(0.25)) is at least white in luminance, so its ratio is the peak's.
+  EXPECT_NEAR(out.at(3, 0, 0), 100.0, 1e-4) << "+Inf: white, times the peak";
+  EXPECT_NEAR(out.at(3, 0, 1), 200.0, 2e-4) << "2: twice white, times the peak";
+  EXPECT_NEAR(out.at(3, 0, 2), tonemap::srgb_decode(0.25) * 100.0, 1e-4);
   // A red: decoded, its luminance Ld, each channel times expansion_ratio(Ld).
   const double r = tonemap::srgb_decode(0.8), g = tonemap::srgb_decode(0.1);
   const double ratio = tonemap::expansion_ratio(tonemap::rec709_luminance(r, g, 0), e);

@@ -29,9 +29,12 @@ double inverse_reinhard(double ld, double white);
 double expansion_ratio(double ld, const Expansion& expansion);
 
 // A frame of display values expanded into linear radiance: each channel sanitised (NaN and
-// negative: 0, +Inf: 1) and clamped to [0, 1] (8-bit values, the domain of the inverse),
-// decoded from sRGB where `srgb_input` (else taken as linear display values), then scaled by
-// expansion_ratio of the pixel's Rec. 709 luminance. Alpha is sanitised.
+// negative: 0, +Inf: 1), its part up to 1 (8-bit values, the domain of the inverse) decoded
+// from sRGB where `srgb_input` (else taken as linear display values), its finite part past 1
+// (over-bright lighting, a texture pack's radiance: the float buffer keeps what an 8-bit one
+// would clip) added linearly, as multiples of display white, then scaled by expansion_ratio
+// of the pixel's Rec. 709 luminance (so display white and past it: times the peak), at most
+// the largest float. Alpha is sanitised.
 Image expand(const Image& display, const Expansion& expansion, bool srgb_input);
 
 }  // namespace tonemap
