@@ -21,7 +21,9 @@ SRGB, LINEAR = "sRGB-encoded", "linear"
 TEXTURE_ROWS = ["without the shim", "shim, texture variables unset",
                 "HDRSHIM_TEXTURE_PACK, texture not in it", "HDRSHIM_TEXTURE_DUMP",
                 "a copy into newly allocated memory (no GL, no shim)",
-                "HDRSHIM_TEXTURE_PACK, texture replaced"]
+                "HDRSHIM_TEXTURE_PACK, texture replaced",
+                "from a pixel unpack buffer, shim, texture variables unset",
+                "from a pixel unpack buffer, HDRSHIM_TEXTURE_PACK, texture not in it"]
 GLMARK2 = ["build", "texture", "shading:shading=phong", "bump:bump-render=normals"]
 
 

@@ -56,7 +56,8 @@ Image expand(const Image& display, const Expansion& expansion, bool srgb_input) 
     const double ratio = expansion_ratio(rec709_luminance(rgb[0], rgb[1], rgb[2]), expansion);
     float* q = out.pixel(i);
     for (int c = 0; c < 3; ++c)
-      q[c] = static_cast<float>(std::min(rgb[c] * ratio, double{std::numeric_limits<float>::max()}));
+      q[c] =
+          static_cast<float>(std::min(rgb[c] * ratio, double{std::numeric_limits<float>::max()}));
     if (display.channels == 4) q[3] = static_cast<float>(sanitize_sample(p[3]));
   }
   return out;

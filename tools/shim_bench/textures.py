@@ -5,8 +5,10 @@ installed), with HDRSHIM_TEXTURE_PACK on a pack that lacks the texture (each upl
 looked up), with HDRSHIM_TEXTURE_DUMP (hashed, copied and queued for the writer thread, which
 runs beside; and, beside it, a plain copy of as many bytes into newly allocated memory, what
 the dump's copy costs before any work of the shim's), and with a pack holding the texture (replaced by a float image of its size,
-uploaded as RGBA16F). Rows give the median upload and its milliseconds per MB beyond the shim
-with the variables unset."""
+uploaded as RGBA16F); and uploads from a pixel unpack buffer, with the variables unset and with
+the pack that lacks the texture (the bytes copied out of the buffer, then hashed). Rows give
+the median upload and its milliseconds per MB beyond the shim with the variables unset (for
+the buffer's rows, beyond the buffer's row with them unset)."""
 import glob
 import json
 import os
@@ -18,6 +20,11 @@ from runs import clean_environment, fail, run
 
 UPLOADS = 40  # each run's uploads; the median of all of them and of the rounds
 FRESH = "a copy into newly allocated memory (no GL, no shim)"
+PBO = "from a pixel unpack buffer, "
+LABELS = ("without the shim", "shim, texture variables unset",
+          "HDRSHIM_TEXTURE_PACK, texture not in it", "HDRSHIM_TEXTURE_DUMP", FRESH,
+          "HDRSHIM_TEXTURE_PACK, texture replaced", PBO + "shim, texture variables unset",
+          PBO + "HDRSHIM_TEXTURE_PACK, texture not in it")
 
 
 def upload_loop(build, display, size, count, shim_env=None, same=False, mode=None):
@@ -66,9 +73,13 @@ def measure_textures(build, display, size, samples):
                 ("shim, texture variables unset", {}, False),
                 ("HDRSHIM_TEXTURE_PACK, texture not in it", {"HDRSHIM_TEXTURE_PACK": miss}, False),
                 ("HDRSHIM_TEXTURE_DUMP", {"HDRSHIM_TEXTURE_DUMP": dump}, False),
-                ("HDRSHIM_TEXTURE_PACK, texture replaced", {"HDRSHIM_TEXTURE_PACK": hit}, True)]
+                ("HDRSHIM_TEXTURE_PACK, texture replaced", {"HDRSHIM_TEXTURE_PACK": hit}, True),
+                (PBO + "shim, texture variables unset", {}, False),
+                (PBO + "HDRSHIM_TEXTURE_PACK, texture not in it", {"HDRSHIM_TEXTURE_PACK": miss},
+                 False)]
         for label, env, same in rows:
-            r = upload_loop(build, display, size, UPLOADS, env, same)
+            r = upload_loop(build, display, size, UPLOADS, env, same,
+                            mode="--pbo" if label.startswith(PBO) else None)
             if label == "HDRSHIM_TEXTURE_DUMP":  # what its copy costs alone, beside it
                 copies = upload_loop(build, display, size, UPLOADS, mode="--fresh-copies")
                 samples.setdefault((size, FRESH), []).extend(copies["samples_ms"])
@@ -90,16 +101,15 @@ def texture_table(samples, sizes):
     rows = []
     for size in sizes:
         mb = samples[(size, "mb")]
-        base = median(samples[(size, "shim, texture variables unset")])
-        for label in ("without the shim", "shim, texture variables unset",
-                      "HDRSHIM_TEXTURE_PACK, texture not in it", "HDRSHIM_TEXTURE_DUMP", FRESH,
-                      "HDRSHIM_TEXTURE_PACK, texture replaced"):
+        for label in LABELS:
             values = samples[(size, label)]
             ms = median(values)
+            pbo = PBO if label.startswith(PBO) else ""
+            base = median(samples[(size, pbo + "shim, texture variables unset")])
             beyond = (ms - base) / mb
             rows.append({"size": size, "mb": mb, "row": label, "uploads": len(values),
                          "upload_ms": ms, "ms_per_mb": ms / mb, "beyond_ms_per_mb": beyond})
-            relative = label.startswith("HDRSHIM")  # the rows the shim's work adds to
+            relative = "HDRSHIM" in label  # the rows the shim's work adds to
             print(f"| {size}x{size} ({mb:g} MB), {label} | {len(values)} | {ms:.2f} | "
                   f"{ms / mb:.3f} | {f'{beyond:+.3f}' if relative else ''} |")
     return rows

@@ -6,7 +6,9 @@
  * upload's megabytes, the median and every sample in ms. With --fresh-copies it uploads nothing
  * and times COUNT copies of a texture's bytes into newly allocated memory instead (kept to the
  * end, as a dump's queue keeps them): what a dump's copy costs before any of its own work.
- *   upload_loop SIZE COUNT [--same | --fresh-copies] */
+ * With --pbo each upload reads from a pixel unpack buffer, filled with its bytes before the
+ * clock starts (games that stream textures).
+ *   upload_loop SIZE COUNT [--same | --fresh-copies | --pbo] */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -35,10 +37,11 @@ static int by_value(const void* a, const void* b) {
 }
 
 int main(int argc, char** argv) {
-  if (argc < 3) return fail("usage: upload_loop SIZE COUNT [--same]");
+  if (argc < 3) return fail("usage: upload_loop SIZE COUNT [--same | --fresh-copies | --pbo]");
   const int size = atoi(argv[1]), count = atoi(argv[2]);
   const int same = argc > 3 && strcmp(argv[3], "--same") == 0;
   const int fresh_copies = argc > 3 && strcmp(argv[3], "--fresh-copies") == 0;
+  const int from_buffer = argc > 3 && strcmp(argv[3], "--pbo") == 0;
   if (size < 1 || size > 8192 || count < 1 || count > 10000)
     return fail("SIZE 1..8192, COUNT 1..10000");
   Display* d = XOpenDisplay(NULL);
@@ -86,15 +89,25 @@ int main(int argc, char** argv) {
     if (copy[bytes / 2] != pixels[bytes * (size_t)i + bytes / 2]) return fail("the copy differs");
   }
   for (int i = 0; i < count && !fresh_copies; ++i) {
-    GLuint texture = 0;
+    GLuint texture = 0, buffer = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
+    const unsigned char* source = pixels + (same ? 0 : bytes * (size_t)i);
+    if (from_buffer) {
+      glGenBuffers(1, &buffer);
+      glBindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer);
+      glBufferData(GL_PIXEL_UNPACK_BUFFER, (GLsizeiptr)bytes, source, GL_STREAM_DRAW);
+      source = NULL; /* offset 0 into it */
+    }
     glFinish();
     const double start = now_ms();
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 pixels + (same ? 0 : bytes * (size_t)i));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, source);
     glFinish();
     samples[i] = now_ms() - start;
+    if (from_buffer) {
+      glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+      glDeleteBuffers(1, &buffer);
+    }
     glDeleteTextures(1, &texture);
   }
   if (glGetError() != GL_NO_ERROR) return fail("a GL error");
