@@ -111,7 +111,7 @@ bool stage_from_buffer(ContextRecord& c, TextureUpload& upload,
       extent > static_cast<size_t>(size) - offset)
     return false;
   staged.resize(extent);
-  if (c.app_gl.GetBufferSubData) {
+  if (!c.gles && c.app_gl.GetBufferSubData) {
     c.app_gl.GetBufferSubData(GL_PIXEL_UNPACK_BUFFER, static_cast<GLintptr>(offset),
                               static_cast<GLsizeiptr>(extent), staged.data());
   } else {  // ES has no glGetBufferSubData
