@@ -135,13 +135,17 @@ TEST(ShimOperatorSettings, ARefusedOperatorFallsBackToReinhardWithOneWarning) {
 
 // Live reload: the config file names an operator while the program runs; the frames before are
 // Reinhard's, the last one the operator's twin with the file's parameter.
+// Downsampled: its samples are the same boxes at every frame, so the static frame's 3000th
+// sample set is the twin's (a reset's). With Halton points, 1/8 of them move each frame, and
+// ward97's 20-bin histogram of the last set was once 2 codes from that of the first.
 TEST(ShimOperatorSettings, EditingTheConfigFileChangesTheOperator) {
   test::TempDir dir;
   const std::string conf = dir.file("live.conf"), stats = dir.file("stats.jsonl");
   std::ofstream(conf) << "operator=reinhard\n";
   const std::string script =
       "env HDRSHIM_CONFIG_FILE=" + test::quote(conf) + " HDRSHIM_STATS=" + test::quote(stats) +
-      " HDRSHIM_DITHER=0 HDRSHIM_DT=0 HDRSHIM_STATISTICS=all HDRSHIM_SAMPLES=" +
+      " HDRSHIM_DITHER=0 HDRSHIM_DT=0 HDRSHIM_STATISTICS=all HDRSHIM_SAMPLING=downsample"
+      " HDRSHIM_SAMPLES=" +
       std::to_string(kSamples) +
       " HDRSHIM_CAPTURE_FRAMES=0,2999 HDRSHIM_CAPTURE_DIR=" + test::quote(dir.file("capture")) +
       " LD_PRELOAD=" + test::quote(SHIM_PATH) + " " + program("osmesa_scene") + " " +
@@ -169,7 +173,9 @@ TEST(ShimOperatorSettings, EditingTheConfigFileChangesTheOperator) {
   const tonemap::Image input = tonemap::read_image(first + "-input.exr");
   EXPECT_LE(max_difference(reference_of(input), read_image8(first + "-output.png")), 1);
   const tonemap::Image last_input = tonemap::read_image(last + "-input.exr");
-  EXPECT_LE(max_difference(twin_of(last_input, "ward97", {{"ward97-bins", 20}}),
+  tonemap::OperatorFrameOptions downsampled;
+  downsampled.sampling.strategy = tonemap::sampling::Strategy::Downsample;
+  EXPECT_LE(max_difference(twin_of(last_input, "ward97", {{"ward97-bins", 20}}, downsampled),
                            read_image8(last + "-output.png")),
             kMaxCodes);
 }
