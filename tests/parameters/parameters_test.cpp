@@ -54,7 +54,7 @@ TEST(ParameterTable, RowsAreInIdOrderWithDistinctNamesAndOptions) {
       EXPECT_TRUE(p.type == Type::Word || p.type == Type::WordList) << p.name;
     }
   }
-  EXPECT_EQ(&parameter(Id::TexturePack), &tonemap::parameters().back());
+  EXPECT_EQ(&parameter(Id::TextureStorage), &tonemap::parameters().back());
   // Only the fault switch (for tests) has no launcher option among the shim's variables.
   for (const tonemap::Parameter& p : tonemap::parameters()) {
     if (!p.variable.empty() && p.launcher.empty()) {
