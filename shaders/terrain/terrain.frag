@@ -13,6 +13,7 @@ flat in float v_layer;
 flat in float v_tile;
 
 uniform sampler2DArray u_texture;
+uniform sampler2DArray u_fallback;  // every tile's coarse mips, layer = tile (paged store)
 uniform bool u_textured;
 uniform vec3 u_albedo;        // without textures
 uniform vec3 u_flat_radiance;  // flat: what a texel of 1.0 reflects, linear
@@ -28,7 +29,15 @@ vec3 srgb_to_linear(vec3 c) {
 }
 
 void main() {
-  vec3 texel = u_textured ? texture(u_texture, vec3(v_uv, v_layer)).rgb : vec3(0.0);
+  // A tile whose layer is not resident yet (v_layer < 0) samples the fallback's coarse mips with
+  // the same gradients, as the full chain's would be sampled at its coarse levels. The gradients
+  // are taken outside the branch, where they are defined.
+  vec2 duv_dx = dFdx(v_uv), duv_dy = dFdy(v_uv);
+  vec3 texel = vec3(0.0);
+  if (u_textured) {
+    texel = v_layer >= 0.0 ? textureGrad(u_texture, vec3(v_uv, v_layer), duv_dx, duv_dy).rgb
+                           : textureGrad(u_fallback, vec3(v_uv, v_tile), duv_dx, duv_dy).rgb;
+  }
   if (!u_sky_lit) {
     o_radiance = vec4((u_textured ? srgb_to_linear(texel) : u_albedo) * u_flat_radiance, 1.0);
     return;

@@ -3,9 +3,11 @@
 // pool (GlTilePool) at the chunks the Pager chooses (power-of-two sizes, LRU mixed with tightest
 // fit, only a resident tile's missing levels uploaded, a paging thread, prefetch along the
 // extrapolated camera path), and their DXT1 textures in a fixed number of texture-array layers
-// used as an LRU cache. Each frame's uploads (vertices, indices and textures together) stay
-// within a byte cap, and the frame never waits for the paging thread: what is not resident yet
-// is drawn at the finest level that is (clamp_to_resident), or not at all.
+// used as an LRU cache, filled for the wanted tiles and then for the tiles prefetch predicts.
+// Each frame's uploads (vertices, indices and textures together) stay within a byte cap, and
+// the frame never waits for the paging thread: what is not resident yet is drawn at the finest
+// level that is (clamp_to_resident), or not at all; a tile without its texture layer yet is
+// drawn with its coarse mip from a small array that holds every tile's (uploaded at the start).
 #pragma once
 
 #include <glad/gl.h>
@@ -40,23 +42,34 @@ class PagedTileStore final : public TileStore {
   PagedTileStore& operator=(const PagedTileStore&) = delete;
 
   void begin_frame(const Selection& wanted, const Camera& camera, double seconds) override;
-  // Answered for this frame's wanted tiles (−1 for others); a tile without its texture layer
-  // yet is not drawable.
+  // Answered for this frame's wanted tiles (−1 for others).
   int finest_resident(uint32_t t) const override { return drawable_[t]; }
   const TileLocation& location(uint32_t t) const override { return locations_[t]; }
   GLuint vertex_buffer() const override { return pool_.buffer(); }
   GLuint morph_buffer() const override { return pool_.buffer(); }
   GLuint index_buffer() const override { return pool_.buffer(); }
   GLuint texture_array() const override { return texture_; }
+  GLuint fallback_texture_array() const override { return fallback_; }
   StoreCounters counters() const override { return counters_; }
 
   // Waits until the paging thread has read all the last frame asked for and prefetched: for
   // tests that need runs independent of thread timing. A renderer never calls it.
   void wait_idle() { pager_.wait_idle(); }
 
+  // The fallback's mip levels of the tile texture chain: [first, last], 32² down to 8² for the
+  // pre-processor's 256² tiles (the coarsest levels that agree across tile sides, as
+  // set_tile_texture_filtering's limit); its bytes, uploaded when constructed (outside the cap).
+  uint32_t fallback_first_level() const { return fallback_first_; }
+  uint64_t fallback_bytes() const { return fallback_bytes_; }
+
  private:
   std::vector<TileRequest> prefetch(const CameraSample& at);
   uint64_t upload_textures(const Selection& wanted, uint64_t budget);
+  void upload_layer(uint32_t tile, size_t layer);
+  // A layer for a tile: a free one, else the least recently used unless it was used at or
+  // after frame `protect_from`; -1: none.
+  int64_t take_layer(uint64_t protect_from);
+  void make_fallback();
   const GladGLContext& gl_;
   const MeshSet& meshes_;
   PagedStoreOptions options_;
@@ -78,6 +91,10 @@ class PagedTileStore final : public TileStore {
   std::vector<int32_t> layer_of_;       // per tile, −1: none
   std::vector<int64_t> tile_in_layer_;  // per layer, −1: free
   std::vector<uint64_t> layer_used_;    // per layer, the frame it was last drawn in
+  std::vector<uint8_t> texture_asked_;  // per tile: wanted since its layer was last taken
+  GLuint fallback_ = 0;                 // every tile's coarse mips, layer = tile
+  uint32_t fallback_first_ = 0;
+  uint64_t fallback_bytes_ = 0;
 };
 
 }  // namespace terrain::render

@@ -332,6 +332,11 @@ uint64_t Pager::staged_bytes() {
   return ready_bytes_;
 }
 
+std::vector<TileRequest> Pager::predicted() {
+  std::lock_guard lock(mutex_);
+  return prefetched_;
+}
+
 void Pager::wait_idle() {
   std::unique_lock lock(mutex_);
   idle_.wait(lock, [&] { return stop_ || idle_generation_ == generation_; });

@@ -164,7 +164,10 @@ DrawCounts Renderer::draw(const Selection& s, const std::vector<StitchVertex>& s
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_tiles"), 0);
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_texture"), 1);
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_normals"), 2);
+  gl_.Uniform1i(gl_.GetUniformLocation(p, "u_fallback"), 3);
   gl_.Uniform1i(gl_.GetUniformLocation(p, "u_normal_map"), normal_map_ != 0);
+  gl_.ActiveTexture(GL_TEXTURE3);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, store_.fallback_texture_array());
   gl_.ActiveTexture(GL_TEXTURE2);
   gl_.BindTexture(GL_TEXTURE_2D_ARRAY, normal_map_);
   gl_.ActiveTexture(GL_TEXTURE0);

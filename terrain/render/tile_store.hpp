@@ -26,7 +26,8 @@ struct TileLocation {
   GLint base_vertex = 0;
   size_t vertex_offset = 0, morph_offset = 0;
   std::vector<size_t> index_offset;  // bytes into index_buffer of each level's fans
-  GLint texture_layer = 0;           // in texture_array
+  // In texture_array; −1: not there yet, the tile's layer of fallback_texture_array is drawn.
+  GLint texture_layer = 0;
 };
 
 struct StoreCounters {  // the paging columns of the per-frame CSV, for the last begin_frame
@@ -34,7 +35,10 @@ struct StoreCounters {  // the paging columns of the per-frame CSV, for the last
   uint64_t upload_bytes = 0;  // written this frame: vertices, indices and textures
   uint64_t pool_used = 0, pool_free = 0, largest_free = 0, high_water = 0;  // the vertex pool
   uint64_t evictions = 0, texture_evictions = 0;                            // this frame
-  uint64_t prefetch_hits = 0, prefetch_misses = 0;
+  uint64_t prefetch_hits = 0, prefetch_misses = 0;  // the vertex pool's tile levels
+  // Texture layers: tiles first wanted (since their layer was last taken) that had it already
+  // (prefetched, or kept), those that had not; tiles drawn from the fallback texture.
+  uint64_t texture_hits = 0, texture_misses = 0, texture_fallbacks = 0;
 };
 
 class TileStore {
@@ -50,6 +54,9 @@ class TileStore {
   virtual GLuint morph_buffer() const = 0;  // morph_stride() bytes a vertex, 16 of padding after
   virtual GLuint index_buffer() const = 0;
   virtual GLuint texture_array() const = 0;  // DXT1 2D array, one layer a tile; 0: no textures
+  // Always resident: every tile's texture at a coarse mip (layer = tile index), drawn where the
+  // tile has no texture_array layer yet; 0: every drawn tile has its layer.
+  virtual GLuint fallback_texture_array() const { return 0; }
   virtual StoreCounters counters() const = 0;
   uint32_t vertex_stride() const { return vertex_stride_; }
   uint32_t morph_stride() const { return morph_stride_; }

@@ -212,6 +212,117 @@ TEST(PagedTileStore, MissingLevelsResolveToTheResidentPicture) {
   EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
 }
 
+std::vector<uint8_t> draw_selection(Renderer& renderer, const Target& target, const Selection& s,
+                                    const Camera& camera) {
+  Lighting plain;
+  plain.sun_radiance = glm::vec3(1);
+  plain.background = glm::vec3(1, 0, 1);
+  renderer.draw(s, stitch(meshes(), s), camera, plain);
+  return target.pixels();
+}
+
+// Three texture layers for a view of more tiles: once the geometry is resident, the tiles
+// without a layer are drawn and counted, and every pixel is either the resident store's (a tile
+// with its layer) or the resident store's with its texture chain cut to levels 3 (32²) and
+// coarser (GL_TEXTURE_BASE_LEVEL: what the fallback must be, from the data set's own mips; a
+// far tile samples those levels anyway and looks the same either way): no pixel of the
+// background, of an unfilled layer, or of a fallback that is not the tile's coarse mips.
+TEST(PagedTileStore, TilesWithoutTheirLayerDrawTheCoarseMip) {
+  terrain_test::EglContext context;
+  const GladGLContext& gl = context.gl();
+  Target target(gl);
+  ResidentTileStore resident(gl, meshes());
+  Renderer resident_renderer(gl, meshes(), resident);
+  PagedStoreOptions o;
+  o.pool_bytes = 64ull << 20;
+  o.upload_cap = 1ull << 20;
+  o.texture_layers = 3;
+  PagedTileStore paged(gl, dataset(), meshes(), o);
+  Renderer paged_renderer(gl, meshes(), paged);
+  ResidentTileStore coarse(gl, meshes());
+  gl.BindTexture(GL_TEXTURE_2D_ARRAY, coarse.texture_array());
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BASE_LEVEL, 3);
+  gl.BindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  Renderer coarse_renderer(gl, meshes(), coarse);
+  // 32², 16², 8² of DXT1 (512 + 128 + 32 bytes) a tile.
+  EXPECT_EQ(paged.fallback_first_level(), 3u);
+  EXPECT_EQ(paged.fallback_bytes(), 672u * meshes().tile_count());
+  int frame = 0;
+  size_t coarse_pixels = 0;  // where the fallback differs from the layer: near tiles
+  for (const auto& [path, at] :
+       {std::pair{PathKind::flyover, 120}, std::pair{PathKind::grazing, 400}}) {
+    const Camera camera = camera_at(path, at);
+    const std::string where = std::string(path_name(path)) + " frame " + std::to_string(at);
+    Frame f;
+    for (int i = 0; i < 60; ++i) {
+      f = draw_frame(paged, paged_renderer, camera, ++frame * kFrameSeconds);
+      if (f.missing == 0) break;
+      paged.wait_idle();
+    }
+    ASSERT_EQ(f.missing, 0u) << where;
+    ASSERT_GT(f.drawn.tiles.size(), size_t{o.texture_layers}) << where;
+    EXPECT_EQ(f.counters.texture_fallbacks, f.drawn.tiles.size() - o.texture_layers) << where;
+    const std::vector<uint8_t> got = target.pixels();
+    const std::vector<uint8_t> full = draw_selection(resident_renderer, target, f.drawn, camera);
+    const std::vector<uint8_t> coarse = draw_selection(coarse_renderer, target, f.drawn, camera);
+    size_t as_full = 0, as_coarse = 0, neither = 0;
+    for (size_t i = 0; i < got.size(); i += 4) {
+      const bool is_full = std::equal(&got[i], &got[i + 4], &full[i]);
+      const bool is_coarse = std::equal(&got[i], &got[i + 4], &coarse[i]);
+      as_full += is_full && !is_coarse;
+      as_coarse += is_coarse && !is_full;
+      neither += !is_full && !is_coarse;
+    }
+    EXPECT_EQ(neither, 0u) << where;
+    EXPECT_GT(as_full, 0u) << where;
+    coarse_pixels += as_coarse;
+    std::printf(
+        "%s: %zu tiles, %llu from the fallback; pixels: %zu the layers', %zu the fallback's\n",
+        where.c_str(), f.drawn.tiles.size(), (unsigned long long)f.counters.texture_fallbacks,
+        as_full, as_coarse);
+  }
+  EXPECT_GT(coarse_pixels, 0u);
+  EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+}
+
+// Texture layers follow the same prediction as the vertex pool: over the yaw path (which turns
+// all the way round) and the flyover, fewer tiles are first wanted without their layer when
+// prefetch uploads the predicted tiles' textures with what the frame's texture budget leaves.
+// (Counts, not times: the paging thread waited for after each frame.)
+TEST(PagedTileStore, TexturePrefetchLowersTextureMisses) {
+  terrain_test::EglContext context;
+  const GladGLContext& gl = context.gl();
+  for (PathKind path : {PathKind::yaw, PathKind::flyover}) {
+    uint64_t misses[2] = {}, hits[2] = {}, fallbacks[2] = {};  // fallbacks: tile-frames
+    for (bool prefetch : {false, true}) {
+      PagedStoreOptions o;
+      o.pool_bytes = 64ull << 20;
+      o.upload_cap = 128 * 1024;  // a texture layer a frame
+      o.prefetch = prefetch;
+      PagedTileStore store(gl, dataset(), meshes(), o);
+      for (int i = 0; i < 240; ++i) {
+        const Camera camera = camera_at(path, i);
+        store.begin_frame(select_tiles(meshes(), camera, kTau), camera, i * kFrameSeconds);
+        const StoreCounters c = store.counters();
+        misses[prefetch] += c.texture_misses;
+        hits[prefetch] += c.texture_hits;
+        fallbacks[prefetch] += c.texture_fallbacks;
+        store.wait_idle();
+      }
+    }
+    std::printf(
+        "%-8s: texture misses %llu / hits %llu / fallback tile-frames %llu without "
+        "prefetch, %llu / %llu / %llu with\n",
+        path_name(path), (unsigned long long)misses[0], (unsigned long long)hits[0],
+        (unsigned long long)fallbacks[0], (unsigned long long)misses[1],
+        (unsigned long long)hits[1], (unsigned long long)fallbacks[1]);
+    EXPECT_EQ(hits[0], 0u) << path_name(path);  // nothing is evicted: every first want a miss
+    EXPECT_LT(misses[1], misses[0]) << path_name(path);
+    EXPECT_GT(hits[1], 0u) << path_name(path);
+  }
+  EXPECT_EQ(gl.GetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST(PagedTileStore, RefusesWhatCannotWork) {
   terrain_test::EglContext context;
   PagedStoreOptions o;

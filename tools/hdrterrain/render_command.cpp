@@ -150,7 +150,8 @@ tonemap::Image8 picture(const std::vector<uint8_t>& rgba, int w, int h) {
 // The paged store's run in one line: what docs/terrain_runtime.md's table lists.
 struct StoreTotals {
   uint64_t upload = 0, largest_upload = 0, evictions = 0, texture_evictions = 0, high_water = 0;
-  uint64_t missing_frames = 0, hits = 0, misses = 0;
+  uint64_t missing_frames = 0, hits = 0, misses = 0, texture_hits = 0, texture_misses = 0;
+  uint64_t fallback_frames = 0;
   long long last_missing = -1;
   void add(int frame, const StoreCounters& c, uint32_t missing) {
     upload += c.upload_bytes;
@@ -160,18 +161,23 @@ struct StoreTotals {
     high_water = std::max(high_water, c.high_water);
     hits += c.prefetch_hits;
     misses += c.prefetch_misses;
+    texture_hits += c.texture_hits;
+    texture_misses += c.texture_misses;
+    fallback_frames += c.texture_fallbacks > 0;
     if (missing > 0) ++missing_frames, last_missing = frame;
   }
   void print(double pool_mb, double cap_kb) const {
     std::printf(
         "paged store, pool %g MB, upload cap %g KB: %llu frames with missing levels (the last "
         "%lld), %llu + %llu texture evictions, %.2f MB uploaded (at most %llu bytes a frame), "
-        "pool high water %llu bytes, prefetch hits %llu, misses %llu\n",
+        "pool high water %llu bytes, prefetch hits %llu, misses %llu; texture hits %llu, misses "
+        "%llu, %llu frames with fallback textures\n",
         pool_mb > 0 ? pool_mb : 64.0, cap_kb > 0 ? cap_kb : 1024.0,
         (unsigned long long)missing_frames, last_missing, (unsigned long long)evictions,
         (unsigned long long)texture_evictions, double(upload) / (1 << 20),
         (unsigned long long)largest_upload, (unsigned long long)high_water,
-        (unsigned long long)hits, (unsigned long long)misses);
+        (unsigned long long)hits, (unsigned long long)misses, (unsigned long long)texture_hits,
+        (unsigned long long)texture_misses, (unsigned long long)fallback_frames);
   }
 };
 
@@ -256,7 +262,8 @@ int run_render(const RenderArgs& a) {
     for (uint32_t l = 0; l < meshes.levels(); ++l) csv << ",tiles_L" << l;
     csv << ",triangles,stitch_triangles,resident_vertices,upload_bytes,pool_used_bytes,"
            "pool_free_bytes,largest_free_bytes,pool_high_water_bytes,evictions,"
-           "texture_evictions,prefetch_hits,prefetch_misses,"
+           "texture_evictions,prefetch_hits,prefetch_misses,texture_hits,texture_misses,"
+           "texture_fallbacks,"
            "missing_levels,sse_max_px,sse_p99_px,sse_mean_px,sse_bound_px,pop_px,crack_pixels,"
            "cpu_select_ms,cpu_stitch_ms,cpu_paging_ms,cpu_measure_ms,draw_ms\n";
   }
@@ -379,6 +386,7 @@ int run_render(const RenderArgs& a) {
           << st.resident_vertices << ',' << st.upload_bytes << ',' << st.pool_used << ','
           << st.pool_free << ',' << st.largest_free << ',' << st.high_water << ',' << st.evictions
           << ',' << st.texture_evictions << ',' << st.prefetch_hits << ',' << st.prefetch_misses
+          << ',' << st.texture_hits << ',' << st.texture_misses << ',' << st.texture_fallbacks
           << ',' << missing_levels << ',';
       if (measure) {
         csv << sse.max_px << ',' << sse.p99_px << ',' << sse.mean_px << ',' << s.predicted_px;

@@ -187,6 +187,10 @@ class Pager {
 
   const PagerOptions& options() const { return options_; }
   const TileCache& cache() const { return cache_; }
+  // What the paging thread last predicted from the extrapolated cameras (tiles at the finest
+  // level any horizon wants, in its order): what the frame prefetches, for the caller's own
+  // caches to follow (the texture layers).
+  std::vector<TileRequest> predicted();
   // The cameras prefetch would look at after the given history (oldest first): quadratic
   // extrapolation through the last three samples, linear with two, none with fewer.
   static std::vector<CameraSample> extrapolate(std::span<const CameraSample> history,
