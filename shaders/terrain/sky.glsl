@@ -9,7 +9,9 @@ uniform vec3 u_sun_radiance;        // the disc, RGB cd/m²
 uniform vec3 u_sun_illuminance;     // u_sun_radiance × the disc's solid angle: lux at normal
 uniform float u_sun_cos_radius;
 uniform vec3 u_sky_sh[9];           // the sky and ground's irradiance SH (premultiplied)
-uniform vec3 u_sky_extinction;      // per metre, for aerial perspective
+uniform vec3 u_sky_rayleigh;        // sea-level extinction per metre, for aerial perspective
+uniform vec3 u_sky_aerosol;
+uniform vec2 u_sky_scale_heights;   // metres: Rayleigh, aerosol
 
 const float kSkyMinCosTheta = 1e-3;
 
@@ -63,10 +65,23 @@ vec3 sky_irradiance(vec3 n) {
 // The sun's direct illuminance on a surface of unit normal n (no shadowing: the caller's).
 vec3 sun_irradiance(vec3 n) { return u_sun_illuminance * max(dot(n, u_sun_direction), 0.0); }
 
-// Radiance `surface` seen through `distance` metres of air towards unit `d`.
-vec3 aerial_perspective(vec3 surface, float distance, vec3 d) {
+// ∫₀¹ e^{−x s} ds = (1 − e^{−x}) / x. Near 0 its series (to x⁴: off by x⁵/720 < 2e-8 below 0.1),
+// where 1 − e^{−x} would cancel (float's ε / x); 1 on a horizontal ray.
+float sky_mean_density(float x) {
+  if (abs(x) < 0.1) return 1.0 + x * (-0.5 + x * (1.0 / 6.0 + x * (-1.0 / 24.0 + x / 120.0)));
+  return (1.0 - exp(-x)) / x;
+}
+
+// Radiance `surface` seen from `camera_height` metres through `distance` metres of air towards
+// unit `d`; the densities fall as exp(−h / H) (terrain/sky.hpp's aerial_perspective).
+vec3 aerial_perspective(vec3 surface, float camera_height, float distance, vec3 d) {
   float h = length(d.xy);
   vec3 horizon = h > 0.0 ? vec3(d.xy / h, 0.0) : d;
-  vec3 t = exp(-u_sky_extinction * distance);
+  float rise = distance * d.z;
+  float rayleigh = distance * exp(-camera_height / u_sky_scale_heights.x) *
+                   sky_mean_density(rise / u_sky_scale_heights.x);
+  float aerosol = distance * exp(-camera_height / u_sky_scale_heights.y) *
+                  sky_mean_density(rise / u_sky_scale_heights.y);
+  vec3 t = exp(-(u_sky_rayleigh * rayleigh + u_sky_aerosol * aerosol));
   return surface * t + sky_radiance(horizon) * (1.0 - t);
 }

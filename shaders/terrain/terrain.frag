@@ -21,6 +21,7 @@ uniform bool u_sky_lit;
 uniform vec3 u_texture_sun;  // towards the sun the texture was pre-lit by, unit, z up
 uniform sampler2DArray u_normals;  // (∂z/∂x, ∂z/∂y) at the tile's 257² samples (normal_map.hpp)
 uniform bool u_normal_map;
+uniform vec3 u_camera_fraction;  // .z: the camera's height, metres (terrain.vert)
 
 out vec4 o_radiance;
 
@@ -58,5 +59,6 @@ void main() {
   }
   vec3 lit = rho * (1.0 / 3.14159265358979) * (sun_irradiance(n) + sky_irradiance(n));
   float distance = length(v_relative);
-  o_radiance = vec4(aerial_perspective(lit, distance, v_relative / distance), 1.0);
+  vec3 seen = aerial_perspective(lit, u_camera_fraction.z, distance, v_relative / distance);
+  o_radiance = vec4(seen, 1.0);
 }

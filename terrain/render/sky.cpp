@@ -122,7 +122,8 @@ Sky::Sky(const SkyParams& params) : params_(params) {
     const double tau_r = rayleigh_depth(lambda), tau_a = aerosol_depth(lambda, t);
     // The extraterrestrial sun taken as white (RGB 1, 1, 1 of luminance 1) times L0.
     sun_rgb_[c] = elevation > -kSunAngularRadius ? l0 * std::exp(-m * (tau_r + tau_a)) : 0;
-    beta_[c] = tau_r / 8000 + tau_a / 1200;
+    beta_rayleigh_[c] = tau_r / kRayleighScaleHeight;
+    beta_aerosol_[c] = tau_a / kAerosolScaleHeight;
   }
 
   // The sky and ground radiance's SH, premultiplied by the clamped-cosine kernel's bands
@@ -190,17 +191,34 @@ glm::dvec3 Sky::sky_irradiance_sh(const glm::dvec3& n) const {
   return e;
 }
 
-glm::dvec3 Sky::aerial_perspective(const glm::dvec3& surface, double distance,
+namespace {
+
+// ∫₀¹ e^{−x s} ds = (1 − e^{−x}) / x, and 1 at x = 0 (a horizontal ray).
+double mean_density(double x) {
+  return x == 0 ? 1 : -std::expm1(-x) / x;
+}
+
+}  // namespace
+
+glm::dvec3 Sky::transmittance(double camera_height, double distance, const glm::dvec3& d) const {
+  const double rise = distance * d.z;
+  const double rayleigh = distance * std::exp(-camera_height / kRayleighScaleHeight) *
+                          mean_density(rise / kRayleighScaleHeight);
+  const double aerosol = distance * std::exp(-camera_height / kAerosolScaleHeight) *
+                         mean_density(rise / kAerosolScaleHeight);
+  glm::dvec3 t;
+  for (int c = 0; c < 3; ++c)
+    t[c] = std::exp(-(beta_rayleigh_[c] * rayleigh + beta_aerosol_[c] * aerosol));
+  return t;
+}
+
+glm::dvec3 Sky::aerial_perspective(const glm::dvec3& surface, double camera_height, double distance,
                                    const glm::dvec3& d) const {
   const double h = std::hypot(d.x, d.y);
   const glm::dvec3 horizon = h > 0 ? glm::dvec3(d.x / h, d.y / h, 0) : d;
   const glm::dvec3 in = sky_radiance(horizon);
-  glm::dvec3 out;
-  for (int c = 0; c < 3; ++c) {
-    const double tr = std::exp(-beta_[c] * distance);
-    out[c] = surface[c] * tr + in[c] * (1 - tr);
-  }
-  return out;
+  const glm::dvec3 tr = transmittance(camera_height, distance, d);
+  return surface * tr + in * (1.0 - tr);
 }
 
 }  // namespace terrain

@@ -25,7 +25,10 @@ void set_sky_uniforms(const GladGLContext& gl, unsigned program, const Sky& sky)
   vec3("u_sun_direction", sky.params().sun_direction);
   vec3("u_sun_radiance", sky.sun_radiance());
   vec3("u_sun_illuminance", sky.sun_irradiance(sky.params().sun_direction));
-  vec3("u_sky_extinction", sky.extinction());
+  vec3("u_sky_rayleigh", sky.rayleigh_extinction());
+  vec3("u_sky_aerosol", sky.aerosol_extinction());
+  if (const GLint at = gl.GetUniformLocation(program, "u_sky_scale_heights"); at >= 0)
+    gl.Uniform2f(at, float(Sky::kRayleighScaleHeight), float(Sky::kAerosolScaleHeight));
   if (const GLint at = gl.GetUniformLocation(program, "u_sun_cos_radius"); at >= 0)
     gl.Uniform1f(at, float(std::cos(kSunAngularRadius)));
   if (const GLint at = gl.GetUniformLocation(program, "u_sky_sh"); at >= 0) {

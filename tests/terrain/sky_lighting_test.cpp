@@ -114,7 +114,7 @@ Worst compare(const GladGLContext& gl, const MeshSet& meshes, ResidentTileStore&
       glm::dvec3 want;
       bool is_terrain = false;
       if (t > 0 && inside && t < 0.9 * camera.far_plane) {
-        want = sky.aerial_perspective(lit, t, d);
+        want = sky.aerial_perspective(lit, c.z, t, d);
         is_terrain = true;
       } else if (t < 0 && d.z > 0.01) {  // open sky, clear of the data set's edge
         want = sky.radiance(d);

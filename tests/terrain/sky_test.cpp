@@ -170,19 +170,64 @@ TEST(Sky, SunIsOrdersOfMagnitudeAboveAShadowedSlope) {
   EXPECT_LT(diffuse, 4e4);
 }
 
-// T = 2 at 0.55 µm: β = 0.008735·0.55^-4.08/8000 + 0.04630·0.55^-1.3/1200 = 9.644893e-5 /m;
-// through 5 km 0.6173960 of the surface's light remains.
+// T = 2 at 0.55 µm: β = 0.008735·0.55^-4.08/8000 + 0.04630·0.55^-1.3/1200 = 9.644893e-5 /m at
+// sea level; along 5 km at sea level (the horizontal ray: camera and point at one height)
+// 0.6173960 of the surface's light remains.
 TEST(Sky, AerialPerspectiveBlendsTowardsTheHorizon) {
   const Sky sky = sky_t2_45();
   EXPECT_NEAR(sky.extinction().g, 9.644892606e-05, 1e-14);
-  const glm::dvec3 d = glm::normalize(glm::dvec3(0.2, 0.9, -0.1));
-  const glm::dvec3 horizon = sky.sky_radiance(glm::normalize(glm::dvec3(0.2, 0.9, 0)));
+  const glm::dvec3 level = glm::normalize(glm::dvec3(0.2, 0.9, 0));
+  const glm::dvec3 horizon = sky.sky_radiance(level);
   const glm::dvec3 surface(100, 200, 300);
-  EXPECT_EQ(sky.aerial_perspective(surface, 0, d), surface);
-  const glm::dvec3 far = sky.aerial_perspective(surface, 5000, d);
+  EXPECT_EQ(sky.aerial_perspective(surface, 0, 0, level), surface);
+  const glm::dvec3 far = sky.aerial_perspective(surface, 0, 5000, level);
   EXPECT_NEAR(far.g, 200 * 0.6173960095 + horizon.g * (1 - 0.6173960095), 1e-6 * far.g);
-  const glm::dvec3 very = sky.aerial_perspective(surface, 1e7, d);
+  const glm::dvec3 very = sky.aerial_perspective(surface, 0, 1e7, level);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(very[c], horizon[c], 1e-9 * horizon[c]);
+}
+
+// The optical depth along a sloping ray by Simpson's rule over the two densities
+// β e^{−h(s)/H} (2000 intervals: its error, about d⁵ β / (180 n⁴ H⁴), below 10⁻¹⁴ in T on these
+// rays), against the closed form: upwards, downwards, horizontal at altitude, a ray a hair off
+// horizontal (the closed form's limit, where (1 − e^{−x})/x would divide by zero), below sea
+// level.
+TEST(Sky, AerialPerspectiveThinsWithHeight) {
+  const Sky sky = sky_t2_45();
+  auto depth_by_quadrature = [&](double h0, double d, const glm::dvec3& dir, int c) {
+    const int n = 2000;
+    auto beta = [&](double s) {
+      const double h = h0 + s * dir.z;
+      return sky.rayleigh_extinction()[c] * std::exp(-h / Sky::kRayleighScaleHeight) +
+             sky.aerosol_extinction()[c] * std::exp(-h / Sky::kAerosolScaleHeight);
+    };
+    double sum = beta(0) + beta(d);
+    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * beta(d * i / n);
+    return sum * d / (3 * n);
+  };
+  struct Ray {
+    double h0, d;
+    glm::dvec3 dir;
+  };
+  for (const Ray& r : {Ray{0, 8000, glm::normalize(glm::dvec3(0.3, 0.8, 0.2))},
+                       Ray{3000, 9000, glm::normalize(glm::dvec3(-0.5, 0.4, -0.3))},
+                       Ray{1500, 20000, glm::dvec3(0.6, 0.8, 0)},
+                       Ray{1500, 20000, glm::normalize(glm::dvec3(0.6, 0.8, 1e-12))},
+                       Ray{-200, 3000, glm::normalize(glm::dvec3(0, 1, -0.05))}}) {
+    const glm::dvec3 t = sky.transmittance(r.h0, r.d, r.dir);
+    for (int c = 0; c < 3; ++c) {
+      const double want = std::exp(-depth_by_quadrature(r.h0, r.d, r.dir, c));
+      EXPECT_NEAR(t[c], want, 1e-13) << "from " << r.h0 << " m, channel " << c;
+    }
+  }
+  // Higher air is thinner: the same 10 km horizontal view keeps more light at 3 km than at sea
+  // level, by e^{−d β_a (1 − e^{−3000/1200})} and the Rayleigh factor.
+  const glm::dvec3 level(0, 1, 0);
+  const double low = sky.transmittance(0, 10000, level).b,
+               high = sky.transmittance(3000, 10000, level).b;
+  const double ratio = std::exp(10000 * (sky.rayleigh_extinction().b * -std::expm1(-3000 / 8000.0) +
+                                         sky.aerosol_extinction().b * -std::expm1(-3000 / 1200.0)));
+  EXPECT_NEAR(high / low, ratio, 1e-12 * ratio);
+  EXPECT_GT(high, low);
 }
 
 TEST(Sky, BadParametersAreRefused) {

@@ -75,13 +75,22 @@ class Sky {
   const std::array<glm::dvec3, 9>& irradiance_sh() const { return sh_; }
   glm::dvec3 sky_irradiance_sh(const glm::dvec3& n) const;
 
-  // Aerial perspective: radiance `surface` seen through `distance` metres of air towards
-  // `direction`: L T + L_horizon (1 − T), T = exp(−β d) per channel, β the sea-level Rayleigh
-  // plus turbidity's aerosol extinction (Preetham's τ over scale heights of 8 km and 1.2 km),
-  // the in-scattered light the sky's own radiance at the horizon in that azimuth.
-  glm::dvec3 extinction() const { return beta_; }  // per metre
-  glm::dvec3 aerial_perspective(const glm::dvec3& surface, double distance,
+  // Aerial perspective: radiance `surface` seen from a camera at `camera_height` metres (above
+  // sea level) through `distance` metres of air towards unit `direction`: L T + L_horizon (1 −
+  // T), the in-scattered light the sky's own radiance at the horizon in that azimuth. T per
+  // channel is exp(−τ), τ the optical depth of Rayleigh and turbidity's aerosol extinction
+  // (Preetham's zenith τ over scale heights of 8 km and 1.2 km: sea-level β = τ / H) with
+  // densities falling as exp(−h / H), integrated along the straight ray from the camera's height
+  // to the point's: τ = Σ β d e^{−h0/H} (1 − e^{−x}) / x, x = d · direction.z / H (→ 1 as x → 0,
+  // the horizontal ray).
+  glm::dvec3 extinction() const { return beta_rayleigh_ + beta_aerosol_; }  // per metre, sea level
+  const glm::dvec3& rayleigh_extinction() const { return beta_rayleigh_; }
+  const glm::dvec3& aerosol_extinction() const { return beta_aerosol_; }
+  glm::dvec3 transmittance(double camera_height, double distance,
+                           const glm::dvec3& direction) const;
+  glm::dvec3 aerial_perspective(const glm::dvec3& surface, double camera_height, double distance,
                                 const glm::dvec3& direction) const;
+  static constexpr double kRayleighScaleHeight = 8000, kAerosolScaleHeight = 1200;  // metres
 
   static constexpr double kMinCosTheta = 1e-3;
 
@@ -93,7 +102,7 @@ class Sky {
   double zenith_[3];
   double denominators_[3];  // F(0, θ_s) per channel
   glm::dvec3 sun_rgb_{0};
-  glm::dvec3 beta_{0};
+  glm::dvec3 beta_rayleigh_{0}, beta_aerosol_{0};  // sea level, per metre
   std::array<glm::dvec3, 9> sh_{};
 };
 
