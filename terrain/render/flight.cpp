@@ -25,6 +25,11 @@ Flight::Flight(const MeshSet& meshes, const Camera& start, double speed)
   follow_ground();
 }
 
+void Flight::resize(int width, int height) {
+  camera_.width = std::max(width, 1);
+  camera_.height = std::max(height, 1);
+}
+
 void Flight::step(const FlightInput& in, double dt) {
   speed_ = std::clamp(speed_ * std::exp2(in.speed_steps), kMinSpeed, kMaxSpeed);
   const double per_pixel = camera_.fov_y / camera_.height;

@@ -33,6 +33,10 @@ class Flight {
   // follows the mouse), whatever dt is.
   void step(const FlightInput& input, double dt);
 
+  // The window's new size in pixels: the projection's aspect, the drag's turn per pixel and the
+  // selection's τ in pixels follow it through the camera.
+  void resize(int width, int height);
+
   const Camera& camera() const { return camera_; }
   double speed() const { return speed_; }    // extents a second
   double extent() const { return extent_; }  // metres: the data set's larger side

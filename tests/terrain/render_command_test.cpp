@@ -217,6 +217,58 @@ TEST(HdrterrainRender, InteractiveFlightByKeysAndMouse) {
   EXPECT_NE(text.find("nested interactive, tau 1 px"), std::string::npos) << text;
 }
 
+// A resized interactive window (xdotool windowsize: ConfigureNotify) is drawn whole at its new
+// size: the picture written has the window's size and terrain across its whole bottom row
+// (with the start's 160 × 120 viewport the right of it would stay the black background), and
+// the camera's height in pixels is the window's, so the same 60-pixel drag turns by 60 / 240 of
+// the 50° field of view instead of 60 / 120. The frame's size is what the selection's τ is in
+// pixels of (the camera's), and the program prints it.
+TEST(HdrterrainRender, InteractiveWindowFollowsItsResize) {
+  if (std::system("command -v xvfb-run > /dev/null && command -v xdotool > /dev/null") != 0) {
+    GTEST_SKIP() << "no xvfb-run or xdotool";
+  }
+  const std::string dir = temp_dir("resize"), out = dir + "/out.txt", png = dir + "/resized.png";
+  const std::string send = "xdotool key --window $w ";
+  const std::string script =
+      "printed() { for i in $(seq 600); do [ $(grep -c \"$1\" " + out +
+      ") -ge $2 ] && return; sleep 0.1; done; }; " + std::string(HDRTERRAIN_PATH) + " render " +
+      data() +
+      " --window --path interactive --width 160 --height 120 --measure-every 0 --flight-dt 0.02 "
+      "--lighting flat --sun-radiance 1 --sky-radiance 0 --frames 1000000 --png " +
+      png + " > " + out + " 2>&1 & pid=$!; printed '^interactive flight' 1; " +
+      "w=$(xdotool search --sync --name '^hdrterrain$' | head -n 1); "
+      "xdotool windowsize $w 240 240; printed '^window 240x240' 1; " +
+      send + "p; printed '^keyframe' 1; " +
+      "xdotool mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1; " + send +
+      "p; printed '^keyframe' 2; " + send +
+      "Escape; for i in $(seq 600); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done; "
+      "kill $pid 2>/dev/null && exit 3; wait $pid";
+  const std::string command = "timeout 300 xvfb-run -a -s '-screen 0 320x240x24' sh -c " +
+                              shell_quote(script) + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(out);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << text;
+  std::vector<double> yaw;
+  std::stringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    double u, v, agl, y, pitch;
+    if (std::sscanf(line.c_str(), "keyframe {%lf, %lf, %lf, %lf, %lf}", &u, &v, &agl, &y, &pitch) ==
+        5) {
+      yaw.push_back(y);
+    }
+  }
+  ASSERT_EQ(yaw.size(), 2u) << text;
+  EXPECT_NEAR(std::remainder(yaw[1] - yaw[0], 360.0), -12.5, 0.02) << text;
+  EXPECT_NE(text.find("nested interactive, tau 1 px, 240x240"), std::string::npos) << text;
+  const tonemap::Image p = tonemap::read_png(png);
+  ASSERT_EQ(p.width, 240);
+  ASSERT_EQ(p.height, 240);
+  int lit = 0;
+  for (int x = 0; x < p.width; ++x) lit += p.at(x, p.height - 1, 1) > 0.0f;
+  EXPECT_EQ(lit, p.width) << "terrain in " << lit << " of the bottom row's pixels";
+}
+
 // hdrterrain render-bench: a row a size and mode, the GL strings, every frame in the JSON; the
 // brute force draws more than the uniform grids it shares its meshes and culling with. No time
 // is checked.

@@ -78,6 +78,14 @@ std::optional<Camera> FlightWindow::next() {
           last_x_ = e.xmotion.x, last_y_ = e.xmotion.y;
         }
         break;
+      case ConfigureNotify:  // resized: the next frame's camera (and so its viewport) follows
+        if (e.xconfigure.width != flight_.camera().width ||
+            e.xconfigure.height != flight_.camera().height) {
+          flight_.resize(e.xconfigure.width, e.xconfigure.height);
+          std::printf("window %dx%d\n", flight_.camera().width, flight_.camera().height);
+          std::fflush(stdout);
+        }
+        break;
       case ClientMessage:
         if (static_cast<unsigned long>(e.xclient.data.l[0]) == delete_atom_) return std::nullopt;
         break;

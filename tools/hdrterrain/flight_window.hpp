@@ -20,7 +20,9 @@ class FlightWindow {
   // that a stall does not throw the camera far).
   FlightWindow(Display* display, Window window, terrain::render::Flight flight, double dt);
   // Every pending event, then a step: the frame's camera, or nothing once the user quit (Esc,
-  // or the window closed). The camera is printed as a keyframe for every press of P or Return.
+  // or the window closed). The camera is printed as a keyframe for every press of P or Return;
+  // a resized window's size (ConfigureNotify) is the camera's from then on, printed as
+  // "window WxH".
   std::optional<terrain::render::Camera> next();
 
  private:

@@ -213,12 +213,14 @@ int run_render(const RenderArgs& a) {
   if (!gladLoadGLContext(&gl, a.window ? glx_proc : osmesa_proc)) {
     throw std::runtime_error("cannot load OpenGL");
   }
+  // The frame's size: the options', or an interactive window's as the user resized it.
+  int width = a.width, height = a.height;
   // What the program's buffer holds after a frame: OSMesa's memory, or the window read back.
   std::vector<uint8_t> window_pixels;
   auto frame_pixels = [&]() -> std::vector<uint8_t> {
-    std::vector<uint8_t> out(size_t(a.width) * a.height * 4);
+    std::vector<uint8_t> out(size_t(width) * height * 4);
     gl.ReadBuffer(GL_BACK);
-    gl.ReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
     return out;
   };
   auto shown = [&]() -> const std::vector<uint8_t>& {
@@ -304,6 +306,7 @@ int run_render(const RenderArgs& a) {
   uint64_t cracks = 0, crack_frames = 0;
   std::vector<double> frame_ms;
   std::vector<uint8_t> crack_rgba;
+  int crack_width = 0, crack_height = 0;
   int frames = 0;
   StoreTotals paging;
   for (int i = 0; i < a.frames || (flight && !a.frames_given); ++i) {
@@ -315,6 +318,11 @@ int run_render(const RenderArgs& a) {
     if (!next) break;
     const Camera& camera = *next;
     ++frames;
+    if (camera.width != width || camera.height != height) {  // the window was resized
+      width = camera.width, height = camera.height;
+      if (crack_target)
+        crack_target = std::make_unique<OffscreenTarget>(gl, width, height, GL_RGBA8);
+    }
     const auto t_select = std::chrono::steady_clock::now();
     Selection s = select_for_mode(meshes, camera, a.tau, a.mode, !a.no_geomorph);
     const double select_ms = ms_since(t_select);
@@ -332,11 +340,12 @@ int run_render(const RenderArgs& a) {
     if (crack_target && frame % a.crack_every == 0) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, crack_target->framebuffer());
       renderer.draw(s, stitches, camera, key);
-      std::vector<uint8_t> rgba(size_t(a.width) * a.height * 4);
-      gl.ReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+      std::vector<uint8_t> rgba(size_t(width) * height * 4);
+      gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-      crack = (long long)crack_pixels(rgba, a.width, a.height, key_rgb);
+      crack = (long long)crack_pixels(rgba, width, height, key_rgb);
       crack_rgba = std::move(rgba);
+      crack_width = width, crack_height = height;
       cracks += uint64_t(crack);
       ++crack_frames;
     }
@@ -369,11 +378,12 @@ int run_render(const RenderArgs& a) {
     have_previous = true;
 
     if (!a.sheet.empty() && i % a.sheet_every == 0) {
-      const tonemap::Image8 p = picture(shown(), a.width, a.height);
+      // Cells of the first size: a resized window's frame cropped or padded to it.
+      const tonemap::Image8 p = picture(shown(), width, height);
       const int k = i / a.sheet_every, ox = (k % sheet_columns) * a.width,
                 oy = (k / sheet_columns) * a.height;
-      for (int y = 0; y < a.height; ++y) {
-        for (int x = 0; x < a.width; ++x) {
+      for (int y = 0; y < std::min(a.height, height); ++y) {
+        for (int x = 0; x < std::min(a.width, width); ++x) {
           for (int c = 0; c < 3; ++c) sheet.at(ox + x, oy + y, c) = p.at(x, y, c);
         }
       }
@@ -405,22 +415,22 @@ int run_render(const RenderArgs& a) {
     std::printf("no frames drawn\n");
     return 0;
   }
-  if (!a.png.empty()) tonemap::write_png(a.png, picture(shown(), a.width, a.height));
+  if (!a.png.empty()) tonemap::write_png(a.png, picture(shown(), width, height));
   if (!a.sheet.empty()) tonemap::write_png(a.sheet, sheet);
   if (!a.crack_png.empty() && !crack_rgba.empty()) {
     // The crack pixels in yellow, so that a reader finds them.
     std::vector<uint8_t> marked = crack_rgba;
-    for (const size_t i : crack_pixel_indices(crack_rgba, a.width, a.height, key_rgb)) {
+    for (const size_t i : crack_pixel_indices(crack_rgba, crack_width, crack_height, key_rgb)) {
       marked[i * 4 + 0] = 255, marked[i * 4 + 1] = 255, marked[i * 4 + 2] = 0;
     }
-    tonemap::write_png(a.crack_png, picture(marked, a.width, a.height));
+    tonemap::write_png(a.crack_png, picture(marked, crack_width, crack_height));
   }
   std::sort(frame_ms.begin(), frame_ms.end());
   const double median = frame_ms[frame_ms.size() / 2];
   std::printf(
       "%s %s, tau %g px, %dx%d, %d frames: median %.1f ms a frame (%.1f fps), "
       "%.0f triangles a frame\n",
-      a.mode.c_str(), a.path.c_str(), a.tau, a.width, a.height, frames, median, 1000.0 / median,
+      a.mode.c_str(), a.path.c_str(), a.tau, width, height, frames, median, 1000.0 / median,
       triangles / frames);
   if (a.measure_every > 0) {
     std::printf("largest screen-space error %.4f px, largest popping %.4f px\n", worst_sse,
