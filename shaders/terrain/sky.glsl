@@ -12,6 +12,7 @@ uniform vec3 u_sky_sh[9];           // the sky and ground's irradiance SH (premu
 uniform vec3 u_sky_rayleigh;        // sea-level extinction per metre, for aerial perspective
 uniform vec3 u_sky_aerosol;
 uniform vec2 u_sky_scale_heights;   // metres: Rayleigh, aerosol
+uniform float u_sky_altitude;       // metres above sea level of the world's z = 0
 
 const float kSkyMinCosTheta = 1e-3;
 
@@ -72,15 +73,15 @@ float sky_mean_density(float x) {
   return (1.0 - exp(-x)) / x;
 }
 
-// Radiance `surface` seen from `camera_height` metres through `distance` metres of air towards
+// Radiance `surface` seen from `camera_height` metres (the world's z) through `distance` metres of air towards
 // unit `d`; the densities fall as exp(−h / H) (terrain/sky.hpp's aerial_perspective).
 vec3 aerial_perspective(vec3 surface, float camera_height, float distance, vec3 d) {
   float h = length(d.xy);
   vec3 horizon = h > 0.0 ? vec3(d.xy / h, 0.0) : d;
-  float rise = distance * d.z;
-  float rayleigh = distance * exp(-camera_height / u_sky_scale_heights.x) *
+  float rise = distance * d.z, h0 = camera_height + u_sky_altitude;
+  float rayleigh = distance * exp(-h0 / u_sky_scale_heights.x) *
                    sky_mean_density(rise / u_sky_scale_heights.x);
-  float aerosol = distance * exp(-camera_height / u_sky_scale_heights.y) *
+  float aerosol = distance * exp(-h0 / u_sky_scale_heights.y) *
                   sky_mean_density(rise / u_sky_scale_heights.y);
   vec3 t = exp(-(u_sky_rayleigh * rayleigh + u_sky_aerosol * aerosol));
   return surface * t + sky_radiance(horizon) * (1.0 - t);

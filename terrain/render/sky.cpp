@@ -100,6 +100,7 @@ Sky::Sky(const SkyParams& params) : params_(params) {
     throw std::invalid_argument("the sun direction is not a unit vector");
   if (!(params.ground_albedo >= 0 && params.ground_albedo <= 1))
     throw std::invalid_argument("the ground albedo must be in [0, 1]");
+  if (!std::isfinite(params.altitude)) throw std::invalid_argument("the altitude is not finite");
   theta_s_ = std::acos(std::clamp(s.z, 0.0, 1.0));  // the sky model stops at the horizon
 
   perez_[0] = {0.1787 * t - 1.4630, -0.3554 * t + 0.4275, -0.0227 * t + 5.3251, 0.1206 * t - 2.5771,
@@ -201,11 +202,11 @@ double mean_density(double x) {
 }  // namespace
 
 glm::dvec3 Sky::transmittance(double camera_height, double distance, const glm::dvec3& d) const {
-  const double rise = distance * d.z;
-  const double rayleigh = distance * std::exp(-camera_height / kRayleighScaleHeight) *
-                          mean_density(rise / kRayleighScaleHeight);
-  const double aerosol = distance * std::exp(-camera_height / kAerosolScaleHeight) *
-                         mean_density(rise / kAerosolScaleHeight);
+  const double rise = distance * d.z, h0 = camera_height + params_.altitude;
+  const double rayleigh =
+      distance * std::exp(-h0 / kRayleighScaleHeight) * mean_density(rise / kRayleighScaleHeight);
+  const double aerosol =
+      distance * std::exp(-h0 / kAerosolScaleHeight) * mean_density(rise / kAerosolScaleHeight);
   glm::dvec3 t;
   for (int c = 0; c < 3; ++c)
     t[c] = std::exp(-(beta_rayleigh_[c] * rayleigh + beta_aerosol_[c] * aerosol));

@@ -29,6 +29,8 @@ void set_sky_uniforms(const GladGLContext& gl, unsigned program, const Sky& sky)
   vec3("u_sky_aerosol", sky.aerosol_extinction());
   if (const GLint at = gl.GetUniformLocation(program, "u_sky_scale_heights"); at >= 0)
     gl.Uniform2f(at, float(Sky::kRayleighScaleHeight), float(Sky::kAerosolScaleHeight));
+  if (const GLint at = gl.GetUniformLocation(program, "u_sky_altitude"); at >= 0)
+    gl.Uniform1f(at, float(sky.params().altitude));
   if (const GLint at = gl.GetUniformLocation(program, "u_sun_cos_radius"); at >= 0)
     gl.Uniform1f(at, float(std::cos(kSunAngularRadius)));
   if (const GLint at = gl.GetUniformLocation(program, "u_sky_sh"); at >= 0) {

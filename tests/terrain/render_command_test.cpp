@@ -313,6 +313,7 @@ TEST(HdrterrainRender, BadInputAndUsage) {
   EXPECT_EQ(run("render " + data() + " --tau 0").code, 2);
   EXPECT_EQ(run("render " + data() + " --path nowhere").code, 2);
   EXPECT_EQ(run("render " + data() + " --mode wireframe").code, 2);
+  EXPECT_EQ(run("render " + data() + " --altitude 1e6").code, 2);  // above the air
   EXPECT_EQ(run("render " + data() + " --lighting moon").code, 2);
   EXPECT_EQ(run("render " + data() + " --sun-elevation 95").code, 2);
   EXPECT_EQ(run("render " + data() + " --turbidity 1").code, 2);

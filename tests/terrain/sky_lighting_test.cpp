@@ -155,13 +155,16 @@ TEST(SkyLighting, TerrainAndSkyPixelsAreTheReferences) {
 
   terrain::SkyParams params;
   params.sun_direction = glm::normalize(glm::dvec3(-0.6, 0.3, 0.25));  // low, over the slope
-  const terrain::Sky sky(params);
   struct View {
     const char* name;
-    double yaw_deg, pitch_deg, above;
+    double yaw_deg, pitch_deg, above, altitude;
   };
-  // Down onto the slope; and along it with the horizon and the sky, the sun in view.
-  for (const View& v : {View{"down", 200, -40, 300}, View{"horizon", 150, 5, 80}}) {
+  // Down onto the slope; and along it with the horizon and the sky, the sun in view; that with
+  // the plane's z = 0 placed 1.5 km above sea level (thinner air, u_sky_altitude).
+  for (const View& v : {View{"down", 200, -40, 300, 0}, View{"horizon", 150, 5, 80, 0},
+                        View{"horizon 1.5 km up", 150, 5, 80, 1500}}) {
+    params.altitude = v.altitude;
+    const terrain::Sky sky(params);
     Camera camera;
     camera.width = kWidth;
     camera.height = kHeight;

@@ -228,6 +228,11 @@ TEST(Sky, AerialPerspectiveThinsWithHeight) {
                                          sky.aerosol_extinction().b * -std::expm1(-3000 / 1200.0)));
   EXPECT_NEAR(high / low, ratio, 1e-12 * ratio);
   EXPECT_GT(high, low);
+  // The world's z = 0 placed 2 km above sea level: a camera at z = 1 km sees through the air
+  // of 3 km.
+  SkyParams p = sky.params();
+  p.altitude = 2000;
+  EXPECT_EQ(Sky(p).transmittance(1000, 10000, level), sky.transmittance(3000, 10000, level));
 }
 
 TEST(Sky, BadParametersAreRefused) {

@@ -94,6 +94,10 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_option("--turbidity", a.turbidity, "the sky's haze, Preetham's T")
       ->check(CLI::Range(1.7, 10.0))
       ->capture_default_str();
+  c->add_option("--altitude", a.altitude,
+                "metres above sea level of the data set's height zero (aerial perspective's air)")
+      ->check(CLI::Range(-1.0e4, 1.0e5))
+      ->capture_default_str();
   c->add_option("--sun-radiance", a.sun_radiance, "flat: radiance of a sunlit texel of 1.0")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -287,6 +291,7 @@ int run_render(const RenderArgs& a) {
   const double sun_elevation = std::isnan(a.sun_elevation) ? texture_elevation : a.sun_elevation;
   terrain::SkyParams sky_params;
   sky_params.turbidity = a.turbidity;
+  sky_params.altitude = a.altitude;
   sky_params.sun_direction = sun_direction(sun_azimuth, sun_elevation);
   const terrain::Sky sky(sky_params);
   Lighting lighting;

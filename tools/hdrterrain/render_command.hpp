@@ -26,6 +26,7 @@ struct RenderArgs {
   double sun_radiance = 5000, sky_radiance = 8000;  // --lighting flat
   double sun_azimuth = NAN, sun_elevation = NAN;    // NaN: the data set's texture's sun
   double turbidity = 3;
+  double altitude = 0;  // metres above sea level of the data set's height zero
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderArgs& args);

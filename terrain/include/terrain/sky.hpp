@@ -20,6 +20,9 @@ struct SkyParams {
   double turbidity = 3;  // Preetham's fit holds for 2..10 (1.7 is the clearest he tabulates)
   glm::dvec3 sun_direction{0, 0.70710678118654752, 0.70710678118654752};
   double ground_albedo = 0.2;  // the ground below the horizon, for the irradiance of slopes
+  // Metres above sea level of the world's z = 0 (a data set's height zero), where aerial
+  // perspective's air has its sea-level density.
+  double altitude = 0;
 };
 
 // F(θ, γ) = (1 + A e^{B / cos θ}) (1 + C e^{D γ} + E cos² γ): θ the view's zenith angle, γ its
@@ -75,14 +78,14 @@ class Sky {
   const std::array<glm::dvec3, 9>& irradiance_sh() const { return sh_; }
   glm::dvec3 sky_irradiance_sh(const glm::dvec3& n) const;
 
-  // Aerial perspective: radiance `surface` seen from a camera at `camera_height` metres (above
-  // sea level) through `distance` metres of air towards unit `direction`: L T + L_horizon (1 −
-  // T), the in-scattered light the sky's own radiance at the horizon in that azimuth. T per
-  // channel is exp(−τ), τ the optical depth of Rayleigh and turbidity's aerosol extinction
-  // (Preetham's zenith τ over scale heights of 8 km and 1.2 km: sea-level β = τ / H) with
-  // densities falling as exp(−h / H), integrated along the straight ray from the camera's height
-  // to the point's: τ = Σ β d e^{−h0/H} (1 − e^{−x}) / x, x = d · direction.z / H (→ 1 as x → 0,
-  // the horizontal ray).
+  // Aerial perspective: radiance `surface` seen from a camera at `camera_height` metres (the
+  // world's z; params().altitude above sea level more) through `distance` metres of air towards
+  // unit `direction`: L T + L_horizon (1 − T), the in-scattered light the sky's own radiance at the
+  // horizon in that azimuth. T per channel is exp(−τ), τ the optical depth of Rayleigh and
+  // turbidity's aerosol extinction (Preetham's zenith τ over scale heights of 8 km and 1.2 km:
+  // sea-level β = τ / H) with densities falling as exp(−h / H), integrated along the straight ray
+  // from the camera's height to the point's: τ = Σ β d e^{−h0/H} (1 − e^{−x}) / x, x = d ·
+  // direction.z / H (→ 1 as x → 0, the horizontal ray).
   glm::dvec3 extinction() const { return beta_rayleigh_ + beta_aerosol_; }  // per metre, sea level
   const glm::dvec3& rayleigh_extinction() const { return beta_rayleigh_; }
   const glm::dvec3& aerosol_extinction() const { return beta_aerosol_; }
