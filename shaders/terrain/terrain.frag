@@ -13,6 +13,7 @@ flat in float v_layer;
 flat in float v_tile;
 
 uniform sampler2DArray u_texture;
+uniform sampler2DArray u_fallback;  // every tile's coarse mips, layer = tile (paged store)
 uniform bool u_textured;
 uniform vec3 u_albedo;        // without textures
 uniform vec3 u_flat_radiance;  // flat: what a texel of 1.0 reflects, linear
@@ -20,6 +21,7 @@ uniform bool u_sky_lit;
 uniform vec3 u_texture_sun;  // towards the sun the texture was pre-lit by, unit, z up
 uniform sampler2DArray u_normals;  // (∂z/∂x, ∂z/∂y) at the tile's 257² samples (normal_map.hpp)
 uniform bool u_normal_map;
+uniform vec3 u_camera_fraction;  // .z: the camera's height, metres (terrain.vert)
 
 out vec4 o_radiance;
 
@@ -28,7 +30,15 @@ vec3 srgb_to_linear(vec3 c) {
 }
 
 void main() {
-  vec3 texel = u_textured ? texture(u_texture, vec3(v_uv, v_layer)).rgb : vec3(0.0);
+  // A tile whose layer is not resident yet (v_layer < 0) samples the fallback's coarse mips with
+  // the same gradients, as the full chain's would be sampled at its coarse levels. The gradients
+  // are taken outside the branch, where they are defined.
+  vec2 duv_dx = dFdx(v_uv), duv_dy = dFdy(v_uv);
+  vec3 texel = vec3(0.0);
+  if (u_textured) {
+    texel = v_layer >= 0.0 ? textureGrad(u_texture, vec3(v_uv, v_layer), duv_dx, duv_dy).rgb
+                           : textureGrad(u_fallback, vec3(v_uv, v_tile), duv_dx, duv_dy).rgb;
+  }
   if (!u_sky_lit) {
     o_radiance = vec4((u_textured ? srgb_to_linear(texel) : u_albedo) * u_flat_radiance, 1.0);
     return;
@@ -49,5 +59,6 @@ void main() {
   }
   vec3 lit = rho * (1.0 / 3.14159265358979) * (sun_irradiance(n) + sky_irradiance(n));
   float distance = length(v_relative);
-  o_radiance = vec4(aerial_perspective(lit, distance, v_relative / distance), 1.0);
+  vec3 seen = aerial_perspective(lit, u_camera_fraction.z, distance, v_relative / distance);
+  o_radiance = vec4(seen, 1.0);
 }

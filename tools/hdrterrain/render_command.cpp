@@ -94,6 +94,10 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   c->add_option("--turbidity", a.turbidity, "the sky's haze, Preetham's T")
       ->check(CLI::Range(1.7, 10.0))
       ->capture_default_str();
+  c->add_option("--altitude", a.altitude,
+                "metres above sea level of the data set's height zero (aerial perspective's air)")
+      ->check(CLI::Range(-1.0e4, 1.0e5))
+      ->capture_default_str();
   c->add_option("--sun-radiance", a.sun_radiance, "flat: radiance of a sunlit texel of 1.0")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -150,7 +154,8 @@ tonemap::Image8 picture(const std::vector<uint8_t>& rgba, int w, int h) {
 // The paged store's run in one line: what docs/terrain_runtime.md's table lists.
 struct StoreTotals {
   uint64_t upload = 0, largest_upload = 0, evictions = 0, texture_evictions = 0, high_water = 0;
-  uint64_t missing_frames = 0, hits = 0, misses = 0;
+  uint64_t missing_frames = 0, hits = 0, misses = 0, texture_hits = 0, texture_misses = 0;
+  uint64_t fallback_frames = 0;
   long long last_missing = -1;
   void add(int frame, const StoreCounters& c, uint32_t missing) {
     upload += c.upload_bytes;
@@ -160,18 +165,23 @@ struct StoreTotals {
     high_water = std::max(high_water, c.high_water);
     hits += c.prefetch_hits;
     misses += c.prefetch_misses;
+    texture_hits += c.texture_hits;
+    texture_misses += c.texture_misses;
+    fallback_frames += c.texture_fallbacks > 0;
     if (missing > 0) ++missing_frames, last_missing = frame;
   }
   void print(double pool_mb, double cap_kb) const {
     std::printf(
         "paged store, pool %g MB, upload cap %g KB: %llu frames with missing levels (the last "
         "%lld), %llu + %llu texture evictions, %.2f MB uploaded (at most %llu bytes a frame), "
-        "pool high water %llu bytes, prefetch hits %llu, misses %llu\n",
+        "pool high water %llu bytes, prefetch hits %llu, misses %llu; texture hits %llu, misses "
+        "%llu, %llu frames with fallback textures\n",
         pool_mb > 0 ? pool_mb : 64.0, cap_kb > 0 ? cap_kb : 1024.0,
         (unsigned long long)missing_frames, last_missing, (unsigned long long)evictions,
         (unsigned long long)texture_evictions, double(upload) / (1 << 20),
         (unsigned long long)largest_upload, (unsigned long long)high_water,
-        (unsigned long long)hits, (unsigned long long)misses);
+        (unsigned long long)hits, (unsigned long long)misses, (unsigned long long)texture_hits,
+        (unsigned long long)texture_misses, (unsigned long long)fallback_frames);
   }
 };
 
@@ -207,12 +217,14 @@ int run_render(const RenderArgs& a) {
   if (!gladLoadGLContext(&gl, a.window ? glx_proc : osmesa_proc)) {
     throw std::runtime_error("cannot load OpenGL");
   }
+  // The frame's size: the options', or an interactive window's as the user resized it.
+  int width = a.width, height = a.height;
   // What the program's buffer holds after a frame: OSMesa's memory, or the window read back.
   std::vector<uint8_t> window_pixels;
   auto frame_pixels = [&]() -> std::vector<uint8_t> {
-    std::vector<uint8_t> out(size_t(a.width) * a.height * 4);
+    std::vector<uint8_t> out(size_t(width) * height * 4);
     gl.ReadBuffer(GL_BACK);
-    gl.ReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
     return out;
   };
   auto shown = [&]() -> const std::vector<uint8_t>& {
@@ -256,7 +268,8 @@ int run_render(const RenderArgs& a) {
     for (uint32_t l = 0; l < meshes.levels(); ++l) csv << ",tiles_L" << l;
     csv << ",triangles,stitch_triangles,resident_vertices,upload_bytes,pool_used_bytes,"
            "pool_free_bytes,largest_free_bytes,pool_high_water_bytes,evictions,"
-           "texture_evictions,prefetch_hits,prefetch_misses,"
+           "texture_evictions,prefetch_hits,prefetch_misses,texture_hits,texture_misses,"
+           "texture_fallbacks,"
            "missing_levels,sse_max_px,sse_p99_px,sse_mean_px,sse_bound_px,pop_px,crack_pixels,"
            "cpu_select_ms,cpu_stitch_ms,cpu_paging_ms,cpu_measure_ms,draw_ms\n";
   }
@@ -278,6 +291,7 @@ int run_render(const RenderArgs& a) {
   const double sun_elevation = std::isnan(a.sun_elevation) ? texture_elevation : a.sun_elevation;
   terrain::SkyParams sky_params;
   sky_params.turbidity = a.turbidity;
+  sky_params.altitude = a.altitude;
   sky_params.sun_direction = sun_direction(sun_azimuth, sun_elevation);
   const terrain::Sky sky(sky_params);
   Lighting lighting;
@@ -297,6 +311,7 @@ int run_render(const RenderArgs& a) {
   uint64_t cracks = 0, crack_frames = 0;
   std::vector<double> frame_ms;
   std::vector<uint8_t> crack_rgba;
+  int crack_width = 0, crack_height = 0;
   int frames = 0;
   StoreTotals paging;
   for (int i = 0; i < a.frames || (flight && !a.frames_given); ++i) {
@@ -308,6 +323,11 @@ int run_render(const RenderArgs& a) {
     if (!next) break;
     const Camera& camera = *next;
     ++frames;
+    if (camera.width != width || camera.height != height) {  // the window was resized
+      width = camera.width, height = camera.height;
+      if (crack_target)
+        crack_target = std::make_unique<OffscreenTarget>(gl, width, height, GL_RGBA8);
+    }
     const auto t_select = std::chrono::steady_clock::now();
     Selection s = select_for_mode(meshes, camera, a.tau, a.mode, !a.no_geomorph);
     const double select_ms = ms_since(t_select);
@@ -325,11 +345,12 @@ int run_render(const RenderArgs& a) {
     if (crack_target && frame % a.crack_every == 0) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, crack_target->framebuffer());
       renderer.draw(s, stitches, camera, key);
-      std::vector<uint8_t> rgba(size_t(a.width) * a.height * 4);
-      gl.ReadPixels(0, 0, a.width, a.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+      std::vector<uint8_t> rgba(size_t(width) * height * 4);
+      gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-      crack = (long long)crack_pixels(rgba, a.width, a.height, key_rgb);
+      crack = (long long)crack_pixels(rgba, width, height, key_rgb);
       crack_rgba = std::move(rgba);
+      crack_width = width, crack_height = height;
       cracks += uint64_t(crack);
       ++crack_frames;
     }
@@ -362,11 +383,12 @@ int run_render(const RenderArgs& a) {
     have_previous = true;
 
     if (!a.sheet.empty() && i % a.sheet_every == 0) {
-      const tonemap::Image8 p = picture(shown(), a.width, a.height);
+      // Cells of the first size: a resized window's frame cropped or padded to it.
+      const tonemap::Image8 p = picture(shown(), width, height);
       const int k = i / a.sheet_every, ox = (k % sheet_columns) * a.width,
                 oy = (k / sheet_columns) * a.height;
-      for (int y = 0; y < a.height; ++y) {
-        for (int x = 0; x < a.width; ++x) {
+      for (int y = 0; y < std::min(a.height, height); ++y) {
+        for (int x = 0; x < std::min(a.width, width); ++x) {
           for (int c = 0; c < 3; ++c) sheet.at(ox + x, oy + y, c) = p.at(x, y, c);
         }
       }
@@ -379,6 +401,7 @@ int run_render(const RenderArgs& a) {
           << st.resident_vertices << ',' << st.upload_bytes << ',' << st.pool_used << ','
           << st.pool_free << ',' << st.largest_free << ',' << st.high_water << ',' << st.evictions
           << ',' << st.texture_evictions << ',' << st.prefetch_hits << ',' << st.prefetch_misses
+          << ',' << st.texture_hits << ',' << st.texture_misses << ',' << st.texture_fallbacks
           << ',' << missing_levels << ',';
       if (measure) {
         csv << sse.max_px << ',' << sse.p99_px << ',' << sse.mean_px << ',' << s.predicted_px;
@@ -397,22 +420,22 @@ int run_render(const RenderArgs& a) {
     std::printf("no frames drawn\n");
     return 0;
   }
-  if (!a.png.empty()) tonemap::write_png(a.png, picture(shown(), a.width, a.height));
+  if (!a.png.empty()) tonemap::write_png(a.png, picture(shown(), width, height));
   if (!a.sheet.empty()) tonemap::write_png(a.sheet, sheet);
   if (!a.crack_png.empty() && !crack_rgba.empty()) {
     // The crack pixels in yellow, so that a reader finds them.
     std::vector<uint8_t> marked = crack_rgba;
-    for (const size_t i : crack_pixel_indices(crack_rgba, a.width, a.height, key_rgb)) {
+    for (const size_t i : crack_pixel_indices(crack_rgba, crack_width, crack_height, key_rgb)) {
       marked[i * 4 + 0] = 255, marked[i * 4 + 1] = 255, marked[i * 4 + 2] = 0;
     }
-    tonemap::write_png(a.crack_png, picture(marked, a.width, a.height));
+    tonemap::write_png(a.crack_png, picture(marked, crack_width, crack_height));
   }
   std::sort(frame_ms.begin(), frame_ms.end());
   const double median = frame_ms[frame_ms.size() / 2];
   std::printf(
       "%s %s, tau %g px, %dx%d, %d frames: median %.1f ms a frame (%.1f fps), "
       "%.0f triangles a frame\n",
-      a.mode.c_str(), a.path.c_str(), a.tau, a.width, a.height, frames, median, 1000.0 / median,
+      a.mode.c_str(), a.path.c_str(), a.tau, width, height, frames, median, 1000.0 / median,
       triangles / frames);
   if (a.measure_every > 0) {
     std::printf("largest screen-space error %.4f px, largest popping %.4f px\n", worst_sse,
