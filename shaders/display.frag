@@ -16,6 +16,10 @@
 //   INPUT_EXPAND 1: 8-bit display values, expanded to radiance (frame_input.glsl)
 //   GAMUT       0: channels past 1 left to the encoding (clipped); 1: scaled; 2: desaturated
 //               (gamut.glsl)
+//   LOG_DOMAIN  1 (SATURATION 2, sRGB output, GAMUT 0): colour recovery and the encoding in
+//               the log domain (color_recovery_log2), the sRGB decode giving log2 C directly
+// The adaptation state's scales come from the vertex shader (fullscreen.vert, VERTEX_STATE),
+// flat: a fetch and a division a vertex instead of a pixel.
 #include "frame_input.glsl"
 #include "global_operator.glsl"
 #include "color_recovery.glsl"
@@ -24,9 +28,7 @@
 #include "gamut.glsl"
 #endif
 uniform sampler2D u_input;
-uniform sampler2D u_state;  // adaptation output: (l, exp(l), max Lw, l*)
-uniform float u_key;
-uniform float u_max_lift;  // the largest a / L̄w
+flat in vec2 v_scales;  // (a / L̄w capped at the largest lift, times max Lw): fullscreen.vert
 uniform float u_largest_finite;
 #if LOCAL == 1
 uniform sampler2D u_selection;  // (V_m, 1)
@@ -125,15 +127,23 @@ void select_zone(ivec2 p, out float vm, out float largest) {
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 texel = texelFetch(u_input, p, 0);
+#if LOG_DOMAIN && INPUT_SRGB && !INPUT_EXPAND
+  vec3 encoded = sanitize_rgb(texel.rgb, u_largest_finite);
+  vec3 log_c = srgb_decoded_log2(encoded);
+  vec3 c = srgb_decoded_from_log2(encoded, log_c, u_largest_finite);
+#else
   vec3 c = frame_input(texel.rgb, u_largest_finite);
-  vec4 state = texelFetch(u_state, ivec2(0), 0);
-  float scale = min(u_key / state.y, u_max_lift);
+#if LOG_DOMAIN
+  vec3 log_c = log2(max(c, vec3(1.175494351e-38)));
+#endif
+#endif
+  float scale = v_scales.x;
   float lw = luminance(c);
   float l = scale * lw;
 #if CURVE
   float ld = curve_display(lw);
 #elif WHITE_MODE == 1
-  float ld = global_operator(l, true, scale * state.z, u_largest_finite);
+  float ld = global_operator(l, true, v_scales.y, u_largest_finite);
 #elif WHITE_MODE == 2
   float ld = global_operator(l, true, u_white, u_largest_finite);
 #else
@@ -155,18 +165,24 @@ void main() {
 #endif
   if (local && finite(l)) ld = min(l, u_storage_max) / (1.0 + vm);
 #endif
-#if SATURATION == 0
+#if LOG_DOMAIN
+  vec3 log_rgb = color_recovery_log2(log_c, c, lw, ld, u_saturation);
+#elif SATURATION == 0
   vec3 rgb = lw > 0.0 ? vec3(min(ld, u_largest_finite)) : vec3(0.0);
 #elif SATURATION == 1
   vec3 rgb = color_recovery_linear(c, lw, ld, u_largest_finite);
 #else
   vec3 rgb = color_recovery(c, lw, ld, u_saturation, u_largest_finite);
 #endif
-#if GAMUT && OUTPUT != 3
+#if GAMUT && OUTPUT != 3 && !LOG_DOMAIN
   rgb = fit_gamut(rgb);
 #endif
   float alpha = sanitize_sample(texel.a, u_largest_finite);
-#if OUTPUT == 0
+#if LOG_DOMAIN && OUTPUT == 2
+  o_color = vec4(quantize_srgb8(srgb255_from_log2(log_rgb), p, true, u_seed), clamp(alpha, 0.0, 1.0));
+#elif LOG_DOMAIN
+  o_color = vec4(quantize_srgb8(srgb255_from_log2(log_rgb), p, false, 0u), clamp(alpha, 0.0, 1.0));
+#elif OUTPUT == 0
   o_color = vec4(rgb, alpha);
 #elif OUTPUT == 3 && LOCAL == 2
   o_color = vec4(ld, lw, vm, largest);

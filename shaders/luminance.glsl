@@ -28,6 +28,23 @@ vec3 srgb_decoded_input(vec3 c, float largest_finite) {
   return min(mix(hi, lo, vec3(lessThanEqual(c, vec3(0.04045)))), vec3(largest_finite));
 }
 
+// The same decode as log2 of each channel, for the display pass's log-domain colour recovery
+// (color_recovery_log2): one log2 a channel instead of pow's log2 and exp2, on the toe's or the
+// curve's argument as the decode chooses it. Channels at 0 (or below float's normal range) give
+// log2 of the smallest normal float, and beyond float's range 128, where the decode clamps.
+vec3 srgb_decoded_log2(vec3 sanitized) {
+  bvec3 toe = lessThanEqual(sanitized, vec3(0.04045));
+  vec3 x = mix((sanitized + 0.055) / 1.055, sanitized, toe);
+  vec3 log_x = log2(max(x, vec3(1.175494351e-38)));
+  return min(mix(2.4 * log_x, log_x - 3.691534165, toe), vec3(128.0));  // log2(12.92)
+}
+
+// The decoded channels from their log2: the toe exactly as srgb_decoded_input takes it.
+vec3 srgb_decoded_from_log2(vec3 sanitized, vec3 log_c, float largest_finite) {
+  vec3 c = mix(exp2(log_c), sanitized / 12.92, lessThanEqual(sanitized, vec3(0.04045)));
+  return min(c, vec3(largest_finite));
+}
+
 // What the frame's pixels hold: linear radiance, or sRGB-encoded display values.
 uniform bool u_input_srgb;
 

@@ -19,7 +19,7 @@ DisplayStage::DisplayStage(Passes& passes)
   programs_.get(
       "#define LOCAL 0\n#define BLOCKS 0\n#define WHITE_MODE 0\n#define SATURATION 2\n"
       "#define OUTPUT 2\n#define INPUT_SRGB 0\n#define INPUT_EXPAND 0\n#define CURVE 0\n#define "
-      "GAMUT 0\n");
+      "GAMUT 0\n#define LOG_DOMAIN 1\n#define VERTEX_STATE\n");
 }
 
 void DisplayStage::draw(const FrameInput& input, const Target& state, const Local* local,
@@ -48,6 +48,12 @@ void DisplayStage::draw(const FrameInput& input, const Target& state, const Loca
              std::to_string(static_cast<int>(output)) + "\n" + input_defines(input) +
              "#define CURVE " + std::to_string(curve != nullptr) + "\n#define GAMUT " +
              std::to_string(static_cast<int>(params.gamut)) + "\n";
+  // Colour recovery and the encoding in the log domain where the output is 8-bit sRGB and
+  // nothing needs the linear colour between them (display.frag, LOG_DOMAIN).
+  const bool srgb_output = output == Output::Srgb || output == Output::SrgbDither;
+  const bool log_domain = saturation == 2 && srgb_output && params.gamut == Gamut::Clip;
+  // The state's scales from the vertex shader (fullscreen.vert).
+  defines += "#define LOG_DOMAIN " + std::to_string(log_domain) + "\n#define VERTEX_STATE\n";
   const GLuint p = programs_.get(defines);
   passes_.use(p);
   passes_.set_input_uniforms(p, input);
