@@ -47,15 +47,18 @@ uniform sampler2D u_unsettled;  // one texel per 8x8 block, 1 where V_m holds
 uniform float u_white;
 #endif
 #if CURVE
-uniform sampler2D u_curve;  // Ld at kCurveSide^2 points uniform in ln Lw, row by row
+uniform sampler2D u_curve;  // (Ld at point i, Ld at point i + 1) at texel i of kCurveSide^2
+                            // points uniform in ln Lw, row by row
 uniform vec4 u_curve_range;  // (ln Lw of the first point, points per unit of ln Lw, Lw at the
                              // first point, Ld there)
 uniform vec2 u_curve_ends;   // (Ld at Lw = 0, Ld from the last point on)
-const int kCurveSide = 64;   // SampledOperatorStage::kTableSide
+const int kCurveShift = 6;
+const int kCurveSide = 1 << kCurveShift;  // SampledOperatorStage::kTableSide
 const float kCurveLast = float(kCurveSide * kCurveSide - 1);
 
-float curve_point(int i) {
-  return texelFetch(u_curve, ivec2(i % kCurveSide, i / kCurveSide), 0).x;
+// Both points in one fetch a pixel, not two (docs/operators.md, "Cost on the GPU").
+vec2 curve_points(int i) {
+  return texelFetch(u_curve, ivec2(i & (kCurveSide - 1), i >> kCurveShift), 0).xy;
 }
 
 // tonemap::ToneCurve::evaluate through its uniform table: linear in Lw below the first point,
@@ -68,8 +71,8 @@ float curve_display(float lw) {
   if (t <= 0.0) return u_curve_ends.x + (u_curve_range.w - u_curve_ends.x) * (lw / u_curve_range.z);
   if (!(t < kCurveLast)) return u_curve_ends.y;
   int i = int(t);
-  float a = curve_point(i), b = curve_point(i + 1);
-  return mix(a, b, t - float(i));
+  vec2 ab = curve_points(i);
+  return mix(ab.x, ab.y, t - float(i));
 }
 #endif
 #if SATURATION == 2

@@ -19,7 +19,8 @@
 namespace tonemap::gpu {
 
 // A sampled operator's curve as the display pass reads it (gpu/sampled_operator.cpp): Ld at
-// kSide^2 points uniform in ln Lw, row by row, in an R32F texture.
+// kSide^2 points uniform in ln Lw, row by row, in an RG32F texture whose texel i holds points
+// i and i + 1 (the last repeats its own): a pixel interpolates between them with one fetch.
 struct CurveTable {
   static constexpr int kSide = 64;  // display.frag's kCurveSide
   GLuint table = 0;

@@ -65,7 +65,7 @@ SampledOperatorStage::SampledOperatorStage(Passes& passes)
       gl_(passes.gl),
       programs_(passes.gl, version_header(passes.gles), "sample_luminance.frag") {
   programs_.get(input_defines({}));  // a shader that does not build fails here
-  lookup_.table = make_texture(gl_, kTableSide, kTableSide, GL_R32F, GL_RED, GL_FLOAT);
+  lookup_.table = make_texture(gl_, kTableSide, kTableSide, GL_RG32F, GL_RG, GL_FLOAT);
 }
 
 SampledOperatorStage::~SampledOperatorStage() {
@@ -249,12 +249,15 @@ void SampledOperatorStage::set_table() {
   lookup_.first_display = static_cast<float>(curve_.display.front());
   lookup_.last_display = static_cast<float>(curve_.display.back());
   const std::vector<double> table = curve_.uniform_table(kTableSize);
-  std::vector<float> texels(table.size());
-  for (size_t i = 0; i < table.size(); ++i) texels[i] = static_cast<float>(table[i]);
+  // Texel i: points i and i + 1, what a pixel between them interpolates.
+  std::vector<float> texels(2 * table.size());
+  for (size_t i = 0; i < table.size(); ++i) {
+    texels[2 * i] = static_cast<float>(table[i]);
+    texels[2 * i + 1] = static_cast<float>(table[std::min(i + 1, table.size() - 1)]);
+  }
   gl_.BindTexture(GL_TEXTURE_2D, lookup_.table);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kTableSide, kTableSide, GL_RED, GL_FLOAT,
-                    texels.data());
+  gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kTableSide, kTableSide, GL_RG, GL_FLOAT, texels.data());
 }
 
 }  // namespace tonemap::gpu

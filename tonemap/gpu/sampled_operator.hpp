@@ -47,7 +47,8 @@ class SampledOperatorStage {
   // Whether a curve has arrived since the last configure() (or reset).
   bool ready() const { return curve_ready_; }
 
-  // What the display pass binds: the table (R32F, kTableSide^2) and its uniforms.
+  // What the display pass binds: the table (RG32F, kTableSide^2, as CurveTable says) and its
+  // uniforms.
   const CurveTable& lookup() const { return lookup_; }
   const ToneCurve& curve() const { return curve_; }
 
