@@ -95,10 +95,13 @@ hdrshim_test(gpu_tests
   gpu/expand_test.cpp
   gpu/gamut_test.cpp
   gpu/sampled_operator_test.cpp
+  gpu/sorted_samples_test.cpp
   gpu/pipeline_test.cpp
   gpu/state_guard_test.cpp
   gpu/tm_test.cpp)
 target_link_libraries(gpu_tests PRIVATE OpenGL::EGL OpenGL::GL)
+# sorted_samples_test reads its internal header (gpu/sorted_samples.hpp).
+target_include_directories(gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tonemap)
 
 # The tm* API's example program against the CPU reference (its statistics and last frame).
 hdrshim_test(tm_example_tests tools/tm_example_test.cpp)

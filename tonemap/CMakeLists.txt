@@ -70,6 +70,7 @@ add_library(tonemap_gpu STATIC
   gpu/display.cpp
   gpu/gamma_ramp.cpp
   gpu/sampled_operator.cpp
+  gpu/sorted_samples.cpp
   gpu/statistics_readback.cpp
   gpu/pipeline.cpp
   gpu/compute_pass.cpp

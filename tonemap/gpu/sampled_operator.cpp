@@ -226,7 +226,8 @@ void SampledOperatorStage::arrive(const Slot& slot, const void* mapped) {
   stats.mean = pixels > 0 && std::isfinite(f[8]) ? s * static_cast<double>(f[8]) / pixels
                                                  : sample_sum / std::max<size_t>(1, slot.samples);
   operator_->prepare(stats, slot.dt, slot.reset);
-  curve_ = fit_operator_curve(*operator_, values_, stats.min_positive, stats.max, op_.segments);
+  curve_ = fit_sorted_operator_curve(*operator_, sorted_.update(values_), stats.min_positive,
+                                     stats.max, op_.segments);
   set_table();
   curve_ready_ = true;
 }

@@ -14,6 +14,7 @@
 #include "gpu/display.hpp"
 #include "gpu/passes.hpp"
 #include "gpu/program.hpp"
+#include "gpu/sorted_samples.hpp"
 #include "tonemap/curve.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/operators.hpp"
@@ -82,7 +83,8 @@ class SampledOperatorStage {
   Slot slots_ring_[2];
   int next_ = 0;
   unsigned long long queued_ = 0;
-  std::vector<double> values_;  // scratch: the samples, then the operator's grid points
+  std::vector<double> values_;  // the samples of the newest arrival, slot by slot
+  SortedSamples sorted_;        // the same, ascending, kept from arrival to arrival
   ToneCurve curve_;
   CurveTable lookup_;
   bool curve_ready_ = false;

@@ -60,13 +60,23 @@ DisplayError display_error(const Plane& exact, const Plane& test, double floor) 
 
 ToneCurve fit_operator_curve(const operators::GlobalOperator& op, std::span<const double> samples,
                              double min_positive, double max, int segments) {
-  std::vector<double> world(samples.begin(), samples.end());
-  if (world.size() > kFitQuantiles) {
-    std::sort(world.begin(), world.end());
-    std::vector<double> quantiles(kFitQuantiles);
+  if (samples.size() <= kFitQuantiles)  // fit_curve orders the pairs itself
+    return fit_sorted_operator_curve(op, samples, min_positive, max, segments);
+  std::vector<double> sorted(samples.begin(), samples.end());
+  std::sort(sorted.begin(), sorted.end());
+  return fit_sorted_operator_curve(op, sorted, min_positive, max, segments);
+}
+
+ToneCurve fit_sorted_operator_curve(const operators::GlobalOperator& op,
+                                    std::span<const double> sorted_samples, double min_positive,
+                                    double max, int segments) {
+  std::vector<double> world;
+  world.reserve(std::min(sorted_samples.size(), kFitQuantiles) + kGridPoints + 1);
+  if (sorted_samples.size() > kFitQuantiles) {
     for (size_t i = 0; i < kFitQuantiles; ++i)
-      quantiles[i] = world[i * (world.size() - 1) / (kFitQuantiles - 1)];
-    world = std::move(quantiles);
+      world.push_back(sorted_samples[i * (sorted_samples.size() - 1) / (kFitQuantiles - 1)]);
+  } else {
+    world.assign(sorted_samples.begin(), sorted_samples.end());
   }
   if (min_positive > 0 && max >= min_positive) {
     const double lo = std::log(min_positive), hi = std::log(max);

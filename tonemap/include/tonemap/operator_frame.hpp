@@ -50,6 +50,12 @@ DisplayError display_error(const Plane& exact, const Plane& test, double floor =
 // filtering averages away, still have points to place knots at). The GPU stage fits the same.
 ToneCurve fit_operator_curve(const operators::GlobalOperator& op, std::span<const double> samples,
                              double min_positive, double max, int segments);
+// The same for samples already in ascending order (the GPU stage keeps them so from frame to
+// frame, gpu/sorted_samples.hpp): the same curve, without the sort. Up to 4097 samples any
+// order will do (fit_curve orders its pairs).
+ToneCurve fit_sorted_operator_curve(const operators::GlobalOperator& op,
+                                    std::span<const double> sorted_samples, double min_positive,
+                                    double max, int segments);
 
 class OperatorFrames {
  public:
