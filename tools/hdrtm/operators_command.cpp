@@ -153,7 +153,8 @@ nlohmann::json gpu_times(const OperatorsArgs& args, const tonemap::Image& frame,
                     {"before", info.name},
                     {"frame_ms", global.frame_ms},
                     {"copy_ms", global.copy_ms},
-                    {"copies", global.copies()}});
+                    {"copies", global.copies()},
+                    {"stage_ms", global.stage_ms}});
     double exact_ms = 0;
     for (const nlohmann::json& t : times)
       if (t["operator"] == info.name) exact_ms = t["exact_ms"].get<double>();
