@@ -14,6 +14,7 @@
 #include "gpu/display.hpp"
 #include "gpu/passes.hpp"
 #include "gpu/program.hpp"
+#include "gpu/sorted_samples.hpp"
 #include "tonemap/curve.hpp"
 #include "tonemap/gpu.hpp"
 #include "tonemap/operators.hpp"
@@ -47,7 +48,8 @@ class SampledOperatorStage {
   // Whether a curve has arrived since the last configure() (or reset).
   bool ready() const { return curve_ready_; }
 
-  // What the display pass binds: the table (R32F, kTableSide^2) and its uniforms.
+  // What the display pass binds: the table (RG32F, kTableSide^2, as CurveTable says) and its
+  // uniforms.
   const CurveTable& lookup() const { return lookup_; }
   const ToneCurve& curve() const { return curve_; }
 
@@ -81,7 +83,8 @@ class SampledOperatorStage {
   Slot slots_ring_[2];
   int next_ = 0;
   unsigned long long queued_ = 0;
-  std::vector<double> values_;  // scratch: the samples, then the operator's grid points
+  std::vector<double> values_;  // the samples of the newest arrival, slot by slot
+  SortedSamples sorted_;        // the same, ascending, kept from arrival to arrival
   ToneCurve curve_;
   CurveTable lookup_;
   bool curve_ready_ = false;
