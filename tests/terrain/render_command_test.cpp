@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -152,6 +153,33 @@ TEST(HdrterrainRender, WindowDrawsWhatOsMesaDraws) {
   EXPECT_GT(b.at(80, 119, 1), 0.0f);
 }
 
+// An interactive flight in a 160x120 window on a private Xvfb: hdrterrain render with
+// `options`, writing to `out`, then the shell `steps` (which may use `printed PATTERN N`, a wait
+// until N printed lines match PATTERN, `$w`, the window, and `$send`, xdotool's key command for
+// it), then Esc. Every wait is bounded. Returns the exit status (3: Esc did not end the
+// program) and what the program printed.
+std::pair<int, std::string> fly(const std::string& out, const std::string& options,
+                                const std::string& steps) {
+  const std::string script =
+      "printed() { for i in $(seq 600); do [ $(grep -c \"$1\" " + out +
+      ") -ge $2 ] && return; sleep 0.1; done; }; " + std::string(HDRTERRAIN_PATH) + " render " +
+      data() +
+      " --window --path interactive --width 160 --height 120 --measure-every 0 --flight-dt 0.02 " +
+      options + " --frames 1000000 > " + out +
+      " 2>&1 & pid=$!; printed '^interactive flight' 1; "
+      "w=$(xdotool search --sync --name '^hdrterrain$' | head -n 1); send=\"xdotool key --window "
+      "$w\"; " +
+      steps +
+      " $send Escape; for i in $(seq 600); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done; "
+      "kill $pid 2>/dev/null && exit 3; wait $pid";
+  const std::string command = "timeout 300 xvfb-run -a -s '-screen 0 320x240x24' sh -c " +
+                              shell_quote(script) + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(out);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+          std::string{std::istreambuf_iterator<char>(in), {}}};
+}
+
 // Interactive flight in a window on an Xvfb server of its own, driven by xdotool: keys sent to
 // the window (XSendEvent), a mouse drag through XTEST. The printed keyframes show the camera
 // moved along its heading by whole steps of the fixed dt, turned by the drag's share of the field
@@ -162,32 +190,15 @@ TEST(HdrterrainRender, InteractiveFlightByKeysAndMouse) {
   }
   const std::string dir = temp_dir("flight"), out = dir + "/out.txt";
   // Each keyframe printed before the next input is sent, so that the inputs fall on frames of
-  // their own (the first frame, uploading the tiles, takes long). Every wait is bounded; exit
-  // status 3: Esc did not end the program.
-  const std::string send = "xdotool key --window $w ";
-  const std::string script =
-      "printed() { for i in $(seq 600); do [ $(grep -c \"$1\" " + out +
-      ") -ge $2 ] && return; sleep 0.1; done; }; " + std::string(HDRTERRAIN_PATH) + " render " +
-      data() +
-      " --window --path interactive --width 160 --height 120 --measure-every 0 --flight-dt 0.02 "
-      "--frames 1000000 > " +
-      out + " 2>&1 & pid=$!; printed '^interactive flight' 1; " +
-      "w=$(xdotool search --sync --name '^hdrterrain$' | head -n 1); " + send +
-      "p; printed '^keyframe' 1; "
-      "xdotool keydown --window $w w; sleep 0.5; xdotool keyup --window $w w; " +
-      send +
-      "p; printed '^keyframe' 2; "
-      "xdotool mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1; " +
-      send + "p; printed '^keyframe' 3; " + send + "plus; " + send + "p; printed '^keyframe' 4; " +
-      send +
-      "Escape; for i in $(seq 600); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done; "
-      "kill $pid 2>/dev/null && exit 3; wait $pid";
-  const std::string command = "timeout 300 xvfb-run -a -s '-screen 0 320x240x24' sh -c " +
-                              shell_quote(script) + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(out);
-  const std::string text{std::istreambuf_iterator<char>(in), {}};
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << text;
+  // their own (the first frame, uploading the tiles, takes long).
+  const auto [status, text] =
+      fly(out, "",
+          "$send p; printed '^keyframe' 1; "
+          "xdotool keydown --window $w w; sleep 0.5; xdotool keyup --window $w w; "
+          "$send p; printed '^keyframe' 2; "
+          "xdotool mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1; "
+          "$send p; printed '^keyframe' 3; $send plus; $send p; printed '^keyframe' 4;");
+  ASSERT_EQ(status, 0) << text;
   struct Key {
     double u, v, agl, yaw, pitch, speed;
   };
@@ -228,27 +239,13 @@ TEST(HdrterrainRender, InteractiveWindowFollowsItsResize) {
     GTEST_SKIP() << "no xvfb-run or xdotool";
   }
   const std::string dir = temp_dir("resize"), out = dir + "/out.txt", png = dir + "/resized.png";
-  const std::string send = "xdotool key --window $w ";
-  const std::string script =
-      "printed() { for i in $(seq 600); do [ $(grep -c \"$1\" " + out +
-      ") -ge $2 ] && return; sleep 0.1; done; }; " + std::string(HDRTERRAIN_PATH) + " render " +
-      data() +
-      " --window --path interactive --width 160 --height 120 --measure-every 0 --flight-dt 0.02 "
-      "--lighting flat --sun-radiance 1 --sky-radiance 0 --frames 1000000 --png " +
-      png + " > " + out + " 2>&1 & pid=$!; printed '^interactive flight' 1; " +
-      "w=$(xdotool search --sync --name '^hdrterrain$' | head -n 1); "
-      "xdotool windowsize $w 240 240; printed '^window 240x240' 1; " +
-      send + "p; printed '^keyframe' 1; " +
-      "xdotool mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1; " + send +
-      "p; printed '^keyframe' 2; " + send +
-      "Escape; for i in $(seq 600); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done; "
-      "kill $pid 2>/dev/null && exit 3; wait $pid";
-  const std::string command = "timeout 300 xvfb-run -a -s '-screen 0 320x240x24' sh -c " +
-                              shell_quote(script) + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(out);
-  const std::string text{std::istreambuf_iterator<char>(in), {}};
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << text;
+  const auto [status, text] =
+      fly(out, "--lighting flat --sun-radiance 1 --sky-radiance 0 --png " + png,
+          "xdotool windowsize $w 240 240; printed '^window 240x240' 1; "
+          "$send p; printed '^keyframe' 1; "
+          "xdotool mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1; "
+          "$send p; printed '^keyframe' 2;");
+  ASSERT_EQ(status, 0) << text;
   std::vector<double> yaw;
   std::stringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
