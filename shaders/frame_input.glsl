@@ -6,9 +6,9 @@
 // INPUT_SRGB and its part past 1 (over-bright lighting, a texture pack's radiance) added
 // linearly, then multiplied by Lw / Ld = (peak / W) 2 / (sqrt((1 - Ld)^2 + 4 Ld / W^2) + 1 -
 // Ld) at Ld clamped to 1, the root without the cancellation of its textbook form, finite at
-// Ld = 0. Every reader computes it
-// instead of one pass writing the expanded frame: a few operations a pixel against a
-// full-screen pass, and the expanded values never rounded to the storage precision.
+// Ld = 0. Every reader computes it instead of one pass writing the expanded frame: a few
+// operations a pixel against a full-screen pass, and the expanded values never rounded to the
+// storage precision.
 #include "luminance.glsl"
 uniform float u_peak_over_white;
 uniform float u_inverse_white_squared;  // 1 / W^2

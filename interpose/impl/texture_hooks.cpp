@@ -237,6 +237,26 @@ bool replaceable_as_whole(ContextRecord& c, GLenum target, GLint x, GLint y,
   return true;
 }
 
+// The upload of an uncompressed call (format and type) and of a compressed one (its internal
+// format and imageSize), as the hooks hand them on.
+TextureUpload pixels_upload(GLsizei width, GLsizei height, GLenum format, GLenum type,
+                            const void* pixels) {
+  TextureUpload u;
+  u.width = width, u.height = height, u.format = format, u.type = type;
+  u.pixels = static_cast<const unsigned char*>(pixels);
+  return u;
+}
+
+TextureUpload compressed_upload(GLsizei width, GLsizei height, GLenum format, GLsizei size,
+                                const void* data) {
+  TextureUpload u;
+  u.width = width, u.height = height, u.format = format;
+  u.compressed = true;
+  u.compressed_size = size > 0 ? static_cast<size_t>(size) : 0;
+  u.pixels = static_cast<const unsigned char*>(data);
+  return u;
+}
+
 enum class Call { Image, SubImage };
 
 // What becomes of one upload; true when it was done here (the program's call is not made).
@@ -259,8 +279,7 @@ bool on_upload(ContextRecord* c, Call call, GLenum target, GLint level, TextureU
   }
   read_unpack(*c, upload.unpack);
   std::vector<unsigned char> staged;  // the bytes of an upload from a buffer object
-  const bool from_buffer = unpack_buffer(*c) != 0;
-  if (from_buffer && !stage_from_buffer(*c, upload, staged)) upload.pixels = nullptr;
+  if (unpack_buffer(*c) != 0 && !stage_from_buffer(*c, upload, staged)) upload.pixels = nullptr;
   if (!upload.pixels || packed_size(upload) == 0) {
     // Nothing to read (storage only): a packed texture keeps the pack's picture.
     return packed_hash && level > 0 && call == Call::Image &&
@@ -327,9 +346,7 @@ void hook_glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsize
   ContextRecord* c = current_context();
   auto real = GL_REAL(c, TexImage2D, PFNGLTEXIMAGE2DPROC, glTexImage2D);
   if (!real) return;
-  TextureUpload upload;
-  upload.width = width, upload.height = height, upload.format = format, upload.type = type;
-  upload.pixels = static_cast<const unsigned char*>(pixels);
+  TextureUpload upload = pixels_upload(width, height, format, type, pixels);
   if (ours_to_watch() && border == 0 && handled(c, Call::Image, target, level, upload)) return;
   real(target, level, internal_format, width, height, border, format, type, pixels);
 }
@@ -339,9 +356,7 @@ void hook_glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei 
   ContextRecord* c = current_context();
   auto real = GL_REAL(c, TexSubImage2D, PFNGLTEXSUBIMAGE2DPROC, glTexSubImage2D);
   if (!real) return;
-  TextureUpload upload;
-  upload.width = width, upload.height = height, upload.format = format, upload.type = type;
-  upload.pixels = static_cast<const unsigned char*>(pixels);
+  TextureUpload upload = pixels_upload(width, height, format, type, pixels);
   if (ours_to_watch() && handled(c, Call::SubImage, target, level, upload, x, y)) return;
   real(target, level, x, y, width, height, format, type, pixels);
 }
@@ -352,11 +367,7 @@ void compressed_image(PFNGLCOMPRESSEDTEXIMAGE2DPROC real, ContextRecord* c, GLen
                       GLint level, GLenum internal_format, GLsizei width, GLsizei height,
                       GLint border, GLsizei size, const void* data) {
   if (!real) return;
-  TextureUpload upload;
-  upload.width = width, upload.height = height, upload.format = internal_format;
-  upload.compressed = true;
-  upload.compressed_size = size > 0 ? static_cast<size_t>(size) : 0;
-  upload.pixels = static_cast<const unsigned char*>(data);
+  TextureUpload upload = compressed_upload(width, height, internal_format, size, data);
   if (ours_to_watch() && border == 0 && handled(c, Call::Image, target, level, upload)) return;
   real(target, level, internal_format, width, height, border, size, data);
 }
@@ -365,11 +376,7 @@ void compressed_sub_image(PFNGLCOMPRESSEDTEXSUBIMAGE2DPROC real, ContextRecord* 
                           GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
                           GLenum format, GLsizei size, const void* data) {
   if (!real) return;
-  TextureUpload upload;
-  upload.width = width, upload.height = height, upload.format = format;
-  upload.compressed = true;
-  upload.compressed_size = size > 0 ? static_cast<size_t>(size) : 0;
-  upload.pixels = static_cast<const unsigned char*>(data);
+  TextureUpload upload = compressed_upload(width, height, format, size, data);
   if (ours_to_watch() && handled(c, Call::SubImage, target, level, upload, x, y)) return;
   real(target, level, x, y, width, height, format, size, data);
 }
@@ -416,12 +423,8 @@ void hook_glTexStorage2D(GLenum target, GLsizei levels, GLenum internal_format, 
   auto real = GL_REAL(c, TexStorage2D, PFNGLTEXSTORAGE2DPROC, glTexStorage2D);
   if (!real) return;
   if (c && ours_to_watch() && texture_settings().mutable_storage &&
-      allocate_mutable_storage(*c, target, levels, internal_format, width, height)) {
-    log_once(LogLevel::Info, "texture-storage-mutable",
-             "texture packs: textures of glTexStorage2D are allocated mutable, so that pack "
-             "images can replace them (HDRSHIM_TEXTURE_STORAGE=keep: as the program asks)");
+      allocate_mutable_storage(*c, target, levels, internal_format, width, height))
     return;
-  }
   real(target, levels, internal_format, width, height);
 }
 
@@ -480,9 +483,7 @@ void hook_glTextureSubImage2D(GLuint texture, GLint level, GLint x, GLint y, GLs
   auto real = GL_REAL(c, TextureSubImage2D, PFNGLTEXTURESUBIMAGE2DPROC, glTextureSubImage2D);
   if (!real) return;
   if (ours_to_watch()) {
-    TextureUpload upload;
-    upload.width = width, upload.height = height, upload.format = format, upload.type = type;
-    upload.pixels = static_cast<const unsigned char*>(pixels);
+    TextureUpload upload = pixels_upload(width, height, format, type, pixels);
     const BoundForDsa bound(c, texture);
     if (bound.ok() && handled(c, Call::SubImage, GL_TEXTURE_2D, level, upload, x, y)) return;
   }
@@ -497,11 +498,7 @@ void hook_glCompressedTextureSubImage2D(GLuint texture, GLint level, GLint x, GL
                       glCompressedTextureSubImage2D);
   if (!real) return;
   if (ours_to_watch()) {
-    TextureUpload upload;
-    upload.width = width, upload.height = height, upload.format = format;
-    upload.compressed = true;
-    upload.compressed_size = size > 0 ? static_cast<size_t>(size) : 0;
-    upload.pixels = static_cast<const unsigned char*>(data);
+    TextureUpload upload = compressed_upload(width, height, format, size, data);
     const BoundForDsa bound(c, texture);
     if (bound.ok() && handled(c, Call::SubImage, GL_TEXTURE_2D, level, upload, x, y)) return;
   }
