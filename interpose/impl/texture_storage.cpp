@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "gl_hook_support.hpp"
+#include "log.hpp"
 #include "redirect.hpp"
 
 namespace hdrshim {
@@ -167,7 +168,11 @@ bool allocate_mutable_storage(ContextRecord& c, GLenum target, GLsizei levels,
   GLint max_level = 1000;  // the program may have lowered it before
   c.app_gl.GetTexParameteriv(target, GL_TEXTURE_MAX_LEVEL, &max_level);
   c.app_gl.TexParameteri(target, GL_TEXTURE_MAX_LEVEL, std::min(max_level, levels - 1));
-  return !stash.failed();
+  if (stash.failed()) return false;
+  log_once(LogLevel::Info, "texture-storage-mutable",
+           "texture packs: textures of glTexStorage2D are allocated mutable, so that pack images "
+           "can replace them (HDRSHIM_TEXTURE_STORAGE=keep: as the program asks)");
+  return true;
 }
 
 }  // namespace hdrshim
